@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian packages pbound needs, only those that are missing.
+set -euo pipefail
+packages=(g++ cmake make pkg-config ccache
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
+  coinor-libipopt-dev libnlopt-dev libnlopt-cxx-dev libboost-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,132 @@
+#include "certify/poly.h"
+
+#include <algorithm>
+
+namespace pbound {
+
+QPoly::QPoly(std::vector<Rational> coefficients) : c_(std::move(coefficients)) {
+  for (auto& c : c_) c.canonicalize();
+  trim();
+}
+
+QPoly QPoly::constant(const Rational& c) { return QPoly({c}); }
+
+QPoly QPoly::monomial(const Rational& c, int k) {
+  std::vector<Rational> v(static_cast<std::size_t>(k) + 1);
+  v.back() = c;
+  return QPoly(std::move(v));
+}
+
+void QPoly::trim() {
+  while (!c_.empty() && c_.back() == 0) c_.pop_back();
+}
+
+Rational QPoly::coefficient(int k) const {
+  if (k < 0 || k > degree()) return Rational(0);
+  return c_[static_cast<std::size_t>(k)];
+}
+
+Rational QPoly::operator()(const Rational& x) const {
+  Rational r(0);
+  for (auto it = c_.rbegin(); it != c_.rend(); ++it) r = r * x + *it;
+  return r;
+}
+
+QPoly QPoly::derivative(int order) const {
+  QPoly d = *this;
+  for (int o = 0; o < order && !d.c_.empty(); ++o) {
+    std::vector<Rational> v;
+    for (std::size_t k = 1; k < d.c_.size(); ++k) v.push_back(d.c_[k] * static_cast<long>(k));
+    d = QPoly(std::move(v));
+  }
+  return d;
+}
+
+QPoly QPoly::compose_affine(const Rational& a, const Rational& b) const {
+  // Horner in polynomials: r = r*(a x + b) + c_k.
+  QPoly lin({b, a});
+  QPoly r;
+  for (auto it = c_.rbegin(); it != c_.rend(); ++it) r = r * lin + QPoly::constant(*it);
+  return r;
+}
+
+QPoly QPoly::reversed(int d) const {
+  std::vector<Rational> v(static_cast<std::size_t>(d) + 1);
+  for (int k = 0; k <= degree(); ++k) v[static_cast<std::size_t>(d - k)] = c_[static_cast<std::size_t>(k)];
+  return QPoly(std::move(v));
+}
+
+QPoly& QPoly::operator+=(const QPoly& o) {
+  if (o.c_.size() > c_.size()) c_.resize(o.c_.size());
+  for (std::size_t k = 0; k < o.c_.size(); ++k) c_[k] += o.c_[k];
+  trim();
+  return *this;
+}
+
+QPoly& QPoly::operator-=(const QPoly& o) {
+  if (o.c_.size() > c_.size()) c_.resize(o.c_.size());
+  for (std::size_t k = 0; k < o.c_.size(); ++k) c_[k] -= o.c_[k];
+  trim();
+  return *this;
+}
+
+QPoly& QPoly::operator*=(const Rational& c) {
+  for (auto& x : c_) x *= c;
+  trim();
+  return *this;
+}
+
+QPoly operator*(const QPoly& a, const QPoly& b) {
+  if (a.is_zero() || b.is_zero()) return QPoly();
+  std::vector<Rational> v(a.c_.size() + b.c_.size() - 1);
+  for (std::size_t i = 0; i < a.c_.size(); ++i) {
+    if (a.c_[i] == 0) continue;
+    for (std::size_t j = 0; j < b.c_.size(); ++j) v[i + j] += a.c_[i] * b.c_[j];
+  }
+  return QPoly(std::move(v));
+}
+
+bool QPoly::all_coefficients_nonnegative() const {
+  return std::all_of(c_.begin(), c_.end(), [](const Rational& c) { return c >= 0; });
+}
+
+std::string QPoly::to_string(const std::string& var) const {
+  if (c_.empty()) return "0";
+  std::string out;
+  for (std::size_t k = 0; k < c_.size(); ++k) {
+    if (c_[k] == 0) continue;
+    Rational c = c_[k];
+    bool neg = c < 0;
+    if (!out.empty()) out += neg ? " - " : " + ";
+    else if (neg) out += "-";
+    Rational a = abs_q(c);
+    std::string mono = k == 0 ? "" : (k == 1 ? var : var + "^" + std::to_string(k));
+    if (k == 0) out += exact_string(a);
+    else if (a == 1) out += mono;
+    else out += exact_string(a) + " " + mono;
+  }
+  return out;
+}
+
+std::vector<std::string> QPoly::exact_coefficients() const {
+  std::vector<std::string> v;
+  for (const auto& c : c_) v.push_back(exact_string(c));
+  return v;
+}
+
+std::vector<Integer> integer_multiple(const QPoly& p) {
+  Integer l(1);
+  for (const auto& c : p.coefficients()) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  std::vector<Integer> v;
+  Integer g(0);
+  for (const auto& c : p.coefficients()) {
+    Rational s = c * l;
+    v.push_back(s.get_num());
+    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), s.get_num_mpz_t());
+  }
+  if (g > 1)
+    for (auto& x : v) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
+  return v;
+}
+
+}  // namespace pbound

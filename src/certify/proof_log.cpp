@@ -1,0 +1,66 @@
+#include "certify/proof_log.h"
+
+#include <fstream>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "model/input_error.h"
+
+namespace pbound {
+
+const std::string& ProofLog::add(Fact fact) {
+  if (has(fact.id)) throw std::logic_error("proof log: duplicate fact id " + fact.id);
+  for (const auto& c : fact.cites)
+    if (!has(c)) throw std::logic_error("proof log: fact " + fact.id + " cites unknown " + c);
+  facts_.push_back(std::move(fact));
+  return facts_.back().id;
+}
+
+bool ProofLog::has(const std::string& id) const {
+  for (const auto& f : facts_)
+    if (f.id == id) return true;
+  return false;
+}
+
+void ProofLog::write_jsonl(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw InputError("--proof-log", "cannot write '" + path + "'");
+  for (const auto& f : facts_) {
+    nlohmann::json j = {{"id", f.id}, {"rule", f.rule}, {"statement", f.statement},
+                        {"cites", f.cites}, {"data", f.data}};
+    out << j.dump() << "\n";
+  }
+}
+
+void ProofLog::write_markdown(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw InputError("--proof-log", "cannot write '" + path + "'");
+  out << "# pbound proof log\n\n"
+      << "Each fact below is derived from the facts it cites by the rule it names. Section and\n"
+      << "equation names refer to Laporte, Chaillet, Chitour, *Global stabilization of classes of\n"
+      << "linear control systems with bounds on the feedback and its successive derivatives*.\n"
+      << "Exact data for every fact is in the JSON-lines file next to this one.\n\n";
+  std::string section;
+  for (const auto& f : facts_) {
+    std::string head = f.id.substr(0, f.id.find_first_of(".[:"));
+    if (head != section) {
+      section = head;
+      out << "\n## " << section << "\n\n";
+    }
+    out << "- **" << f.id << "** (" << f.rule << "): " << f.statement;
+    if (!f.cites.empty()) {
+      out << "  \n  *from* ";
+      for (std::size_t i = 0; i < f.cites.size(); ++i) out << (i ? ", " : "") << "`" << f.cites[i] << "`";
+    }
+    out << "\n";
+  }
+}
+
+std::string markdown_path_for(const std::string& p) {
+  const std::string ext = ".jsonl";
+  if (p.size() > ext.size() && p.compare(p.size() - ext.size(), ext.size(), ext) == 0)
+    return p.substr(0, p.size() - ext.size()) + ".md";
+  return p + ".md";
+}
+
+}  // namespace pbound

@@ -1,0 +1,232 @@
+#include "certify/saturation.h"
+
+#include <cmath>
+
+#include "certify/sign_conditions.h"
+#include "model/input_error.h"
+
+namespace pbound {
+
+Saturation::Saturation(std::vector<SaturationPiece> pieces, std::string description)
+    : pieces_(std::move(pieces)), description_(std::move(description)) {}
+
+std::size_t Saturation::piece_index(const Rational& abs_r) const {
+  for (std::size_t i = 0; i < pieces_.size(); ++i)
+    if (!pieces_[i].to || abs_r <= *pieces_[i].to) return i;
+  return pieces_.size() - 1;
+}
+
+Rational Saturation::operator()(const Rational& r) const {
+  Rational a = abs_q(r);
+  Rational v = pieces_[piece_index(a)].poly(a);
+  return r < 0 ? Rational(-v) : v;
+}
+
+double Saturation::operator()(double r) const {
+  double a = std::fabs(r);
+  std::size_t i = 0;
+  while (i + 1 < pieces_.size() && a > pieces_[i].to->get_d()) ++i;
+  double v = 0;
+  const auto& c = pieces_[i].poly.coefficients();
+  for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * a + it->get_d();
+  return r < 0 ? -v : v;
+}
+
+std::string Saturation::formula(const std::string& var) const {
+  std::string out;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const auto& pc = pieces_[i];
+    std::string f;
+    if (i == 0 && pc.poly.degree() == 1 && pc.poly.coefficient(0) == 0) {
+      Rational a = pc.poly.coefficient(1);
+      f = (a == 1 ? "" : exact_string(a) + " ") + var;
+    } else if (pc.poly.degree() <= 0) {
+      f = exact_string(pc.poly.coefficient(0)) + " sign(" + var + ")";
+    } else {
+      f = "sign(" + var + ") (" + pc.poly.to_string("|" + var + "|") + ")";
+    }
+    std::string where;
+    if (!pc.to) where = "|" + var + "| >= " + exact_string(pc.from);
+    else if (pc.from == 0) where = "|" + var + "| <= " + exact_string(*pc.to);
+    else where = exact_string(pc.from) + " <= |" + var + "| <= " + exact_string(*pc.to);
+    out += (i ? "; " : "") + f + " if " + where;
+  }
+  return out;
+}
+
+Membership check_membership(const Saturation& sigma, int p, const std::string& field) {
+  const auto& P = sigma.pieces();
+  auto fail = [&](const std::string& check, const std::string& where) {
+    throw InputError(field, "not in S(" + std::to_string(p) + "): " + check + " fails " + where);
+  };
+  auto span = [&](std::size_t i) {
+    return "on the piece [" + exact_string(P[i].from) + ", " + (P[i].to ? exact_string(*P[i].to) : "inf") + "]";
+  };
+  Membership m;
+  if (P.empty()) fail("structure", "(no pieces)");
+  if (P.front().from != 0) fail("structure", "(the first piece must start at r = 0)");
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    bool last = i + 1 == P.size();
+    if (last != !P[i].to.has_value()) fail("structure", "(only the last piece may, and must, reach infinity)");
+    if (!last && *P[i].to <= P[i].from) fail("structure", span(i) + " (empty or reversed)");
+    if (!last && P[i + 1].from != *P[i].to) fail("structure", "at r = " + exact_string(*P[i].to) + " (pieces must be contiguous)");
+  }
+  m.checks.push_back({"odd", "given on r >= 0 and extended by sigma(-r) = -sigma(r)"});
+
+  const QPoly& first = P.front().poly;
+  if (!(first.degree() == 1 && first.coefficient(0) == 0 && first.coefficient(1) > 0))
+    fail("linear zone (sigma(r) = alpha r near 0, alpha > 0)", span(0));
+  const QPoly& tail = P.back().poly;
+  if (!(tail.degree() == 0 && tail.coefficient(0) > 0))
+    fail("saturation zone (sigma constant and positive for large r)", span(P.size() - 1));
+  SaturationParams& sp = m.params;
+  sp.alpha = first.coefficient(1);
+  sp.sigma_max = tail.coefficient(0);
+  std::size_t lin_end = 0;
+  while (lin_end + 1 < P.size() && P[lin_end + 1].poly == first) ++lin_end;
+  sp.L = *P[lin_end].to;
+  std::size_t sat_begin = P.size() - 1;
+  while (sat_begin > 0 && P[sat_begin - 1].poly == tail) --sat_begin;
+  sp.S = P[sat_begin].from;
+  m.checks.push_back({"linear zone", "sigma(r) = " + exact_string(sp.alpha) + " r for 0 <= r <= " + exact_string(sp.L)});
+  m.checks.push_back({"saturation zone", "sigma(r) = " + exact_string(sp.sigma_max) + " for r >= " + exact_string(sp.S)});
+
+  for (std::size_t i = 0; i + 1 < P.size(); ++i) {
+    const Rational& b = *P[i].to;
+    std::string agree;
+    for (int k = 0; k <= p; ++k) {
+      Rational left = P[i].poly.derivative(k)(b), right = P[i + 1].poly.derivative(k)(b);
+      if (left != right)
+        fail("C^" + std::to_string(p), "at the breakpoint r = " + exact_string(b) + ": derivative of order " +
+                                           std::to_string(k) + " is " + exact_string(left) + " on the left and " +
+                                           exact_string(right) + " on the right");
+      agree += (k ? ", " : "") + exact_string(left);
+    }
+    m.checks.push_back({"C^" + std::to_string(p) + " at breakpoint",
+                        "r = " + exact_string(b) + ": derivatives 0.." + std::to_string(p) + " agree (" + agree + ")"});
+  }
+  for (std::size_t i = lin_end + 1; i < sat_begin; ++i) {
+    if (!positive_on_half_open(P[i].poly, P[i].from, *P[i].to)) fail("r sigma(r) > 0", span(i));
+    QPoly gap = QPoly::constant(sp.sigma_max) - P[i].poly;
+    if (!nonnegative_on(gap, P[i].from, *P[i].to)) fail("|sigma(r)| <= sigma_max", span(i));
+    m.checks.push_back({"sign and bound",
+                        "0 < sigma(r) <= " + exact_string(sp.sigma_max) + " " + span(i) + " (exact root isolation)"});
+  }
+  return m;
+}
+
+Saturation paper_quartic() {
+  auto q = [](std::vector<long> c) {
+    std::vector<Rational> v;
+    for (long x : c) v.emplace_back(x);
+    return QPoly(v);
+  };
+  std::vector<SaturationPiece> pieces = {
+      {Rational(0), Rational(1), q({0, 1})},
+      {Rational(1), Rational(3, 2), q({-4, 15, -18, 10, -2})},
+      {Rational(3, 2), Rational(2), q({50, -120, 108, -42, 6})},
+      {Rational(2), std::nullopt, q({2})},
+  };
+  return Saturation(pieces, "paper_quartic (Section 4.1, S(2) with constants (2, 1, 2, 1))");
+}
+
+Saturation hermite_saturation(int p, const Rational& sigma_max, const Rational& L, const Rational& S,
+                              const Rational& alpha, const std::string& field) {
+  if (p < 0 || p > 30) throw InputError(field + ".p", "must be an integer in [0, 30]");
+  if (sigma_max <= 0) throw InputError(field + ".sigma_max", "must be positive");
+  if (L <= 0) throw InputError(field + ".L", "must be positive");
+  if (alpha <= 0) throw InputError(field + ".alpha", "must be positive");
+  if (S <= L) throw InputError(field + ".S", "must exceed L");
+  // T(L + t) = sum_m c_m t^m: c_0 = alpha L, c_1 = alpha, c_2..c_p = 0 fix the contact with
+  // alpha r at t = 0; c_{p+1}..c_{2p+1} solve T^(k)(S) = (sigma_max, 0, ..., 0), k = 0..p.
+  const int N = 2 * p + 2;
+  std::vector<Rational> c(static_cast<std::size_t>(N));
+  c[0] = alpha * L;
+  if (p >= 1) c[1] = alpha;
+  Rational h = S - L;
+  auto dcoef = [&](int m, int k) {  // d^k/dt^k t^m at t = h
+    if (k > m) return Rational(0);
+    Rational f(1);
+    for (int i = 0; i < k; ++i) f *= (m - i);
+    Rational hp(1);
+    for (int i = 0; i < m - k; ++i) hp *= h;
+    return Rational(f * hp);
+  };
+  const int U = p + 1;
+  std::vector<std::vector<Rational>> M(static_cast<std::size_t>(U), std::vector<Rational>(static_cast<std::size_t>(U + 1)));
+  for (int k = 0; k <= p; ++k) {
+    Rational rhs = k == 0 ? sigma_max : Rational(0);
+    for (int m = 0; m <= p; ++m) rhs -= c[static_cast<std::size_t>(m)] * dcoef(m, k);
+    for (int u = 0; u < U; ++u) M[k][u] = dcoef(p + 1 + u, k);
+    M[k][U] = rhs;
+  }
+  for (int col = 0; col < U; ++col) {  // Gauss-Jordan over the rationals (M is invertible)
+    int piv = col;
+    while (piv < U && M[piv][col] == 0) ++piv;
+    if (piv == U) throw std::logic_error("hermite_saturation: singular system");
+    std::swap(M[piv], M[col]);
+    for (int r = 0; r < U; ++r) {
+      if (r == col || M[r][col] == 0) continue;
+      Rational f = M[r][col] / M[col][col];
+      for (int cc = col; cc <= U; ++cc) M[r][cc] -= f * M[col][cc];
+    }
+  }
+  for (int u = 0; u < U; ++u) c[static_cast<std::size_t>(p + 1 + u)] = M[u][U] / M[u][u];
+  QPoly transition = QPoly(c).compose_affine(Rational(1), -L);
+  std::vector<SaturationPiece> pieces = {
+      {Rational(0), L, QPoly({Rational(0), alpha})},
+      {L, S, transition},
+      {S, std::nullopt, QPoly::constant(sigma_max)},
+  };
+  return Saturation(pieces, "hermite (p = " + std::to_string(p) + ", sigma_max = " + exact_string(sigma_max) +
+                                ", L = " + exact_string(L) + ", S = " + exact_string(S) +
+                                ", alpha = " + exact_string(alpha) + ")");
+}
+
+namespace {
+// The pieces of sigma restricted to [0, T] (T = nullopt: no restriction).
+std::vector<SaturationPiece> clipped(const Saturation& sigma, const std::optional<Rational>& T) {
+  std::vector<SaturationPiece> out;
+  for (const auto& pc : sigma.pieces()) {
+    if (T && pc.from > *T) break;
+    SaturationPiece c = pc;
+    if (T && (!c.to || *c.to > *T)) c.to = *T;
+    out.push_back(c);
+  }
+  return out;
+}
+
+template <class F>
+CertifiedExtremum over_pieces(const std::vector<SaturationPiece>& pieces, ExtremumKind kind, F piece_fn) {
+  std::vector<CertifiedExtremum> parts;
+  for (const auto& pc : pieces) parts.push_back(piece_fn(pc));
+  return combine_extrema(parts, kind);
+}
+}  // namespace
+
+CertifiedExtremum max_abs_derivative(const Saturation& sigma, int a) {
+  return over_pieces(clipped(sigma, std::nullopt), ExtremumKind::MaxAbs, [&](const SaturationPiece& pc) {
+    return piece_extremum(pc.poly.derivative(a), 0, pc.from, pc.to, ExtremumKind::MaxAbs);
+  });
+}
+
+CertifiedExtremum max_abs_linear_gap(const Saturation& sigma, const Rational& alpha, const Rational& T) {
+  QPoly line({Rational(0), alpha});
+  return over_pieces(clipped(sigma, T), ExtremumKind::MaxAbs, [&](const SaturationPiece& pc) {
+    return piece_extremum(line - pc.poly, 0, pc.from, pc.to, ExtremumKind::MaxAbs);
+  });
+}
+
+CertifiedExtremum min_slope(const Saturation& sigma, const Rational& T) {
+  return over_pieces(clipped(sigma, T), ExtremumKind::Min, [&](const SaturationPiece& pc) {
+    return piece_extremum(pc.poly, 1, pc.from, pc.to, ExtremumKind::Min);
+  });
+}
+
+CertifiedExtremum max_slope(const Saturation& sigma) {
+  return over_pieces(clipped(sigma, std::nullopt), ExtremumKind::Max, [&](const SaturationPiece& pc) {
+    return piece_extremum(pc.poly, 1, pc.from, pc.to, ExtremumKind::Max);
+  });
+}
+
+}  // namespace pbound

@@ -1,0 +1,78 @@
+#pragma once
+// Saturation functions of the class S(p) (paper, Section 2.2, Definition 2): odd, C^p,
+// r sigma(r) > 0 for r != 0, linear (alpha r) on [0, L], constant (sigma_max) beyond S.
+// A Saturation is given on r >= 0 by polynomial pieces; r < 0 follows by oddness.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "certify/extremum.h"
+#include "certify/poly.h"
+
+namespace pbound {
+
+struct SaturationPiece {
+  Rational from;
+  std::optional<Rational> to;  // nullopt: +infinity
+  QPoly poly;                  // sigma(r) = poly(r) for from <= r <= to
+};
+
+class Saturation {
+ public:
+  Saturation() = default;
+  Saturation(std::vector<SaturationPiece> pieces, std::string description);
+  const std::vector<SaturationPiece>& pieces() const { return pieces_; }
+  const std::string& description() const { return description_; }
+
+  // Index of the piece holding |r| (the left one at a breakpoint).
+  std::size_t piece_index(const Rational& abs_r) const;
+  Rational operator()(const Rational& r) const;  // exact, odd extension
+  double operator()(double r) const;             // floating point, for display and simulation
+
+  // "r if |r| <= 1; sign(r)(-4 + 15|r| - ...) if 1 <= |r| <= 3/2; ...", in variable `var`.
+  std::string formula(const std::string& var = "r") const;
+
+ private:
+  std::vector<SaturationPiece> pieces_;
+  std::string description_;
+};
+
+// The 4-tuple (sigma_max, L, S, alpha) of Definition 2.
+struct SaturationParams {
+  Rational sigma_max, L, S, alpha;
+};
+
+// One check of S(p) membership that passed, for the proof log.
+struct MembershipCheck {
+  std::string name;    // e.g. "C^2 at breakpoint"
+  std::string detail;  // e.g. "r = 3/2: derivatives 0..2 agree (13/8, 3/2, 0)"
+};
+
+struct Membership {
+  SaturationParams params;
+  std::vector<MembershipCheck> checks;
+};
+
+// Decides exactly that sigma is in S(p) and also bounded by sigma_max (which the Assertion-2
+// bounds use: |mu_i| <= mu_i^max). Throws InputError(field, "<check> fails at <where>") otherwise.
+Membership check_membership(const Saturation& sigma, int p, const std::string& field);
+
+// The S(2) function of the paper's Section 4.1, constants (2, 1, 2, 1).
+Saturation paper_quartic();
+
+// Lowest-degree polynomial transition on [L, S] joining alpha r to the constant sigma_max
+// with all derivatives up to order p continuous (degree <= 2p + 1, exact coefficients).
+// Throws InputError(field, ...) for impossible parameters; membership is checked by the caller.
+Saturation hermite_saturation(int p, const Rational& sigma_max, const Rational& L, const Rational& S,
+                              const Rational& alpha, const std::string& field);
+
+// Certified extrema over r >= 0 of functions built from sigma, piece by piece:
+// sup_r |sigma^(a)(r)|  (sigma-bar_a of Lemma 2).
+CertifiedExtremum max_abs_derivative(const Saturation& sigma, int a);
+// sup_{0 <= r <= T} |alpha r - sigma(r)|  (the b_{mu_i} of Section 3.1, in sigma's scale).
+CertifiedExtremum max_abs_linear_gap(const Saturation& sigma, const Rational& alpha, const Rational& T);
+// sigma(r)/r: its minimum over (0, T] or its maximum over r > 0 (b-under and b-over).
+CertifiedExtremum min_slope(const Saturation& sigma, const Rational& T);
+CertifiedExtremum max_slope(const Saturation& sigma);
+
+}  // namespace pbound

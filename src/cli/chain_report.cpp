@@ -1,0 +1,194 @@
+#include "cli/chain_report.h"
+
+#include <fmt/format.h>
+
+namespace pbound {
+
+using nlohmann::json;
+
+namespace {
+json constant_json(const Constant& c) {
+  return {{"exact", exact_string(c.value)},
+          {"decimal", decimal_string(c.value, 12)},
+          {"enclosure", json::array({exact_string(c.enclosure.lo), exact_string(c.enclosure.hi)})},
+          {"how", c.how}};
+}
+json rational_json(const Rational& r) { return {{"exact", exact_string(r)}, {"decimal", decimal_string(r, 12)}}; }
+std::string dec(const Rational& r) { return decimal_string(r, 10); }
+}  // namespace
+
+json chain_report_json(const ChainCertificate& c) {
+  const auto& pr = c.problem;
+  const auto& K = c.constants;
+  json j;
+  j["system"] = {{"type", "integrator_chain"}, {"n", pr.n}, {"p", pr.p}};
+  std::vector<std::string> R, mu;
+  for (const auto& r : pr.R) R.push_back(exact_string(r));
+  for (const auto& m : pr.mu_max) mu.push_back(exact_string(m));
+  j["R"] = R;
+  j["mu_max"] = mu;
+  j["mu_max_defaulted"] = pr.mu_max_defaulted;
+  j["against_min_R"] = pr.against_min_R;
+
+  json sat = json::array();
+  for (int i = 0; i < pr.n; ++i) {
+    const auto& m = c.membership[i];
+    json checks = json::array();
+    for (const auto& ch : m.checks) checks.push_back({{"check", ch.name}, {"detail", ch.detail}});
+    sat.push_back({{"description", pr.sigma[i].description()},
+                   {"sigma_max", exact_string(m.params.sigma_max)},
+                   {"L", exact_string(m.params.L)},
+                   {"S", exact_string(m.params.S)},
+                   {"alpha", exact_string(m.params.alpha)},
+                   {"checks", checks}});
+  }
+  j["saturations"] = sat;
+
+  json cs;
+  for (int i = 0; i < pr.n; ++i)
+    for (int a = 1; a <= pr.p; ++a)
+      cs[fmt::format("sigma_bar[{},{}]", i + 1, a)] = constant_json(K.sigma_bar[i][a - 1]);
+  for (int i = 0; i + 1 < pr.n; ++i) {
+    cs[fmt::format("L_mu[{}]", i + 1)] = rational_json(K.L_mu[i]);
+    cs[fmt::format("S_mu[{}]", i + 1)] = rational_json(K.S_mu[i]);
+    for (int a = 1; a <= pr.p; ++a) cs[fmt::format("mu_bar[{},{}]", i + 1, a)] = rational_json(K.mu_bar[i][a - 1]);
+    cs[fmt::format("b_mu[{}]", i + 1)] = constant_json(K.b_mu[i]);
+  }
+  if (K.b_under) cs["b_under"] = constant_json(*K.b_under);
+  if (K.b_over) cs["b_over"] = constant_json(*K.b_over);
+  cs["Delta"] = rational_json(K.Delta);
+  cs["alpha_tilde"] = rational_json(K.alpha_tilde);
+  for (int q = 1; q <= pr.p; ++q) cs[fmt::format("mu_tilde[{}]", q)] = rational_json(K.mu_tilde_n[q - 1]);
+  j["constants"] = cs;
+
+  json bounds = json::array();
+  for (int jj = 1; jj <= pr.p; ++jj) {
+    json b = {{"order", jj},
+              {"R", exact_string(bound_for_order(pr, jj))},
+              {"variable", "1/lambda"},
+              {"coefficients", c.P[jj - 1].exact_coefficients()}};
+    if (pr.lambda) {
+      const auto& v = c.verdicts[jj - 1];
+      b["value"] = decimal_string(v.value, 12, Rounding::Up);
+      b["value_exact"] = exact_string(v.value);
+      b["holds"] = v.holds;
+    }
+    bounds.push_back(b);
+  }
+  j["bounds"] = bounds;
+  j["amplitude"] = {{"R", exact_string(pr.R[0])}, {"holds", true}, {"why", "|mu_n| <= R_0 by construction"}};
+  const auto& lm = c.lambda_min;
+  j["lambda_min"] = decimal_string(lm.upper, 15, Rounding::Up);
+  j["lambda_min_upper"] = exact_string(lm.upper);
+  if (lm.is_one) {
+    j["lambda_min_exact"] = {{"value", "1"}, {"why", "every inequality holds at lambda = 1"}};
+  } else {
+    j["lambda_min_exact"] = {{"polynomial", lm.exact.poly.exact_coefficients()},
+                             {"variable", "lambda"},
+                             {"isolating_interval", json::array({exact_string(lm.exact.lo), exact_string(lm.exact.hi)})},
+                             {"binding_order", lm.binding_order}};
+  }
+  if (pr.lambda) {
+    j["lambda"] = exact_string(*pr.lambda);
+    bool all = true;
+    for (const auto& v : c.verdicts) all = all && v.holds;
+    j["status"] = all ? "CERTIFIED" : "NOT_CERTIFIED";
+  } else {
+    j["status"] = "CERTIFIED";
+  }
+  const auto& f = c.feedback;
+  json H = json::array(), k = json::array(), a = json::array();
+  for (int i = 0; i < f.n; ++i) {
+    std::vector<std::string> h, kk;
+    for (int col = 0; col < f.n; ++col) {
+      h.push_back(exact_string(f.H[i][col]));
+      kk.push_back(exact_string(f.k[i][col]));
+    }
+    H.push_back(h);
+    k.push_back(kk);
+    a.push_back(exact_string(f.a[i]));
+  }
+  j["feedback"] = {{"lambda", exact_string(f.lambda)}, {"H", H}, {"k", k}, {"a", a}, {"formula", f.formula()}};
+  return j;
+}
+
+void print_chain_report(std::ostream& out, const ChainCertificate& c) {
+  const auto& pr = c.problem;
+  const auto& K = c.constants;
+  out << fmt::format("Integrator chain, n = {}, p = {}\n", pr.n, pr.p);
+  out << "  bounds R_0..R_p: ";
+  for (std::size_t j = 0; j < pr.R.size(); ++j) out << (j ? ", " : "") << exact_string(pr.R[j]);
+  out << (pr.against_min_R ? "  (paper's variant: every order against min R_1..R_p)" : "") << "\n";
+  out << "  mu^max: ";
+  for (std::size_t i = 0; i < pr.mu_max.size(); ++i) out << (i ? ", " : "") << exact_string(pr.mu_max[i]);
+  out << (pr.mu_max_defaulted ? "  (default)" : "") << "\n\nSaturations (S(p) membership, exact):\n";
+  for (int i = 0; i < pr.n; ++i) {
+    const auto& m = c.membership[i];
+    out << fmt::format("  sigma_{}: {}\n    (sigma_max, L, S, alpha) = ({}, {}, {}, {})\n", i + 1, pr.sigma[i].description(),
+                       exact_string(m.params.sigma_max), exact_string(m.params.L), exact_string(m.params.S),
+                       exact_string(m.params.alpha));
+    for (const auto& ch : m.checks) out << "    ok  " << ch.name << ": " << ch.detail << "\n";
+  }
+  out << "\nConstants (Section 3.1):\n";
+  auto line = [&](const std::string& name, const Rational& v, const std::string& how) {
+    out << fmt::format("  {:<16} = {:<28} ~ {}{}\n", name, exact_string(v).size() > 28 ? "(long rational)" : exact_string(v),
+                       dec(v), how.empty() ? "" : "  [" + how + "]");
+  };
+  for (int i = 0; i < pr.n; ++i)
+    for (int a = 1; a <= pr.p; ++a)
+      line(fmt::format("sigma_bar[{},{}]", i + 1, a), K.sigma_bar[i][a - 1].value, K.sigma_bar[i][a - 1].how);
+  for (int i = 0; i + 1 < pr.n; ++i) {
+    line(fmt::format("L_mu[{}]", i + 1), K.L_mu[i], "");
+    line(fmt::format("S_mu[{}]", i + 1), K.S_mu[i], "");
+    for (int a = 1; a <= pr.p; ++a) line(fmt::format("mu_bar[{},{}]", i + 1, a), K.mu_bar[i][a - 1], "");
+    line(fmt::format("b_mu[{}]", i + 1), K.b_mu[i].value, K.b_mu[i].how);
+  }
+  if (K.b_under) line("b_under", K.b_under->value, K.b_under->how);
+  if (K.b_over) line("b_over", K.b_over->value, K.b_over->how);
+  line("Delta", K.Delta, "");
+  line("alpha_tilde", K.alpha_tilde, "");
+  for (int q = 1; q <= pr.p; ++q) line(fmt::format("mu_tilde[{}]", q), K.mu_tilde_n[q - 1], "");
+
+  out << "\nBound polynomials (Assertion 2), s = 1/lambda: sup |U^(j)| <= P_j(s)\n";
+  out << "  amplitude: sup |U| <= R_0 = " << exact_string(pr.R[0]) << " by construction\n";
+  for (int j = 1; j <= pr.p; ++j) {
+    out << fmt::format("  P_{}(s) =", j);
+    const auto& cf = c.P[j - 1].coefficients();
+    bool first = true;
+    for (std::size_t k = 0; k < cf.size(); ++k) {
+      if (cf[k] == 0) continue;
+      out << (first ? " " : " + ") << decimal_string(cf[k], 6, Rounding::Up) << (k == 1 ? " s" : fmt::format(" s^{}", k));
+      first = false;
+    }
+    out << "   (coefficients rounded up for display; exact in --json)\n";
+  }
+  const auto& lm = c.lambda_min;
+  out << "\nSmallest lambda >= 1 with P_j(1/lambda) <= R_j for every j:\n";
+  if (lm.is_one) {
+    out << "  lambda_min = 1 (every inequality holds at lambda = 1)\n";
+  } else {
+    out << "  lambda_min ~ " << decimal_string(lm.exact.lo, 15, Rounding::Down) << " (order " << lm.binding_order
+        << " binds)\n"
+        << "  exact: the root of " << (lm.exact.poly.degree() <= 6 ? lm.exact.poly.to_string("lambda") : "a degree-" + std::to_string(lm.exact.poly.degree()) + " polynomial (see --json)")
+        << "\n         in [" << decimal_string(lm.exact.lo, 16, Rounding::Down) << ", "
+        << decimal_string(lm.exact.hi, 16, Rounding::Up) << "]\n";
+    out << "  certified rational upper approximation: lambda = " << exact_string(lm.upper) << "\n";
+  }
+  out << "\nVerdict at lambda = " << (pr.lambda ? exact_string(*pr.lambda) : exact_string(c.lambda_used) + " (lambda_min, rounded up)")
+      << ":\n";
+  for (const auto& v : c.verdicts)
+    out << fmt::format("  order {}: P_{}(1/lambda) = {} {} R = {}   {}\n", v.order, v.order,
+                       decimal_string(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", exact_string(v.R),
+                       v.holds ? "holds" : "FAILS");
+  out << "\nFeedback (Theorem 1, original coordinates), lambda = " << exact_string(c.feedback.lambda) << ":\n  "
+      << c.feedback.formula() << "\n";
+  for (int i = 0; i < c.feedback.n; ++i) {
+    out << "  h_" << i + 1 << " = (";
+    for (int col = 0; col < c.feedback.n; ++col) out << (col ? ", " : "") << exact_string(c.feedback.H[i][col]);
+    out << ")   (y = Hx)\n";
+  }
+  for (int i = 1; i <= c.feedback.n; ++i)
+    out << "  sigma" << i << "(r) = " << pr.sigma[i - 1].formula() << "\n";
+}
+
+}  // namespace pbound

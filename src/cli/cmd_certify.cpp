@@ -1,0 +1,59 @@
+// pbound certify SPEC [--lambda L] [--json] [--proof-log FILE] [--paper-min-R]
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/chain_report.h"
+#include "cli/commands.h"
+#include "model/spec.h"
+
+namespace pbound {
+
+namespace {
+struct CertifyOptions {
+  std::string spec_path;
+  std::string lambda;
+  std::string proof_log;
+  bool json = false;
+  bool paper_min_R = false;
+};
+
+int run_chain(const json& spec, const CertifyOptions& o) {
+  ChainProblem pr = parse_chain_problem(spec);
+  if (!o.lambda.empty()) {
+    pr.lambda = parse_exact(json(o.lambda), "--lambda");
+    if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
+  }
+  if (o.paper_min_R) pr.against_min_R = true;
+  ChainCertificate cert = chain_certificate(pr);
+  if (!o.proof_log.empty()) {
+    cert.log.write_jsonl(o.proof_log);
+    cert.log.write_markdown(markdown_path_for(o.proof_log));
+  }
+  if (o.json)
+    std::cout << chain_report_json(cert).dump(2) << "\n";
+  else
+    print_chain_report(std::cout, cert);
+  return 0;
+}
+}  // namespace
+
+void register_certify(CLI::App& app, CommandRunner& run) {
+  auto o = std::make_shared<CertifyOptions>();
+  auto* cmd = app.add_subcommand("certify", "Certify the bounds of a spec; without a gain, find the best certified gain");
+  cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
+  cmd->add_option("--lambda", o->lambda, "integrator chains: the gain lambda >= 1 (exact: 13/2 or 6.5)");
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->add_option("--proof-log", o->proof_log, "write every fact of the certificate to FILE (JSON lines) and FILE.md");
+  cmd->add_flag("--paper-min-R", o->paper_min_R, "integrator chains: compare every order with min(R_1..R_p), as the paper does");
+  cmd->callback([o, &run]() {
+    run = [o]() {
+      json spec = load_spec_file(o->spec_path);
+      std::string type = system_type(spec);
+      if (type == "integrator_chain") return run_chain(spec, *o);
+      throw InputError("system.type", "unknown system type '" + type + "' (integrator_chain)");
+    };
+  });
+}
+
+}  // namespace pbound

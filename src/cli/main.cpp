@@ -1,0 +1,32 @@
+// pbound: certified bounds on a feedback and its time derivatives (see README.md).
+#include <iostream>
+
+#include "cli/commands.h"
+#include "model/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pbound: global stabilization with certified bounds on the feedback and its derivatives"};
+  app.require_subcommand(1);
+  pbound::CommandRunner run;
+  pbound::register_certify(app, run);
+  pbound::register_reproduce(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "pbound: error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    return run ? run() : 2;
+  } catch (const pbound::InputError& e) {
+    std::cerr << "pbound: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "pbound: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

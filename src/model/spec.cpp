@@ -1,0 +1,162 @@
+#include "model/spec.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace pbound {
+
+json load_spec_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("spec", "cannot read file '" + path + "'");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  try {
+    json j = json::parse(buf.str());
+    if (!j.is_object()) throw InputError("spec", "the top level of '" + path + "' must be a JSON object");
+    return j;
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    throw InputError("spec", "malformed JSON in '" + path + "': " + what.substr(what.find(']') + 2));
+  }
+}
+
+const json& require(const json& obj, const std::string& key, const std::string& field) {
+  if (!obj.is_object()) throw InputError(field, "must be a JSON object");
+  auto it = obj.find(key);
+  if (it == obj.end()) throw InputError(field.empty() ? key : field + "." + key, "is missing");
+  return *it;
+}
+
+std::string system_type(const json& spec) {
+  const json& sys = require(spec, "system", "");
+  const json& t = require(sys, "type", "system");
+  if (!t.is_string()) throw InputError("system.type", "must be a string");
+  return t.get<std::string>();
+}
+
+Rational parse_exact(const json& v, const std::string& field) {
+  if (v.is_number_integer()) {
+    return Rational(Integer(v.dump()));
+  }
+  if (v.is_number_float())
+    throw InputError(field, "write the number as a string (\"" + v.dump() + "\") so that it stays exact");
+  if (!v.is_string()) throw InputError(field, "must be an exact number given as a string, got " + std::string(v.type_name()));
+  try {
+    return parse_rational(v.get<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(field, e.what());
+  }
+}
+
+std::vector<Rational> parse_exact_list(const json& v, const std::string& field) {
+  if (!v.is_array()) throw InputError(field, "must be a list of exact numbers");
+  std::vector<Rational> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(parse_exact(v[i], field + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+int parse_int(const json& v, const std::string& field, int lo, int hi) {
+  if (!v.is_number_integer()) throw InputError(field, "must be an integer");
+  long long x = v.get<long long>();
+  if (x < lo || x > hi)
+    throw InputError(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+  return static_cast<int>(x);
+}
+
+void reject_unknown_keys(const json& obj, const std::set<std::string>& allowed, const std::string& field) {
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (!allowed.count(it.key()))
+      throw InputError(field.empty() ? it.key() : field + "." + it.key(), "unknown field");
+}
+
+Saturation parse_saturation(const json& v, const std::string& field) {
+  if (!v.is_object()) throw InputError(field, "must be an object with a \"type\"");
+  const json& t = require(v, "type", field);
+  if (!t.is_string()) throw InputError(field + ".type", "must be a string");
+  std::string type = t.get<std::string>();
+  if (type == "paper_quartic") {
+    reject_unknown_keys(v, {"type"}, field);
+    return paper_quartic();
+  }
+  if (type == "hermite") {
+    reject_unknown_keys(v, {"type", "p", "sigma_max", "L", "S", "alpha"}, field);
+    int p = parse_int(require(v, "p", field), field + ".p", 0, 30);
+    return hermite_saturation(p, parse_exact(require(v, "sigma_max", field), field + ".sigma_max"),
+                              parse_exact(require(v, "L", field), field + ".L"),
+                              parse_exact(require(v, "S", field), field + ".S"),
+                              parse_exact(require(v, "alpha", field), field + ".alpha"), field);
+  }
+  if (type == "piecewise") {
+    reject_unknown_keys(v, {"type", "pieces"}, field);
+    const json& pcs = require(v, "pieces", field);
+    if (!pcs.is_array() || pcs.empty()) throw InputError(field + ".pieces", "must be a non-empty list");
+    std::vector<SaturationPiece> pieces;
+    for (std::size_t i = 0; i < pcs.size(); ++i) {
+      std::string f = field + ".pieces[" + std::to_string(i) + "]";
+      const json& pc = pcs[i];
+      if (!pc.is_object()) throw InputError(f, "must be an object {from, to, coefficients}");
+      reject_unknown_keys(pc, {"from", "to", "coefficients"}, f);
+      SaturationPiece piece;
+      piece.from = parse_exact(require(pc, "from", f), f + ".from");
+      const json& to = require(pc, "to", f);
+      if (to.is_string() && (to.get<std::string>() == "inf" || to.get<std::string>() == "infinity"))
+        piece.to = std::nullopt;
+      else
+        piece.to = parse_exact(to, f + ".to");
+      auto coeffs = parse_exact_list(require(pc, "coefficients", f), f + ".coefficients");
+      if (coeffs.empty()) throw InputError(f + ".coefficients", "must not be empty");
+      if (coeffs.size() > 64) throw InputError(f + ".coefficients", "degree above 63 is not supported");
+      piece.poly = QPoly(coeffs);
+      pieces.push_back(piece);
+    }
+    return Saturation(pieces, "piecewise (" + std::to_string(pieces.size()) + " pieces)");
+  }
+  throw InputError(field + ".type", "unknown saturation type '" + type + "' (paper_quartic, piecewise, hermite)");
+}
+
+ChainProblem parse_chain_problem(const json& spec) {
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "name", "comment"}, "");
+  const json& sys = require(spec, "system", "");
+  reject_unknown_keys(sys, {"type", "n"}, "system");
+  ChainProblem pr;
+  pr.n = parse_int(require(sys, "n", "system"), "system.n", 1, 64);
+  pr.p = parse_int(require(spec, "p", ""), "p", 0, 16);
+  pr.R = parse_exact_list(require(spec, "R", ""), "R");
+  if (static_cast<int>(pr.R.size()) != pr.p + 1)
+    throw InputError("R", "needs p + 1 = " + std::to_string(pr.p + 1) + " entries (R_0..R_p), got " + std::to_string(pr.R.size()));
+  for (std::size_t j = 0; j < pr.R.size(); ++j)
+    if (pr.R[j] <= 0) throw InputError("R[" + std::to_string(j) + "]", "must be positive");
+  const json& sat = require(spec, "saturation", "");
+  if (sat.is_array()) {
+    if (static_cast<int>(sat.size()) != pr.n)
+      throw InputError("saturation", "a list needs n = " + std::to_string(pr.n) + " entries (sigma_1..sigma_n), got " + std::to_string(sat.size()));
+    for (std::size_t i = 0; i < sat.size(); ++i) pr.sigma.push_back(parse_saturation(sat[i], "saturation[" + std::to_string(i) + "]"));
+  } else {
+    Saturation s = parse_saturation(sat, "saturation");
+    pr.sigma.assign(static_cast<std::size_t>(pr.n), s);
+  }
+  // Membership decides the saturation parameters that mu_max is checked against.
+  std::vector<SaturationParams> params;
+  for (int i = 0; i < pr.n; ++i) {
+    std::string f = sat.is_array() ? "saturation[" + std::to_string(i) + "]" : "saturation";
+    params.push_back(check_membership(pr.sigma[i], pr.p, f).params);
+  }
+  if (spec.contains("mu_max")) {
+    pr.mu_max = parse_exact_list(spec["mu_max"], "mu_max");
+    check_mu_constraints(pr.mu_max, params);
+  } else {
+    pr.mu_max = default_mu_max(params);
+    pr.mu_max_defaulted = true;
+  }
+  if (spec.contains("lambda")) {
+    pr.lambda = parse_exact(spec["lambda"], "lambda");
+    if (*pr.lambda < 1) throw InputError("lambda", "must be >= 1 (Theorem 1's construction), got " + exact_string(*pr.lambda));
+  }
+  if (spec.contains("against_min_R")) {
+    if (!spec["against_min_R"].is_boolean()) throw InputError("against_min_R", "must be true or false");
+    pr.against_min_R = spec["against_min_R"].get<bool>();
+  }
+  return pr;
+}
+
+}  // namespace pbound
