@@ -1,0 +1,80 @@
+#include "model/skew_problem.h"
+
+namespace pbound {
+
+int rank(RationalMatrix M) {
+  const std::size_t rows = M.size(), cols = rows ? M[0].size() : 0;
+  std::size_t r = 0;
+  for (std::size_t c = 0; c < cols && r < rows; ++c) {
+    std::size_t piv = r;
+    while (piv < rows && M[piv][c] == 0) ++piv;
+    if (piv == rows) continue;
+    std::swap(M[piv], M[r]);
+    for (std::size_t i = r + 1; i < rows; ++i) {
+      if (M[i][c] == 0) continue;
+      Rational f = M[i][c] / M[r][c];
+      for (std::size_t k = c; k < cols; ++k) M[i][k] -= f * M[r][k];
+    }
+    ++r;
+  }
+  return static_cast<int>(r);
+}
+
+RationalMatrix kalman_matrix(const RationalMatrix& A, const std::vector<Rational>& b) {
+  const std::size_t n = b.size();
+  RationalMatrix K(n, std::vector<Rational>(n));
+  std::vector<Rational> v = b;
+  for (std::size_t col = 0; col < n; ++col) {
+    for (std::size_t i = 0; i < n; ++i) K[i][col] = v[i];
+    std::vector<Rational> next(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < n; ++k) next[i] += A[i][k] * v[k];
+    v = next;
+  }
+  return K;
+}
+
+SkewProblem parse_skew_problem(const json& spec) {
+  reject_unknown_keys(spec, {"system", "p", "R", "alpha", "beta", "name", "comment"}, "");
+  const json& sys = require(spec, "system", "");
+  reject_unknown_keys(sys, {"type", "A", "b"}, "system");
+  SkewProblem pr;
+  const json& A = require(sys, "A", "system");
+  if (!A.is_array() || A.empty()) throw InputError("system.A", "must be a non-empty list of rows");
+  pr.n = static_cast<int>(A.size());
+  if (pr.n > 32) throw InputError("system.A", "dimension above 32 is not supported");
+  for (int i = 0; i < pr.n; ++i) {
+    auto row = parse_exact_list(A[i], "system.A[" + std::to_string(i) + "]");
+    if (static_cast<int>(row.size()) != pr.n)
+      throw InputError("system.A[" + std::to_string(i) + "]", "must have " + std::to_string(pr.n) + " entries (A is square)");
+    pr.A.push_back(row);
+  }
+  for (int i = 0; i < pr.n; ++i)
+    for (int j = 0; j < pr.n; ++j)
+      if (pr.A[i][j] != -pr.A[j][i])
+        throw InputError("system.A", "is not skew-symmetric: A[" + std::to_string(i) + "][" + std::to_string(j) + "] = " +
+                                         exact_string(pr.A[i][j]) + " but A[" + std::to_string(j) + "][" + std::to_string(i) +
+                                         "] = " + exact_string(pr.A[j][i]));
+  pr.b = parse_exact_list(require(sys, "b", "system"), "system.b");
+  if (static_cast<int>(pr.b.size()) != pr.n)
+    throw InputError("system.b", "must have n = " + std::to_string(pr.n) + " entries");
+  int rk = rank(kalman_matrix(pr.A, pr.b));
+  if (rk < pr.n)
+    throw InputError("system", "(A, b) is not controllable: the Kalman matrix has rank " + std::to_string(rk) + " < n = " +
+                                   std::to_string(pr.n));
+  pr.p = parse_int(require(spec, "p", ""), "p", 0, 12);
+  pr.R = parse_exact_list(require(spec, "R", ""), "R");
+  if (static_cast<int>(pr.R.size()) != pr.p + 1)
+    throw InputError("R", "needs p + 1 = " + std::to_string(pr.p + 1) + " entries (R_0..R_p), got " + std::to_string(pr.R.size()));
+  for (std::size_t j = 0; j < pr.R.size(); ++j)
+    if (pr.R[j] <= 0) throw InputError("R[" + std::to_string(j) + "]", "must be positive");
+  pr.alpha = parse_exact(require(spec, "alpha", ""), "alpha");
+  if (pr.alpha < Rational(1, 2)) throw InputError("alpha", "must be >= 1/2 (Theorem 2), got " + exact_string(pr.alpha));
+  if (spec.contains("beta")) {
+    pr.beta = parse_exact(spec["beta"], "beta");
+    if (*pr.beta <= 0) throw InputError("beta", "must be positive");
+  }
+  return pr;
+}
+
+}  // namespace pbound
