@@ -36,8 +36,7 @@ std::string ExtremumWitness::describe() const {
   switch (kind) {
     case Kind::Rational: return "r = " + exact_string(point);
     case Kind::Algebraic:
-      return "r = the root of " + root.poly.to_string("r") + " in [" + exact_string(root.lo) + ", " +
-             exact_string(root.hi) + "]";
+      return "r ~ " + decimal_string(root.lo, 12) + ", the root of " + root.poly.to_string("r") + " there";
     case Kind::Infinity: return "r -> +infinity";
   }
   return "";
