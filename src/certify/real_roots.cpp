@@ -27,25 +27,44 @@ Rational from_bound(const Bound& b) {
 
 Bound to_bound(const Rational& q) { return Bound(q.get_mpq_t()); }
 
-// Absolute precision that meets the relative contract for a root of magnitude below 2^mag.
-int absolute_bits(int bits, const Rational& lo, const Rational& hi) {
-  Rational m = std::max(abs_q(lo), abs_q(hi));
-  long mag = m >= 1 ? floor_log2(m) + 1 : 0;
-  return bits + static_cast<int>(mag);
+// The rational with the smallest denominator in [lo, hi] (continued fractions).
+Rational simplest_in(const Rational& lo, const Rational& hi) {
+  if (lo <= 0 && hi >= 0) return Rational(0);
+  if (hi < 0) return Rational(-simplest_in(Rational(-hi), Rational(-lo)));
+  Integer fl;
+  mpz_fdiv_q(fl.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
+  if (Rational(fl) == lo) return Rational(fl);
+  if (Rational(fl + 1) <= hi) return Rational(fl + 1);
+  Rational inner = simplest_in(Rational(1 / (hi - fl)), Rational(1 / (lo - fl)));
+  return Rational(fl) + 1 / inner;
 }
 
 RealRoot make_root(const QPoly& p, const AK::Algebraic_real_1& x, int mult, int bits) {
   AK ak;
   auto approx = ak.approximate_absolute_1_object();
-  auto first = approx(x, 8);
-  int prec = absolute_bits(bits, from_bound(first.first), from_bound(first.second));
+  // Relative precision: first separate the root from 0 (unless it is 0), then scale the
+  // absolute precision by the root's magnitude.
+  int prec = 8;
   auto iv = approx(x, prec);
+  while (from_bound(iv.first) <= 0 && from_bound(iv.second) >= 0 && p(Rational(0)) != 0) {
+    prec *= 2;
+    iv = approx(x, prec);
+  }
+  Rational lo = from_bound(iv.first), hi = from_bound(iv.second);
+  if (!(lo <= 0 && hi >= 0)) {
+    Rational smallest = std::min(abs_q(lo), abs_q(hi));
+    long mag = floor_log2(smallest);  // 2^mag <= |root| (up to the current width)
+    int need = std::max(bits - static_cast<int>(mag) + 2, 1);
+    iv = approx(x, need);
+  } else {
+    iv = approx(x, bits);
+  }
   RealRoot r{p, from_bound(iv.first), from_bound(iv.second), mult};
-  // A rational root: detect it so that callers get an exact point.
+  // A rational root is reported as an exact point. Rational roots met in practice have small
+  // denominators, and such a root is the simplest rational of its (narrow) isolating interval.
   if (r.lo != r.hi) {
-    // Many roots met in practice are rationals with small denominators; test the endpoints.
-    if (p(r.lo) == 0) r.hi = r.lo;
-    else if (p(r.hi) == 0) r.lo = r.hi;
+    Rational q = simplest_in(r.lo, r.hi);
+    if (p(q) == 0) r.lo = r.hi = q;
   }
   return r;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Exact real root isolation (the only part of pbound that includes CGAL).
 // Contract: every returned interval [lo, hi] contains exactly one distinct real root of the
-// polynomial, and hi - lo <= 2^-bits * max(1, |lo|, |hi|).
+// polynomial, and hi - lo <= 2^-bits |root| (relative precision); a rational root found as the
+// simplest rational of its interval, and in particular the root 0, is returned as a point.
 #include <vector>
 
 #include "certify/poly.h"
@@ -22,7 +23,7 @@ std::vector<RealRoot> isolate_roots(const QPoly& p, const Rational& a, const Rat
 // All distinct real roots of p, in increasing order. Precondition: p is not zero.
 std::vector<RealRoot> isolate_all_roots(const QPoly& p, int bits = 64);
 
-// Narrows r so that hi - lo <= 2^-bits * max(1, |lo|, |hi|).
+// Narrows r so that hi - lo <= 2^-bits |root|.
 void refine_root(RealRoot& r, int bits);
 
 // Number of distinct real roots of p in [a, b]. Precondition: p is not zero.
