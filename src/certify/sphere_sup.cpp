@@ -1,0 +1,41 @@
+#include "certify/sphere_sup.h"
+
+#include <stdexcept>
+
+#include "certify/nth_root.h"
+
+namespace pbound {
+
+MonomialSup hemisphere_monomial_sup(const Exponents& e, int q) {
+  if (e.empty() || q < 1) throw std::logic_error("hemisphere_monomial_sup: needs the exponent of tau and q >= 1");
+  // Integer weights 2q e_i: q a_i for w_i, c for tau; N = their sum.
+  std::vector<long> wts;
+  for (std::size_t i = 0; i + 1 < e.size(); ++i) wts.push_back(static_cast<long>(q) * e[i]);
+  wts.push_back(e.back());
+  long N = 0;
+  for (long k : wts) N += k;
+  MonomialSup s;
+  s.root = 2 * q;
+  s.power = 1;
+  if (N == 0) {  // the constant monomial 1
+    s.upper = 1;
+    s.exact = true;
+    return s;
+  }
+  for (long k : wts) {
+    if (k == 0) continue;  // (0/N)^0 = 1
+    Rational base(k, N);
+    base.canonicalize();
+    Rational pw;
+    mpz_pow_ui(pw.get_num_mpz_t(), base.get_num_mpz_t(), static_cast<unsigned long>(k));
+    mpz_pow_ui(pw.get_den_mpz_t(), base.get_den_mpz_t(), static_cast<unsigned long>(k));
+    pw.canonicalize();
+    s.power *= pw;
+  }
+  auto ex = exact_root(s.power, s.root);
+  s.exact = ex.has_value();
+  s.upper = ex ? *ex : root_upper(s.power, s.root, 64);
+  return s;
+}
+
+}  // namespace pbound
