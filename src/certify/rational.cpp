@@ -36,9 +36,9 @@ Rational parse_rational(const std::string& text) {
   if (slash != std::string::npos) {
     std::string num = body.substr(0, slash), den = body.substr(slash + 1);
     if (!all_digits(num) || !all_digits(den)) return fail();
-    Integer d(den);
+    Integer d(den, 10);
     if (d == 0) throw std::invalid_argument("'" + text + "' has a zero denominator");
-    value = Rational(Integer(num), d);
+    value = Rational(Integer(num, 10), d);
   } else {
     std::string mant = body;
     long exponent = 0;
@@ -62,7 +62,7 @@ Rational parse_rational(const std::string& text) {
     }
     if (ip.empty() && fp.empty()) return fail();
     if ((!ip.empty() && !all_digits(ip)) || (!fp.empty() && !all_digits(fp))) return fail();
-    Integer digits((ip.empty() ? std::string("0") : ip) + fp);
+    Integer digits((ip.empty() ? std::string("0") : ip) + fp, 10);
     exponent -= static_cast<long>(fp.size());
     if (exponent >= 0)
       value = Rational(digits * pow10(static_cast<unsigned long>(exponent)));

@@ -36,7 +36,7 @@ std::string system_type(const json& spec) {
 
 Rational parse_exact(const json& v, const std::string& field) {
   if (v.is_number_integer()) {
-    return Rational(Integer(v.dump()));
+    return Rational(Integer(v.dump(), 10));
   }
   if (v.is_number_float())
     throw InputError(field, "write the number as a string (\"" + v.dump() + "\") so that it stays exact");

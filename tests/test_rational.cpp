@@ -1,0 +1,88 @@
+// Exact parsing and safe-direction conversions of rationals.
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+using namespace pbound;
+using pbound::testing::q;
+
+TEST(ParseRational, DecimalsFractionsAndExponentsAreExact) {
+  EXPECT_EQ(parse_rational("6.5"), q(13, 2));
+  EXPECT_EQ(parse_rational("-7/12"), q(-7, 12));
+  EXPECT_EQ(parse_rational("2/4"), q(1, 2));
+  EXPECT_EQ(parse_rational("0.1"), q(1, 10));
+  EXPECT_EQ(parse_rational("1e-3"), q(1, 1000));
+  EXPECT_EQ(parse_rational("2.5E2"), q(250));
+  EXPECT_EQ(parse_rational(".5"), q(1, 2));
+  EXPECT_EQ(parse_rational("+3"), q(3));
+  EXPECT_EQ(parse_rational("0478"), q(478));  // decimal, not octal
+  EXPECT_EQ(parse_rational("-0.478"), q(-478, 1000));
+  EXPECT_EQ(parse_rational("010/08"), q(10, 8));
+}
+
+TEST(ParseRational, RejectsWhatIsNotAnExactNumber) {
+  for (const char* bad : {"", "abc", "1/0", "1.2.3", "1/2/3", "--1", "1e", "0x10", "inf", "nan", "3 ", "1/-2"})
+    EXPECT_THROW(parse_rational(bad), std::invalid_argument) << "'" << bad << "'";
+}
+
+TEST(DecimalString, UpNeverBelowAndDownNeverAboveTheValue) {
+  std::mt19937 rng(11);
+  for (int t = 0; t < 2000; ++t) {
+    Rational x = pbound::testing::random_rational(rng, 1000000, 9999);
+    if (t % 3 == 0) x *= Rational(Integer("1000000000000"));
+    if (t % 5 == 0) x /= Rational(Integer("1000000000000000"));
+    for (int digits : {1, 3, 8, 15}) {
+      Rational up = parse_rational(decimal_string(x, digits, Rounding::Up));
+      Rational down = parse_rational(decimal_string(x, digits, Rounding::Down));
+      ASSERT_GE(up, x) << "x=" << x << " digits=" << digits << " up=" << decimal_string(x, digits, Rounding::Up);
+      ASSERT_LE(down, x) << "x=" << x << " digits=" << digits;
+      if (x != 0) {  // within one unit of the last digit
+        ASSERT_LE(abs_q(up - x), abs_q(x) * Rational(Integer(10)) / Rational(Integer("1" + std::string(digits, '0'))))
+            << "x=" << x;
+      }
+    }
+  }
+}
+
+TEST(DecimalString, PrintsShortNumbersExactly) {
+  EXPECT_EQ(decimal_string(q(13, 2)), "6.5");
+  EXPECT_EQ(decimal_string(q(-1, 8)), "-0.125");
+  EXPECT_EQ(decimal_string(q(2, 3), 5, Rounding::Up), "0.66667");
+  EXPECT_EQ(decimal_string(q(2, 3), 5, Rounding::Down), "0.66666");
+  EXPECT_EQ(decimal_string(q(-2, 3), 5, Rounding::Up), "-0.66666");
+  EXPECT_EQ(decimal_string(q(99999, 1000), 3), "100");
+  EXPECT_EQ(decimal_string(q(123456789), 3, Rounding::Up), "124000000");
+}
+
+TEST(RoundDyadic, IsOnTheRequestedSideAndWithinTheRequestedPrecision) {
+  std::mt19937 rng(5);
+  for (int t = 0; t < 2000; ++t) {
+    Rational x = pbound::testing::random_rational(rng, 1000000007, 999983);
+    if (x == 0) continue;
+    for (int bits : {4, 30, 66}) {
+      Rational up = round_dyadic(x, bits, Rounding::Up), down = round_dyadic(x, bits, Rounding::Down);
+      Rational tol = abs_q(x);
+      mpq_div_2exp(tol.get_mpq_t(), tol.get_mpq_t(), bits);
+      ASSERT_GE(up, x) << "x=" << x << " bits=" << bits;
+      ASSERT_LE(down, x) << "x=" << x << " bits=" << bits;
+      ASSERT_LE(up - x, tol) << "x=" << x << " bits=" << bits;
+      ASSERT_LE(x - down, tol) << "x=" << x << " bits=" << bits;
+      ASSERT_TRUE(mpz_popcount(up.get_den_mpz_t()) == 1) << "not dyadic: " << up;
+    }
+  }
+}
+
+TEST(FloorLog2, BracketsTheMagnitude) {
+  std::mt19937 rng(3);
+  for (int t = 0; t < 1000; ++t) {
+    Rational x = pbound::testing::random_rational(rng, 1000000000, 1000000);
+    if (x == 0) continue;
+    long e = floor_log2(x);
+    Rational lo(1), hi(1);
+    if (e >= 0) mpq_mul_2exp(lo.get_mpq_t(), lo.get_mpq_t(), e);
+    else mpq_div_2exp(lo.get_mpq_t(), lo.get_mpq_t(), -e);
+    hi = lo * 2;
+    ASSERT_LE(lo, abs_q(x)) << x;
+    ASSERT_LT(abs_q(x), hi) << x;
+  }
+}

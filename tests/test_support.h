@@ -1,0 +1,46 @@
+#pragma once
+// Shared helpers for the tests: canonical rationals, random exact numbers, running the binary.
+#include <array>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <sys/wait.h>
+
+#include "certify/rational.h"
+
+namespace pbound::testing {
+
+inline Rational q(long a, long b = 1) {
+  Rational r(a, b);
+  r.canonicalize();
+  return r;
+}
+
+// A random rational a/b with |a| <= num_max, 1 <= b <= den_max.
+inline Rational random_rational(std::mt19937& rng, long num_max, long den_max) {
+  std::uniform_int_distribution<long> num(-num_max, num_max), den(1, den_max);
+  return q(num(rng), den(rng));
+}
+
+struct RunResult {
+  int exit_code;
+  std::string out;  // stdout and stderr, merged
+};
+
+// Runs the pbound binary with the given arguments (a shell-quoted string).
+inline RunResult run_pbound(const std::string& args) {
+  std::string cmd = std::string(PBOUND_BINARY) + " " + args + " 2>&1";
+  RunResult r{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+inline std::string source_path(const std::string& rel) { return std::string(PBOUND_SOURCE_DIR) + "/" + rel; }
+
+}  // namespace pbound::testing
