@@ -5,6 +5,7 @@
 
 #include "cli/chain_report.h"
 #include "cli/commands.h"
+#include "cli/skew_report.h"
 #include "model/spec.h"
 
 namespace pbound {
@@ -13,6 +14,7 @@ namespace {
 struct CertifyOptions {
   std::string spec_path;
   std::string lambda;
+  std::string beta;
   std::string proof_log;
   bool json = false;
   bool paper_min_R = false;
@@ -43,6 +45,7 @@ void register_certify(CLI::App& app, CommandRunner& run) {
   auto* cmd = app.add_subcommand("certify", "Certify the bounds of a spec; without a gain, find the best certified gain");
   cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
   cmd->add_option("--lambda", o->lambda, "integrator chains: the gain lambda >= 1 (exact: 13/2 or 6.5)");
+  cmd->add_option("--beta", o->beta, "skew-symmetric systems: the gain beta > 0 (exact: 7/20 or 0.35)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--proof-log", o->proof_log, "write every fact of the certificate to FILE (JSON lines) and FILE.md");
   cmd->add_flag("--paper-min-R", o->paper_min_R, "integrator chains: compare every order with min(R_1..R_p), as the paper does");
@@ -51,7 +54,8 @@ void register_certify(CLI::App& app, CommandRunner& run) {
       json spec = load_spec_file(o->spec_path);
       std::string type = system_type(spec);
       if (type == "integrator_chain") return run_chain(spec, *o);
-      throw InputError("system.type", "unknown system type '" + type + "' (integrator_chain)");
+      if (type == "skew_symmetric") return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
+      throw InputError("system.type", "unknown system type '" + type + "' (integrator_chain, skew_symmetric)");
     };
   });
 }

@@ -11,6 +11,7 @@ void register_reproduce(CLI::App& app, CommandRunner& run) {
   cmd->callback([&run]() {
     run = []() {
       reproduce_triple_integrator(std::cout);
+      reproduce_harmonic_oscillator(std::cout);
       return 0;
     };
   });

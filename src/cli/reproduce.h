@@ -7,4 +7,7 @@ namespace pbound {
 // Section 4.1: the triple integrator, the printed bound polynomials against the engine's.
 void reproduce_triple_integrator(std::ostream& out);
 
+// Section 4.2: the harmonic oscillator, the paper's beta and bound beside the engine's certificate.
+void reproduce_harmonic_oscillator(std::ostream& out);
+
 }  // namespace pbound

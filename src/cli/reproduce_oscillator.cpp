@@ -1,0 +1,50 @@
+// pbound reproduce, Section 4.2: the paper's harmonic oscillator beside the engine's certificate.
+#include <fmt/format.h>
+
+#include "certify/nth_root.h"
+#include "certify/skew_certificate.h"
+#include "cli/reproduce.h"
+
+namespace pbound {
+
+void reproduce_harmonic_oscillator(std::ostream& out) {
+  SkewProblem pr;
+  pr.n = 2;
+  pr.p = 1;
+  pr.A = {{Rational(0), Rational(5)}, {Rational(-5), Rational(0)}};
+  pr.b = {Rational(0), Rational(1)};
+  pr.R = {Rational(2), Rational(2)};
+  pr.alpha = Rational(1, 2);
+  SkewCertificate c = skew_certificate(pr);
+  const QPoly& M1 = c.M[0];
+  const Rational& low = c.beta_max.lower;
+
+  out << "== Section 4.2: harmonic oscillator x1' = 5 x2, x2' = -5 x1 + u, u = -beta x2 / sqrt(1 + x1^2 + x2^2),\n"
+      << "   p = 1, R = (2, 2)\n";
+  out << "  bound on sup |U'|    paper: 5 beta + 2 beta^2\n";
+  out << fmt::format("                       engine: {} beta + {} beta^2   (beta^2 coefficient exact: {})\n",
+                     decimal_string(M1.coefficient(1), 10, Rounding::Up), decimal_string(M1.coefficient(2), 10, Rounding::Up),
+                     exact_string(M1.coefficient(2)));
+  out << "  bound on sup |U|     paper: beta;  engine: " << decimal_string(c.amplitude.c0_upper, 10, Rounding::Up)
+      << " beta\n";
+  // The paper's beta solves 2 beta^2 + 5 beta = 2; it is <= a rational r > 0 iff (4 r + 5)^2 >= 41.
+  Rational paper_up = (root_upper(Rational(41), 2, 80) - 5) / 4;
+  Rational t = 4 * low + 5;
+  bool certified = t * t >= 41;
+  out << "  beta                 paper: (-5 + sqrt 41)/4 ~ " << decimal_string(paper_up, 12, Rounding::Nearest)
+      << "  (where 5 beta + 2 beta^2 = 2)\n";
+  out << "                       engine's largest certified beta ~ " << decimal_string(low, 12, Rounding::Down) << " ("
+      << (c.beta_max.binding_order == 0 ? std::string("amplitude") : "order " + std::to_string(c.beta_max.binding_order))
+      << " binds; certified rational " << exact_string(low) << ")\n";
+  out << "  the paper's beta is " << (certified ? "" : "NOT ") << "certified by the engine"
+      << " (exact check: (4 beta_max_lower + 5)^2 = " << decimal_string(t * t, 12, Rounding::Down)
+      << (certified ? " >= 41)" : " < 41)") << "\n";
+  // M_1 is increasing, so M_1(paper's beta) <= M_1(paper_up).
+  out << "  at the paper's beta: engine's bound on sup |U'| <= " << decimal_string(M1(paper_up), 10, Rounding::Up)
+      << " (paper: 2), sup |U| <= " << decimal_string(c.amplitude.c0_upper * paper_up, 10, Rounding::Up) << "\n";
+  out << "  why they differ: on the hemisphere (w = x/sqrt(G), s = 1/sqrt(G)) U' = " << c.U[1].to_string(c.field.names())
+      << ",\n  and each monomial is bounded by its exact sup on the circle w1^2 + w2^2 + s^2 = 1 (rounded up),\n"
+      << "  where the paper's proof bounds the beta^2 part by 2.\n";
+}
+
+}  // namespace pbound

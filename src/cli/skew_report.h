@@ -1,0 +1,26 @@
+#pragma once
+// Rendering of a skew-symmetric certificate (Theorem 2): human-readable text, the --json
+// object, and the `pbound certify` entry point for specs of type "skew_symmetric".
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+#include "certify/skew_certificate.h"
+
+namespace pbound {
+
+nlohmann::json skew_report_json(const SkewCertificate& cert);
+void print_skew_report(std::ostream& out, const SkewCertificate& cert);
+
+// Options of `pbound certify` that a skew-symmetric spec uses.
+struct SkewCertifyOptions {
+  std::string beta;       // --beta (overrides the spec's beta); empty: none
+  std::string lambda;     // --lambda must be empty (it belongs to integrator chains)
+  std::string proof_log;  // --proof-log FILE
+  bool json = false;
+};
+
+// Parses the spec, certifies and prints; returns the exit code. Throws InputError on bad input.
+int run_skew_certify(const nlohmann::json& spec, const SkewCertifyOptions& options);
+
+}  // namespace pbound
