@@ -1,0 +1,163 @@
+// The `pbound certify` command on chains: JSON output, proof log files, and every kind of bad
+// input (exit code 2 and exactly one line naming the field).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "certify/rational.h"
+#include "test_support.h"
+
+using pbound::testing::run_pbound;
+using pbound::testing::source_path;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path temp_dir() {
+  fs::path d = fs::temp_directory_path() / ("pbound_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write_spec(const std::string& name, const std::string& text) {
+  fs::path p = temp_dir() / (name + ".json");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+const std::string kGood =
+    R"({"system": {"type": "integrator_chain", "n": 3}, "p": 2, "R": ["2", "20", "18"],
+        "saturation": {"type": "paper_quartic"}, "mu_max": ["1/12", "2/5"]})";
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  auto pos = s.find(from);
+  if (pos == std::string::npos) throw std::logic_error("test spec edit not found: " + from);
+  return s.replace(pos, from.size(), to);
+}
+
+void expect_bad_input(const std::string& name, const std::string& spec_text, const std::string& must_mention,
+                      const std::string& extra_args = "") {
+  auto r = run_pbound("certify " + write_spec(name, spec_text) + " " + extra_args);
+  EXPECT_EQ(r.exit_code, 2) << name << ": " << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << name << ": expected one line, got\n" << r.out;
+  EXPECT_NE(r.out.find(must_mention), std::string::npos) << name << ": '" << must_mention << "' not in: " << r.out;
+}
+}  // namespace
+
+TEST(CertifyCli, JsonHasBoundsLambdaMinAndFeedback) {
+  auto r = run_pbound("certify " + source_path("examples/triple_integrator.json") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["bounds"].size(), 2u);
+  for (const auto& b : j["bounds"]) {
+    EXPECT_TRUE(b.contains("order") && b.contains("R") && b.contains("coefficients") && b.contains("value") &&
+                b.contains("holds"));
+    EXPECT_EQ(b["coefficients"][0], "0");
+  }
+  EXPECT_EQ(j["bounds"][0]["holds"], true);
+  EXPECT_EQ(j["bounds"][1]["holds"], false);
+  EXPECT_EQ(j["status"], "NOT_CERTIFIED");
+  EXPECT_TRUE(j.contains("lambda_min") && j.contains("lambda_min_exact") && j.contains("feedback") && j.contains("constants"));
+  // The decimal lambda_min is an upper bound of the exact one, and the exact upper rational is certified.
+  pbound::Rational up = pbound::parse_rational(j["lambda_min"].get<std::string>());
+  pbound::Rational hi = pbound::parse_rational(j["lambda_min_exact"]["isolating_interval"][1].get<std::string>());
+  EXPECT_GE(up, pbound::parse_rational(j["lambda_min_exact"]["isolating_interval"][0].get<std::string>()));
+  EXPECT_LT(pbound::Rational(up - hi) / hi, pbound::Rational(1, 1000000000));
+  EXPECT_EQ(j["constants"]["Delta"]["exact"], "25/63");
+}
+
+TEST(CertifyCli, LambdaOptionOverridesTheSpecAndCertifiesWhenLargeEnough) {
+  auto r = run_pbound("certify " + source_path("examples/triple_integrator.json") + " --lambda 18 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "CERTIFIED");
+  EXPECT_EQ(j["lambda"], "18");
+  EXPECT_EQ(j["feedback"]["lambda"], "18");
+}
+
+TEST(CertifyCli, ProofLogIsJsonLinesWithEarlierCitationsAndAMarkdownTwin) {
+  fs::path log = temp_dir() / "proof.jsonl";
+  auto r = run_pbound("certify " + source_path("examples/triple_integrator.json") + " --proof-log " + log.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(log);
+  std::string line;
+  std::set<std::string> ids;
+  int n = 0;
+  while (std::getline(in, line)) {
+    auto f = nlohmann::json::parse(line);
+    for (const auto& c : f["cites"]) EXPECT_TRUE(ids.count(c.get<std::string>())) << line;
+    EXPECT_FALSE(f["rule"].get<std::string>().empty());
+    ids.insert(f["id"].get<std::string>());
+    ++n;
+  }
+  EXPECT_GT(n, 40);
+  EXPECT_TRUE(ids.count("lambda_min"));
+  std::ifstream md((temp_dir() / "proof.md").string());
+  std::string all((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(all.find("Assertion 2"), std::string::npos);
+}
+
+TEST(CertifyCli, WithoutLambdaItReportsTheSmallestLambda) {
+  auto r = run_pbound("certify " + write_spec("nolambda", kGood) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "CERTIFIED");
+  EXPECT_FALSE(j["bounds"][0].contains("holds"));
+  EXPECT_EQ(j["lambda_min"].get<std::string>().substr(0, 7), "17.8294");
+}
+
+TEST(CertifyCli, HermiteAndPiecewiseSaturationsAreAccepted) {
+  std::string hermite = with(R"({"type": "paper_quartic"})",
+                             R"({"type":"hermite","p":3,"sigma_max":"3/2","L":"1","S":"2","alpha":"1"})");
+  EXPECT_EQ(run_pbound("certify " + write_spec("hermite", hermite)).exit_code, 0);
+  std::string pw = with(R"({"type": "paper_quartic"})",
+                        R"({"type":"piecewise","pieces":[{"from":"0","to":"1","coefficients":["0","1"]},
+                            {"from":"1","to":"3/2","coefficients":["-4","15","-18","10","-2"]},
+                            {"from":"3/2","to":"2","coefficients":["50","-120","108","-42","6"]},
+                            {"from":"2","to":"inf","coefficients":["2"]}]})");
+  auto a = run_pbound("certify " + write_spec("pw", pw) + " --json");
+  auto b = run_pbound("certify " + write_spec("quartic", kGood) + " --json");
+  ASSERT_EQ(a.exit_code, 0) << a.out;
+  EXPECT_EQ(nlohmann::json::parse(a.out)["bounds"], nlohmann::json::parse(b.out)["bounds"]);
+}
+
+TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
+  expect_bad_input("malformed", "{\"system\": ", "malformed JSON");
+  expect_bad_input("notobject", "[1, 2]", "JSON object");
+  expect_bad_input("missing_p", with(R"("p": 2,)", ""), "p: is missing");
+  expect_bad_input("p_string", with(R"("p": 2)", R"("p": "two")"), "p: must be an integer");
+  expect_bad_input("p_negative", with(R"("p": 2)", R"("p": -1)"), "p: must be in");
+  expect_bad_input("n_zero", with(R"("n": 3)", R"("n": 0)"), "system.n");
+  expect_bad_input("R_count", with(R"(["2", "20", "18"])", R"(["2", "20"])"), "R: needs p + 1 = 3");
+  expect_bad_input("R_zero", with(R"("20")", R"("0")"), "R[1]: must be positive");
+  expect_bad_input("R_text", with(R"("20")", R"("twenty")"), "R[1]");
+  expect_bad_input("R_float", with(R"("20")", "20.5"), "R[1]: write the number as a string");
+  expect_bad_input("mu_big", with(R"("2/5")", R"("1/2")"), "mu_max[1]");
+  expect_bad_input("mu_chain", with(R"("1/12")", R"("1/10")"), "mu_max[0]");
+  expect_bad_input("mu_count", with(R"(["1/12", "2/5"])", R"(["2/5"])"), "mu_max");
+  expect_bad_input("lambda_small", with(R"("mu_max")", R"("lambda": "1/2", "mu_max")"), "lambda: must be >= 1");
+  expect_bad_input("unknown_key", with(R"("p": 2,)", R"("p": 2, "lamda": "3",)"), "lamda: unknown field");
+  expect_bad_input("sat_type", with("paper_quartic", "cubic"), "unknown saturation type");
+  expect_bad_input("sat_not_Cp", with(R"({"type": "paper_quartic"})",
+                                      R"({"type":"hermite","p":1,"sigma_max":"3/2","L":"1","S":"2","alpha":"1"})"),
+                   "not in S(2): C^2 fails at the breakpoint r = 1");
+  std::string sign_change = with(R"({"type": "paper_quartic"})",
+                                 R"({"type":"piecewise","pieces":[{"from":"0","to":"1","coefficients":["0","1"]},
+                                     {"from":"1","to":"2","coefficients":["17","-24","8"]},
+                                     {"from":"2","to":"inf","coefficients":["1"]}]})");
+  sign_change = sign_change.replace(sign_change.find(R"("p": 2)"), 6, R"("p": 0)");
+  sign_change = sign_change.replace(sign_change.find(R"(["2", "20", "18"])"), 17, R"(["2"])");
+  expect_bad_input("sat_sign", sign_change, "r sigma(r) > 0 fails on the piece [1, 2]");
+  expect_bad_input("sat_count", with(R"({"type": "paper_quartic"})", R"([{"type": "paper_quartic"}])"),
+                   "saturation: a list needs n = 3");
+  expect_bad_input("system_type", with("integrator_chain", "spaceship"), "unknown system type");
+  expect_bad_input("lambda_cli", kGood, "--lambda", "--lambda 0.5");
+  expect_bad_input("lambda_cli_text", kGood, "--lambda", "--lambda abc");
+  auto missing = run_pbound("certify /nonexistent/spec.json");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.out.find("cannot read"), std::string::npos);
+  auto no_args = run_pbound("certify");
+  EXPECT_EQ(no_args.exit_code, 2);
+}
