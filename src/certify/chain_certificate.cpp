@@ -49,6 +49,15 @@ Constant scaled_constant(ProofLog& log, const std::string& id, const std::string
   return c;
 }
 
+bool same_pieces(const Saturation& a, const Saturation& b) {
+  if (a.pieces().size() != b.pieces().size()) return false;
+  for (std::size_t i = 0; i < a.pieces().size(); ++i) {
+    const auto &x = a.pieces()[i], &y = b.pieces()[i];
+    if (x.from != y.from || x.to != y.to || x.poly != y.poly) return false;
+  }
+  return true;
+}
+
 std::string rat_fact(ProofLog& log, const std::string& id, const std::string& rule, const std::string& what,
                      const Rational& v, std::vector<std::string> cites) {
   return log.add({id, rule, what + " = " + exact_string(v), std::move(cites), json{{"value", exact_string(v)}}});
@@ -139,12 +148,20 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
   }
   check_mu_constraints(pr.mu_max, K.sigma);
 
-  // sigma-bar_{i,a} = max |sigma_i^(a)| (Lemma 2).
+  // sigma-bar_{i,a} = max |sigma_i^(a)| (Lemma 2). Levels often share one saturation: its
+  // extrema are computed once.
+  std::vector<std::vector<CertifiedExtremum>> derivative_extrema;
   for (int i = 0; i < n; ++i) {
     std::vector<Constant> row;
     std::string si = "sigma" + std::to_string(i + 1);
+    int same = -1;
+    for (int k = 0; k < i && same < 0; ++k)
+      if (same_pieces(pr.sigma[k], pr.sigma[i])) same = k;
+    std::vector<CertifiedExtremum> ext;
+    for (int a = 1; a <= p; ++a) ext.push_back(same >= 0 ? derivative_extrema[same][a - 1] : max_abs_derivative(pr.sigma[i], a));
+    derivative_extrema.push_back(ext);
     for (int a = 1; a <= p; ++a) {
-      auto e = max_abs_derivative(pr.sigma[i], a);
+      const auto& e = ext[a - 1];
       row.push_back(scaled_constant(log, si + ".bar" + std::to_string(a), "Lemma 2: sigma-bar_a = max |sigma^(a)|",
                                     "max_r |" + si + "^(" + std::to_string(a) + ")(r)|", e, Rational(1),
                                     {si + ".params"}));

@@ -76,14 +76,38 @@ QPoly& QPoly::operator*=(const Rational& c) {
   return *this;
 }
 
+namespace {
+// p = P / d with P integer: d the lcm of the denominators.
+Integer common_denominator(const std::vector<Rational>& c, std::vector<Integer>& numerators) {
+  Integer d(1);
+  for (const auto& x : c) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), x.get_den_mpz_t());
+  numerators.resize(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    mpz_divexact(numerators[i].get_mpz_t(), d.get_mpz_t(), c[i].get_den_mpz_t());
+    numerators[i] *= c[i].get_num();
+  }
+  return d;
+}
+}  // namespace
+
 QPoly operator*(const QPoly& a, const QPoly& b) {
   if (a.is_zero() || b.is_zero()) return QPoly();
-  std::vector<Rational> v(a.c_.size() + b.c_.size() - 1);
-  for (std::size_t i = 0; i < a.c_.size(); ++i) {
-    if (a.c_[i] == 0) continue;
-    for (std::size_t j = 0; j < b.c_.size(); ++j) v[i + j] += a.c_[i] * b.c_[j];
+  // Multiply the integer numerators and divide once: one gcd per coefficient instead of one
+  // per term (the recursion of Assertion 2 multiplies polynomials with huge denominators).
+  std::vector<Integer> A, B;
+  Integer da = common_denominator(a.c_, A), db = common_denominator(b.c_, B);
+  std::vector<Integer> C(A.size() + B.size() - 1);
+  for (std::size_t i = 0; i < A.size(); ++i) {
+    if (A[i] == 0) continue;
+    for (std::size_t j = 0; j < B.size(); ++j) mpz_addmul(C[i + j].get_mpz_t(), A[i].get_mpz_t(), B[j].get_mpz_t());
   }
-  return QPoly(std::move(v));
+  Integer d = da * db;
+  std::vector<Rational> v(C.size());
+  for (std::size_t k = 0; k < C.size(); ++k) {
+    mpq_set_num(v[k].get_mpq_t(), C[k].get_mpz_t());
+    mpq_set_den(v[k].get_mpq_t(), d.get_mpz_t());
+  }
+  return QPoly(std::move(v));  // canonicalizes each coefficient
 }
 
 bool QPoly::all_coefficients_nonnegative() const {
