@@ -57,4 +57,8 @@ file(GLOB PBOUND_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/
 if(PBOUND_BENCH_SOURCES)
   add_executable(pbound_bench ${PBOUND_BENCH_SOURCES})
   target_link_libraries(pbound_bench PRIVATE pbound_core benchmark::benchmark)
+  target_compile_definitions(pbound_bench PRIVATE
+    PBOUND_BINARY="$<TARGET_FILE:pbound>"
+    PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(pbound_bench pbound)
 endif()
