@@ -12,5 +12,6 @@ using CommandRunner = std::function<int()>;
 // Each adds its subcommand to `app` and stores in `run` what to do when it is selected.
 void register_certify(CLI::App& app, CommandRunner& run);
 void register_reproduce(CLI::App& app, CommandRunner& run);
+void register_measure(CLI::App& app, CommandRunner& run);
 
 }  // namespace pbound

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   pbound::CommandRunner run;
   pbound::register_certify(app, run);
   pbound::register_reproduce(app, run);
+  pbound::register_measure(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -75,8 +75,16 @@ void SaturationJet<T>::compose(const T* f, T* out, T* tmp1, T* tmp2, int len) co
     for (const auto& pc : impl_->pieces) {
       Interval r0;
       if (!intersect(f[0], Interval(pc.dlo, pc.dhi), r0)) continue;
-      g[0] = r0;
-      series_poly(pc.c.data(), pc.deg, g.data(), tmp1, tmp2, len);
+      // Centered form: expand the piece at the midpoint m of its argument range (Taylor
+      // shift, computed at the point m) and compose with f - m, whose constant term is small
+      // and centered. Plain Horner on the wide constant term would multiply its width by
+      // sum_k k |c_k| |r|^(k-1) at every nesting level (the dependency problem).
+      Interval m(r0.mid());
+      std::vector<Interval> c = pc.c;
+      for (int i = 0; i < pc.deg; ++i)
+        for (int k = pc.deg - 1; k >= i; --k) c[k] += m * c[k + 1];
+      g[0] = r0 - m;
+      series_poly(c.data(), pc.deg, g.data(), tmp1, tmp2, len);
       for (int k = 0; k < len; ++k) out[k] = any ? hull(out[k], tmp1[k]) : tmp1[k];
       any = true;
     }
