@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "certify/hemisphere_bound.h"
+#include "certify/hemisphere_field.h"
 #include "certify/nth_root.h"
 #include "certify/skew_certificate.h"
 #include "certify/sphere_sup.h"
@@ -155,10 +157,13 @@ TEST(SkewCertificate, OscillatorBoundIsNoWorseThanThePapersFiveBetaPlusTwoBetaSq
   EXPECT_EQ(M1.degree(), 2);
   EXPECT_EQ(M1.coefficient(0), 0);
   EXPECT_EQ(M1.coefficient(1), 5);
-  // beta^2 coefficient: sup|s w2| + sup|s w2^3| = 1/2 + sqrt(27)/16 rounded up, <= the paper's 2.
-  Rational c2 = M1.coefficient(2) - q(1, 2);
-  EXPECT_GT(c2, 0);
+  // beta^2 part s w2 (1 - w2^2): its true sup on the circle is sqrt(27)/16 (at w2^2 = 1/4, w1 = 0), so no
+  // sound bound is below it; the lift s w2 w1^2 + s^3 w2 gives 1/8 + sqrt(27)/16, the paper has 2.
+  Rational c2 = M1.coefficient(2);
   EXPECT_GE(c2 * c2, q(27, 256));
+  Rational lifted = c2 - q(1, 8);
+  EXPECT_GE(lifted * lifted, q(27, 256));
+  EXPECT_LE(lifted * lifted, q(27, 256) * (1 + Rational(1, Integer(1) << 50)));
   EXPECT_LE(M1.coefficient(2), 2);
 }
 
@@ -233,4 +238,46 @@ TEST(SkewCertificate, ProofLogCitesOnlyEarlierFacts) {
   }
   for (const char* id : {"skew_symmetry", "controllability", "hemisphere_field", "U[2]", "M[2]", "amplitude", "beta_max"})
     EXPECT_TRUE(seen.count(id)) << id;
+}
+
+TEST(HemisphereBound, LiftedPolynomialEqualsTheOriginalOnTheHemisphere) {
+  // Every beta-coefficient of U'' of the two-frequency system with alpha = 3/4 (tau = s^(1/2)),
+  // lifted, agrees exactly with the original at exact hemisphere points.
+  SkewCertificate c = skew_certificate(two_frequencies(q(3, 4), 2));
+  std::vector<std::vector<Rational>> pts = {{q(3), q(2), q(1), q(1)}, {q(-1), q(3), q(-2), q(1)}, {q(8), q(4), q(0), q(0)}};
+  for (int k = 0; k <= c.U[2].beta_degree(); ++k) {
+    RationalTerms P = beta_coefficient(c.U[2], k);
+    RationalTerms H = homogenize_on_hemisphere(P, c.field.q);
+    MPoly mp(5), mh(5);
+    for (const auto& [e, co] : P) mp += MPoly::term(5, e, QPoly::constant(co));
+    for (const auto& [e, co] : H) mh += MPoly::term(5, e, QPoly::constant(co));
+    for (const auto& x : pts) {
+      auto v = hemisphere_point(c.field, x);
+      ASSERT_TRUE(v.has_value());
+      EXPECT_EQ(mp(*v, 0), mh(*v, 0)) << "beta^" << k;
+    }
+    EXPECT_LE(hemisphere_sup_bound(P, c.field.q).upper, monomial_bound(P, c.field.q));
+  }
+}
+
+TEST(HemisphereBound, NoSampledPointExceedsTheBound) {
+  SkewCertificate c = skew_certificate(two_frequencies(q(1, 2), 3));
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0, 1);
+  for (int j = 1; j <= 3; ++j)
+    for (int k = 0; k <= c.U[j].beta_degree(); ++k) {
+      RationalTerms P = beta_coefficient(c.U[j], k);
+      if (P.empty()) continue;
+      double up = hemisphere_sup_bound(P, 1).upper.get_d();
+      MPoly mp(5);
+      for (const auto& [e, co] : P) mp += MPoly::term(5, e, QPoly::constant(co));
+      for (int t = 0; t < 3000; ++t) {
+        std::vector<double> v(5);
+        double nr = 0;
+        for (auto& z : v) nr += (z = g(rng)) * z;
+        for (auto& z : v) z /= std::sqrt(nr);
+        v[4] = std::fabs(v[4]);
+        ASSERT_LE(std::fabs(mp.evaluate(v, 0)), up * (1 + 1e-12));
+      }
+    }
 }

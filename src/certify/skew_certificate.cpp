@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "certify/nth_root.h"
+#include "certify/hemisphere_bound.h"
 #include "certify/sphere_sup.h"
 
 namespace pbound {
@@ -147,30 +148,38 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
              {uid(j - 1), "hemisphere_field"}, {{"terms", mpoly_json(Uj)}}});
   }
 
-  // M_j(beta) = sum_k beta^k sum_e |c_{e,k}| sup_hemisphere |w^a tau^c|: valid for beta > 0 by the
-  // triangle inequality, with each monomial sup rounded up (sphere_sup.h).
-  std::map<Exponents, MonomialSup> sups;
+  // M_j(beta) = sum_k beta^k B_{j,k}, where U^(j) = sum_k beta^k P_{j,k}(w, tau) and B_{j,k} >= sup_H |P_{j,k}|
+  // (hemisphere_bound.h: triangle inequality over monomials, after the lift that leaves P unchanged on
+  // the hemisphere when it is smaller). Valid for every beta > 0 since |U^(j)| <= sum_k beta^k |P_{j,k}|.
   for (int j = 1; j <= p; ++j) {
-    std::vector<Rational> coef(static_cast<std::size_t>(std::max(cert.U[j].beta_degree() + 1, 0)));
-    json monos = json::array();
-    for (const auto& [e, c] : cert.U[j].terms()) {
-      auto it = sups.find(e);
-      if (it == sups.end()) it = sups.emplace(e, hemisphere_monomial_sup(e, f.q)).first;
-      const MonomialSup& ms = it->second;
-      for (int k = 0; k <= c.degree(); ++k) coef[static_cast<std::size_t>(k)] += abs_q(c.coefficient(k)) * ms.upper;
-      monos.push_back({{"exponents", e},
-                       {"sup_power", exact_string(ms.power)},
-                       {"root", ms.root},
-                       {"sup_upper", exact_string(ms.upper)},
-                       {"exact", ms.exact}});
+    const MPoly& Uj = cert.U[j];
+    std::vector<Rational> coef(static_cast<std::size_t>(std::max(Uj.beta_degree() + 1, 0)));
+    json parts = json::array();
+    for (int k = 0; k <= Uj.beta_degree(); ++k) {
+      RationalTerms Pk = beta_coefficient(Uj, k);
+      if (Pk.empty()) continue;
+      HemisphereBound hb = hemisphere_sup_bound(Pk, f.q);
+      coef[static_cast<std::size_t>(k)] = hb.upper;
+      json monos = json::array();
+      for (const auto& [e, c] : hb.rewritten) {
+        MonomialSup ms = hemisphere_monomial_sup(e, f.q);
+        monos.push_back({{"exponents", e},
+                         {"coefficient", exact_string(c)},
+                         {"sup_power", exact_string(ms.power)},
+                         {"root", ms.root},
+                         {"sup_upper", exact_string(ms.upper)},
+                         {"exact", ms.exact}});
+      }
+      parts.push_back({{"beta_power", k}, {"method", hb.method}, {"bound", exact_string(hb.upper)}, {"terms", monos}});
     }
     QPoly Mj(coef);
     cert.M.push_back(Mj);
     log.add({"M[" + std::to_string(j) + "]",
-             "Triangle inequality with sup over |w|^2 + tau^(2q) = 1 of |w^a tau^c| = prod (e_i/E)^(e_i) (weighted AM-GM), rounded up",
+             "Triangle inequality per power of beta; sup over the hemisphere of |w^a tau^c| = prod (e_i/E)^(e_i) "
+             "(weighted AM-GM), rounded up; optional lift by (|w|^2 + tau^(2q))^r = 1",
              "sup_t |U^(" + std::to_string(j) + ")(t)| <= M_" + std::to_string(j) + "(beta) = " + Mj.to_string("beta") +
                  " for every beta > 0",
-             {uid(j)}, {{"beta_coefficients", Mj.exact_coefficients()}, {"monomial_sups", monos}}});
+             {uid(j)}, {{"beta_coefficients", Mj.exact_coefficients()}, {"per_beta_power", parts}}});
   }
 
   // Amplitude: sup_x |b'x| / G^alpha = sup |b'w| s^gamma = |b| sup_{r^2 + s^2 = 1} r s^gamma

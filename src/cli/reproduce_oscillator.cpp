@@ -43,8 +43,9 @@ void reproduce_harmonic_oscillator(std::ostream& out) {
   out << "  at the paper's beta: engine's bound on sup |U'| <= " << decimal_string(M1(paper_up), 10, Rounding::Up)
       << " (paper: 2), sup |U| <= " << decimal_string(c.amplitude.c0_upper * paper_up, 10, Rounding::Up) << "\n";
   out << "  why they differ: on the hemisphere (w = x/sqrt(G), s = 1/sqrt(G)) U' = " << c.U[1].to_string(c.field.names())
-      << ",\n  and each monomial is bounded by its exact sup on the circle w1^2 + w2^2 + s^2 = 1 (rounded up),\n"
-      << "  where the paper's proof bounds the beta^2 part by 2.\n";
+      << ",\n  and each power of beta is bounded by exact monomial sups on the circle w1^2 + w2^2 + s^2 = 1 (rounded up),\n"
+      << "  after rewriting with that identity where it helps (here s w2 - s w2^3 = s w2 w1^2 + s^3 w2 on the circle);\n"
+      << "  the paper's proof bounds the beta^2 part by 2.\n";
 }
 
 }  // namespace pbound
