@@ -249,8 +249,11 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
     cert.verdicts.push_back(v);
     log.add({"verdict[" + std::to_string(j) + "]",
              j == 0 ? "exact comparison (c0 beta)^(2q) <= R_0^(2q)" : "exact evaluation of M_j at beta",
-             "at beta = " + exact_string(cert.beta_used) + ": " + (j == 0 ? "c0 beta <= " : "M_" + std::to_string(j) + " = ") +
-                 decimal_string(v.value, 12, Rounding::Up) + (v.holds ? " <= " : " > ") + exact_string(v.R) +
+             "at beta = " + exact_string(cert.beta_used) + ": " +
+                 (j == 0 ? "c0 beta <= " + decimal_string(v.value, 12, Rounding::Up) + "; (c0 beta)^" + std::to_string(amp.root) +
+                               (v.holds ? " <= " : " > ") + "R_0^" + std::to_string(amp.root) + ", R_0 = " + exact_string(v.R)
+                         : "M_" + std::to_string(j) + " = " + decimal_string(v.value, 12, Rounding::Up) + (v.holds ? " <= " : " > ") +
+                               exact_string(v.R)) +
                  (v.holds ? " (holds)" : " (FAILS)"),
              {j == 0 ? std::string("amplitude") : "M[" + std::to_string(j) + "]"},
              {{"beta", exact_string(cert.beta_used)}, {"value", exact_string(v.value)}, {"R", exact_string(v.R)}, {"holds", v.holds}}});

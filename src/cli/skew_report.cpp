@@ -134,6 +134,12 @@ void print_skew_report(std::ostream& out, const SkewCertificate& c) {
   out << "  certified rational lower approximation: beta = " << exact_string(bm.lower) << "\n";
   out << "\nVerdict at beta = " << (pr.beta ? exact_string(*pr.beta) : exact_string(c.beta_used) + " (beta_max, rounded down)") << ":\n";
   for (const auto& v : c.verdicts) {
+    if (v.order == 0) {  // the value shown is an upper bound; the verdict is exact
+      out << fmt::format("  amplitude: c0 beta <= {}, R_0 = {}   {} (exact: (c0 beta)^{} {} R_0^{})\n",
+                         decimal_string(v.value, 10, Rounding::Up), exact_string(v.R), v.holds ? "holds" : "FAILS",
+                         c.amplitude.root, v.holds ? "<=" : ">", c.amplitude.root);
+      continue;
+    }
     std::string what = v.order == 0 ? "c0 beta      " : fmt::format("M_{}(beta)    ", v.order);
     out << fmt::format("  {}: {} = {} {} R_{} = {}   {}\n", v.order == 0 ? std::string("amplitude") : fmt::format("order {}  ", v.order),
                        what, decimal_string(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", v.order, exact_string(v.R),
