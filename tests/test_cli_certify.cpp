@@ -129,6 +129,9 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   expect_bad_input("missing_p", with(R"("p": 2,)", ""), "p: is missing");
   expect_bad_input("p_string", with(R"("p": 2)", R"("p": "two")"), "p: must be an integer");
   expect_bad_input("p_negative", with(R"("p": 2)", R"("p": -1)"), "p: must be in");
+  std::string big = with(R"("n": 3)", R"("n": 64)");
+  big.replace(big.find(R"("p": 2)"), 6, R"("p": 16)");
+  expect_bad_input("too_big", big, "exceeds 3000");
   expect_bad_input("n_zero", with(R"("n": 3)", R"("n": 0)"), "system.n");
   expect_bad_input("R_count", with(R"(["2", "20", "18"])", R"(["2", "20"])"), "R: needs p + 1 = 3");
   expect_bad_input("R_zero", with(R"("20")", R"("0")"), "R[1]: must be positive");

@@ -121,6 +121,11 @@ ChainProblem parse_chain_problem(const json& spec) {
   ChainProblem pr;
   pr.n = parse_int(require(sys, "n", "system"), "system.n", 1, 64);
   pr.p = parse_int(require(spec, "p", ""), "p", 0, 16);
+  // The exact expansion grows fast with the size of the problem (README, Numbers): n p^2 = 2880
+  // (n = 20, p = 12) takes about a minute here. Beyond that, refuse rather than appear to hang.
+  if (pr.n * pr.p * pr.p > 3000)
+    throw InputError("p", "n p^2 = " + std::to_string(pr.n * pr.p * pr.p) +
+                              " exceeds 3000: the exact expansion would take many minutes (see README, Numbers)");
   pr.R = parse_exact_list(require(spec, "R", ""), "R");
   if (static_cast<int>(pr.R.size()) != pr.p + 1)
     throw InputError("R", "needs p + 1 = " + std::to_string(pr.p + 1) + " entries (R_0..R_p), got " + std::to_string(pr.R.size()));
