@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "certify/chain_certificate.h"
+#include "model/paper_examples.h"
 
 using namespace pbound;
 
@@ -26,19 +27,9 @@ ChainProblem grid_problem(int n, int p) {
   return pr;
 }
 
-ChainProblem paper_problem() {
-  ChainProblem pr;
-  pr.n = 3;
-  pr.p = 2;
-  pr.R = {Rational(2), Rational(20), Rational(18)};
-  pr.sigma.assign(3, paper_quartic());
-  pr.mu_max = {Rational(1, 12), Rational(2, 5)};
-  pr.lambda = Rational(13, 2);
-  return pr;
-}
 
 void BM_PaperTripleIntegrator(benchmark::State& st) {
-  ChainProblem pr = paper_problem();
+  ChainProblem pr = paper_triple_integrator();
   for (auto _ : st) benchmark::DoNotOptimize(chain_certificate(pr).lambda_min.upper);
 }
 BENCHMARK(BM_PaperTripleIntegrator)->Unit(benchmark::kMillisecond);

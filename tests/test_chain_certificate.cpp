@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "certify/chain_certificate.h"
+#include "model/paper_examples.h"
 #include "model/spec.h"
 #include "test_support.h"
 
@@ -11,16 +12,6 @@ using namespace pbound;
 using pbound::testing::q;
 
 namespace {
-ChainProblem paper_problem() {
-  ChainProblem pr;
-  pr.n = 3;
-  pr.p = 2;
-  pr.R = {q(2), q(20), q(18)};
-  pr.sigma.assign(3, paper_quartic());
-  pr.mu_max = {q(1, 12), q(2, 5)};
-  pr.lambda = q(13, 2);
-  return pr;
-}
 
 // sigma^(k)(w) for the odd extension, exactly.
 Rational sigma_derivative(const Saturation& s, int k, const Rational& w) {
@@ -97,7 +88,7 @@ std::vector<Rational> random_state(std::mt19937& rng, int n, int scale_kind) {
 }  // namespace
 
 TEST(ChainCertificate, PaperExampleConstantsAreExact) {
-  ChainCertificate c = chain_certificate(paper_problem());
+  ChainCertificate c = chain_certificate(paper_triple_integrator());
   const auto& K = c.constants;
   EXPECT_EQ(K.L_mu[0], q(1, 24));
   EXPECT_EQ(K.L_mu[1], q(1, 5));
@@ -120,7 +111,7 @@ TEST(ChainCertificate, PaperExampleConstantsAreExact) {
 // P_1 = (3 + 45/4 D) s + (9/2 D + 27/8 b + 189/160) s^2 and the s-coefficient of P_2 is 7263/4 D^2,
 // with D = Delta and b = b_mu_2.
 TEST(ChainCertificate, PaperExampleBoundPolynomialsMatchTheClosedForm) {
-  ChainCertificate c = chain_certificate(paper_problem());
+  ChainCertificate c = chain_certificate(paper_triple_integrator());
   Rational D = c.constants.Delta, b = c.constants.b_mu[1].value;
   EXPECT_EQ(c.P[0].coefficient(0), 0);
   EXPECT_EQ(c.P[0].coefficient(1), 3 + q(45, 4) * D);
@@ -133,7 +124,7 @@ TEST(ChainCertificate, PaperExampleBoundPolynomialsMatchTheClosedForm) {
 }
 
 TEST(ChainCertificate, PaperLambdaIsNotCertifiedButLambdaMinIs) {
-  ChainCertificate c = chain_certificate(paper_problem());
+  ChainCertificate c = chain_certificate(paper_triple_integrator());
   ASSERT_EQ(c.verdicts.size(), 2u);
   EXPECT_TRUE(c.verdicts[0].holds);
   EXPECT_FALSE(c.verdicts[1].holds);  // P_2(2/13) ~ 59.45 > 18
@@ -155,7 +146,7 @@ TEST(ChainCertificate, PaperLambdaIsNotCertifiedButLambdaMinIs) {
 
 TEST(ChainCertificate, BoundsHoldAtExactDerivativesOfRandomStatesIncludingHugeOnes) {
   for (int variant = 0; variant < 3; ++variant) {
-    ChainProblem pr = paper_problem();
+    ChainProblem pr = paper_triple_integrator();
     if (variant == 1) {  // a 4-chain with hermite saturations of class C^3, p = 2
       pr.n = 4;
       pr.sigma.assign(4, hermite_saturation(3, q(3, 2), q(1), q(2), q(1), "s"));
@@ -184,7 +175,7 @@ TEST(ChainCertificate, BoundsHoldAtExactDerivativesOfRandomStatesIncludingHugeOn
 }
 
 TEST(ChainFeedback, OriginalCoordinatesFormulaEqualsUpsilonOfHx) {
-  ChainCertificate c = chain_certificate(paper_problem());
+  ChainCertificate c = chain_certificate(paper_triple_integrator());
   std::mt19937 rng(3);
   for (int t = 0; t < 300; ++t) {
     auto x = random_state(rng, 3, t % 4);
@@ -198,7 +189,7 @@ TEST(ChainFeedback, OriginalCoordinatesFormulaEqualsUpsilonOfHx) {
 
 TEST(ChainFeedback, HPutsTheChainInTheFormOfEquationS1) {
   // y' = H (J x + e_n u) must equal (alpha_tilde/lambda) sum_{l > i} y_l + u for every x, u.
-  ChainProblem pr = paper_problem();
+  ChainProblem pr = paper_triple_integrator();
   pr.n = 5;
   pr.sigma.assign(5, paper_quartic());
   pr.mu_max = default_mu_max(std::vector<SaturationParams>(5, check_membership(paper_quartic(), 2, "s").params));
@@ -238,7 +229,7 @@ TEST(ChainCertificate, SingleIntegratorBoundIsR0SquaredTimesSigmaBarOverLambda) 
 }
 
 TEST(ChainCertificate, PaperVariantComparesEveryOrderWithMinR) {
-  ChainProblem pr = paper_problem();
+  ChainProblem pr = paper_triple_integrator();
   pr.R = {q(2), q(1), q(18)};
   ChainCertificate own = chain_certificate(pr);
   pr.against_min_R = true;
@@ -248,7 +239,7 @@ TEST(ChainCertificate, PaperVariantComparesEveryOrderWithMinR) {
 }
 
 TEST(ChainCertificate, ProofLogCitesOnlyEarlierFactsAndCoversEveryPolynomial) {
-  ChainCertificate c = chain_certificate(paper_problem());
+  ChainCertificate c = chain_certificate(paper_triple_integrator());
   std::set<std::string> seen;
   for (const auto& f : c.log.facts()) {
     for (const auto& cite : f.cites) EXPECT_TRUE(seen.count(cite)) << f.id << " cites " << cite << " before it exists";

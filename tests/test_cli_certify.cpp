@@ -158,6 +158,7 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   expect_bad_input("system_type", with("integrator_chain", "spaceship"), "unknown system type");
   expect_bad_input("lambda_cli", kGood, "--lambda", "--lambda 0.5");
   expect_bad_input("lambda_cli_text", kGood, "--lambda", "--lambda abc");
+  expect_bad_input("beta_on_chain", kGood, "--beta: applies to skew_symmetric", "--beta 1/3");
   auto missing = run_pbound("certify /nonexistent/spec.json");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.out.find("cannot read"), std::string::npos);

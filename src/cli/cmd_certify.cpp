@@ -1,4 +1,4 @@
-// pbound certify SPEC [--lambda L] [--json] [--proof-log FILE] [--paper-min-R]
+// pbound certify SPEC [--lambda L | --beta B] [--json] [--proof-log FILE] [--paper-min-R]
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -22,6 +22,7 @@ struct CertifyOptions {
 
 int run_chain(const json& spec, const CertifyOptions& o) {
   ChainProblem pr = parse_chain_problem(spec);
+  if (!o.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems; for an integrator_chain use --lambda");
   if (!o.lambda.empty()) {
     pr.lambda = parse_exact(json(o.lambda), "--lambda");
     if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
@@ -54,7 +55,10 @@ void register_certify(CLI::App& app, CommandRunner& run) {
       json spec = load_spec_file(o->spec_path);
       std::string type = system_type(spec);
       if (type == "integrator_chain") return run_chain(spec, *o);
-      if (type == "skew_symmetric") return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
+      if (type == "skew_symmetric") {
+        if (o->paper_min_R) throw InputError("--paper-min-R", "applies to integrator_chain systems only");
+        return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
+      }
       throw InputError("system.type", "unknown system type '" + type + "' (integrator_chain, skew_symmetric)");
     };
   });

@@ -2,21 +2,12 @@
 #include <fmt/format.h>
 
 #include "certify/chain_certificate.h"
+#include "model/paper_examples.h"
 #include "cli/reproduce.h"
 
 namespace pbound {
 
 namespace {
-ChainProblem paper_triple_integrator() {
-  ChainProblem pr;
-  pr.n = 3;
-  pr.p = 2;
-  pr.R = {Rational(2), Rational(20), Rational(18)};
-  pr.sigma.assign(3, paper_quartic());
-  pr.mu_max = {Rational(1, 12), Rational(2, 5)};
-  pr.lambda = Rational(13, 2);
-  return pr;
-}
 
 // The coefficients printed in Section 4.1, index k multiplying (1/lambda)^k.
 std::vector<Rational> printed(int j) {

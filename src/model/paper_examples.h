@@ -1,0 +1,11 @@
+#pragma once
+// The paper's worked examples (Section 4), as validated problems.
+#include "certify/chain_certificate.h"
+
+namespace pbound {
+
+// Section 4.1: the triple integrator, p = 2, R = (2, 20, 18), sigma_1 = sigma_2 = sigma_3 = the
+// quartic S(2) function, mu^max = (1/12, 2/5), lambda = 13/2. Same as examples/triple_integrator.json.
+ChainProblem paper_triple_integrator();
+
+}  // namespace pbound
