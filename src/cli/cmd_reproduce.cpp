@@ -12,6 +12,7 @@ void register_reproduce(CLI::App& app, CommandRunner& run) {
     run = []() {
       reproduce_triple_integrator(std::cout);
       reproduce_harmonic_oscillator(std::cout);
+      reproduce_conservativeness(std::cout);
       return 0;
     };
   });

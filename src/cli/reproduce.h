@@ -9,5 +9,7 @@ void reproduce_triple_integrator(std::ostream& out);
 
 // Section 4.2: the harmonic oscillator, the paper's beta and bound beside the engine's certificate.
 void reproduce_harmonic_oscillator(std::ostream& out);
+// Certified vs measured sups (triple integrator, oscillator) and the failing feedbacks' growth.
+void reproduce_conservativeness(std::ostream& out);
 
 }  // namespace pbound

@@ -62,6 +62,13 @@ SaturationJet<T>::SaturationJet(const Saturation& sigma) : impl_(std::make_uniqu
 template <class T>
 SaturationJet<T>::~SaturationJet() = default;
 template <class T>
+SaturationJet<T>::SaturationJet(const SaturationJet& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+template <class T>
+SaturationJet<T>& SaturationJet<T>::operator=(const SaturationJet& o) {
+  impl_ = std::make_unique<Impl>(*o.impl_);
+  return *this;
+}
+template <class T>
 SaturationJet<T>::SaturationJet(SaturationJet&&) noexcept = default;
 template <class T>
 SaturationJet<T>& SaturationJet<T>::operator=(SaturationJet&&) noexcept = default;

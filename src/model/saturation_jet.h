@@ -14,6 +14,8 @@ class SaturationJet {
  public:
   explicit SaturationJet(const Saturation& sigma);
   ~SaturationJet();
+  SaturationJet(const SaturationJet& other);
+  SaturationJet& operator=(const SaturationJet& other);
   SaturationJet(SaturationJet&&) noexcept;
   SaturationJet& operator=(SaturationJet&&) noexcept;
   // out = sigma(f) truncated to len terms; tmp1, tmp2 are len-entry scratch buffers.

@@ -14,7 +14,8 @@ namespace pbound {
 
 struct SearchOptions {
   unsigned long seed = 1;     // random starts of the polish (DIRECT-L is deterministic)
-  long max_evals = 30000;     // jet evaluations per order (a gradient counts n)
+  long max_evals = 30000;     // jet evaluations per order (a gradient counts n); checked once
+                              // per Ipopt iteration, so an order may end a few evaluations over
   double time_limit = 0;      // seconds for the whole search (all orders); 0: none
   int starts = 6;             // polish starts: the DIRECT-L best, its runners-up, random points
   double global_share = 0.7;  // part of the budget given to DIRECT-L
