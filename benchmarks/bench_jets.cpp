@@ -1,0 +1,80 @@
+// Jet evaluations per second (n = 3, p = 2, the paper's triple integrator) and the time to find
+// the paper triple integrator's sups of |U'| and |U''| with `pbound measure`'s default budget.
+#include <benchmark/benchmark.h>
+
+#include "certify/chain_certificate.h"
+#include "model/jets.h"
+#include "model/spec.h"
+#include "optimize/sup_search.h"
+
+using namespace pbound;
+
+namespace {
+ChainCertificate paper_certificate() {
+  json spec = json::parse(R"({"system": {"type": "integrator_chain", "n": 3}, "p": 2, "R": ["2", "20", "18"],
+    "saturation": {"type": "paper_quartic"}, "mu_max": ["1/12", "2/5"], "lambda": "13/2"})");
+  return chain_certificate(parse_chain_problem(spec));
+}
+
+void BM_ChainJetDouble_n3_p2(benchmark::State& st) {
+  ChainCertificate cert = paper_certificate();
+  JetEvaluator<double> jet(chain_closed_loop(cert.feedback, 2), 2);
+  double D[3];
+  double x[3] = {3.1, -1.2, 0.4};
+  for (auto _ : st) {
+    x[0] += 1e-9;  // keep the compiler from hoisting the evaluation
+    jet.derivatives(x, D);
+    benchmark::DoNotOptimize(D);
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_ChainJetDouble_n3_p2);
+
+void BM_ChainJetInterval_n3_p2(benchmark::State& st) {
+  ChainCertificate cert = paper_certificate();
+  JetEvaluator<Interval> jet(chain_closed_loop(cert.feedback, 2), 2);
+  Interval D[3];
+  Interval x[3] = {Interval(3.1), Interval(-1.2), Interval(0.4)};
+  for (auto _ : st) {
+    jet.derivatives(x, D);
+    benchmark::DoNotOptimize(D);
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_ChainJetInterval_n3_p2);
+
+void BM_SkewJetDouble_n2_p2(benchmark::State& st) {
+  SkewProblem pr;
+  pr.n = 2;
+  pr.p = 2;
+  pr.A = {{Rational(0), Rational(5)}, {Rational(-5), Rational(0)}};
+  pr.b = {Rational(0), Rational(1)};
+  pr.alpha = Rational(1, 2);
+  JetEvaluator<double> jet(skew_closed_loop(pr, Rational(7, 20)), 2);
+  double D[3], x[2] = {2.0, -2.0};
+  for (auto _ : st) {
+    x[0] += 1e-9;
+    jet.derivatives(x, D);
+    benchmark::DoNotOptimize(D);
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_SkewJetDouble_n2_p2);
+
+void BM_PaperTripleIntegratorSups(benchmark::State& st) {
+  ChainCertificate cert = paper_certificate();
+  ClosedLoop loop = chain_closed_loop(cert.feedback, 2);
+  std::vector<Rational> S;
+  for (const auto& sp : cert.constants.sigma) S.push_back(sp.S);
+  ChainBox box(cert.feedback, S);
+  SearchOptions o;  // measure's defaults
+  for (auto _ : st) {
+    SearchReport r = search_sup(loop, box, o);
+    st.counters["sup_U1"] = r.orders[0].sup_found;
+    st.counters["sup_U2"] = r.orders[1].sup_found;
+  }
+}
+BENCHMARK(BM_PaperTripleIntegratorSups)->Unit(benchmark::kMillisecond)->Iterations(3);
+}  // namespace
+
+
