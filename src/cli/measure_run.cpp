@@ -12,6 +12,11 @@
 namespace pbound {
 
 std::string decimal(double v, int digits) { return fmt::format("{:.{}g}", v, digits); }
+std::string decimal_down(double v, int digits) { return decimal_string(Rational(v), digits, Rounding::Down); }
+std::string decimal_up(const Rational& v, int digits) { return decimal_string(v, digits, Rounding::Up); }
+std::string ratio_text(const Rational& certified, double found, int digits) {
+  return found > 0 ? decimal(certified.get_d() / found, digits) : "-";
+}
 
 namespace {
 // |U^(j)| at the witness in rigorous interval arithmetic: its lower end is a proven lower
@@ -52,7 +57,7 @@ void run_chain(const json& spec, const MeasureRequest& req, Measurement& m) {
   m.gain_value = exact_string(cert.lambda_used);
   add_orders(m, loop, domain_or_ball(ChainBox(cert.feedback, S), loop.n, req), req, req.radius);
   Rational s = Rational(1) / cert.lambda_used;
-  for (auto& o : m.orders) o.certified = cert.P[o.found.order - 1](s).get_d();
+  for (auto& o : m.orders) o.certified = cert.P[o.found.order - 1](s);
 }
 
 void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
@@ -69,7 +74,7 @@ void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
   m.gain_name = "beta";
   m.gain_value = exact_string(beta);
   add_orders(m, loop, domain_or_ball(Compactified{loop.n}, loop.n, req), req, req.radius);
-  for (auto& o : m.orders) o.certified = skew_bound(cert, o.found.order, beta).get_d();
+  for (auto& o : m.orders) o.certified = skew_bound(cert, o.found.order, beta);
 }
 
 void run_failing(const ClosedLoop& loop, const MeasureRequest& req, Measurement& m) {
@@ -116,7 +121,7 @@ json measurement_json(const Measurement& m) {
     d["order"] = r.order;
     if (o.radius) d["radius"] = *o.radius;
     d["sup_found"] = decimal(r.sup_found);
-    d["verified_lower"] = decimal(o.verified_lower);
+    d["verified_lower"] = decimal_down(o.verified_lower);
     d["value_at_witness"] = decimal(r.value_at_witness);
     d["witness"] = r.witness;
     d["witness_norm"] = decimal(r.witness_norm);
@@ -129,8 +134,8 @@ json measurement_json(const Measurement& m) {
     if (r.nonfinite) d["nonfinite_evaluations"] = r.nonfinite;
     if (r.at_infinity_cap) d["approached_at_infinity"] = true;
     if (o.certified) {
-      d["certified"] = decimal(*o.certified);
-      if (r.sup_found > 0) d["ratio"] = decimal(*o.certified / r.sup_found, 6);
+      d["certified"] = decimal_up(*o.certified);
+      if (r.sup_found > 0) d["ratio"] = ratio_text(*o.certified, r.sup_found, 6);
     }
     j["derivatives"].push_back(d);
   }
@@ -152,8 +157,8 @@ void print_measurement(std::ostream& out, const Measurement& m) {
     w += ")";
     out << fmt::format("{:>6} {:>5} {:>14} {:>14} {:>14} {:>9} {:>8} {:>7.3f}  {}\n",
                        o.radius ? decimal(*o.radius, 6) : "-", r.order, decimal(r.sup_found, 8),
-                       decimal(o.verified_lower, 8), o.certified ? decimal(*o.certified, 8) : "-",
-                       o.certified && r.sup_found > 0 ? decimal(*o.certified / r.sup_found, 4) : "-", r.evals,
+                       decimal_down(o.verified_lower, 8), o.certified ? decimal_up(*o.certified, 8) : "-",
+                       o.certified ? ratio_text(*o.certified, r.sup_found, 4) : "-", r.evals,
                        r.seconds, w);
     if (r.budget_hit) out << "        order " << r.order << ": --max-evals reached before the polish finished\n";
     if (r.time_hit) out << "        order " << r.order << ": --time-limit reached; the result may depend on timing\n";

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "certify/rational.h"
 #include "optimize/sup_search.h"
 
 namespace pbound {
@@ -22,7 +23,7 @@ struct MeasuredOrder {
   OrderResult found;
   std::optional<double> radius;
   double verified_lower = 0;        // |U^(j)| at the witness, lower end of an interval jet
-  std::optional<double> certified;  // an upper bound from a certificate (never from measuring)
+  std::optional<Rational> certified;  // an upper bound from a certificate (never from measuring), exact
 };
 
 struct Measurement {
@@ -36,5 +37,11 @@ Measurement measure_spec(const nlohmann::json& spec, const MeasureRequest& req);
 nlohmann::json measurement_json(const Measurement& m);
 void print_measurement(std::ostream& out, const Measurement& m);
 std::string decimal(double v, int digits = 10);
+// Directed decimal text for bounds: a proven lower bound is printed rounded down, a certified
+// upper bound rounded up, so that the text itself is still a bound.
+std::string decimal_down(double v, int digits = 10);
+std::string decimal_up(const Rational& v, int digits = 10);
+// certified / found, for display.
+std::string ratio_text(const Rational& certified, double found, int digits);
 
 }  // namespace pbound

@@ -32,8 +32,8 @@ void table(std::ostream& out, const Measurement& m) {
                      "ratio");
   for (const auto& o : m.orders)
     out << fmt::format("  {:>5} {:>14} {:>14} {:>14} {:>9}\n", o.found.order, decimal(o.found.sup_found, 7),
-                       decimal(o.verified_lower, 7), o.certified ? decimal(*o.certified, 7) : "-",
-                       o.certified && o.found.sup_found > 0 ? decimal(*o.certified / o.found.sup_found, 4) : "-");
+                       decimal_down(o.verified_lower, 7), o.certified ? decimal_up(*o.certified, 7) : "-",
+                       o.certified ? ratio_text(*o.certified, o.found.sup_found, 4) : "-");
 }
 
 void growth(std::ostream& out, const char* title, const char* spec) {
@@ -41,7 +41,7 @@ void growth(std::ostream& out, const char* title, const char* spec) {
   out << "  " << title << "\n    " << m.feedback << "\n";
   for (const auto& o : m.orders)
     out << fmt::format("    |x| <= {:>6}: sup |U'| found >= {:>12}  (witness |x| = {})\n", decimal(*o.radius, 6),
-                       decimal(o.verified_lower, 7), decimal(o.found.witness_norm, 6));
+                       decimal_down(o.verified_lower, 7), decimal(o.found.witness_norm, 6));
 }
 }  // namespace
 
