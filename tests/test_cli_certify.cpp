@@ -159,6 +159,9 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   expect_bad_input("lambda_cli", kGood, "--lambda", "--lambda 0.5");
   expect_bad_input("lambda_cli_text", kGood, "--lambda", "--lambda abc");
   expect_bad_input("beta_on_chain", kGood, "--beta: applies to skew_symmetric", "--beta 1/3");
+  auto failing = run_pbound("certify " + source_path("examples/ssy_double_integrator.json"));
+  EXPECT_EQ(failing.exit_code, 2) << failing.out;
+  EXPECT_NE(failing.out.find("not p-bounded"), std::string::npos) << failing.out;
   auto missing = run_pbound("certify /nonexistent/spec.json");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.out.find("cannot read"), std::string::npos);
