@@ -2,6 +2,7 @@
 // the paper triple integrator's sups of |U'| and |U''| with `pbound measure`'s default budget.
 #include <benchmark/benchmark.h>
 
+#include "model/paper_examples.h"
 #include "certify/chain_certificate.h"
 #include "model/jets.h"
 #include "model/spec.h"
@@ -44,12 +45,9 @@ void BM_ChainJetInterval_n3_p2(benchmark::State& st) {
 BENCHMARK(BM_ChainJetInterval_n3_p2);
 
 void BM_SkewJetDouble_n2_p2(benchmark::State& st) {
-  SkewProblem pr;
-  pr.n = 2;
+  SkewProblem pr = paper_harmonic_oscillator();
   pr.p = 2;
-  pr.A = {{Rational(0), Rational(5)}, {Rational(-5), Rational(0)}};
-  pr.b = {Rational(0), Rational(1)};
-  pr.alpha = Rational(1, 2);
+  pr.R.push_back(Rational(2));
   JetEvaluator<double> jet(skew_closed_loop(pr, Rational(7, 20)), 2);
   double D[3], x[2] = {2.0, -2.0};
   for (auto _ : st) {

@@ -12,22 +12,14 @@
 #include "certify/skew_certificate.h"
 #include "certify/sphere_sup.h"
 #include "skew_series.h"
+#include "model/paper_examples.h"
 #include "test_support.h"
 
 using namespace pbound;
 using pbound::testing::q;
 
 namespace {
-SkewProblem oscillator() {
-  SkewProblem pr;
-  pr.n = 2;
-  pr.p = 1;
-  pr.A = {{q(0), q(5)}, {q(-5), q(0)}};
-  pr.b = {q(0), q(1)};
-  pr.R = {q(2), q(2)};
-  pr.alpha = q(1, 2);
-  return pr;
-}
+SkewProblem oscillator() { return paper_harmonic_oscillator(); }
 SkewProblem two_frequencies(const Rational& alpha, int p) {
   SkewProblem pr;
   pr.n = 4;

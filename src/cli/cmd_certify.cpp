@@ -5,6 +5,7 @@
 
 #include "cli/chain_report.h"
 #include "cli/commands.h"
+#include "cli/emit_certificate.h"
 #include "cli/skew_report.h"
 #include "model/spec.h"
 
@@ -28,16 +29,7 @@ int run_chain(const json& spec, const CertifyOptions& o) {
     if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
   }
   if (o.paper_min_R) pr.against_min_R = true;
-  ChainCertificate cert = chain_certificate(pr);
-  if (!o.proof_log.empty()) {
-    cert.log.write_jsonl(o.proof_log);
-    cert.log.write_markdown(markdown_path_for(o.proof_log));
-  }
-  if (o.json)
-    std::cout << chain_report_json(cert).dump(2) << "\n";
-  else
-    print_chain_report(std::cout, cert);
-  return 0;
+  return emit_certificate(chain_certificate(pr), o.proof_log, o.json, chain_report_json, print_chain_report);
 }
 }  // namespace
 

@@ -4,17 +4,12 @@
 #include "certify/nth_root.h"
 #include "certify/skew_certificate.h"
 #include "cli/reproduce.h"
+#include "model/paper_examples.h"
 
 namespace pbound {
 
 void reproduce_harmonic_oscillator(std::ostream& out) {
-  SkewProblem pr;
-  pr.n = 2;
-  pr.p = 1;
-  pr.A = {{Rational(0), Rational(5)}, {Rational(-5), Rational(0)}};
-  pr.b = {Rational(0), Rational(1)};
-  pr.R = {Rational(2), Rational(2)};
-  pr.alpha = Rational(1, 2);
+  SkewProblem pr = paper_harmonic_oscillator();
   SkewCertificate c = skew_certificate(pr);
   const QPoly& M1 = c.M[0];
   const Rational& low = c.beta_max.lower;

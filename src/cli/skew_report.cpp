@@ -1,3 +1,4 @@
+#include "cli/emit_certificate.h"
 #include "cli/skew_report.h"
 
 #include <fmt/format.h>
@@ -155,16 +156,7 @@ int run_skew_certify(const json& spec, const SkewCertifyOptions& o) {
     pr.beta = parse_exact(json(o.beta), "--beta");
     if (*pr.beta <= 0) throw InputError("--beta", "must be positive, got " + o.beta);
   }
-  SkewCertificate cert = skew_certificate(pr);
-  if (!o.proof_log.empty()) {
-    cert.log.write_jsonl(o.proof_log);
-    cert.log.write_markdown(markdown_path_for(o.proof_log));
-  }
-  if (o.json)
-    std::cout << skew_report_json(cert).dump(2) << "\n";
-  else
-    print_skew_report(std::cout, cert);
-  return 0;
+  return emit_certificate(skew_certificate(pr), o.proof_log, o.json, skew_report_json, print_skew_report);
 }
 
 }  // namespace pbound

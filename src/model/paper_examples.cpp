@@ -13,4 +13,15 @@ ChainProblem paper_triple_integrator() {
   return pr;
 }
 
+SkewProblem paper_harmonic_oscillator() {
+  SkewProblem pr;
+  pr.n = 2;
+  pr.p = 1;
+  pr.A = {{Rational(0), Rational(5)}, {Rational(-5), Rational(0)}};
+  pr.b = {Rational(0), Rational(1)};
+  pr.R = {Rational(2), Rational(2)};
+  pr.alpha = Rational(1, 2);
+  return pr;
+}
+
 }  // namespace pbound

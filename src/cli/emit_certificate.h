@@ -1,0 +1,25 @@
+#pragma once
+// The common tail of `pbound certify`: write the proof log (JSON lines and Markdown) when asked,
+// then print the certificate as JSON or as text.
+#include <iostream>
+#include <string>
+
+#include "certify/proof_log.h"
+
+namespace pbound {
+
+template <class Certificate, class ToJson, class PrintText>
+int emit_certificate(const Certificate& cert, const std::string& proof_log, bool as_json, ToJson to_json,
+                     PrintText print_text) {
+  if (!proof_log.empty()) {
+    cert.log.write_jsonl(proof_log);
+    cert.log.write_markdown(markdown_path_for(proof_log));
+  }
+  if (as_json)
+    std::cout << to_json(cert).dump(2) << "\n";
+  else
+    print_text(std::cout, cert);
+  return 0;
+}
+
+}  // namespace pbound
