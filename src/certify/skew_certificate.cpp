@@ -1,5 +1,7 @@
 #include "certify/skew_certificate.h"
 
+#include "model/input_error.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -8,6 +10,10 @@
 #include "certify/sphere_sup.h"
 
 namespace pbound {
+
+namespace {
+constexpr std::size_t kLieProductBudget = 5000000;
+}  // namespace
 
 namespace {
 using nlohmann::json;
@@ -139,7 +145,16 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
   auto uid = [](int j) { return "U[" + std::to_string(j) + "]"; };
   log.add({uid(0), "Theorem 2, feedback (Yfeed) on the hemisphere", "U = " + f.u.to_string(names), {"hemisphere_field"},
            {{"terms", mpoly_json(f.u)}}});
+  // Budget: the number of products a Lie derivative forms (terms of U^(j-1) times terms of the
+  // field). Past it the exact expansion would run for minutes and use gigabytes: refuse instead.
+  std::size_t field_terms = 0;
+  for (const auto& c : f.field) field_terms += c.size();
   for (int j = 1; j <= p; ++j) {
+    std::size_t products = cert.U.back().size() * field_terms;
+    if (products > kLieProductBudget)
+      throw InputError("p", "U^(" + std::to_string(j) + ") would take about " + std::to_string(products) +
+                                " term products, beyond the budget of " + std::to_string(kLieProductBudget) +
+                                " for the exact expansion (n = " + std::to_string(pr.n) + "); lower p");
     cert.U.push_back(lie_derivative(cert.U.back(), f.field));
     const MPoly& Uj = cert.U.back();
     log.add({uid(j), "Lie derivative along the hemisphere field: U^(j) = L U^(j-1)",

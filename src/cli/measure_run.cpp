@@ -12,7 +12,9 @@
 namespace pbound {
 
 std::string decimal(double v, int digits) { return fmt::format("{:.{}g}", v, digits); }
-std::string decimal_down(double v, int digits) { return decimal_string(Rational(v), digits, Rounding::Down); }
+std::string decimal_down(double v, int digits) {
+  return std::isfinite(v) ? decimal_string(Rational(v), digits, Rounding::Down) : decimal(v, digits);
+}
 std::string decimal_up(const Rational& v, int digits) { return decimal_string(v, digits, Rounding::Up); }
 std::string ratio_text(const Rational& certified, double found, int digits) {
   return found > 0 ? decimal(certified.get_d() / found, digits) : "-";
@@ -87,7 +89,8 @@ void run_failing(const ClosedLoop& loop, const MeasureRequest& req, Measurement&
 }  // namespace
 
 Measurement measure_spec(const json& spec, const MeasureRequest& req) {
-  if (req.search.max_evals < 100) throw InputError("--max-evals", "must be at least 100");
+  if (req.search.max_evals < 100 || req.search.max_evals > 100000000)
+    throw InputError("--max-evals", "must be in [100, 1e8]");
   if (req.search.time_limit < 0 || !std::isfinite(req.search.time_limit))
     throw InputError("--time-limit", "must be a finite number of seconds >= 0");
   if (req.radius && !(*req.radius > 0 && *req.radius <= 1e100))
@@ -152,9 +155,9 @@ void print_measurement(std::ostream& out, const Measurement& m) {
                      "verified >=", "certified <=", "ratio", "evals", "time s", "witness x");
   for (const auto& o : m.orders) {
     const OrderResult& r = o.found;
-    std::string w;
-    for (std::size_t i = 0; i < r.witness.size(); ++i) w += (i ? ", " : "(") + decimal(r.witness[i], 8);
-    w += ")";
+    std::string w = r.witness.empty() ? "(none: no evaluation was finite)" : "";
+    for (std::size_t i = 0; i < r.witness.size(); ++i)
+      w += (i ? ", " : "(") + decimal(r.witness[i], 8) + (i + 1 == r.witness.size() ? ")" : "");
     out << fmt::format("{:>6} {:>5} {:>14} {:>14} {:>14} {:>9} {:>8} {:>7.3f}  {}\n",
                        o.radius ? decimal(*o.radius, 6) : "-", r.order, decimal(r.sup_found, 8),
                        decimal_down(o.verified_lower, 8), o.certified ? decimal_up(*o.certified, 8) : "-",

@@ -28,7 +28,9 @@ Interval::Interval(double lo, double hi) : lo_(lo), hi_(hi) {
 Interval Interval::whole() { return Interval(-kInf, kInf); }
 
 Interval Interval::enclose(const Rational& q) {
-  double d = q.get_d();  // truncation toward zero, finite for any q that fits a double
+  double d = q.get_d();  // truncation toward zero; +-inf beyond the double range
+  if (std::isinf(d)) return d > 0 ? Interval(std::numeric_limits<double>::max(), kInf)
+                                  : Interval(-kInf, -std::numeric_limits<double>::max());
   double lo = d, hi = d;
   int c = cmp(Rational(d), q);
   if (c < 0) hi = std::nextafter(d, kInf);

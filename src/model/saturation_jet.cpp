@@ -1,6 +1,8 @@
 #include "model/saturation_jet.h"
 
+#include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "model/scalar_traits.h"
 #include "model/series.h"
@@ -46,7 +48,8 @@ struct SaturationJet<T>::Impl {
     for (const auto& pc : P)
       add(false, pc.from, !pc.to, pc.to ? *pc.to : Rational(0), pc.poly.coefficients());
   }
-  // Point scalars: the first (leftmost) piece whose upper end is >= the argument.
+  // Point scalars: the first (leftmost) piece whose upper end is >= the argument. A NaN
+  // argument belongs to no piece: callers get NaN (see the jet below), never the last piece.
   const Piece& piece_for(const T& r) const {
     if constexpr (!ScalarTraits<T>::is_interval) {
       for (const Piece& pc : pieces)
@@ -98,6 +101,12 @@ void SaturationJet<T>::compose(const T* f, T* out, T* tmp1, T* tmp2, int len) co
     if (!any)  // f(0) is NaN-free and the pieces cover the line, so this cannot happen
       for (int k = 0; k < len; ++k) out[k] = Interval::whole();
   } else {
+    if constexpr (!std::is_same_v<T, Rational>) {
+      if (std::isnan(ScalarTraits<T>::key(f[0]))) {  // no piece holds NaN: the jet is NaN
+        for (int k = 0; k < len; ++k) out[k] = T(std::numeric_limits<double>::quiet_NaN());
+        return;
+      }
+    }
     const auto& pc = impl_->piece_for(f[0]);
     (void)tmp2;
     series_poly(pc.c.data(), pc.deg, f, out, tmp1, len);

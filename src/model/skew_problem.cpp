@@ -70,6 +70,12 @@ SkewProblem parse_skew_problem(const json& spec) {
     if (pr.R[j] <= 0) throw InputError("R[" + std::to_string(j) + "]", "must be positive");
   pr.alpha = parse_exact(require(spec, "alpha", ""), "alpha");
   if (pr.alpha < Rational(1, 2)) throw InputError("alpha", "must be >= 1/2 (Theorem 2), got " + exact_string(pr.alpha));
+  // The hemisphere form uses tau = s^(1/q) with 2 alpha - 1 = m/q: its size grows with m and q.
+  Rational gamma = 2 * pr.alpha - 1;
+  gamma.canonicalize();
+  if (gamma > 64) throw InputError("alpha", "must be <= 65/2 (2 alpha - 1 <= 64), got " + exact_string(pr.alpha));
+  if (gamma.get_den() > 128)
+    throw InputError("alpha", "2 alpha - 1 = " + exact_string(gamma) + " has a denominator above 128, which pbound does not support");
   if (spec.contains("beta")) {
     pr.beta = parse_exact(spec["beta"], "beta");
     if (*pr.beta <= 0) throw InputError("beta", "must be positive");

@@ -35,17 +35,21 @@ std::string system_type(const json& spec) {
 }
 
 Rational parse_exact(const json& v, const std::string& field) {
-  if (v.is_number_integer()) {
-    return Rational(Integer(v.dump(), 10));
-  }
+  if (v.is_number_integer()) return Rational(Integer(v.dump(), 10));
   if (v.is_number_float())
     throw InputError(field, "write the number as a string (\"" + v.dump() + "\") so that it stays exact");
   if (!v.is_string()) throw InputError(field, "must be an exact number given as a string, got " + std::string(v.type_name()));
+  Rational q;
   try {
-    return parse_rational(v.get<std::string>());
+    q = parse_rational(v.get<std::string>());
   } catch (const std::invalid_argument& e) {
     throw InputError(field, e.what());
   }
+  // Inputs of this size are typos or attacks; the exact algorithms' cost grows with them.
+  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) > kMaxInputBits || mpz_sizeinbase(q.get_den_mpz_t(), 2) > kMaxInputBits)
+    throw InputError(field, "is too large: numerator and denominator must stay below 2^" + std::to_string(kMaxInputBits) +
+                                " (about 300 digits)");
+  return q;
 }
 
 std::vector<Rational> parse_exact_list(const json& v, const std::string& field) {

@@ -25,6 +25,8 @@ ChainProblem parse_chain_problem(const json& spec);
 
 // Field readers shared by every spec parser. `field` is the path shown in messages.
 const json& require(const json& obj, const std::string& key, const std::string& field);
+// Exact numbers in a spec have numerator and denominator below 2^kMaxInputBits.
+constexpr std::size_t kMaxInputBits = 1000;
 Rational parse_exact(const json& v, const std::string& field);
 std::vector<Rational> parse_exact_list(const json& v, const std::string& field);
 int parse_int(const json& v, const std::string& field, int lo, int hi);

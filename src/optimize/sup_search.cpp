@@ -29,7 +29,9 @@ class Objective {
     jd_.derivatives(x_.data(), D_.data());
     ++evals;
     double f = std::fabs(D_[j_]);
-    if (!std::isfinite(f)) {
+    bool finite_state = true;
+    for (double xi : x_) finite_state = finite_state && std::isfinite(xi);
+    if (!std::isfinite(f) || !finite_state) {  // a state that overflowed is no witness
       ++nonfinite;
       return 0;
     }
@@ -225,10 +227,13 @@ SearchReport search_sup(const ClosedLoop& loop, const SearchDomain& domain, cons
   bool has_deadline = o.time_limit > 0;
   for (int j = 1; j <= loop.p; ++j) {
     // Each order gets an equal share of the remaining time.
+    // A limit beyond 1e9 s (about 30 years) is no limit; it would also overflow the clock's
+    // integer ticks.
+    double secs = o.time_limit * j / loop.p;
+    bool order_deadline = has_deadline && secs < 1e9;
     Clock::time_point deadline = t0;
-    if (has_deadline)
-      deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit * j / loop.p));
-    rep.orders.push_back(search_order(loop, domain, j, o, deadline, has_deadline));
+    if (order_deadline) deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(secs));
+    rep.orders.push_back(search_order(loop, domain, j, o, deadline, order_deadline));
   }
   return rep;
 }

@@ -1,0 +1,208 @@
+// Hostile and extreme inputs (found by an adversarial review of the skew certificate and the
+// measurement code): pbound must answer, or refuse with exit code 2 and one line, never crash,
+// hang, or return a NaN witness.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "certify/chain_certificate.h"
+#include "closed_loops_for_tests.h"
+#include "model/interval.h"
+#include "model/jets.h"
+#include "model/search_domain.h"
+#include "optimize/sup_search.h"
+#include "test_support.h"
+
+using namespace pbound;
+using pbound::testing::q;
+using pbound::testing::RunResult;
+using pbound::testing::source_path;
+
+namespace {
+
+// Runs the binary under `timeout` (and a memory cap), so that a hang fails the test instead of
+// blocking the suite. Exit code 124 means the time limit was hit.
+RunResult run_pbound_limited(const std::string& args, int seconds, long memory_kb = 2000000) {
+  std::string cmd = "ulimit -v " + std::to_string(memory_kb) + "; timeout " + std::to_string(seconds) + " " +
+                    std::string(PBOUND_BINARY) + " " + args + " 2>&1";
+  RunResult r{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) {
+    if (r.out.size() < 4096) r.out.append(buf, std::min<std::size_t>(n, 4096));
+  }
+  int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string write_spec(const std::string& name, const std::string& text) {
+  std::string path = ::testing::TempDir() + "review_" + name + ".json";
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string oscillator_spec(const std::string& A01, const std::string& R0, const std::string& R1,
+                            const std::string& alpha) {
+  return R"({"system": {"type": "skew_symmetric", "A": [["0", ")" + A01 + R"("], ["-)" + A01 +
+         R"(", "0"]], "b": ["0", "1"]}, "p": 1, "R": [")" + R0 + R"(", ")" + R1 + R"("], "alpha": ")" + alpha +
+         R"("})";
+}
+
+// "exit code 2 with one line, or a correct answer in reasonable time": 0 or 2, never 1 (internal
+// error), 124 (hang) or a signal.
+void expect_clean_exit(const RunResult& r, const std::string& what) {
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2)
+      << what << ": exit code " << r.exit_code << " (124 = still running after the time limit)\n"
+      << r.out.substr(0, 400);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Interval: conversions from Rational.
+
+// interval.cpp Interval::enclose: q.get_d() is +inf for |q| >= 2^1024 and Rational(inf) makes
+// GMP raise SIGFPE. The enclosure of such a q is [DBL_MAX, +inf] (or [-inf, -DBL_MAX]).
+TEST(HostileInput, IntervalEncloseOfARationalBeyondTheDoubleRangeIsAnEnclosureNotACrash) {
+  EXPECT_EXIT(
+      {
+        Rational big = parse_rational("1e400");
+        Interval e = Interval::enclose(big);
+        Interval m = Interval::enclose(Rational(-big));
+        bool ok = e.contains(big) && m.contains(Rational(-big));
+        std::exit(ok ? 0 : 3);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
+// ---------------------------------------------------------------------------------------------
+// NaN handling in the jets and the search.
+
+// saturation_jet.cpp piece_for: a NaN argument fails every `key <= khi` test and falls through
+// to the last (constant) piece, so the double jet of a NaN state is finite (U = -a_n sigma_max,
+// U' = U'' = 0). A NaN state must give NaN, so that the search's isfinite check rejects it.
+TEST(HostileInput, JetsDoubleJetOfANaNStateIsNotFinite) {
+  ClosedLoop L = pbound::testing::paper_triple_loop();
+  JetEvaluator<double> jet(L, 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> D = jet.derivatives(std::vector<double>{nan, 0.0, 0.0});
+  for (int j = 0; j <= 2; ++j) EXPECT_FALSE(std::isfinite(D[j])) << "order " << j << ": " << D[j];
+}
+
+// sup_search.cpp Objective::value checks only that |U^(j)| is finite, never the state: with
+// lambda = 1e400 the gain matrix's inverse overflows in double, every searched state is NaN,
+// and (because of the previous defect) the NaN state becomes the witness with value 0.
+TEST(HostileInput, SearchWitnessIsAlwaysAFiniteState) {
+  ChainProblem pr = parse_chain_problem(load_spec_file(source_path("examples/triple_integrator.json")));
+  pr.lambda = parse_rational("1e400");
+  ChainCertificate cert = chain_certificate(pr);
+  ClosedLoop loop = chain_closed_loop(cert.feedback, pr.p);
+  std::vector<Rational> S;
+  for (const auto& sp : cert.constants.sigma) S.push_back(sp.S);
+  SearchOptions o;
+  o.max_evals = 300;
+  o.starts = 1;
+  SearchReport rep = search_sup(loop, ChainBox(cert.feedback, S), o);
+  for (const auto& r : rep.orders)
+    for (double w : r.witness) EXPECT_TRUE(std::isfinite(w)) << "order " << r.order << ": witness coordinate " << w;
+}
+
+// The same through the CLI: measure_run.cpp verified_lower builds Interval(NaN) and the run ends
+// with "internal error: Interval: lower end above upper end (or NaN)", exit code 1.
+TEST(HostileInput, MeasureHugeLambdaIsAnAnswerOrBadInputNotAnInternalError) {
+  RunResult r = run_pbound_limited("measure " + source_path("examples/triple_integrator.json") +
+                                       " --lambda 1e400 --max-evals 300",
+                                   60);
+  expect_clean_exit(r, "measure --lambda 1e400");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Time limit.
+
+// sup_search.cpp search_sup: duration_cast<steady_clock::duration>(time_limit seconds)
+// overflows int64 nanoseconds for time_limit >= ~9.2e9, the deadline lands in the past and the
+// polish is skipped with time_hit = true although the search took well under a second.
+TEST(HostileInput, SearchALargeTimeLimitDoesNotCutTheSearch) {
+  ClosedLoop L = pbound::testing::paper_oscillator_loop(q(7, 20));
+  SearchOptions o;
+  o.max_evals = 2000;
+  o.starts = 2;
+  o.time_limit = 1e10;  // finite and >= 0, accepted by measure --time-limit
+  SearchReport rep = search_sup(L, Compactified{2}, o);
+  ASSERT_EQ(rep.orders.size(), 1u);
+  EXPECT_FALSE(rep.orders[0].time_hit);
+  EXPECT_GT(rep.orders[0].polish_evals, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hostile skew specs: exit code 2 with one line, or a correct answer in reasonable time.
+
+// skew_certificate.cpp positive_root: `while (Q(hi) <= 0) hi *= 2` doubles 330 000 times for
+// R_1 = 1e100000 (parse_rational accepts exponents up to 999999), each time evaluating Q on
+// huge rationals.
+TEST(HostileInput, SkewHugeDerivativeBoundFinishesOrIsRejectedQuickly) {
+  std::string spec = write_spec("huge_R1", oscillator_spec("5", "2", "1e100000", "1/2"));
+  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "R_1 = 1e100000");
+}
+
+// A tiny R_1 (or huge A entries) makes beta_max ~ 1e-100000: isolate_roots is asked for 2^-64
+// relative precision, i.e. ~330 000 bits of absolute precision (real_roots.cpp make_root).
+TEST(HostileInput, SkewTinyDerivativeBoundFinishesOrIsRejectedQuickly) {
+  std::string spec = write_spec("tiny_R1", oscillator_spec("5", "2", "1e-100000", "1/2"));
+  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "R_1 = 1e-100000");
+}
+
+TEST(HostileInput, SkewHugeMatrixEntriesFinishOrAreRejectedQuickly) {
+  std::string spec = write_spec("huge_A", oscillator_spec("1e100000", "2", "2", "1/2"));
+  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "A entries 1e100000");
+}
+
+// skew_problem.cpp accepts any alpha >= 1/2; hemisphere_field.cpp then throws std::logic_error
+// for 2 alpha - 1 > 64, which main reports as an internal error (exit code 1), not bad input.
+TEST(HostileInput, SkewAlphaAboveTheSupportedRangeIsBadInput) {
+  for (const std::string alpha : {"33", "1e6"}) {
+    std::string spec = write_spec("alpha_big", oscillator_spec("5", "2", "2", alpha));
+    RunResult r = run_pbound_limited("certify " + spec, 20);
+    EXPECT_EQ(r.exit_code, 2) << "alpha = " << alpha << ": " << r.out;
+    EXPECT_NE(r.out.find("alpha"), std::string::npos) << r.out;
+  }
+}
+
+// 2 alpha - 1 = m/q with a large q: tau = s^(1/q) gives exponents ~ q in every monomial and the
+// monomial sups are (q a_i / N)^(q a_i) ... with q ~ 5000: no answer in minutes, memory grows
+// without bound (alpha = 501/1000 takes 2 s, 5001/10000 does not finish in 30 s). For q near
+// 2^31, q + 1 + m and 2 q overflow int in hemisphere_field.cpp / skew_certificate.cpp.
+TEST(HostileInput, SkewAlphaWithALargeDenominatorFinishesOrIsRejectedQuickly) {
+  std::string spec = write_spec("alpha_q", oscillator_spec("5", "2", "2", "5001/10000"));
+  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "alpha = 5001/10000");
+}
+
+// The parser accepts n <= 32 and p <= 12, but the Lie derivatives have combinatorially many
+// terms: n = 8, p = 6 (alpha = 1/2) does not finish in 30 s (0.5 GB and growing); n = 32, p = 12
+// exhausts memory. A size guard (or a term budget that ends with exit code 2) is missing.
+TEST(HostileInput, SkewAcceptedDimensionAndOrderFinishOrAreRejectedQuickly) {
+  std::string A = "[";
+  for (int i = 0; i < 8; ++i) {
+    A += i ? ", [" : "[";
+    for (int k = 0; k < 8; ++k) {
+      std::string v = "0";
+      if (i % 2 == 0 && k == i + 1) v = std::to_string(i / 2 + 1);
+      if (i % 2 == 1 && k == i - 1) v = "-" + std::to_string(i / 2 + 1);
+      A += (k ? ", \"" : "\"") + v + "\"";
+    }
+    A += "]";
+  }
+  A += "]";
+  std::string spec = write_spec("n8p6", R"({"system": {"type": "skew_symmetric", "A": )" + A +
+                                            R"(, "b": ["1","1","1","1","1","1","1","1"]}, "p": 6,)"
+                                            R"( "R": ["1","1","1","1","1","1","1"], "alpha": "1/2"})");
+  expect_clean_exit(run_pbound_limited("certify " + spec, 20, 1500000), "n = 8, p = 6");
+}
