@@ -47,9 +47,8 @@ Interval hull(const Interval& a, const Interval& b);
 bool intersect(const Interval& a, const Interval& b, Interval& out);
 Interval sqrt(const Interval& a);  // precondition a.lo() >= 0
 Interval abs(const Interval& a);
-// An enclosure of g^(-alpha) for g > 0 and rational alpha = m/q > 0, obtained without
-// transcendental functions: a floating-point guess is widened until the exact integer-power
-// inequalities lo^q g^m <= 1 <= hi^q g^m hold in rigorous interval arithmetic.
+// An enclosure of g^(-alpha) for g > 0 and rational alpha = m/q > 0: (g^m)^(1/q) and its
+// reciprocal in MPFR, each step rounded in the direction that keeps the end a bound.
 Interval pow_neg_rational(const Interval& g, const Rational& alpha);
 std::string to_string(const Interval& a);
 
