@@ -129,9 +129,6 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   expect_bad_input("missing_p", with(R"("p": 2,)", ""), "p: is missing");
   expect_bad_input("p_string", with(R"("p": 2)", R"("p": "two")"), "p: must be an integer");
   expect_bad_input("p_negative", with(R"("p": 2)", R"("p": -1)"), "p: must be in");
-  std::string big = with(R"("n": 3)", R"("n": 64)");
-  big.replace(big.find(R"("p": 2)"), 6, R"("p": 16)");
-  expect_bad_input("too_big", big, "exceeds 3000");
   expect_bad_input("n_zero", with(R"("n": 3)", R"("n": 0)"), "system.n");
   expect_bad_input("R_count", with(R"(["2", "20", "18"])", R"(["2", "20"])"), "R: needs p + 1 = 3");
   expect_bad_input("R_zero", with(R"("20")", R"("0")"), "R[1]: must be positive");
@@ -167,4 +164,15 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   EXPECT_NE(missing.out.find("cannot read"), std::string::npos);
   auto no_args = run_pbound("certify");
   EXPECT_EQ(no_args.exit_code, 2);
+}
+
+// A problem whose exact expansion would run for minutes is refused (exit 2), not left to hang.
+TEST(CertifyCli, ExpansionBeyondItsBudgetIsRefusedWithExitCodeTwo) {
+  std::string R = "[";
+  for (int j = 0; j <= 16; ++j) R += std::string(j ? ", " : "") + "\"1\"";
+  R += "]";
+  expect_bad_input("too_big",
+                   R"({"system": {"type": "integrator_chain", "n": 64}, "p": 16, "R": )" + R +
+                       R"(, "saturation": {"type": "hermite", "p": 16, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})",
+                   "outgrew its budget");
 }

@@ -105,3 +105,12 @@ TEST(RangeEnclosure, ContainsEveryValueOnTheInterval) {
     }
   }
 }
+
+TEST(PolyGcd, IsTheMonicCommonFactor) {
+  QPoly common = linear(q(2)) * x2_minus(q(2));
+  QPoly a = linear(q(1)) * common * q(3);
+  QPoly b = common * linear(q(-5)) * q(-7, 2);
+  EXPECT_EQ(gcd(a, b), common);
+  EXPECT_EQ(gcd(a, linear(q(9))), QPoly::constant(q(1)));
+  EXPECT_EQ(gcd(QPoly(), b), b * Rational(1 / b.coefficients().back()));
+}

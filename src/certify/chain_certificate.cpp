@@ -49,6 +49,32 @@ Constant scaled_constant(ProofLog& log, const std::string& id, const std::string
   return c;
 }
 
+// Size of the exact coefficients: the work of the recursion grows with it (README, Numbers).
+constexpr std::size_t kExpansionBitBudget = 32000000;
+
+std::size_t coefficient_bits(const QPoly& p) {
+  std::size_t b = 0;
+  for (const auto& c : p.coefficients()) b += mpz_sizeinbase(c.get_num_mpz_t(), 2) + mpz_sizeinbase(c.get_den_mpz_t(), 2);
+  return b;
+}
+
+// -1, 0, 1 as the root a of Qa is below, equal to, or above the root b of Qb, decided exactly:
+// equal when gcd(Qa, Qb) vanishes where their isolating intervals overlap, otherwise the
+// intervals are narrowed until they separate (distinct algebraic numbers always do).
+int compare_roots(RealRoot a, const QPoly& Qa, RealRoot b, const QPoly& Qb) {
+  Rational lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
+  if (lo <= hi) {
+    QPoly g = gcd(Qa, Qb);
+    if (g.degree() >= 1 && count_roots(g, lo, hi) > 0) return 0;
+  }
+  for (int bits = 64;; bits *= 2) {
+    if (a.hi < b.lo) return -1;
+    if (b.hi < a.lo) return 1;
+    refine_root(a, bits);
+    refine_root(b, bits);
+  }
+}
+
 bool same_pieces(const Saturation& a, const Saturation& b) {
   if (a.pieces().size() != b.pieces().size()) return false;
   for (std::size_t i = 0; i < a.pieces().size(); ++i) {
@@ -65,7 +91,7 @@ std::string rat_fact(ProofLog& log, const std::string& id, const std::string& ru
 }  // namespace
 
 Rational bound_for_order(const ChainProblem& problem, int j) {
-  if (!problem.against_min_R) return problem.R[static_cast<std::size_t>(j)];
+  if (!problem.against_min_R || problem.R.size() < 2) return problem.R[static_cast<std::size_t>(j)];
   return *std::min_element(problem.R.begin() + 1, problem.R.end());
 }
 
@@ -75,7 +101,7 @@ std::vector<Rational> default_mu_max(const std::vector<SaturationParams>& sp) {
   if (n < 2) return mu;
   mu[n - 2] = Rational(2, 5);
   for (int i = n - 3; i >= 0; --i) {
-    Rational L_next = mu[i + 1] * sp[i + 1].L * sp[i + 1].alpha / sp[i + 1].sigma_max;
+    Rational L_next = scaled_linear_zone(mu[i + 1], sp[i + 1]);
     mu[i] = Rational(5, 12) * L_next;
   }
   return mu;
@@ -91,7 +117,7 @@ void check_mu_constraints(const std::vector<Rational>& mu, const std::vector<Sat
     if (i == n - 2) {
       if (mu[i] >= Rational(1, 2)) throw InputError(f, "must be < 1/2 (Section 3.1)");
     } else {
-      Rational L_next = mu[i + 1] * sp[i + 1].L * sp[i + 1].alpha / sp[i + 1].sigma_max;
+      Rational L_next = scaled_linear_zone(mu[i + 1], sp[i + 1]);
       if (mu[i] >= L_next / 2)
         throw InputError(f, "must be < L_{mu_" + std::to_string(i + 2) + "}/2 = " + exact_string(L_next / 2) +
                                 " (Section 3.1)");
@@ -173,7 +199,7 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
   for (int i = 0; i + 1 < n; ++i) {
     const auto& sp = K.sigma[i];
     std::string mi = "mu" + std::to_string(i + 1);
-    Rational L_mu = pr.mu_max[i] * sp.L * sp.alpha / sp.sigma_max;
+    Rational L_mu = scaled_linear_zone(pr.mu_max[i], sp);
     Rational S_mu = sp.S * L_mu / sp.L;
     K.L_mu.push_back(L_mu);
     K.S_mu.push_back(S_mu);
@@ -211,7 +237,7 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
   // The outer level: alpha_tilde, mu-tilde_{n,q}, and Delta of eq. (sn-sig).
   const auto& spn = K.sigma[n - 1];
   std::string sn = "sigma" + std::to_string(n);
-  K.alpha_tilde = R0 * spn.L * spn.alpha / spn.sigma_max;
+  K.alpha_tilde = scaled_linear_zone(R0, spn);
   rat_fact(log, "alpha_tilde", "Section 3.1: alpha-tilde = R_0 L_n alpha_n / sigma_n^max", "alpha-tilde", K.alpha_tilde,
            {"spec", sn + ".params"});
   Rational Lq(1);
@@ -246,6 +272,7 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
   Z.assign(n, std::vector<QPoly>(p));
   cert.P.assign(p, QPoly());
   std::vector<BellRows<QPoly>> bell(n);
+  std::size_t expansion_bits = 0;
   auto pj_id = [](int j) { return "P[" + std::to_string(j) + "]"; };
   for (int j = 1; j <= p; ++j) {
     for (int i = 1; i <= n; ++i) {
@@ -290,6 +317,11 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
         for (int k = 1; k <= j; ++k) zc.push_back(idx("Z", i - 1, k));
       }
       Z[i - 1][j - 1] = z;
+      expansion_bits += coefficient_bits(z);
+      if (expansion_bits > kExpansionBitBudget)
+        throw InputError("p", "the exact expansion of Assertion 2 outgrew its budget of " + std::to_string(kExpansionBitBudget) +
+                                  " coefficient bits at Z[" + std::to_string(i) + "," + std::to_string(j) + "] (n = " +
+                                  std::to_string(n) + ", p = " + std::to_string(p) + "): lower p or n");
       bell[i - 1].push(z);
       log.add({idx("Z", i, j),
                i == 1 ? "Assertion 2: Z_{1,j} = Y_{1,j}"
@@ -325,22 +357,25 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
   lm.is_one = true;
   lm.upper = 1;
   std::vector<std::string> lc;
+  RealRoot s_min;  // the smallest s_j found so far (its order binds)
+  QPoly Q_min;
   for (int j = 1; j <= p; ++j) {
     lc.push_back(pj_id(j));
-    Rational Rj = bound_for_order(pr, j);
-    QPoly Q = cert.P[j - 1] - QPoly::constant(Rj);
+    QPoly Q = cert.P[j - 1] - QPoly::constant(bound_for_order(pr, j));
     auto roots = isolate_roots(Q, Rational(0), Rational(1), 60);
     if (roots.empty()) continue;  // P_j(1) < R_j: lambda = 1 suffices for this order
-    const RealRoot& r = roots.front();
-    Rational up = parse_rational(decimal_string(1 / r.lo, 15, Rounding::Up));
-    if (r.lo == r.hi) up = 1 / r.lo;
-    if (lm.is_one || up > lm.upper) {
+    if (lm.is_one || compare_roots(roots.front(), Q, s_min, Q_min) < 0) {
       lm.is_one = false;
       lm.binding_order = j;
-      lm.upper = std::max(up, Rational(1));
-      int d = Q.degree();
-      lm.exact = RealRoot{Q.reversed(d), 1 / r.hi, 1 / r.lo, r.multiplicity};
+      s_min = roots.front();
+      Q_min = Q;
     }
+  }
+  if (!lm.is_one) {
+    const RealRoot& r = s_min;
+    lm.upper = r.lo == r.hi ? Rational(1 / r.lo) : parse_rational(decimal_string(1 / r.lo, 15, Rounding::Up));
+    lm.upper = std::max(lm.upper, Rational(1));
+    lm.exact = RealRoot{Q_min.reversed(Q_min.degree()), 1 / r.hi, 1 / r.lo, r.multiplicity};
   }
   for (int j = 1; j <= p; ++j)
     if (cert.P[j - 1](1 / lm.upper) > bound_for_order(pr, j))

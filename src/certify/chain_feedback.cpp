@@ -21,6 +21,8 @@ std::string linear_form(const std::vector<Rational>& k) {
 }
 }  // namespace
 
+Rational scaled_linear_zone(const Rational& m, const SaturationParams& sp) { return m * sp.L * sp.alpha / sp.sigma_max; }
+
 ChainFeedback chain_feedback(const std::vector<Saturation>& sigma, const std::vector<SaturationParams>& sp,
                              const std::vector<Rational>& mu_max, const Rational& R0, const Rational& lambda) {
   const int n = static_cast<int>(sigma.size());
@@ -29,7 +31,7 @@ ChainFeedback chain_feedback(const std::vector<Saturation>& sigma, const std::ve
   f.lambda = lambda;
   f.sigma = sigma;
   const SaturationParams& last = sp[n - 1];
-  Rational c = R0 * last.L * last.alpha / last.sigma_max / lambda;  // alpha_tilde / lambda
+  Rational c = scaled_linear_zone(R0, last) / lambda;  // alpha_tilde / lambda
   f.H.assign(n, std::vector<Rational>(n));
   for (int i = 0; i < n; ++i) {  // row y_{n-i} = sum_k C(i,k) c^k x_{n-k}
     Rational ck(1);
@@ -40,7 +42,7 @@ ChainFeedback chain_feedback(const std::vector<Saturation>& sigma, const std::ve
   }
   // L_{mu_i} = mu_i^max L_i alpha_i / sigma_i^max (i < n), L_{mu_n} = lambda.
   std::vector<Rational> L_mu(n);
-  for (int i = 0; i + 1 < n; ++i) L_mu[i] = mu_max[i] * sp[i].L * sp[i].alpha / sp[i].sigma_max;
+  for (int i = 0; i + 1 < n; ++i) L_mu[i] = scaled_linear_zone(mu_max[i], sp[i]);
   L_mu[n - 1] = lambda;
   f.k.assign(n, std::vector<Rational>(n));
   f.a.assign(n, Rational(0));

@@ -9,6 +9,11 @@
 
 namespace pbound {
 
+// m L alpha / sigma_max for a saturation with parameters sp (Section 3.1): with m = mu_i^max it
+// is L_{mu_i}, the end of the linear zone of mu_i = m sigma_i(. L_i / L_{mu_i}) / sigma_i^max;
+// with m = R_0 and the outer saturation it is alpha-tilde.
+Rational scaled_linear_zone(const Rational& m, const SaturationParams& sp);
+
 struct ChainFeedback {
   int n = 0;
   Rational lambda;

@@ -1,6 +1,7 @@
 #include "certify/poly.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace pbound {
 
@@ -12,6 +13,7 @@ QPoly::QPoly(std::vector<Rational> coefficients) : c_(std::move(coefficients)) {
 QPoly QPoly::constant(const Rational& c) { return QPoly({c}); }
 
 QPoly QPoly::monomial(const Rational& c, int k) {
+  if (k < 0) throw std::invalid_argument("QPoly::monomial: negative exponent");
   std::vector<Rational> v(static_cast<std::size_t>(k) + 1);
   v.back() = c;
   return QPoly(std::move(v));
@@ -136,6 +138,23 @@ std::vector<std::string> QPoly::exact_coefficients() const {
   std::vector<std::string> v;
   for (const auto& c : c_) v.push_back(exact_string(c));
   return v;
+}
+
+QPoly gcd(const QPoly& a0, const QPoly& b0) {
+  QPoly a = a0, b = b0;
+  while (!b.is_zero()) {
+    // a <- a mod b (exact long division over the rationals)
+    QPoly r = a;
+    const Rational lead = b.coefficients().back();
+    while (!r.is_zero() && r.degree() >= b.degree()) {
+      Rational f = r.coefficients().back() / lead;
+      r -= QPoly::monomial(f, r.degree() - b.degree()) * b;
+    }
+    a = b;
+    b = r;
+  }
+  if (a.is_zero()) return a;
+  return a * Rational(1 / a.coefficients().back());
 }
 
 std::vector<Integer> integer_multiple(const QPoly& p) {

@@ -49,6 +49,9 @@ class QPoly {
   std::vector<Rational> c_;
 };
 
+// The monic greatest common divisor (zero when both are zero).
+QPoly gcd(const QPoly& a, const QPoly& b);
+
 // Primitive integer polynomial with the same roots (content removed, positive leading term
 // not enforced). Used by exact root isolation.
 std::vector<Integer> integer_multiple(const QPoly& p);

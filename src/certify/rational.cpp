@@ -80,6 +80,7 @@ std::string exact_string(const Rational& q) {
 }
 
 long floor_log2(const Rational& q) {
+  if (q == 0) throw std::invalid_argument("floor_log2: zero has no logarithm");
   Rational a = abs_q(q);
   // log2(num) - log2(den) within one, then correct.
   long e = static_cast<long>(mpz_sizeinbase(a.get_num_mpz_t(), 2)) -

@@ -17,6 +17,10 @@ json load_spec_file(const std::string& path) {
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     throw InputError("spec", "malformed JSON in '" + path + "': " + what.substr(what.find(']') + 2));
+  } catch (const json::exception& e) {  // e.g. a number literal that overflows a double
+    std::string what = e.what();
+    throw InputError("spec", "unreadable JSON in '" + path + "': " + what.substr(what.find(']') + 2) +
+                                 " (write exact numbers as strings)");
   }
 }
 
@@ -61,6 +65,8 @@ std::vector<Rational> parse_exact_list(const json& v, const std::string& field) 
 
 int parse_int(const json& v, const std::string& field, int lo, int hi) {
   if (!v.is_number_integer()) throw InputError(field, "must be an integer");
+  if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi))
+    throw InputError(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
   long long x = v.get<long long>();
   if (x < lo || x > hi)
     throw InputError(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
@@ -125,11 +131,6 @@ ChainProblem parse_chain_problem(const json& spec) {
   ChainProblem pr;
   pr.n = parse_int(require(sys, "n", "system"), "system.n", 1, 64);
   pr.p = parse_int(require(spec, "p", ""), "p", 0, 16);
-  // The exact expansion grows fast with the size of the problem (README, Numbers): n p^2 = 2880
-  // (n = 20, p = 12) takes about a minute here. Beyond that, refuse rather than appear to hang.
-  if (pr.n * pr.p * pr.p > 3000)
-    throw InputError("p", "n p^2 = " + std::to_string(pr.n * pr.p * pr.p) +
-                              " exceeds 3000: the exact expansion would take many minutes (see README, Numbers)");
   pr.R = parse_exact_list(require(spec, "R", ""), "R");
   if (static_cast<int>(pr.R.size()) != pr.p + 1)
     throw InputError("R", "needs p + 1 = " + std::to_string(pr.p + 1) + " entries (R_0..R_p), got " + std::to_string(pr.R.size()));
