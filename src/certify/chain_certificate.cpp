@@ -10,6 +10,8 @@ namespace pbound {
 namespace {
 using nlohmann::json;
 
+std::string pj_id(int j) { return "P[" + std::to_string(j) + "]"; }
+
 std::string idx(const std::string& name, int i, int j) {
   return name + "[" + std::to_string(i) + "," + std::to_string(j) + "]";
 }
@@ -125,12 +127,11 @@ void check_mu_constraints(const std::vector<Rational>& mu, const std::vector<Sat
   }
 }
 
-ChainCertificate chain_certificate(const ChainProblem& pr) {
-  ChainCertificate cert;
-  cert.problem = pr;
+namespace {
+// The input, as the first fact of the log.
+void log_spec(const ChainProblem& pr, ChainCertificate& cert) {
   ProofLog& log = cert.log;
   const int n = pr.n, p = pr.p;
-  const Rational& R0 = pr.R[0];
   {
     json spec = {{"n", n}, {"p", p}, {"against_min_R", pr.against_min_R}};
     std::vector<std::string> R, mu, sat;
@@ -153,7 +154,12 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
     log.add({"spec", "input", "integrator chain of length " + std::to_string(n) + ", p = " + std::to_string(p), {}, spec});
   }
 
-  // S(p) membership of every sigma_i (Definition 2).
+}
+
+// S(p) membership of every sigma_i (Definition 2), and the mu^max constraints.
+void check_saturations(const ChainProblem& pr, ChainCertificate& cert) {
+  ProofLog& log = cert.log;
+  const int n = pr.n, p = pr.p;
   ChainConstants& K = cert.constants;
   for (int i = 0; i < n; ++i) {
     std::string field = "saturation[" + std::to_string(i) + "]";
@@ -174,6 +180,14 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
   }
   check_mu_constraints(pr.mu_max, K.sigma);
 
+}
+
+// The constants of Section 3.1, each a certified rational with its fact.
+void section31_constants(const ChainProblem& pr, ChainCertificate& cert) {
+  ProofLog& log = cert.log;
+  const int n = pr.n, p = pr.p;
+  const Rational& R0 = pr.R[0];
+  ChainConstants& K = cert.constants;
   // sigma-bar_{i,a} = max |sigma_i^(a)| (Lemma 2). Levels often share one saturation: its
   // extrema are computed once.
   std::vector<std::vector<CertifiedExtremum>> derivative_extrema;
@@ -264,6 +278,16 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
              {"b_under", "b_over", "spec"});
   }
 
+}
+
+// Assertion 2 expanded exactly: Y, Z, G and the bound polynomials P_j in s = 1/lambda.
+void expand_assertion2(const ChainProblem& pr, ChainCertificate& cert) {
+  ProofLog& log = cert.log;
+  const int n = pr.n, p = pr.p;
+  const Rational& R0 = pr.R[0];
+  const ChainConstants& K = cert.constants;
+  const auto& spn = K.sigma[n - 1];
+  const std::string sn = "sigma" + std::to_string(n);
   // Assertion 2 as polynomials in s = 1/lambda.
   const QPoly s = QPoly::monomial(Rational(1), 1);
   auto& Y = cert.Y;
@@ -273,7 +297,6 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
   cert.P.assign(p, QPoly());
   std::vector<BellRows<QPoly>> bell(n);
   std::size_t expansion_bits = 0;
-  auto pj_id = [](int j) { return "P[" + std::to_string(j) + "]"; };
   for (int j = 1; j <= p; ++j) {
     for (int i = 1; i <= n; ++i) {
       QPoly y;
@@ -351,7 +374,13 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
            {"spec", sn + ".check" + std::to_string(cert.membership[n - 1].checks.size())},
            {{"R0", exact_string(R0)}}});
 
-  // Smallest lambda >= 1: each P_j has nonnegative coefficients and P_j(0) = 0, so P_j(s) <= R_j
+}
+
+// The smallest lambda >= 1 with P_j(1/lambda) <= R_j for every j.
+void smallest_lambda(const ChainProblem& pr, ChainCertificate& cert) {
+  ProofLog& log = cert.log;
+  const int p = pr.p;
+  // Each P_j has nonnegative coefficients and P_j(0) = 0, so P_j(s) <= R_j
   // exactly on [0, s_j] with s_j the unique positive root of P_j - R_j.
   LambdaMin& lm = cert.lambda_min;
   lm.is_one = true;
@@ -394,6 +423,15 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
              st, lc, data});
   }
 
+}
+
+// Verdicts at the lambda used, and the feedback in original coordinates.
+void verdicts_and_feedback(const ChainProblem& pr, ChainCertificate& cert) {
+  ProofLog& log = cert.log;
+  const int p = pr.p;
+  const LambdaMin& lm = cert.lambda_min;
+  const ChainConstants& K = cert.constants;
+  const Rational& R0 = pr.R[0];
   cert.lambda_used = pr.lambda ? *pr.lambda : lm.upper;
   std::vector<std::string> vc;
   for (int j = 1; j <= p; ++j) {
@@ -409,6 +447,19 @@ ChainCertificate chain_certificate(const ChainProblem& pr) {
                            {"R", exact_string(v.R)}, {"holds", v.holds}}}));
   }
   cert.feedback = chain_feedback(pr.sigma, K.sigma, pr.mu_max, R0, cert.lambda_used);
+}
+
+}  // namespace
+
+ChainCertificate chain_certificate(const ChainProblem& pr) {
+  ChainCertificate cert;
+  cert.problem = pr;
+  log_spec(pr, cert);
+  check_saturations(pr, cert);
+  section31_constants(pr, cert);
+  expand_assertion2(pr, cert);
+  smallest_lambda(pr, cert);
+  verdicts_and_feedback(pr, cert);
   return cert;
 }
 
