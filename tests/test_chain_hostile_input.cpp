@@ -14,35 +14,14 @@
 using namespace pbound;
 using pbound::testing::q;
 using pbound::testing::RunResult;
+using pbound::testing::line_count;
+using pbound::testing::run_pbound;
+using pbound::testing::write_spec_file;
 
 namespace {
 
-// Runs the binary under `timeout` (exit code 124 = still running at the limit).
-RunResult run_pbound_within(const std::string& args, int seconds) {
-  std::string cmd = "timeout " + std::to_string(seconds) + " " + std::string(PBOUND_BINARY) + " " + args + " 2>&1";
-  RunResult r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0)
-    if (r.out.size() < 8192) r.out.append(buf, n);
-  int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
-std::string write_spec(const std::string& name, const std::string& text) {
-  std::string path = ::testing::TempDir() + "review_chain_" + name + ".json";
-  std::ofstream(path) << text;
-  return path;
-}
 
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 }  // namespace
 
@@ -53,10 +32,10 @@ TEST(ChainEdgeCases, JsonNumberLiteralOverflowIsBadInputWithExitCodeTwo) {
   const std::string head = R"({"system": {"type": "integrator_chain", "n": 3}, "p": 2, "R": [)";
   const std::string tail = R"(, "20", "18"], "saturation": {"type": "paper_quartic"}})";
   for (const std::string lit : {std::string("1e400"), std::string(400, '9')}) {
-    std::string spec = write_spec("overflow", head + lit + tail);
-    RunResult r = run_pbound_within("certify " + spec, 30);
+    std::string spec = write_spec_file("overflow", head + lit + tail);
+    RunResult r = run_pbound("certify " + spec, 30);
     EXPECT_EQ(r.exit_code, 2) << "literal " << lit.substr(0, 12) << "...: " << r.out.substr(0, 300);
-    EXPECT_EQ(count_lines(r.out), 1) << r.out.substr(0, 300);
+    EXPECT_EQ(line_count(r.out), 1) << r.out.substr(0, 300);
   }
 }
 
@@ -95,10 +74,10 @@ TEST(ChainEdgeCases, AcceptedChainSpecFinishesOrIsRefusedInReasonableTime) {
   std::string R = "[";
   for (int j = 0; j <= 16; ++j) R += std::string(j ? ", " : "") + "\"1\"";
   R += "]";
-  std::string spec = write_spec("h30n11", R"({"system": {"type": "integrator_chain", "n": 11}, "p": 16, "R": )" + R +
+  std::string spec = write_spec_file("h30n11", R"({"system": {"type": "integrator_chain", "n": 11}, "p": 16, "R": )" + R +
                                               R"(, "saturation": {"type": "hermite", "p": 30, "sigma_max": "2",)"
                                               R"( "L": "1", "S": "2", "alpha": "1"}})");
-  RunResult r = run_pbound_within("certify " + spec, 120);
+  RunResult r = run_pbound("certify " + spec, 120);
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2)
       << "exit code " << r.exit_code << " (124 = still running after 120 s)\n" << r.out.substr(0, 300);
 }

@@ -6,25 +6,18 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "certify/proof_log.h"
 #include "certify/rational.h"
 #include "test_support.h"
 
 using pbound::testing::run_pbound;
+using pbound::testing::write_spec_file;
+using pbound::testing::line_count;
 using pbound::testing::source_path;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path temp_dir() {
-  fs::path d = fs::temp_directory_path() / ("pbound_cli_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
 
-std::string write_spec(const std::string& name, const std::string& text) {
-  fs::path p = temp_dir() / (name + ".json");
-  std::ofstream(p) << text;
-  return p.string();
-}
 
 const std::string kGood =
     R"({"system": {"type": "integrator_chain", "n": 3}, "p": 2, "R": ["2", "20", "18"],
@@ -39,9 +32,9 @@ std::string with(const std::string& from, const std::string& to) {
 
 void expect_bad_input(const std::string& name, const std::string& spec_text, const std::string& must_mention,
                       const std::string& extra_args = "") {
-  auto r = run_pbound("certify " + write_spec(name, spec_text) + " " + extra_args);
+  auto r = run_pbound("certify " + write_spec_file(name, spec_text) + " " + extra_args);
   EXPECT_EQ(r.exit_code, 2) << name << ": " << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << name << ": expected one line, got\n" << r.out;
+  EXPECT_EQ(line_count(r.out), 1) << name << ": expected one line, got\n" << r.out;
   EXPECT_NE(r.out.find(must_mention), std::string::npos) << name << ": '" << must_mention << "' not in: " << r.out;
 }
 }  // namespace
@@ -78,7 +71,7 @@ TEST(CertifyCli, LambdaOptionOverridesTheSpecAndCertifiesWhenLargeEnough) {
 }
 
 TEST(CertifyCli, ProofLogIsJsonLinesWithEarlierCitationsAndAMarkdownTwin) {
-  fs::path log = temp_dir() / "proof.jsonl";
+  fs::path log = fs::path(::testing::TempDir()) / ("pbound_" + std::to_string(::getpid()) + "_proof.jsonl");
   auto r = run_pbound("certify " + source_path("examples/triple_integrator.json") + " --proof-log " + log.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::ifstream in(log);
@@ -94,13 +87,13 @@ TEST(CertifyCli, ProofLogIsJsonLinesWithEarlierCitationsAndAMarkdownTwin) {
   }
   EXPECT_GT(n, 40);
   EXPECT_TRUE(ids.count("lambda_min"));
-  std::ifstream md((temp_dir() / "proof.md").string());
+  std::ifstream md(pbound::markdown_path_for(log.string()));
   std::string all((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(all.find("Assertion 2"), std::string::npos);
 }
 
 TEST(CertifyCli, WithoutLambdaItReportsTheSmallestLambda) {
-  auto r = run_pbound("certify " + write_spec("nolambda", kGood) + " --json");
+  auto r = run_pbound("certify " + write_spec_file("nolambda", kGood) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "CERTIFIED");
@@ -111,14 +104,14 @@ TEST(CertifyCli, WithoutLambdaItReportsTheSmallestLambda) {
 TEST(CertifyCli, HermiteAndPiecewiseSaturationsAreAccepted) {
   std::string hermite = with(R"({"type": "paper_quartic"})",
                              R"({"type":"hermite","p":3,"sigma_max":"3/2","L":"1","S":"2","alpha":"1"})");
-  EXPECT_EQ(run_pbound("certify " + write_spec("hermite", hermite)).exit_code, 0);
+  EXPECT_EQ(run_pbound("certify " + write_spec_file("hermite", hermite)).exit_code, 0);
   std::string pw = with(R"({"type": "paper_quartic"})",
                         R"({"type":"piecewise","pieces":[{"from":"0","to":"1","coefficients":["0","1"]},
                             {"from":"1","to":"3/2","coefficients":["-4","15","-18","10","-2"]},
                             {"from":"3/2","to":"2","coefficients":["50","-120","108","-42","6"]},
                             {"from":"2","to":"inf","coefficients":["2"]}]})");
-  auto a = run_pbound("certify " + write_spec("pw", pw) + " --json");
-  auto b = run_pbound("certify " + write_spec("quartic", kGood) + " --json");
+  auto a = run_pbound("certify " + write_spec_file("pw", pw) + " --json");
+  auto b = run_pbound("certify " + write_spec_file("quartic", kGood) + " --json");
   ASSERT_EQ(a.exit_code, 0) << a.out;
   EXPECT_EQ(nlohmann::json::parse(a.out)["bounds"], nlohmann::json::parse(b.out)["bounds"]);
 }

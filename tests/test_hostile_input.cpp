@@ -21,33 +21,13 @@
 using namespace pbound;
 using pbound::testing::q;
 using pbound::testing::RunResult;
+using pbound::testing::run_pbound;
+using pbound::testing::write_spec_file;
 using pbound::testing::source_path;
 
 namespace {
 
-// Runs the binary under `timeout` (and a memory cap), so that a hang fails the test instead of
-// blocking the suite. Exit code 124 means the time limit was hit.
-RunResult run_pbound_limited(const std::string& args, int seconds, long memory_kb = 2000000) {
-  std::string cmd = "ulimit -v " + std::to_string(memory_kb) + "; timeout " + std::to_string(seconds) + " " +
-                    std::string(PBOUND_BINARY) + " " + args + " 2>&1";
-  RunResult r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) {
-    if (r.out.size() < 4096) r.out.append(buf, std::min<std::size_t>(n, 4096));
-  }
-  int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
-std::string write_spec(const std::string& name, const std::string& text) {
-  std::string path = ::testing::TempDir() + "review_" + name + ".json";
-  std::ofstream(path) << text;
-  return path;
-}
 
 std::string oscillator_spec(const std::string& A01, const std::string& R0, const std::string& R1,
                             const std::string& alpha) {
@@ -118,9 +98,8 @@ TEST(HostileInput, SearchWitnessIsAlwaysAFiniteState) {
 // The same through the CLI: measure_run.cpp verified_lower builds Interval(NaN) and the run ends
 // with "internal error: Interval: lower end above upper end (or NaN)", exit code 1.
 TEST(HostileInput, MeasureHugeLambdaIsAnAnswerOrBadInputNotAnInternalError) {
-  RunResult r = run_pbound_limited("measure " + source_path("examples/triple_integrator.json") +
-                                       " --lambda 1e400 --max-evals 300",
-                                   60);
+  RunResult r = run_pbound("measure " + source_path("examples/triple_integrator.json") + " --lambda 1e400 --max-evals 300",
+                           60, 2000000);
   expect_clean_exit(r, "measure --lambda 1e400");
 }
 
@@ -149,28 +128,28 @@ TEST(HostileInput, SearchALargeTimeLimitDoesNotCutTheSearch) {
 // R_1 = 1e100000 (parse_rational accepts exponents up to 999999), each time evaluating Q on
 // huge rationals.
 TEST(HostileInput, SkewHugeDerivativeBoundFinishesOrIsRejectedQuickly) {
-  std::string spec = write_spec("huge_R1", oscillator_spec("5", "2", "1e100000", "1/2"));
-  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "R_1 = 1e100000");
+  std::string spec = write_spec_file("huge_R1", oscillator_spec("5", "2", "1e100000", "1/2"));
+  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "R_1 = 1e100000");
 }
 
 // A tiny R_1 (or huge A entries) makes beta_max ~ 1e-100000: isolate_roots is asked for 2^-64
 // relative precision, i.e. ~330 000 bits of absolute precision (real_roots.cpp make_root).
 TEST(HostileInput, SkewTinyDerivativeBoundFinishesOrIsRejectedQuickly) {
-  std::string spec = write_spec("tiny_R1", oscillator_spec("5", "2", "1e-100000", "1/2"));
-  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "R_1 = 1e-100000");
+  std::string spec = write_spec_file("tiny_R1", oscillator_spec("5", "2", "1e-100000", "1/2"));
+  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "R_1 = 1e-100000");
 }
 
 TEST(HostileInput, SkewHugeMatrixEntriesFinishOrAreRejectedQuickly) {
-  std::string spec = write_spec("huge_A", oscillator_spec("1e100000", "2", "2", "1/2"));
-  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "A entries 1e100000");
+  std::string spec = write_spec_file("huge_A", oscillator_spec("1e100000", "2", "2", "1/2"));
+  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "A entries 1e100000");
 }
 
 // skew_problem.cpp accepts any alpha >= 1/2; hemisphere_field.cpp then throws std::logic_error
 // for 2 alpha - 1 > 64, which main reports as an internal error (exit code 1), not bad input.
 TEST(HostileInput, SkewAlphaAboveTheSupportedRangeIsBadInput) {
   for (const std::string alpha : {"33", "1e6"}) {
-    std::string spec = write_spec("alpha_big", oscillator_spec("5", "2", "2", alpha));
-    RunResult r = run_pbound_limited("certify " + spec, 20);
+    std::string spec = write_spec_file("alpha_big", oscillator_spec("5", "2", "2", alpha));
+    RunResult r = run_pbound("certify " + spec, 20, 2000000);
     EXPECT_EQ(r.exit_code, 2) << "alpha = " << alpha << ": " << r.out;
     EXPECT_NE(r.out.find("alpha"), std::string::npos) << r.out;
   }
@@ -181,8 +160,8 @@ TEST(HostileInput, SkewAlphaAboveTheSupportedRangeIsBadInput) {
 // without bound (alpha = 501/1000 takes 2 s, 5001/10000 does not finish in 30 s). For q near
 // 2^31, q + 1 + m and 2 q overflow int in hemisphere_field.cpp / skew_certificate.cpp.
 TEST(HostileInput, SkewAlphaWithALargeDenominatorFinishesOrIsRejectedQuickly) {
-  std::string spec = write_spec("alpha_q", oscillator_spec("5", "2", "2", "5001/10000"));
-  expect_clean_exit(run_pbound_limited("certify " + spec, 20), "alpha = 5001/10000");
+  std::string spec = write_spec_file("alpha_q", oscillator_spec("5", "2", "2", "5001/10000"));
+  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "alpha = 5001/10000");
 }
 
 // The parser accepts n <= 32 and p <= 12, but the Lie derivatives have combinatorially many
@@ -201,8 +180,8 @@ TEST(HostileInput, SkewAcceptedDimensionAndOrderFinishOrAreRejectedQuickly) {
     A += "]";
   }
   A += "]";
-  std::string spec = write_spec("n8p6", R"({"system": {"type": "skew_symmetric", "A": )" + A +
+  std::string spec = write_spec_file("n8p6", R"({"system": {"type": "skew_symmetric", "A": )" + A +
                                             R"(, "b": ["1","1","1","1","1","1","1","1"]}, "p": 6,)"
                                             R"( "R": ["1","1","1","1","1","1","1"], "alpha": "1/2"})");
-  expect_clean_exit(run_pbound_limited("certify " + spec, 20, 1500000), "n = 8, p = 6");
+  expect_clean_exit(run_pbound("certify " + spec, 20, 1500000), "n = 8, p = 6");
 }

@@ -14,6 +14,7 @@
 using namespace pbound;
 using pbound::testing::q;
 using pbound::testing::run_pbound;
+using pbound::testing::write_spec_file;
 using pbound::testing::source_path;
 
 namespace {
@@ -93,16 +94,11 @@ TEST(MeasureCli, JsonHasDerivativesWithCertifiedAndRatio) {
 }
 
 namespace {
-std::string write_spec(const std::string& name, const std::string& text) {
-  std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 void expect_one_line_exit_2(const std::string& args, const std::string& needle) {
   auto r = run_pbound(args);
   EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_EQ(pbound::testing::line_count(r.out), 1) << r.out;
   EXPECT_NE(r.out.find(needle), std::string::npos) << r.out;
 }
 }  // namespace
@@ -120,12 +116,12 @@ TEST(MeasureCli, BadInputsExitWithCode2AndOneLine) {
   expect_one_line_exit_2("measure " + tri + " --time-limit -1", "--time-limit");
   expect_one_line_exit_2("measure /nonexistent.json", "spec");
   std::string ssy = R"({"system":{"type":"ssy_double_integrator"},"p":1,"a":"1","b":"0","c":"1","d":"1","saturation":{"type":"paper_quartic"}})";
-  expect_one_line_exit_2("measure " + write_spec("ssy_b0.json", ssy), "b: must be > 0");
+  expect_one_line_exit_2("measure " + write_spec_file("ssy_b0", ssy), "b: must be > 0");
   std::string ssy_extra = R"({"system":{"type":"ssy_double_integrator"},"p":1,"a":"1","b":"1","c":"1","d":"1","e":"1","saturation":{"type":"paper_quartic"}})";
-  expect_one_line_exit_2("measure " + write_spec("ssy_extra.json", ssy_extra), "e");
+  expect_one_line_exit_2("measure " + write_spec_file("ssy_extra", ssy_extra), "e");
   std::string osc_p3 = R"({"system":{"type":"oscillator_saturated"},"p":3,"saturation":{"type":"paper_quartic"}})";
-  expect_one_line_exit_2("measure " + write_spec("osc_p3.json", osc_p3), "saturation");  // quartic is not C^3
+  expect_one_line_exit_2("measure " + write_spec_file("osc_p3", osc_p3), "saturation");  // quartic is not C^3
   std::string osc_nosat = R"({"system":{"type":"oscillator_saturated"},"p":1})";
-  expect_one_line_exit_2("measure " + write_spec("osc_nosat.json", osc_nosat), "saturation");
-  expect_one_line_exit_2("measure " + write_spec("unknown.json", R"({"system":{"type":"pendulum"}})"), "system.type");
+  expect_one_line_exit_2("measure " + write_spec_file("osc_nosat", osc_nosat), "saturation");
+  expect_one_line_exit_2("measure " + write_spec_file("unknown", R"({"system":{"type":"pendulum"}})"), "system.type");
 }

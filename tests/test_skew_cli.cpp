@@ -7,24 +7,16 @@
 
 #include "test_support.h"
 
+using pbound::testing::line_count;
 using pbound::testing::run_pbound;
+using pbound::testing::write_spec_file;
 using pbound::testing::source_path;
 
 namespace {
-std::string write_spec(const std::string& name, const std::string& text) {
-  std::string path = ::testing::TempDir() + "/pbound_skew_" + name + ".json";
-  std::ofstream(path) << text;
-  return path;
-}
-int line_count(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 const char* kTwoFreqA = R"([["0","1","0","0"],["-1","0","0","0"],["0","0","0","2"],["0","0","-2","0"]])";
 
 void expect_rejected(const std::string& name, const std::string& spec, const std::string& field, const std::string& extra = "") {
-  auto r = run_pbound("certify " + write_spec(name, spec) + " " + extra);
+  auto r = run_pbound("certify " + write_spec_file(name, spec) + " " + extra);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_EQ(line_count(r.out), 1) << r.out;
   EXPECT_NE(r.out.find(field), std::string::npos) << r.out;

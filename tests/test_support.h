@@ -1,7 +1,12 @@
 #pragma once
 // Shared helpers for the tests: canonical rationals, random exact numbers, running the binary.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <random>
 #include <string>
 #include <sys/wait.h>
@@ -27,19 +32,34 @@ struct RunResult {
   std::string out;  // stdout and stderr, merged
 };
 
-// Runs the pbound binary with the given arguments (a shell-quoted string).
-inline RunResult run_pbound(const std::string& args) {
-  std::string cmd = std::string(PBOUND_BINARY) + " " + args + " 2>&1";
+// Runs the pbound binary with the given arguments (a shell-quoted string). With a timeout, the
+// run is stopped after that many seconds (exit code 124: a hang fails the test instead of
+// blocking the suite); with a memory cap (KiB), allocation beyond it fails.
+inline RunResult run_pbound(const std::string& args, int timeout_seconds = 0, long memory_kb = 0) {
+  std::string cmd;
+  if (memory_kb > 0) cmd += "ulimit -v " + std::to_string(memory_kb) + "; ";
+  if (timeout_seconds > 0) cmd += "timeout " + std::to_string(timeout_seconds) + " ";
+  cmd += std::string(PBOUND_BINARY) + " " + args + " 2>&1";
   RunResult r{-1, ""};
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buf{};
   std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    if (r.out.size() < 65536) r.out.append(buf.data(), n);
   int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+// Writes a spec file into the test temporary directory and returns its path.
+inline std::string write_spec_file(const std::string& name, const std::string& text) {
+  std::string path = ::testing::TempDir() + "/pbound_" + std::to_string(::getpid()) + "_" + name + ".json";
+  std::ofstream(path) << text;
+  return path;
+}
+
+inline int line_count(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 inline std::string source_path(const std::string& rel) { return std::string(PBOUND_SOURCE_DIR) + "/" + rel; }
 

@@ -63,11 +63,7 @@ SkewProblem parse_skew_problem(const json& spec) {
     throw InputError("system", "(A, b) is not controllable: the Kalman matrix has rank " + std::to_string(rk) + " < n = " +
                                    std::to_string(pr.n));
   pr.p = parse_int(require(spec, "p", ""), "p", 0, 12);
-  pr.R = parse_exact_list(require(spec, "R", ""), "R");
-  if (static_cast<int>(pr.R.size()) != pr.p + 1)
-    throw InputError("R", "needs p + 1 = " + std::to_string(pr.p + 1) + " entries (R_0..R_p), got " + std::to_string(pr.R.size()));
-  for (std::size_t j = 0; j < pr.R.size(); ++j)
-    if (pr.R[j] <= 0) throw InputError("R[" + std::to_string(j) + "]", "must be positive");
+  pr.R = parse_bounds(spec, pr.p);
   pr.alpha = parse_exact(require(spec, "alpha", ""), "alpha");
   if (pr.alpha < Rational(1, 2)) throw InputError("alpha", "must be >= 1/2 (Theorem 2), got " + exact_string(pr.alpha));
   // The hemisphere form uses tau = s^(1/q) with 2 alpha - 1 = m/q: its size grows with m and q.

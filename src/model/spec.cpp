@@ -124,6 +124,15 @@ Saturation parse_saturation(const json& v, const std::string& field) {
   throw InputError(field + ".type", "unknown saturation type '" + type + "' (paper_quartic, piecewise, hermite)");
 }
 
+std::vector<Rational> parse_bounds(const json& spec, int p) {
+  std::vector<Rational> R = parse_exact_list(require(spec, "R", ""), "R");
+  if (static_cast<int>(R.size()) != p + 1)
+    throw InputError("R", "needs p + 1 = " + std::to_string(p + 1) + " entries (R_0..R_p), got " + std::to_string(R.size()));
+  for (std::size_t j = 0; j < R.size(); ++j)
+    if (R[j] <= 0) throw InputError("R[" + std::to_string(j) + "]", "must be positive");
+  return R;
+}
+
 ChainProblem parse_chain_problem(const json& spec) {
   reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "name", "comment"}, "");
   const json& sys = require(spec, "system", "");
@@ -131,11 +140,7 @@ ChainProblem parse_chain_problem(const json& spec) {
   ChainProblem pr;
   pr.n = parse_int(require(sys, "n", "system"), "system.n", 1, 64);
   pr.p = parse_int(require(spec, "p", ""), "p", 0, 16);
-  pr.R = parse_exact_list(require(spec, "R", ""), "R");
-  if (static_cast<int>(pr.R.size()) != pr.p + 1)
-    throw InputError("R", "needs p + 1 = " + std::to_string(pr.p + 1) + " entries (R_0..R_p), got " + std::to_string(pr.R.size()));
-  for (std::size_t j = 0; j < pr.R.size(); ++j)
-    if (pr.R[j] <= 0) throw InputError("R[" + std::to_string(j) + "]", "must be positive");
+  pr.R = parse_bounds(spec, pr.p);
   const json& sat = require(spec, "saturation", "");
   if (sat.is_array()) {
     if (static_cast<int>(sat.size()) != pr.n)

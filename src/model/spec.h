@@ -30,6 +30,8 @@ constexpr std::size_t kMaxInputBits = 1000;
 Rational parse_exact(const json& v, const std::string& field);
 std::vector<Rational> parse_exact_list(const json& v, const std::string& field);
 int parse_int(const json& v, const std::string& field, int lo, int hi);
+// The bounds R_0..R_p of spec["R"]: p + 1 positive exact numbers.
+std::vector<Rational> parse_bounds(const json& spec, int p);
 void reject_unknown_keys(const json& obj, const std::set<std::string>& allowed, const std::string& field);
 // One saturation object (paper_quartic, piecewise, hermite); membership is checked later.
 Saturation parse_saturation(const json& v, const std::string& field);
