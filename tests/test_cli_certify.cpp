@@ -157,6 +157,10 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   EXPECT_NE(missing.out.find("cannot read"), std::string::npos);
   auto no_args = run_pbound("certify");
   EXPECT_EQ(no_args.exit_code, 2);
+  auto unknown = run_pbound("certfy examples/triple_integrator.json");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(line_count(unknown.out), 1) << unknown.out;
+  EXPECT_NE(unknown.out.find("unknown command 'certfy'"), std::string::npos) << unknown.out;
 }
 
 // A problem whose exact expansion would run for minutes is refused (exit 2), not left to hang.
