@@ -173,3 +173,25 @@ TEST(CertifyCli, ExpansionBeyondItsBudgetIsRefusedWithExitCodeTwo) {
                        R"(, "saturation": {"type": "hermite", "p": 16, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})",
                    "outgrew its budget");
 }
+
+// Every spec shipped in examples/ is accepted: certified (chains, skew systems), or measured
+// (the failing feedbacks, which have no certificate).
+TEST(Examples, EveryShippedSpecIsAccepted) {
+  int seen = 0;
+  for (const auto& entry : fs::directory_iterator(source_path("examples"))) {
+    if (entry.path().extension() != ".json") continue;
+    ++seen;
+    std::string text;
+    {
+      std::ifstream in(entry.path());
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    bool failing = text.find("ssy_double_integrator") != std::string::npos ||
+                   text.find("oscillator_saturated") != std::string::npos;
+    auto r = run_pbound((failing ? "measure --max-evals 2000 --radius 10 " : "certify ") + entry.path().string() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << entry.path() << ": " << r.out.substr(0, 400);
+    auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(failing ? j.contains("derivatives") : j.contains("bounds")) << entry.path();
+  }
+  EXPECT_GE(seen, 7);
+}
