@@ -86,6 +86,13 @@ bool same_pieces(const Saturation& a, const Saturation& b) {
   return true;
 }
 
+// The first level k < i whose saturation has the same pieces as sigma_i, or -1.
+int earlier_level_with_same_saturation(const ChainProblem& pr, int i) {
+  for (int k = 0; k < i; ++k)
+    if (same_pieces(pr.sigma[k], pr.sigma[i])) return k;
+  return -1;
+}
+
 std::string rat_fact(ProofLog& log, const std::string& id, const std::string& rule, const std::string& what,
                      const Rational& v, std::vector<std::string> cites) {
   return log.add({id, rule, what + " = " + exact_string(v), std::move(cites), json{{"value", exact_string(v)}}});
@@ -163,7 +170,8 @@ void check_saturations(const ChainProblem& pr, ChainCertificate& cert) {
   ChainConstants& K = cert.constants;
   for (int i = 0; i < n; ++i) {
     std::string field = "saturation[" + std::to_string(i) + "]";
-    Membership m = check_membership(pr.sigma[i], p, field);
+    int same = earlier_level_with_same_saturation(pr, i);  // decide a shared saturation once
+    Membership m = same >= 0 ? cert.membership[same] : check_membership(pr.sigma[i], p, field);
     std::vector<std::string> ids;
     for (std::size_t c = 0; c < m.checks.size(); ++c)
       ids.push_back(log.add({"sigma" + std::to_string(i + 1) + ".check" + std::to_string(c + 1),
@@ -194,9 +202,7 @@ void section31_constants(const ChainProblem& pr, ChainCertificate& cert) {
   for (int i = 0; i < n; ++i) {
     std::vector<Constant> row;
     std::string si = "sigma" + std::to_string(i + 1);
-    int same = -1;
-    for (int k = 0; k < i && same < 0; ++k)
-      if (same_pieces(pr.sigma[k], pr.sigma[i])) same = k;
+    int same = earlier_level_with_same_saturation(pr, i);
     std::vector<CertifiedExtremum> ext;
     for (int a = 1; a <= p; ++a) ext.push_back(same >= 0 ? derivative_extrema[same][a - 1] : max_abs_derivative(pr.sigma[i], a));
     derivative_extrema.push_back(ext);

@@ -150,11 +150,15 @@ ChainProblem parse_chain_problem(const json& spec) {
     Saturation s = parse_saturation(sat, "saturation");
     pr.sigma.assign(static_cast<std::size_t>(pr.n), s);
   }
-  // Membership decides the saturation parameters that mu_max is checked against.
+  // Membership decides the saturation parameters that mu_max is checked against (here, to name
+  // the spec's field in errors; chain_certificate checks again and logs every check). One
+  // saturation object shared by all levels is checked once.
   std::vector<SaturationParams> params;
-  for (int i = 0; i < pr.n; ++i) {
-    std::string f = sat.is_array() ? "saturation[" + std::to_string(i) + "]" : "saturation";
-    params.push_back(check_membership(pr.sigma[i], pr.p, f).params);
+  if (sat.is_array()) {
+    for (int i = 0; i < pr.n; ++i)
+      params.push_back(check_membership(pr.sigma[i], pr.p, "saturation[" + std::to_string(i) + "]").params);
+  } else {
+    params.assign(static_cast<std::size_t>(pr.n), check_membership(pr.sigma[0], pr.p, "saturation").params);
   }
   if (spec.contains("mu_max")) {
     pr.mu_max = parse_exact_list(spec["mu_max"], "mu_max");
