@@ -11,11 +11,7 @@
 using namespace pbound;
 
 namespace {
-ChainCertificate paper_certificate() {
-  json spec = json::parse(R"({"system": {"type": "integrator_chain", "n": 3}, "p": 2, "R": ["2", "20", "18"],
-    "saturation": {"type": "paper_quartic"}, "mu_max": ["1/12", "2/5"], "lambda": "13/2"})");
-  return chain_certificate(parse_chain_problem(spec));
-}
+ChainCertificate paper_certificate() { return chain_certificate(paper_triple_integrator()); }
 
 void BM_ChainJetDouble_n3_p2(benchmark::State& st) {
   ChainCertificate cert = paper_certificate();

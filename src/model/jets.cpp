@@ -40,7 +40,7 @@ struct LinearJet {
 template <class T>
 struct JetEvaluator<T>::Impl {
   int n, order;
-  std::vector<std::vector<T>> A;  // dense, zero entries skipped in the loop below
+  std::vector<std::vector<std::pair<int, T>>> A;  // row i: the nonzero entries (column, value)
   std::vector<T> b;
   int kind;  // index into FeedbackLaw
   // Saturation laws (nested: level i; sum: term i).
@@ -55,7 +55,12 @@ struct JetEvaluator<T>::Impl {
 
   Impl(const ClosedLoop& loop, int ord) : n(loop.n), order(ord), kind(static_cast<int>(loop.law.index())) {
     if (ord < 0) throw std::invalid_argument("jet order must be >= 0");
-    for (const auto& row : loop.A) A.push_back(convert<T>(row));
+    for (const auto& row : loop.A) {  // sparse rows: a chain's A has n - 1 nonzero entries
+      std::vector<std::pair<int, T>> nz;
+      for (int c = 0; c < static_cast<int>(row.size()); ++c)
+        if (row[c] != 0) nz.emplace_back(c, ScalarTraits<T>::from(row[c]));
+      A.push_back(std::move(nz));
+    }
     b = convert<T>(loop.b);
     if (const auto* L = std::get_if<NestedSaturationLaw>(&loop.law)) {
       for (std::size_t i = 0; i < L->k.size(); ++i) {
@@ -130,7 +135,7 @@ struct JetEvaluator<T>::Impl {
       T inv = T(1) / T(k + 1);
       for (int i = 0; i < n; ++i) {
         T acc = b[i] * U[k];
-        for (int c = 0; c < n; ++c) acc += A[i][c] * X[k * n + c];
+        for (const auto& [c, a] : A[i]) acc += a * X[k * n + c];
         X[(k + 1) * n + i] = acc * inv;
       }
     }
