@@ -24,6 +24,7 @@ find_package(benchmark REQUIRED)
 find_package(Boost REQUIRED)
 find_library(GMPXX_LIB gmpxx REQUIRED)
 find_library(GMP_LIB gmp REQUIRED)
+find_library(MPFR_LIB mpfr REQUIRED)  # directed-rounding rational powers (model/interval.cpp)
 
 # Every source under src/ (except the CLI entry point) goes into one library, so that
 # adding a file needs no edit here. CGAL is confined to the files that include it.
@@ -36,16 +37,18 @@ target_include_directories(pbound_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(pbound_core PRIVATE -Wall -Wextra -frounding-math)
 target_link_libraries(pbound_core PUBLIC
   CGAL::CGAL Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT
-  nlohmann_json::nlohmann_json fmt::fmt Boost::boost ${GMPXX_LIB} ${GMP_LIB})
+  nlohmann_json::nlohmann_json fmt::fmt Boost::boost ${GMPXX_LIB} ${MPFR_LIB} ${GMP_LIB})
 
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(pbound ${PBOUND_CLI_SOURCES})
 target_link_libraries(pbound PRIVATE pbound_core CLI11::CLI11)
+target_compile_options(pbound PRIVATE -Wall -Wextra)
 
 enable_testing()
 file(GLOB PBOUND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
 target_link_libraries(pbound_tests PRIVATE pbound_core GTest::gtest GTest::gtest_main)
+target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"
   PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

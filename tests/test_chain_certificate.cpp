@@ -249,8 +249,11 @@ TEST(ChainCertificate, ProofLogCitesOnlyEarlierFactsAndCoversEveryPolynomial) {
                          "verdict[2]", "sigma1.bar2"})
     EXPECT_TRUE(seen.count(id)) << id;
   // The logged P_2 coefficients are the certificate's.
-  for (const auto& f : c.log.facts())
-    if (f.id == "P[2]") EXPECT_EQ(f.data["s_coefficients"].get<std::vector<std::string>>(), c.P[1].exact_coefficients());
+  for (const auto& f : c.log.facts()) {
+    if (f.id == "P[2]") {
+      EXPECT_EQ(f.data["s_coefficients"].get<std::vector<std::string>>(), c.P[1].exact_coefficients());
+    }
+  }
 }
 
 TEST(ChainCertificate, DefaultMuMaxMeetsThePaperConstraintsAndMatchesItsChoice) {

@@ -18,20 +18,13 @@ using pbound::testing::line_count;
 using pbound::testing::run_pbound;
 using pbound::testing::write_spec_file;
 
-namespace {
-
-
-
-
-}  // namespace
-
 // spec.cpp load_spec_file catches json::parse_error only; nlohmann reports a numeric literal
 // that overflows (1e400, or an integer literal with hundreds of digits) as
 // json::out_of_range (406), which main turns into "internal error" with exit code 1.
 TEST(ChainEdgeCases, JsonNumberLiteralOverflowIsBadInputWithExitCodeTwo) {
   const std::string head = R"({"system": {"type": "integrator_chain", "n": 3}, "p": 2, "R": [)";
   const std::string tail = R"(, "20", "18"], "saturation": {"type": "paper_quartic"}})";
-  for (const std::string lit : {std::string("1e400"), std::string(400, '9')}) {
+  for (const std::string& lit : {std::string("1e400"), std::string(400, '9')}) {
     std::string spec = write_spec_file("overflow", head + lit + tail);
     RunResult r = run_pbound("certify " + spec, 30);
     EXPECT_EQ(r.exit_code, 2) << "literal " << lit.substr(0, 12) << "...: " << r.out.substr(0, 300);

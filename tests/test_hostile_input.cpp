@@ -27,8 +27,6 @@ using pbound::testing::source_path;
 
 namespace {
 
-
-
 std::string oscillator_spec(const std::string& A01, const std::string& R0, const std::string& R1,
                             const std::string& alpha) {
   return R"({"system": {"type": "skew_symmetric", "A": [["0", ")" + A01 + R"("], ["-)" + A01 +

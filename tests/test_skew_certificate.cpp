@@ -266,7 +266,10 @@ TEST(HemisphereBound, NoSampledPointExceedsTheBound) {
       for (int t = 0; t < 3000; ++t) {
         std::vector<double> v(5);
         double nr = 0;
-        for (auto& z : v) nr += (z = g(rng)) * z;
+        for (auto& z : v) {
+          z = g(rng);
+          nr += z * z;
+        }
         for (auto& z : v) z /= std::sqrt(nr);
         v[4] = std::fabs(v[4]);
         ASSERT_LE(std::fabs(mp.evaluate(v, 0)), up * (1 + 1e-12));

@@ -60,13 +60,13 @@ std::size_t coefficient_bits(const QPoly& p) {
   return b;
 }
 
-// -1, 0, 1 as the root a of Qa is below, equal to, or above the root b of Qb, decided exactly:
-// equal when gcd(Qa, Qb) vanishes where their isolating intervals overlap, otherwise the
-// intervals are narrowed until they separate (distinct algebraic numbers always do).
-int compare_roots(RealRoot a, const QPoly& Qa, RealRoot b, const QPoly& Qb) {
+// -1, 0, 1 as the real algebraic number a is below, equal to, or above b, decided exactly:
+// equal when gcd(a.poly, b.poly) vanishes where their isolating intervals overlap, otherwise
+// the intervals are narrowed until they separate (distinct algebraic numbers always do).
+int compare_roots(RealRoot a, RealRoot b) {
   Rational lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
   if (lo <= hi) {
-    QPoly g = gcd(Qa, Qb);
+    QPoly g = gcd(a.poly, b.poly);
     if (g.degree() >= 1 && count_roots(g, lo, hi) > 0) return 0;
   }
   for (int bits = 64;; bits *= 2) {
@@ -393,24 +393,22 @@ void smallest_lambda(const ChainProblem& pr, ChainCertificate& cert) {
   lm.upper = 1;
   std::vector<std::string> lc;
   RealRoot s_min;  // the smallest s_j found so far (its order binds)
-  QPoly Q_min;
   for (int j = 1; j <= p; ++j) {
     lc.push_back(pj_id(j));
     QPoly Q = cert.P[j - 1] - QPoly::constant(bound_for_order(pr, j));
     auto roots = isolate_roots(Q, Rational(0), Rational(1), 60);
     if (roots.empty()) continue;  // P_j(1) < R_j: lambda = 1 suffices for this order
-    if (lm.is_one || compare_roots(roots.front(), Q, s_min, Q_min) < 0) {
+    if (lm.is_one || compare_roots(roots.front(), s_min) < 0) {
       lm.is_one = false;
       lm.binding_order = j;
       s_min = roots.front();
-      Q_min = Q;
     }
   }
   if (!lm.is_one) {
     const RealRoot& r = s_min;
     lm.upper = r.lo == r.hi ? Rational(1 / r.lo) : parse_rational(decimal_string(1 / r.lo, 15, Rounding::Up));
     lm.upper = std::max(lm.upper, Rational(1));
-    lm.exact = RealRoot{Q_min.reversed(Q_min.degree()), 1 / r.hi, 1 / r.lo, r.multiplicity};
+    lm.exact = RealRoot{r.poly.reversed(r.poly.degree()), 1 / r.hi, 1 / r.lo, r.multiplicity};
   }
   for (int j = 1; j <= p; ++j)
     if (cert.P[j - 1](1 / lm.upper) > bound_for_order(pr, j))
@@ -439,18 +437,16 @@ void verdicts_and_feedback(const ChainProblem& pr, ChainCertificate& cert) {
   const ChainConstants& K = cert.constants;
   const Rational& R0 = pr.R[0];
   cert.lambda_used = pr.lambda ? *pr.lambda : lm.upper;
-  std::vector<std::string> vc;
   for (int j = 1; j <= p; ++j) {
     OrderVerdict v{j, bound_for_order(pr, j), cert.P[j - 1](1 / cert.lambda_used), false};
     v.holds = v.value <= v.R;
     cert.verdicts.push_back(v);
-    vc.push_back(log.add({"verdict[" + std::to_string(j) + "]", "exact evaluation of P_j at s = 1/lambda",
-                          "at lambda = " + exact_string(cert.lambda_used) + ": P_" + std::to_string(j) + " = " +
-                              exact_string(v.value) + (v.holds ? " <= " : " > ") + exact_string(v.R) +
-                              (v.holds ? " (holds)" : " (FAILS)"),
-                          {pj_id(j)},
-                          {{"lambda", exact_string(cert.lambda_used)}, {"value", exact_string(v.value)},
-                           {"R", exact_string(v.R)}, {"holds", v.holds}}}));
+    log.add({"verdict[" + std::to_string(j) + "]", "exact evaluation of P_j at s = 1/lambda",
+             "at lambda = " + exact_string(cert.lambda_used) + ": P_" + std::to_string(j) + " = " + exact_string(v.value) +
+                 (v.holds ? " <= " : " > ") + exact_string(v.R) + (v.holds ? " (holds)" : " (FAILS)"),
+             {pj_id(j)},
+             {{"lambda", exact_string(cert.lambda_used)}, {"value", exact_string(v.value)}, {"R", exact_string(v.R)},
+              {"holds", v.holds}}});
   }
   cert.feedback = chain_feedback(pr.sigma, K.sigma, pr.mu_max, R0, cert.lambda_used);
 }

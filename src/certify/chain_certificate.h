@@ -71,7 +71,6 @@ struct OrderVerdict {
 
 struct ChainCertificate {
   ChainProblem problem;
-  std::vector<MembershipCheck> sigma_checks_summary;  // flattened, for display
   std::vector<Membership> membership;                 // [i-1]
   ChainConstants constants;
   // Assertion 2, as polynomials in s = 1/lambda: Y[i-1][j-1], Z[i-1][j-1], and the bounds

@@ -158,15 +158,10 @@ QPoly gcd(const QPoly& a0, const QPoly& b0) {
 }
 
 std::vector<Integer> integer_multiple(const QPoly& p) {
-  Integer l(1);
-  for (const auto& c : p.coefficients()) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
   std::vector<Integer> v;
+  common_denominator(p.coefficients(), v);
   Integer g(0);
-  for (const auto& c : p.coefficients()) {
-    Rational s = c * l;
-    v.push_back(s.get_num());
-    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), s.get_num_mpz_t());
-  }
+  for (const auto& x : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.get_mpz_t());
   if (g > 1)
     for (auto& x : v) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
   return v;

@@ -2,7 +2,6 @@
 
 #include <fstream>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "model/input_error.h"
 
@@ -12,15 +11,12 @@ const std::string& ProofLog::add(Fact fact) {
   if (has(fact.id)) throw std::logic_error("proof log: duplicate fact id " + fact.id);
   for (const auto& c : fact.cites)
     if (!has(c)) throw std::logic_error("proof log: fact " + fact.id + " cites unknown " + c);
+  ids_.insert(fact.id);
   facts_.push_back(std::move(fact));
   return facts_.back().id;
 }
 
-bool ProofLog::has(const std::string& id) const {
-  for (const auto& f : facts_)
-    if (f.id == id) return true;
-  return false;
-}
+bool ProofLog::has(const std::string& id) const { return ids_.count(id) > 0; }
 
 void ProofLog::write_jsonl(const std::string& path) const {
   std::ofstream out(path);

@@ -5,6 +5,7 @@
 // derive it again, so that an independent checker can replay the log entry by entry.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace pbound {
@@ -29,6 +30,7 @@ class ProofLog {
 
  private:
   std::vector<Fact> facts_;
+  std::unordered_set<std::string> ids_;
 };
 
 // "out.jsonl" -> "out.md"; any other name gets ".md" appended.

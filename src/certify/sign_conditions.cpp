@@ -26,14 +26,6 @@ int deflate(QPoly& Q, const Rational& a) {
 }
 }  // namespace
 
-int sign_right_of(const QPoly& Q, const Rational& a) {
-  for (int k = 0; k <= Q.degree(); ++k) {
-    int s = sgn(Q.derivative(k)(a));
-    if (s != 0) return s;
-  }
-  return 0;
-}
-
 bool nonnegative_on(const QPoly& Q0, const Rational& a, const Rational& b) {
   if (Q0.is_zero()) return true;
   if (a == b) return Q0(a) >= 0;

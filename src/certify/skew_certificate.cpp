@@ -13,9 +13,7 @@ namespace pbound {
 
 namespace {
 constexpr std::size_t kLieProductBudget = 5000000;
-}  // namespace
 
-namespace {
 using nlohmann::json;
 
 json mpoly_json(const MPoly& P) {

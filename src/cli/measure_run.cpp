@@ -70,7 +70,7 @@ void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
     if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + req.beta);
   }
   SkewCertificate cert = skew_certificate(pr);
-  Rational beta = pr.beta ? *pr.beta : cert.beta_used;
+  const Rational& beta = cert.beta_used;  // the given beta, or the largest certified one
   ClosedLoop loop = skew_closed_loop(pr, beta);
   m.feedback = loop.description;
   m.gain_name = "beta";

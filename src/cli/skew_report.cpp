@@ -141,9 +141,8 @@ void print_skew_report(std::ostream& out, const SkewCertificate& c) {
                          c.amplitude.root, v.holds ? "<=" : ">", c.amplitude.root);
       continue;
     }
-    std::string what = v.order == 0 ? "c0 beta      " : fmt::format("M_{}(beta)    ", v.order);
-    out << fmt::format("  {}: {} = {} {} R_{} = {}   {}\n", v.order == 0 ? std::string("amplitude") : fmt::format("order {}  ", v.order),
-                       what, decimal_string(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", v.order, exact_string(v.R),
+    out << fmt::format("  {}: {} = {} {} R_{} = {}   {}\n", fmt::format("order {}  ", v.order),
+                       fmt::format("M_{}(beta)    ", v.order), decimal_string(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", v.order, exact_string(v.R),
                        v.holds ? "holds" : "FAILS");
   }
   out << "\nFeedback (Theorem 2):\n  " << feedback_formula(pr, c.beta_used) << "\n";

@@ -6,7 +6,9 @@
 // Scalar types: double (search), Rational (exact tests), Interval (rigorous), Tangent (gradients).
 #include <cmath>
 #include <stdexcept>
+#include <optional>
 
+#include "certify/nth_root.h"
 #include "certify/rational.h"
 #include "model/interval.h"
 #include "model/tangent.h"
@@ -41,16 +43,6 @@ struct ScalarTraits<Tangent> {
   static double to_double(const Tangent& t) { return t.v; }
 };
 
-// Exact q-th root of a nonnegative rational when it is rational (numerator and denominator
-// perfect q-th powers); throws std::domain_error otherwise.
-inline Rational exact_root(const Rational& x, unsigned long q) {
-  Integer num, den;
-  bool ok = mpz_root(num.get_mpz_t(), x.get_num().get_mpz_t(), q) != 0;
-  ok = (mpz_root(den.get_mpz_t(), x.get_den().get_mpz_t(), q) != 0) && ok;
-  if (!ok) throw std::domain_error("exact jet: " + exact_string(x) + " has no rational root of order " + std::to_string(q));
-  return Rational(num, den);
-}
-
 template <>
 struct ScalarTraits<Rational> {
   using Key = Rational;
@@ -60,9 +52,12 @@ struct ScalarTraits<Rational> {
   static const Rational& key_of(const Rational& q) { return q; }
   // Exact only when g^(1/den(a)) is rational (e.g. 1 + |x|^2 a perfect square for a = 1/2).
   static Rational pow_neg(const Rational& g, const Rational& a) {
-    Rational r = exact_root(g, a.get_den().get_ui());
-    Rational p(1);
-    for (unsigned long i = 0; i < a.get_num().get_ui(); ++i) p *= r;
+    const unsigned long q = a.get_den().get_ui();
+    std::optional<Rational> r = exact_root(g, static_cast<int>(q));
+    if (!r) throw std::domain_error("exact jet: " + exact_string(g) + " has no rational root of order " + std::to_string(q));
+    Rational p;
+    mpz_pow_ui(p.get_num_mpz_t(), r->get_num_mpz_t(), a.get_num().get_ui());
+    mpz_pow_ui(p.get_den_mpz_t(), r->get_den_mpz_t(), a.get_num().get_ui());
     return Rational(1) / p;
   }
   static double to_double(const Rational& t) { return t.get_d(); }
