@@ -26,28 +26,46 @@ find_library(GMPXX_LIB gmpxx REQUIRED)
 find_library(GMP_LIB gmp REQUIRED)
 find_library(MPFR_LIB mpfr REQUIRED)  # directed-rounding rational powers (model/interval.cpp)
 
-# Every source under src/ (except the CLI entry point) goes into one library, so that
-# adding a file needs no edit here. CGAL is confined to the files that include it.
-file(GLOB_RECURSE PBOUND_SOURCES CONFIGURE_DEPENDS
+# One library per layer (README, Layout). Each layer links only the layers below it, so a
+# forbidden dependency fails at link time; tests/test_layers.cpp also checks the includes.
+# Adding a file needs no edit here. CGAL is confined to exact/real_roots.cpp.
+function(pbound_layer name)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${ARGN})
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -frounding-math)
+endfunction()
+
+pbound_layer(pbound_exact ${CMAKE_SOURCE_DIR}/src/exact/*.cpp)
+target_link_libraries(pbound_exact PUBLIC CGAL::CGAL ${GMPXX_LIB} ${MPFR_LIB} ${GMP_LIB})
+
+# The proof format (facts, rule table, reading and writing logs): no certificate code.
+pbound_layer(pbound_proof ${CMAKE_SOURCE_DIR}/src/proof/format/*.cpp)
+target_link_libraries(pbound_proof PUBLIC pbound_exact nlohmann_json::nlohmann_json)
+
+# The independent checker: exact/ and the proof format only, never certify/.
+pbound_layer(pbound_check ${CMAKE_SOURCE_DIR}/src/check/*.cpp)
+target_link_libraries(pbound_check PUBLIC pbound_proof pbound_exact)
+
+pbound_layer(pbound_core
   ${CMAKE_SOURCE_DIR}/src/certify/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/model/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/numeric/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/spec/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/proof/build/*.cpp
   ${CMAKE_SOURCE_DIR}/src/optimize/*.cpp)
-add_library(pbound_core STATIC ${PBOUND_SOURCES})
-target_include_directories(pbound_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_compile_options(pbound_core PRIVATE -Wall -Wextra -frounding-math)
-target_link_libraries(pbound_core PUBLIC
-  CGAL::CGAL Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT
-  nlohmann_json::nlohmann_json fmt::fmt Boost::boost ${GMPXX_LIB} ${MPFR_LIB} ${GMP_LIB})
+target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
+  Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT nlohmann_json::nlohmann_json fmt::fmt Boost::boost)
+target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(pbound ${PBOUND_CLI_SOURCES})
-target_link_libraries(pbound PRIVATE pbound_core CLI11::CLI11)
+target_link_libraries(pbound PRIVATE pbound_core pbound_check CLI11::CLI11)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
 
 enable_testing()
 file(GLOB PBOUND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
-target_link_libraries(pbound_tests PRIVATE pbound_core GTest::gtest GTest::gtest_main)
+target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest GTest::gtest_main)
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"

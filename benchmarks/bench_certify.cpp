@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "certify/chain_certificate.h"
-#include "model/paper_examples.h"
+#include "spec/examples.h"
 
 using namespace pbound;
 

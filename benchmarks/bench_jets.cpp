@@ -2,10 +2,10 @@
 // the paper triple integrator's sups of |U'| and |U''| with `pbound measure`'s default budget.
 #include <benchmark/benchmark.h>
 
-#include "model/paper_examples.h"
+#include "spec/examples.h"
 #include "certify/chain_certificate.h"
-#include "model/jets.h"
-#include "model/spec.h"
+#include "numeric/jets.h"
+#include "spec/spec.h"
 #include "optimize/sup_search.h"
 
 using namespace pbound;

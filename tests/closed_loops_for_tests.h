@@ -2,8 +2,8 @@
 // The paper's closed loops (Section 4), built from the files in examples/, for the jet and
 // measure tests.
 #include "certify/chain_feedback.h"
-#include "model/closed_loop.h"
-#include "model/spec.h"
+#include "numeric/closed_loop.h"
+#include "spec/spec.h"
 #include "test_support.h"
 
 namespace pbound::testing {

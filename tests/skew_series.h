@@ -8,7 +8,7 @@
 // Scalar is Rational (exact, needs h_0 = G_0^(-alpha) supplied exactly) or long double.
 #include <vector>
 
-#include "certify/rational.h"
+#include "exact/rational.h"
 
 namespace pbound::testing {
 

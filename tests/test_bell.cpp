@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "certify/bell.h"
-#include "certify/poly.h"
+#include "exact/bell.h"
+#include "exact/poly.h"
 
 using namespace pbound;
 

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "certify/chain_certificate.h"
-#include "model/paper_examples.h"
-#include "model/spec.h"
+#include "spec/examples.h"
+#include "spec/spec.h"
 #include "test_support.h"
 
 using namespace pbound;

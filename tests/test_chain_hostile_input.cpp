@@ -8,7 +8,7 @@
 #include <string>
 
 #include "certify/chain_certificate.h"
-#include "model/paper_examples.h"
+#include "spec/examples.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "certify/proof_log.h"
-#include "certify/rational.h"
+#include "proof/format/proof_log.h"
+#include "exact/rational.h"
 #include "test_support.h"
 
 using pbound::testing::run_pbound;

@@ -12,9 +12,9 @@
 
 #include "certify/chain_certificate.h"
 #include "closed_loops_for_tests.h"
-#include "model/interval.h"
-#include "model/jets.h"
-#include "model/search_domain.h"
+#include "numeric/interval.h"
+#include "numeric/jets.h"
+#include "optimize/search_domain.h"
 #include "optimize/sup_search.h"
 #include "test_support.h"
 

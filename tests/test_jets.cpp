@@ -9,8 +9,8 @@
 #include <random>
 
 #include "closed_loops_for_tests.h"
-#include "model/jets.h"
-#include "model/scalar_traits.h"
+#include "numeric/jets.h"
+#include "numeric/scalar_traits.h"
 
 using namespace pbound;
 using pbound::testing::q;

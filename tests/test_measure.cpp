@@ -7,8 +7,8 @@
 
 #include "certify/chain_certificate.h"
 #include "closed_loops_for_tests.h"
-#include "model/failing_feedbacks.h"
-#include "model/jets.h"
+#include "spec/failing_feedbacks.h"
+#include "numeric/jets.h"
 #include "optimize/sup_search.h"
 
 using namespace pbound;

@@ -1,9 +1,9 @@
 // Exact root isolation and sign conditions against polynomials with known roots.
 #include <gtest/gtest.h>
 
-#include "certify/enclosure.h"
-#include "certify/real_roots.h"
-#include "certify/sign_conditions.h"
+#include "exact/enclosure.h"
+#include "exact/real_roots.h"
+#include "exact/sign_conditions.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "certify/saturation.h"
-#include "certify/sign_conditions.h"
-#include "model/input_error.h"
+#include "exact/sign_conditions.h"
+#include "exact/input_error.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -8,11 +8,11 @@
 
 #include "certify/hemisphere_bound.h"
 #include "certify/hemisphere_field.h"
-#include "certify/nth_root.h"
+#include "exact/nth_root.h"
 #include "certify/skew_certificate.h"
 #include "certify/sphere_sup.h"
 #include "skew_series.h"
-#include "model/paper_examples.h"
+#include "spec/examples.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "certify/hemisphere_field.h"
-#include "certify/nth_root.h"
+#include "exact/nth_root.h"
 #include "skew_series.h"
 #include "test_support.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <sys/wait.h>
 
-#include "certify/rational.h"
+#include "exact/rational.h"
 
 namespace pbound::testing {
 

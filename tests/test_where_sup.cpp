@@ -6,8 +6,8 @@
 #include <random>
 
 #include "closed_loops_for_tests.h"
-#include "model/jets.h"
-#include "model/search_domain.h"
+#include "numeric/jets.h"
+#include "optimize/search_domain.h"
 
 using namespace pbound;
 using pbound::testing::q;

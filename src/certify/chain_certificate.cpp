@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "certify/bell.h"
-#include "model/input_error.h"
+#include "exact/bell.h"
+#include "exact/input_error.h"
 
 namespace pbound {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "certify/chain_feedback.h"
-#include "certify/proof_log.h"
-#include "certify/real_roots.h"
+#include "proof/format/proof_log.h"
+#include "exact/real_roots.h"
 #include "certify/saturation.h"
 
 namespace pbound {

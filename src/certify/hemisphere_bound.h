@@ -13,7 +13,7 @@
 #include <map>
 #include <string>
 
-#include "certify/mpoly.h"
+#include "exact/mpoly.h"
 
 namespace pbound {
 

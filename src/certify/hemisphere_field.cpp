@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "certify/nth_root.h"
+#include "exact/nth_root.h"
 
 namespace pbound {
 

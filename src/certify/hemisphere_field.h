@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "certify/mpoly.h"
-#include "model/skew_problem.h"
+#include "exact/mpoly.h"
+#include "certify/skew_problem.h"
 
 namespace pbound {
 

@@ -1,9 +1,11 @@
 #include "certify/saturation.h"
 
+#include "exact/linear_algebra.h"
+
 #include <cmath>
 
-#include "certify/sign_conditions.h"
-#include "model/input_error.h"
+#include "exact/sign_conditions.h"
+#include "exact/input_error.h"
 
 namespace pbound {
 
@@ -153,25 +155,15 @@ Saturation hermite_saturation(int p, const Rational& sigma_max, const Rational& 
     return Rational(f * hp);
   };
   const int U = p + 1;
-  std::vector<std::vector<Rational>> M(static_cast<std::size_t>(U), std::vector<Rational>(static_cast<std::size_t>(U + 1)));
+  RationalMatrix M(static_cast<std::size_t>(U), std::vector<Rational>(static_cast<std::size_t>(U)));
+  std::vector<Rational> rhs(static_cast<std::size_t>(U));
   for (int k = 0; k <= p; ++k) {
-    Rational rhs = k == 0 ? sigma_max : Rational(0);
-    for (int m = 0; m <= p; ++m) rhs -= c[static_cast<std::size_t>(m)] * dcoef(m, k);
+    rhs[k] = k == 0 ? sigma_max : Rational(0);
+    for (int m = 0; m <= p; ++m) rhs[k] -= c[static_cast<std::size_t>(m)] * dcoef(m, k);
     for (int u = 0; u < U; ++u) M[k][u] = dcoef(p + 1 + u, k);
-    M[k][U] = rhs;
   }
-  for (int col = 0; col < U; ++col) {  // Gauss-Jordan over the rationals (M is invertible)
-    int piv = col;
-    while (piv < U && M[piv][col] == 0) ++piv;
-    if (piv == U) throw std::logic_error("hermite_saturation: singular system");
-    std::swap(M[piv], M[col]);
-    for (int r = 0; r < U; ++r) {
-      if (r == col || M[r][col] == 0) continue;
-      Rational f = M[r][col] / M[col][col];
-      for (int cc = col; cc <= U; ++cc) M[r][cc] -= f * M[col][cc];
-    }
-  }
-  for (int u = 0; u < U; ++u) c[static_cast<std::size_t>(p + 1 + u)] = M[u][U] / M[u][u];
+  std::vector<Rational> tail = solve(M, rhs);  // invertible: a confluent Vandermonde system
+  for (int u = 0; u < U; ++u) c[static_cast<std::size_t>(p + 1 + u)] = tail[u];
   QPoly transition = QPoly(c).compose_affine(Rational(1), -L);
   std::vector<SaturationPiece> pieces = {
       {Rational(0), L, QPoly({Rational(0), alpha})},

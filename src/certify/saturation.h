@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "certify/extremum.h"
-#include "certify/poly.h"
+#include "exact/extremum.h"
+#include "exact/poly.h"
 
 namespace pbound {
 

@@ -1,11 +1,11 @@
 #include "certify/skew_certificate.h"
 
-#include "model/input_error.h"
+#include "exact/input_error.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "certify/nth_root.h"
+#include "exact/nth_root.h"
 #include "certify/hemisphere_bound.h"
 #include "certify/sphere_sup.h"
 

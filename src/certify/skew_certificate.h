@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "certify/hemisphere_field.h"
-#include "certify/mpoly.h"
-#include "certify/proof_log.h"
-#include "certify/real_roots.h"
-#include "model/skew_problem.h"
+#include "exact/mpoly.h"
+#include "proof/format/proof_log.h"
+#include "exact/real_roots.h"
+#include "certify/skew_problem.h"
 
 namespace pbound {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "certify/nth_root.h"
+#include "exact/nth_root.h"
 
 namespace pbound {
 

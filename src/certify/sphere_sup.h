@@ -4,7 +4,7 @@
 // prod y_i^(e_i) with e_i = a_i/2 and e_t = c/(2q); by the weighted AM-GM inequality its
 // maximum is prod (e_i/E)^(e_i), E = sum e_i, attained at y_i = e_i/E. Hence
 // sup^(2q) = prod_i (q a_i / N)^(q a_i) (c / N)^c with N = q|a| + c, a rational.
-#include "certify/mpoly.h"
+#include "exact/mpoly.h"
 
 namespace pbound {
 

@@ -7,7 +7,7 @@
 #include "cli/commands.h"
 #include "cli/emit_certificate.h"
 #include "cli/skew_report.h"
-#include "model/spec.h"
+#include "spec/spec.h"
 
 namespace pbound {
 

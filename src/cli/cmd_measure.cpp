@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/measure_run.h"
-#include "model/spec.h"
+#include "optimize/measure_run.h"
+#include "spec/spec.h"
 
 namespace pbound {
 

@@ -4,7 +4,8 @@
 #include <iostream>
 #include <string>
 
-#include "certify/proof_log.h"
+#include "cli/output_files.h"
+#include "proof/format/proof_log.h"
 
 namespace pbound {
 
@@ -12,8 +13,8 @@ template <class Certificate, class ToJson, class PrintText>
 int emit_certificate(const Certificate& cert, const std::string& proof_log, bool as_json, ToJson to_json,
                      PrintText print_text) {
   if (!proof_log.empty()) {
-    cert.log.write_jsonl(proof_log);
-    cert.log.write_markdown(markdown_path_for(proof_log));
+    write_text_file(proof_log, cert.log.jsonl());
+    write_text_file(markdown_path_for(proof_log), cert.log.markdown());
   }
   if (as_json)
     std::cout << to_json(cert).dump(2) << "\n";

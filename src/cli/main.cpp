@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "model/input_error.h"
+#include "exact/input_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"pbound: global stabilization with certified bounds on the feedback and its derivatives"};

@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "certify/chain_certificate.h"
-#include "model/paper_examples.h"
+#include "spec/examples.h"
 #include "cli/reproduce.h"
 
 namespace pbound {

@@ -2,7 +2,7 @@
 // sups measured by `pbound measure`, and the growth with R of the two failing feedbacks.
 #include <fmt/format.h>
 
-#include "cli/measure_run.h"
+#include "optimize/measure_run.h"
 #include "cli/reproduce.h"
 
 namespace pbound {

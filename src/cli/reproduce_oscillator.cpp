@@ -1,10 +1,10 @@
 // pbound reproduce, Section 4.2: the paper's harmonic oscillator beside the engine's certificate.
 #include <fmt/format.h>
 
-#include "certify/nth_root.h"
+#include "exact/nth_root.h"
 #include "certify/skew_certificate.h"
 #include "cli/reproduce.h"
-#include "model/paper_examples.h"
+#include "spec/examples.h"
 
 namespace pbound {
 

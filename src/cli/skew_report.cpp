@@ -5,7 +5,7 @@
 
 #include <iostream>
 
-#include "model/spec.h"
+#include "spec/spec.h"
 
 namespace pbound {
 

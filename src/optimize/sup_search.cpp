@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "model/jets.h"
+#include "numeric/jets.h"
 
 namespace pbound {
 

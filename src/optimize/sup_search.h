@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "model/closed_loop.h"
-#include "model/search_domain.h"
+#include "numeric/closed_loop.h"
+#include "optimize/search_domain.h"
 
 namespace pbound {
 

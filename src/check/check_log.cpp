@@ -1,0 +1,2 @@
+// (being written: the independent checker)
+namespace pbound { namespace check {} }

@@ -1,0 +1,170 @@
+#include "exact/poly.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pbound {
+
+QPoly::QPoly(std::vector<Rational> coefficients) : c_(std::move(coefficients)) {
+  for (auto& c : c_) c.canonicalize();
+  trim();
+}
+
+QPoly QPoly::constant(const Rational& c) { return QPoly({c}); }
+
+QPoly QPoly::monomial(const Rational& c, int k) {
+  if (k < 0) throw std::invalid_argument("QPoly::monomial: negative exponent");
+  std::vector<Rational> v(static_cast<std::size_t>(k) + 1);
+  v.back() = c;
+  return QPoly(std::move(v));
+}
+
+void QPoly::trim() {
+  while (!c_.empty() && c_.back() == 0) c_.pop_back();
+}
+
+Rational QPoly::coefficient(int k) const {
+  if (k < 0 || k > degree()) return Rational(0);
+  return c_[static_cast<std::size_t>(k)];
+}
+
+Rational QPoly::operator()(const Rational& x) const {
+  Rational r(0);
+  for (auto it = c_.rbegin(); it != c_.rend(); ++it) r = r * x + *it;
+  return r;
+}
+
+QPoly QPoly::derivative(int order) const {
+  QPoly d = *this;
+  for (int o = 0; o < order && !d.c_.empty(); ++o) {
+    std::vector<Rational> v;
+    for (std::size_t k = 1; k < d.c_.size(); ++k) v.push_back(d.c_[k] * static_cast<long>(k));
+    d = QPoly(std::move(v));
+  }
+  return d;
+}
+
+QPoly QPoly::compose_affine(const Rational& a, const Rational& b) const {
+  // Horner in polynomials: r = r*(a x + b) + c_k.
+  QPoly lin({b, a});
+  QPoly r;
+  for (auto it = c_.rbegin(); it != c_.rend(); ++it) r = r * lin + QPoly::constant(*it);
+  return r;
+}
+
+QPoly QPoly::reversed(int d) const {
+  std::vector<Rational> v(static_cast<std::size_t>(d) + 1);
+  for (int k = 0; k <= degree(); ++k) v[static_cast<std::size_t>(d - k)] = c_[static_cast<std::size_t>(k)];
+  return QPoly(std::move(v));
+}
+
+QPoly& QPoly::operator+=(const QPoly& o) {
+  if (o.c_.size() > c_.size()) c_.resize(o.c_.size());
+  for (std::size_t k = 0; k < o.c_.size(); ++k) c_[k] += o.c_[k];
+  trim();
+  return *this;
+}
+
+QPoly& QPoly::operator-=(const QPoly& o) {
+  if (o.c_.size() > c_.size()) c_.resize(o.c_.size());
+  for (std::size_t k = 0; k < o.c_.size(); ++k) c_[k] -= o.c_[k];
+  trim();
+  return *this;
+}
+
+QPoly& QPoly::operator*=(const Rational& c) {
+  for (auto& x : c_) x *= c;
+  trim();
+  return *this;
+}
+
+namespace {
+// p = P / d with P integer: d the lcm of the denominators.
+Integer common_denominator(const std::vector<Rational>& c, std::vector<Integer>& numerators) {
+  Integer d(1);
+  for (const auto& x : c) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), x.get_den_mpz_t());
+  numerators.resize(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    mpz_divexact(numerators[i].get_mpz_t(), d.get_mpz_t(), c[i].get_den_mpz_t());
+    numerators[i] *= c[i].get_num();
+  }
+  return d;
+}
+}  // namespace
+
+QPoly operator*(const QPoly& a, const QPoly& b) {
+  if (a.is_zero() || b.is_zero()) return QPoly();
+  // Multiply the integer numerators and divide once: one gcd per coefficient instead of one
+  // per term (the recursion of Assertion 2 multiplies polynomials with huge denominators).
+  std::vector<Integer> A, B;
+  Integer da = common_denominator(a.c_, A), db = common_denominator(b.c_, B);
+  std::vector<Integer> C(A.size() + B.size() - 1);
+  for (std::size_t i = 0; i < A.size(); ++i) {
+    if (A[i] == 0) continue;
+    for (std::size_t j = 0; j < B.size(); ++j) mpz_addmul(C[i + j].get_mpz_t(), A[i].get_mpz_t(), B[j].get_mpz_t());
+  }
+  Integer d = da * db;
+  std::vector<Rational> v(C.size());
+  for (std::size_t k = 0; k < C.size(); ++k) {
+    mpq_set_num(v[k].get_mpq_t(), C[k].get_mpz_t());
+    mpq_set_den(v[k].get_mpq_t(), d.get_mpz_t());
+  }
+  return QPoly(std::move(v));  // canonicalizes each coefficient
+}
+
+bool QPoly::all_coefficients_nonnegative() const {
+  return std::all_of(c_.begin(), c_.end(), [](const Rational& c) { return c >= 0; });
+}
+
+std::string QPoly::to_string(const std::string& var) const {
+  if (c_.empty()) return "0";
+  std::string out;
+  for (std::size_t k = 0; k < c_.size(); ++k) {
+    if (c_[k] == 0) continue;
+    Rational c = c_[k];
+    bool neg = c < 0;
+    if (!out.empty()) out += neg ? " - " : " + ";
+    else if (neg) out += "-";
+    Rational a = abs_q(c);
+    std::string mono = k == 0 ? "" : (k == 1 ? var : var + "^" + std::to_string(k));
+    if (k == 0) out += exact_string(a);
+    else if (a == 1) out += mono;
+    else out += exact_string(a) + " " + mono;
+  }
+  return out;
+}
+
+std::vector<std::string> QPoly::exact_coefficients() const {
+  std::vector<std::string> v;
+  for (const auto& c : c_) v.push_back(exact_string(c));
+  return v;
+}
+
+QPoly gcd(const QPoly& a0, const QPoly& b0) {
+  QPoly a = a0, b = b0;
+  while (!b.is_zero()) {
+    // a <- a mod b (exact long division over the rationals)
+    QPoly r = a;
+    const Rational lead = b.coefficients().back();
+    while (!r.is_zero() && r.degree() >= b.degree()) {
+      Rational f = r.coefficients().back() / lead;
+      r -= QPoly::monomial(f, r.degree() - b.degree()) * b;
+    }
+    a = b;
+    b = r;
+  }
+  if (a.is_zero()) return a;
+  return a * Rational(1 / a.coefficients().back());
+}
+
+std::vector<Integer> integer_multiple(const QPoly& p) {
+  std::vector<Integer> v;
+  common_denominator(p.coefficients(), v);
+  Integer g(0);
+  for (const auto& x : v) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.get_mpz_t());
+  if (g > 1)
+    for (auto& x : v) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
+  return v;
+}
+
+}  // namespace pbound

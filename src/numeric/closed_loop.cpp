@@ -1,0 +1,29 @@
+#include "numeric/closed_loop.h"
+
+namespace pbound {
+
+ClosedLoop chain_closed_loop(const ChainFeedback& f, int p) {
+  ClosedLoop c;
+  c.n = f.n;
+  c.p = p;
+  c.A.assign(f.n, std::vector<Rational>(f.n));
+  for (int i = 0; i + 1 < f.n; ++i) c.A[i][i + 1] = 1;
+  c.b.assign(f.n, Rational(0));
+  c.b[f.n - 1] = 1;
+  c.law = NestedSaturationLaw{f.k, f.a, f.sigma};
+  c.description = f.formula();
+  return c;
+}
+
+ClosedLoop skew_closed_loop(const SkewProblem& pr, const Rational& beta) {
+  ClosedLoop c;
+  c.n = pr.n;
+  c.p = pr.p;
+  c.A = pr.A;
+  c.b = pr.b;
+  c.law = RationalDecayLaw{beta, pr.alpha, pr.b};
+  c.description = "nu(x) = -" + exact_string(beta) + " b'x / (1 + |x|^2)^(" + exact_string(pr.alpha) + ")";
+  return c;
+}
+
+}  // namespace pbound

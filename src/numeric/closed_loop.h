@@ -1,0 +1,52 @@
+#pragma once
+// A closed loop x' = A x + b nu(x) with exact data, and the feedback laws pbound measures.
+// The jets (model/jets.h) are computed from this description for any scalar type.
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "certify/chain_feedback.h"
+#include "certify/saturation.h"
+#include "certify/skew_problem.h"
+
+namespace pbound {
+
+// nu(x) = -a_n sigma_n(k_n'x + a_{n-1} sigma_{n-1}(... + a_1 sigma_1(k_1'x))), Theorem 1,
+// eq. (nested_com_th). Level i has gain row k[i-1], factor a[i-1], saturation sigma[i-1].
+struct NestedSaturationLaw {
+  std::vector<std::vector<Rational>> k;
+  std::vector<Rational> a;
+  std::vector<Saturation> sigma;
+};
+
+// nu(x) = sum_i c_i sigma_i(k_i'x): a linear combination of saturations, as in [SSY]
+// (paper, Remark 1) and -sigma(x_2) for the oscillator (Section 2.3).
+struct SaturationSumLaw {
+  std::vector<Rational> c;
+  std::vector<std::vector<Rational>> k;
+  std::vector<Saturation> sigma;
+};
+
+// nu(x) = -beta b'x / (1 + |x|^2)^alpha, Theorem 2, eq. (Yfeed), alpha >= 1/2 rational.
+struct RationalDecayLaw {
+  Rational beta, alpha;
+  std::vector<Rational> b;
+};
+
+using FeedbackLaw = std::variant<NestedSaturationLaw, SaturationSumLaw, RationalDecayLaw>;
+
+struct ClosedLoop {
+  int n = 0;
+  int p = 0;  // the orders of interest are 1..p; the feedback is C^p
+  RationalMatrix A;
+  std::vector<Rational> b;
+  FeedbackLaw law;
+  std::string description;  // the law as a formula, for reports
+};
+
+// The chain x_i' = x_{i+1}, x_n' = u with the feedback of Theorem 1.
+ClosedLoop chain_closed_loop(const ChainFeedback& f, int p);
+// x' = A x + b u with nu = -beta b'x/(1+|x|^2)^alpha.
+ClosedLoop skew_closed_loop(const SkewProblem& pr, const Rational& beta);
+
+}  // namespace pbound

@@ -1,0 +1,187 @@
+#include "numeric/jets.h"
+
+#include <stdexcept>
+
+#include "numeric/saturation_jet.h"
+#include "numeric/scalar_traits.h"
+#include "numeric/series.h"
+
+namespace pbound {
+
+namespace {
+template <class T>
+std::vector<T> convert(const std::vector<Rational>& v) {
+  std::vector<T> out;
+  for (const Rational& q : v) out.push_back(ScalarTraits<T>::from(q));
+  return out;
+}
+
+// A linear form w'x on the state series X (layout X[k*n + i]) at coefficient k; zero
+// weights are skipped (the chain gains are triangular).
+template <class T>
+struct LinearJet {
+  std::vector<int> idx;
+  std::vector<T> w;
+  explicit LinearJet(const std::vector<Rational>& row) {
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (row[i] != 0) {
+        idx.push_back(static_cast<int>(i));
+        w.push_back(ScalarTraits<T>::from(row[i]));
+      }
+  }
+  T at(const T* X, int n, int k) const {
+    T s(0);
+    for (std::size_t m = 0; m < idx.size(); ++m) s += w[m] * X[k * n + idx[m]];
+    return s;
+  }
+};
+}  // namespace
+
+template <class T>
+struct JetEvaluator<T>::Impl {
+  int n, order;
+  std::vector<std::vector<std::pair<int, T>>> A;  // row i: the nonzero entries (column, value)
+  std::vector<T> b;
+  int kind;  // index into FeedbackLaw
+  // Saturation laws (nested: level i; sum: term i).
+  std::vector<LinearJet<T>> forms;
+  std::vector<T> factors;  // a_i (nested) or c_i (sum)
+  std::vector<SaturationJet<T>> sats;
+  // Rational-decay law.
+  Rational alpha;
+  T beta, minus_alpha;
+  // Workspace, sized for order + 1 terms.
+  std::vector<T> X, arg, inner, s, t1, t2, G, h, bx, Ux;
+
+  Impl(const ClosedLoop& loop, int ord) : n(loop.n), order(ord), kind(static_cast<int>(loop.law.index())) {
+    if (ord < 0) throw std::invalid_argument("jet order must be >= 0");
+    for (const auto& row : loop.A) {  // sparse rows: a chain's A has n - 1 nonzero entries
+      std::vector<std::pair<int, T>> nz;
+      for (int c = 0; c < static_cast<int>(row.size()); ++c)
+        if (row[c] != 0) nz.emplace_back(c, ScalarTraits<T>::from(row[c]));
+      A.push_back(std::move(nz));
+    }
+    b = convert<T>(loop.b);
+    if (const auto* L = std::get_if<NestedSaturationLaw>(&loop.law)) {
+      for (std::size_t i = 0; i < L->k.size(); ++i) {
+        forms.emplace_back(L->k[i]);
+        factors.push_back(ScalarTraits<T>::from(L->a[i]));
+        sats.emplace_back(L->sigma[i]);
+      }
+    } else if (const auto* L = std::get_if<SaturationSumLaw>(&loop.law)) {
+      for (std::size_t i = 0; i < L->k.size(); ++i) {
+        forms.emplace_back(L->k[i]);
+        factors.push_back(ScalarTraits<T>::from(L->c[i]));
+        sats.emplace_back(L->sigma[i]);
+      }
+    } else {
+      const auto& D = std::get<RationalDecayLaw>(loop.law);
+      forms.emplace_back(D.b);
+      alpha = D.alpha;
+      beta = ScalarTraits<T>::from(D.beta);
+      minus_alpha = ScalarTraits<T>::from(Rational(-D.alpha));
+    }
+    if (kind != 2 && ord > loop.p)
+      throw std::invalid_argument("jet order " + std::to_string(ord) + " exceeds the smoothness p = " +
+                                  std::to_string(loop.p) + " of the saturations");
+    std::size_t len = static_cast<std::size_t>(ord) + 1;
+    X.assign(len * n, T(0));
+    for (auto* v : {&arg, &inner, &s, &t1, &t2, &G, &h, &bx, &Ux}) v->assign(len, T(0));
+  }
+
+  // Ux[0..len) = coefficients of nu(x(t)) from X's first len coefficients.
+  void law(int len) {
+    const T* Xp = X.data();
+    if (kind == 0) {  // nested saturations, innermost level first
+      for (int k = 0; k < len; ++k) inner[k] = T(0);
+      for (std::size_t i = 0; i < sats.size(); ++i) {
+        for (int k = 0; k < len; ++k) arg[k] = forms[i].at(Xp, n, k) + inner[k];
+        sats[i].compose(arg.data(), s.data(), t1.data(), t2.data(), len);
+        for (int k = 0; k < len; ++k) inner[k] = factors[i] * s[k];
+      }
+      for (int k = 0; k < len; ++k) Ux[k] = -inner[k];
+    } else if (kind == 1) {  // sum of saturations
+      for (int k = 0; k < len; ++k) Ux[k] = T(0);
+      for (std::size_t i = 0; i < sats.size(); ++i) {
+        for (int k = 0; k < len; ++k) arg[k] = forms[i].at(Xp, n, k);
+        sats[i].compose(arg.data(), s.data(), t1.data(), t2.data(), len);
+        for (int k = 0; k < len; ++k) Ux[k] += factors[i] * s[k];
+      }
+    } else {  // -beta b'x (1 + |x|^2)^(-alpha); Assertion 2 of Section 3.2 differentiates this
+      for (int k = 0; k < len; ++k) {
+        bx[k] = forms[0].at(Xp, n, k);
+        T g(k == 0 ? 1 : 0);
+        for (int i = 0; i < n; ++i)
+          for (int m = 0; m <= k; ++m) g += X[m * n + i] * X[(k - m) * n + i];
+        G[k] = g;
+      }
+      h[0] = ScalarTraits<T>::pow_neg(G[0], alpha);
+      for (int k = 1; k < len; ++k) {
+        T acc(0);
+        for (int j = 1; j <= k; ++j) acc += (minus_alpha * T(j) - T(k - j)) * G[j] * h[k - j];
+        h[k] = acc / (T(k) * G[0]);
+      }
+      series_mul(bx.data(), h.data(), s.data(), len);
+      for (int k = 0; k < len; ++k) Ux[k] = -(beta * s[k]);
+    }
+  }
+
+  void taylor(const T* x, T* U) {
+    for (int i = 0; i < n; ++i) X[i] = x[i];
+    for (int k = 0; k <= order; ++k) {
+      law(k + 1);
+      U[k] = Ux[k];
+      if (k == order) break;
+      T inv = T(1) / T(k + 1);
+      for (int i = 0; i < n; ++i) {
+        T acc = b[i] * U[k];
+        for (const auto& [c, a] : A[i]) acc += a * X[k * n + c];
+        X[(k + 1) * n + i] = acc * inv;
+      }
+    }
+  }
+};
+
+template <class T>
+JetEvaluator<T>::JetEvaluator(const ClosedLoop& loop, int order) : impl_(std::make_unique<Impl>(loop, order)) {}
+template <class T>
+JetEvaluator<T>::~JetEvaluator() = default;
+template <class T>
+JetEvaluator<T>::JetEvaluator(JetEvaluator&&) noexcept = default;
+template <class T>
+JetEvaluator<T>& JetEvaluator<T>::operator=(JetEvaluator&&) noexcept = default;
+template <class T>
+int JetEvaluator<T>::n() const { return impl_->n; }
+template <class T>
+int JetEvaluator<T>::order() const { return impl_->order; }
+template <class T>
+void JetEvaluator<T>::taylor(const T* x, T* U) { impl_->taylor(x, U); }
+template <class T>
+void JetEvaluator<T>::derivatives(const T* x, T* D) {
+  impl_->taylor(x, D);
+  T fact(1);
+  for (int j = 2; j <= impl_->order; ++j) {
+    fact = fact * T(j);
+    D[j] = D[j] * fact;
+  }
+}
+template <class T>
+std::vector<T> JetEvaluator<T>::derivatives(const std::vector<T>& x) {
+  if (static_cast<int>(x.size()) != impl_->n) throw std::invalid_argument("jet: state has the wrong dimension");
+  std::vector<T> D(impl_->order + 1);
+  derivatives(x.data(), D.data());
+  return D;
+}
+template <class T>
+T JetEvaluator<T>::feedback(const T* x) {
+  std::vector<T> U(impl_->order + 1);
+  impl_->taylor(x, U.data());
+  return U[0];
+}
+
+template class JetEvaluator<double>;
+template class JetEvaluator<Rational>;
+template class JetEvaluator<Interval>;
+template class JetEvaluator<Tangent>;
+
+}  // namespace pbound

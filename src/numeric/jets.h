@@ -1,0 +1,56 @@
+#pragma once
+// Taylor jets of the control signal along the closed loop (one implementation, any scalar).
+//
+// The closed loop x' = A x + b nu(x) is autonomous, so U^(j)(t) = (d/dt)^j nu(x(t)) is a
+// function of the state x(t) alone. From x we build the Taylor series of x(t) at t = 0 by
+//   x_0 = x,   x_{k+1} = (A x_k + b U_k) / (k + 1),
+// where U_k is the k-th Taylor coefficient of nu(x(t)): nu is composed on truncated Taylor
+// series (a polynomial piece of a saturation by Horner's rule on series; (1+|x|^2)^(-alpha)
+// by the power-series recurrence g_0 k h_k = sum_{j=1..k} (c j - (k - j)) g_j h_{k-j} for
+// h = g^c, c = -alpha, obtained from g h' = c g' h). Coefficient k of nu(x(t)) depends only on
+// x_0..x_k, so order k + 1 of the state is available when it is needed.
+// Then U^(j)(0) = j! U_j.
+//
+// Saturations are piecewise polynomial. A series is composed with the piece that holds its
+// constant term. At a breakpoint both adjacent pieces have the same derivatives of orders
+// 0..p (sigma is C^p, checked exactly by check_membership), so every Taylor coefficient up to
+// order p is the same on either side: we take the left piece. Above order p the choice would
+// matter, so the evaluator refuses orders above the loop's p for saturation laws.
+// With the Interval scalar, the constant term is an interval that may meet several pieces:
+// each of them is composed with the constant term restricted to its domain, and the results
+// are joined (hull), so the enclosure is rigorous.
+//
+// Scalars (model/scalar_traits.h): double, Rational, Interval, Tangent; instantiated in
+// jets.cpp only.
+#include <memory>
+#include <vector>
+
+#include "numeric/closed_loop.h"
+
+namespace pbound {
+
+template <class T>
+class JetEvaluator {
+ public:
+  // Throws std::invalid_argument when order > loop.p for a saturation law.
+  JetEvaluator(const ClosedLoop& loop, int order);
+  ~JetEvaluator();
+  JetEvaluator(JetEvaluator&&) noexcept;
+  JetEvaluator& operator=(JetEvaluator&&) noexcept;
+
+  int n() const;
+  int order() const;
+  // U[k], k = 0..order: Taylor coefficients of U(t) = nu(x(t)) for the solution with x(0) = x.
+  void taylor(const T* x, T* U);
+  // D[j] = U^(j)(0) = j! U_j, j = 0..order.
+  void derivatives(const T* x, T* D);
+  std::vector<T> derivatives(const std::vector<T>& x);
+  // nu(x) (the order-0 coefficient alone).
+  T feedback(const T* x);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pbound

@@ -1,0 +1,175 @@
+#include "optimize/measure_run.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "certify/chain_certificate.h"
+#include "certify/skew_certificate.h"
+#include "spec/failing_feedbacks.h"
+#include "numeric/jets.h"
+#include "spec/spec.h"
+
+namespace pbound {
+
+std::string decimal(double v, int digits) { return fmt::format("{:.{}g}", v, digits); }
+std::string decimal_down(double v, int digits) {
+  return std::isfinite(v) ? decimal_string(Rational(v), digits, Rounding::Down) : decimal(v, digits);
+}
+std::string decimal_up(const Rational& v, int digits) { return decimal_string(v, digits, Rounding::Up); }
+std::string ratio_text(const Rational& certified, double found, int digits) {
+  return found > 0 ? decimal(certified.get_d() / found, digits) : "-";
+}
+
+namespace {
+// |U^(j)| at the witness in rigorous interval arithmetic: its lower end is a proven lower
+// bound on the sup (the witness is a state, given exactly by its doubles).
+double verified_lower(const ClosedLoop& loop, const OrderResult& r) {
+  if (r.witness.empty()) return 0;
+  JetEvaluator<Interval> jet(loop, r.order);
+  std::vector<Interval> x(r.witness.begin(), r.witness.end());
+  Interval d = abs(jet.derivatives(x)[r.order]);
+  return d.lo();
+}
+
+void add_orders(Measurement& m, const ClosedLoop& loop, const SearchDomain& dom, const MeasureRequest& req,
+                std::optional<double> radius) {
+  SearchReport rep = search_sup(loop, dom, req.search);
+  m.domain = m.domain.empty() ? rep.domain : m.domain + "; " + rep.domain;
+  for (const auto& o : rep.orders) m.orders.push_back({o, radius, verified_lower(loop, o), std::nullopt});
+}
+
+SearchDomain domain_or_ball(SearchDomain compact, int n, const MeasureRequest& req) {
+  if (req.radius) return Ball{n, *req.radius};
+  return compact;
+}
+
+void run_chain(const json& spec, const MeasureRequest& req, Measurement& m) {
+  if (!req.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems; integrator chains take --lambda");
+  ChainProblem pr = parse_chain_problem(spec);
+  if (!req.lambda.empty()) {
+    pr.lambda = parse_exact(json(req.lambda), "--lambda");
+    if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + req.lambda);
+  }
+  ChainCertificate cert = chain_certificate(pr);
+  ClosedLoop loop = chain_closed_loop(cert.feedback, pr.p);
+  std::vector<Rational> S;
+  for (const auto& sp : cert.constants.sigma) S.push_back(sp.S);
+  m.feedback = loop.description;
+  m.gain_name = "lambda";
+  m.gain_value = exact_string(cert.lambda_used);
+  add_orders(m, loop, domain_or_ball(ChainBox(cert.feedback, S), loop.n, req), req, req.radius);
+  Rational s = Rational(1) / cert.lambda_used;
+  for (auto& o : m.orders) o.certified = cert.P[o.found.order - 1](s);
+}
+
+void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
+  if (!req.lambda.empty()) throw InputError("--lambda", "applies to integrator chains; skew_symmetric systems take --beta");
+  SkewProblem pr = parse_skew_problem(spec);
+  if (!req.beta.empty()) {
+    pr.beta = parse_exact(json(req.beta), "--beta");
+    if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + req.beta);
+  }
+  SkewCertificate cert = skew_certificate(pr);
+  const Rational& beta = cert.beta_used;  // the given beta, or the largest certified one
+  ClosedLoop loop = skew_closed_loop(pr, beta);
+  m.feedback = loop.description;
+  m.gain_name = "beta";
+  m.gain_value = exact_string(beta);
+  add_orders(m, loop, domain_or_ball(Compactified{loop.n}, loop.n, req), req, req.radius);
+  for (auto& o : m.orders) o.certified = skew_bound(cert, o.found.order, beta);
+}
+
+void run_failing(const ClosedLoop& loop, const MeasureRequest& req, Measurement& m) {
+  if (!req.lambda.empty()) throw InputError("--lambda", "applies to integrator chains only");
+  if (!req.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems only");
+  m.feedback = loop.description;
+  std::vector<double> radii = req.radius ? std::vector<double>{*req.radius} : std::vector<double>{10, 100, 1000};
+  for (double R : radii) add_orders(m, loop, Ball{loop.n, R}, req, R);
+}
+}  // namespace
+
+Measurement measure_spec(const json& spec, const MeasureRequest& req) {
+  if (req.search.max_evals < 100 || req.search.max_evals > 100000000)
+    throw InputError("--max-evals", "must be in [100, 1e8]");
+  if (req.search.time_limit < 0 || !std::isfinite(req.search.time_limit))
+    throw InputError("--time-limit", "must be a finite number of seconds >= 0");
+  if (req.radius && !(*req.radius > 0 && *req.radius <= 1e100))
+    throw InputError("--radius", "must be a positive number <= 1e100");
+  Measurement m;
+  m.system_type = system_type(spec);
+  if (m.system_type == "integrator_chain") run_chain(spec, req, m);
+  else if (m.system_type == "skew_symmetric") run_skew(spec, req, m);
+  else if (m.system_type == "ssy_double_integrator") run_failing(parse_ssy_double_integrator(spec), req, m);
+  else if (m.system_type == "oscillator_saturated") run_failing(parse_oscillator_saturated(spec), req, m);
+  else
+    throw InputError("system.type", "unknown system type '" + m.system_type +
+                                        "' (integrator_chain, skew_symmetric, ssy_double_integrator, oscillator_saturated)");
+  return m;
+}
+
+json measurement_json(const Measurement& m) {
+  json j;
+  j["system"] = m.system_type;
+  j["feedback"] = m.feedback;
+  if (!m.gain_name.empty()) j[m.gain_name] = m.gain_value;
+  j["domain"] = m.domain;
+  j["note"] =
+      "sup_found is the largest |U^(j)| found by the search at a state (the witness): a LOWER bound on the true "
+      "sup, not a certificate. verified_lower is that value re-evaluated in interval arithmetic (a proven lower "
+      "bound). certified is an upper bound from the exact certificate.";
+  j["derivatives"] = json::array();
+  for (const auto& o : m.orders) {
+    const OrderResult& r = o.found;
+    json d;
+    d["order"] = r.order;
+    if (o.radius) d["radius"] = *o.radius;
+    d["sup_found"] = decimal(r.sup_found);
+    d["verified_lower"] = decimal_down(o.verified_lower);
+    d["value_at_witness"] = decimal(r.value_at_witness);
+    d["witness"] = r.witness;
+    d["witness_norm"] = decimal(r.witness_norm);
+    d["evaluations"] = r.evals;
+    d["global_evaluations"] = r.global_evals;
+    d["polish_evaluations"] = r.polish_evals;
+    d["seconds"] = r.seconds;
+    d["budget_hit"] = r.budget_hit;
+    d["time_limit_hit"] = r.time_hit;
+    if (r.nonfinite) d["nonfinite_evaluations"] = r.nonfinite;
+    if (r.at_infinity_cap) d["approached_at_infinity"] = true;
+    if (o.certified) {
+      d["certified"] = decimal_up(*o.certified);
+      if (r.sup_found > 0) d["ratio"] = ratio_text(*o.certified, r.sup_found, 6);
+    }
+    j["derivatives"].push_back(d);
+  }
+  return j;
+}
+
+void print_measurement(std::ostream& out, const Measurement& m) {
+  out << "system:   " << m.system_type << "\n";
+  out << "feedback: " << m.feedback << "\n";
+  if (!m.gain_name.empty()) out << m.gain_name << " = " << m.gain_value << "\n";
+  out << "searched: " << m.domain << "\n";
+  out << "sup found = max |U^(j)| at a state found by DIRECT-L + Ipopt: a LOWER bound on the true sup.\n\n";
+  out << fmt::format("{:>6} {:>5} {:>14} {:>14} {:>14} {:>9} {:>8} {:>7}  {}\n", "radius", "order", "sup found",
+                     "verified >=", "certified <=", "ratio", "evals", "time s", "witness x");
+  for (const auto& o : m.orders) {
+    const OrderResult& r = o.found;
+    std::string w = r.witness.empty() ? "(none: no evaluation was finite)" : "";
+    for (std::size_t i = 0; i < r.witness.size(); ++i)
+      w += (i ? ", " : "(") + decimal(r.witness[i], 8) + (i + 1 == r.witness.size() ? ")" : "");
+    out << fmt::format("{:>6} {:>5} {:>14} {:>14} {:>14} {:>9} {:>8} {:>7.3f}  {}\n",
+                       o.radius ? decimal(*o.radius, 6) : "-", r.order, decimal(r.sup_found, 8),
+                       decimal_down(o.verified_lower, 8), o.certified ? decimal_up(*o.certified, 8) : "-",
+                       o.certified ? ratio_text(*o.certified, r.sup_found, 4) : "-", r.evals,
+                       r.seconds, w);
+    if (r.budget_hit) out << "        order " << r.order << ": --max-evals reached before the polish finished\n";
+    if (r.time_hit) out << "        order " << r.order << ": --time-limit reached; the result may depend on timing\n";
+    if (r.at_infinity_cap)
+      out << "        order " << r.order << ": witness at the |x| cap of the compactification: the sup may be "
+             "approached only as |x| -> infinity\n";
+    if (r.nonfinite) out << "        order " << r.order << ": " << r.nonfinite << " non-finite evaluations ignored\n";
+  }
+}
+
+}  // namespace pbound

@@ -1,0 +1,181 @@
+#include "spec/spec.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace pbound {
+
+json load_spec_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("spec", "cannot read file '" + path + "'");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  try {
+    json j = json::parse(buf.str());
+    if (!j.is_object()) throw InputError("spec", "the top level of '" + path + "' must be a JSON object");
+    return j;
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    throw InputError("spec", "malformed JSON in '" + path + "': " + what.substr(what.find(']') + 2));
+  } catch (const json::exception& e) {  // e.g. a number literal that overflows a double
+    std::string what = e.what();
+    throw InputError("spec", "unreadable JSON in '" + path + "': " + what.substr(what.find(']') + 2) +
+                                 " (write exact numbers as strings)");
+  }
+}
+
+const json& require(const json& obj, const std::string& key, const std::string& field) {
+  if (!obj.is_object()) throw InputError(field, "must be a JSON object");
+  auto it = obj.find(key);
+  if (it == obj.end()) throw InputError(field.empty() ? key : field + "." + key, "is missing");
+  return *it;
+}
+
+std::string system_type(const json& spec) {
+  const json& sys = require(spec, "system", "");
+  const json& t = require(sys, "type", "system");
+  if (!t.is_string()) throw InputError("system.type", "must be a string");
+  return t.get<std::string>();
+}
+
+Rational parse_exact(const json& v, const std::string& field) {
+  if (v.is_number_integer()) return Rational(Integer(v.dump(), 10));
+  if (v.is_number_float())
+    throw InputError(field, "write the number as a string (\"" + v.dump() + "\") so that it stays exact");
+  if (!v.is_string()) throw InputError(field, "must be an exact number given as a string, got " + std::string(v.type_name()));
+  Rational q;
+  try {
+    q = parse_rational(v.get<std::string>());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(field, e.what());
+  }
+  // Inputs of this size are typos or attacks; the exact algorithms' cost grows with them.
+  if (mpz_sizeinbase(q.get_num_mpz_t(), 2) > kMaxInputBits || mpz_sizeinbase(q.get_den_mpz_t(), 2) > kMaxInputBits)
+    throw InputError(field, "is too large: numerator and denominator must stay below 2^" + std::to_string(kMaxInputBits) +
+                                " (about 300 digits)");
+  return q;
+}
+
+std::vector<Rational> parse_exact_list(const json& v, const std::string& field) {
+  if (!v.is_array()) throw InputError(field, "must be a list of exact numbers");
+  std::vector<Rational> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(parse_exact(v[i], field + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+int parse_int(const json& v, const std::string& field, int lo, int hi) {
+  if (!v.is_number_integer()) throw InputError(field, "must be an integer");
+  if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi))
+    throw InputError(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+  long long x = v.get<long long>();
+  if (x < lo || x > hi)
+    throw InputError(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+  return static_cast<int>(x);
+}
+
+void reject_unknown_keys(const json& obj, const std::set<std::string>& allowed, const std::string& field) {
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (!allowed.count(it.key()))
+      throw InputError(field.empty() ? it.key() : field + "." + it.key(), "unknown field");
+}
+
+Saturation parse_saturation(const json& v, const std::string& field) {
+  if (!v.is_object()) throw InputError(field, "must be an object with a \"type\"");
+  const json& t = require(v, "type", field);
+  if (!t.is_string()) throw InputError(field + ".type", "must be a string");
+  std::string type = t.get<std::string>();
+  if (type == "paper_quartic") {
+    reject_unknown_keys(v, {"type"}, field);
+    return paper_quartic();
+  }
+  if (type == "hermite") {
+    reject_unknown_keys(v, {"type", "p", "sigma_max", "L", "S", "alpha"}, field);
+    int p = parse_int(require(v, "p", field), field + ".p", 0, 30);
+    return hermite_saturation(p, parse_exact(require(v, "sigma_max", field), field + ".sigma_max"),
+                              parse_exact(require(v, "L", field), field + ".L"),
+                              parse_exact(require(v, "S", field), field + ".S"),
+                              parse_exact(require(v, "alpha", field), field + ".alpha"), field);
+  }
+  if (type == "piecewise") {
+    reject_unknown_keys(v, {"type", "pieces"}, field);
+    const json& pcs = require(v, "pieces", field);
+    if (!pcs.is_array() || pcs.empty()) throw InputError(field + ".pieces", "must be a non-empty list");
+    std::vector<SaturationPiece> pieces;
+    for (std::size_t i = 0; i < pcs.size(); ++i) {
+      std::string f = field + ".pieces[" + std::to_string(i) + "]";
+      const json& pc = pcs[i];
+      if (!pc.is_object()) throw InputError(f, "must be an object {from, to, coefficients}");
+      reject_unknown_keys(pc, {"from", "to", "coefficients"}, f);
+      SaturationPiece piece;
+      piece.from = parse_exact(require(pc, "from", f), f + ".from");
+      const json& to = require(pc, "to", f);
+      if (to.is_string() && (to.get<std::string>() == "inf" || to.get<std::string>() == "infinity"))
+        piece.to = std::nullopt;
+      else
+        piece.to = parse_exact(to, f + ".to");
+      auto coeffs = parse_exact_list(require(pc, "coefficients", f), f + ".coefficients");
+      if (coeffs.empty()) throw InputError(f + ".coefficients", "must not be empty");
+      if (coeffs.size() > 64) throw InputError(f + ".coefficients", "degree above 63 is not supported");
+      piece.poly = QPoly(coeffs);
+      pieces.push_back(piece);
+    }
+    return Saturation(pieces, "piecewise (" + std::to_string(pieces.size()) + " pieces)");
+  }
+  throw InputError(field + ".type", "unknown saturation type '" + type + "' (paper_quartic, piecewise, hermite)");
+}
+
+std::vector<Rational> parse_bounds(const json& spec, int p) {
+  std::vector<Rational> R = parse_exact_list(require(spec, "R", ""), "R");
+  if (static_cast<int>(R.size()) != p + 1)
+    throw InputError("R", "needs p + 1 = " + std::to_string(p + 1) + " entries (R_0..R_p), got " + std::to_string(R.size()));
+  for (std::size_t j = 0; j < R.size(); ++j)
+    if (R[j] <= 0) throw InputError("R[" + std::to_string(j) + "]", "must be positive");
+  return R;
+}
+
+ChainProblem parse_chain_problem(const json& spec) {
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "name", "comment"}, "");
+  const json& sys = require(spec, "system", "");
+  reject_unknown_keys(sys, {"type", "n"}, "system");
+  ChainProblem pr;
+  pr.n = parse_int(require(sys, "n", "system"), "system.n", 1, 64);
+  pr.p = parse_int(require(spec, "p", ""), "p", 0, 16);
+  pr.R = parse_bounds(spec, pr.p);
+  const json& sat = require(spec, "saturation", "");
+  if (sat.is_array()) {
+    if (static_cast<int>(sat.size()) != pr.n)
+      throw InputError("saturation", "a list needs n = " + std::to_string(pr.n) + " entries (sigma_1..sigma_n), got " + std::to_string(sat.size()));
+    for (std::size_t i = 0; i < sat.size(); ++i) pr.sigma.push_back(parse_saturation(sat[i], "saturation[" + std::to_string(i) + "]"));
+  } else {
+    Saturation s = parse_saturation(sat, "saturation");
+    pr.sigma.assign(static_cast<std::size_t>(pr.n), s);
+  }
+  // Membership decides the saturation parameters that mu_max is checked against (here, to name
+  // the spec's field in errors; chain_certificate checks again and logs every check). One
+  // saturation object shared by all levels is checked once.
+  std::vector<SaturationParams> params;
+  if (sat.is_array()) {
+    for (int i = 0; i < pr.n; ++i)
+      params.push_back(check_membership(pr.sigma[i], pr.p, "saturation[" + std::to_string(i) + "]").params);
+  } else {
+    params.assign(static_cast<std::size_t>(pr.n), check_membership(pr.sigma[0], pr.p, "saturation").params);
+  }
+  if (spec.contains("mu_max")) {
+    pr.mu_max = parse_exact_list(spec["mu_max"], "mu_max");
+    check_mu_constraints(pr.mu_max, params);
+  } else {
+    pr.mu_max = default_mu_max(params);
+    pr.mu_max_defaulted = true;
+  }
+  if (spec.contains("lambda")) {
+    pr.lambda = parse_exact(spec["lambda"], "lambda");
+    if (*pr.lambda < 1) throw InputError("lambda", "must be >= 1 (Theorem 1's construction), got " + exact_string(*pr.lambda));
+  }
+  if (spec.contains("against_min_R")) {
+    if (!spec["against_min_R"].is_boolean()) throw InputError("against_min_R", "must be true or false");
+    pr.against_min_R = spec["against_min_R"].get<bool>();
+  }
+  return pr;
+}
+
+}  // namespace pbound

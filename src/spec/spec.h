@@ -1,0 +1,45 @@
+#pragma once
+// Spec files (JSON) -> validated problems. Every number is exact: a JSON integer or a string
+// holding an integer, a fraction ("1/12") or a decimal ("6.5" is 13/2). Any problem with the
+// input throws InputError naming the field.
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "certify/chain_certificate.h"
+#include "certify/saturation.h"
+#include "certify/skew_problem.h"
+#include "exact/input_error.h"
+
+namespace pbound {
+
+using nlohmann::json;
+
+// Reads and parses a JSON file; a missing file or malformed JSON is an InputError("spec", ...).
+json load_spec_file(const std::string& path);
+
+// The value of system.type ("integrator_chain", "skew_symmetric", ...).
+std::string system_type(const json& spec);
+
+ChainProblem parse_chain_problem(const json& spec);
+
+// Spec: {"system": {"type": "skew_symmetric", "A": [[..]], "b": [..]}, "p": 1, "R": [..],
+//        "alpha": "1/2", "beta": "0.35"}. Checks exactly: A square and skew-symmetric, (A, b)
+// controllable, alpha >= 1/2, R has p + 1 positive entries, beta > 0. Throws InputError.
+SkewProblem parse_skew_problem(const json& spec);
+
+// Field readers shared by every spec parser. `field` is the path shown in messages.
+const json& require(const json& obj, const std::string& key, const std::string& field);
+// Exact numbers in a spec have numerator and denominator below 2^kMaxInputBits.
+constexpr std::size_t kMaxInputBits = 1000;
+Rational parse_exact(const json& v, const std::string& field);
+std::vector<Rational> parse_exact_list(const json& v, const std::string& field);
+int parse_int(const json& v, const std::string& field, int lo, int hi);
+// The bounds R_0..R_p of spec["R"]: p + 1 positive exact numbers.
+std::vector<Rational> parse_bounds(const json& spec, int p);
+void reject_unknown_keys(const json& obj, const std::set<std::string>& allowed, const std::string& field);
+// One saturation object (paper_quartic, piecewise, hermite); membership is checked later.
+Saturation parse_saturation(const json& v, const std::string& field);
+
+}  // namespace pbound
