@@ -1,0 +1,65 @@
+#pragma once
+// The independent proof checker (`pbound check`). It re-derives every fact of a proof log
+// from the facts it cites, under the fact's rule, with its own exact arithmetic: it links
+// exact/ (rationals, polynomials) and proof/format/ only, never the certificate code, and it
+// decides signs and roots with its own Sturm sequences, not CGAL.
+//
+// Contract: check_log() returns OK only if every fact's data equal what its rule re-derives
+// from earlier, cited facts, every sign claim is decided again exactly, and every citation
+// names an earlier fact. A rule the checker does not know is a failure, never a skip.
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "proof/format/fact.h"
+
+namespace pbound::check {
+
+// Thrown by a rule checker: `what` says in one line what differs.
+struct Mismatch : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The facts seen so far, by id (a rule checker reads only the facts its fact cites).
+class Earlier {
+ public:
+  // The cited fact `id` of `f`. Throws Mismatch if f does not cite it or it is not earlier.
+  const Fact& cited(const Fact& f, const std::string& id) const;
+  // The earlier fact `id`, cited or not (for rules whose premises are implicit, e.g. the spec).
+  const Fact& get(const std::string& id) const;
+  bool has(const std::string& id) const { return by_id_.count(id) > 0; }
+  void add(const Fact& f) { by_id_.emplace(f.id, &f); }
+
+ private:
+  std::unordered_map<std::string, const Fact*> by_id_;
+};
+
+// Re-derives one fact; throws Mismatch when it does not follow.
+using RuleChecker = std::function<void(const Fact&, const Earlier&)>;
+using RuleCheckers = std::map<std::string, RuleChecker>;
+
+// Each family of rules registers its checkers (check/chain_rules.cpp, skew_rules.cpp, ...).
+RuleCheckers chain_rule_checkers();
+RuleCheckers skew_rule_checkers();
+RuleCheckers tight_rule_checkers();
+
+struct Failure {
+  std::size_t index = 0;  // 1-based position of the fact in the log
+  std::string id, rule, what;
+};
+
+struct CheckResult {
+  bool ok = false;
+  std::size_t facts = 0;           // facts re-derived (all of them when ok)
+  std::optional<Failure> failure;  // the first failing fact
+  nlohmann::json claims;           // the final claims confirmed (verdicts, lambda_min or beta_max, bounds)
+};
+
+// Checks a whole log, facts in order.
+CheckResult check_log(const std::vector<Fact>& facts);
+
+}  // namespace pbound::check
