@@ -5,6 +5,7 @@
 
 #include "certify/chain_certificate.h"
 #include "spec/examples.h"
+#include "proof/build/chain_facts.h"
 #include "spec/spec.h"
 #include "test_support.h"
 
@@ -113,14 +114,14 @@ TEST(ChainCertificate, PaperExampleConstantsAreExact) {
 TEST(ChainCertificate, PaperExampleBoundPolynomialsMatchTheClosedForm) {
   ChainCertificate c = chain_certificate(paper_triple_integrator());
   Rational D = c.constants.Delta, b = c.constants.b_mu[1].value;
-  EXPECT_EQ(c.P[0].coefficient(0), 0);
-  EXPECT_EQ(c.P[0].coefficient(1), 3 + q(45, 4) * D);
-  EXPECT_EQ(c.P[0].coefficient(2), q(9, 2) * D + q(27, 8) * b + q(189, 160));
-  EXPECT_EQ(c.P[0].degree(), 2);
-  EXPECT_EQ(c.P[1].coefficient(1), q(7263, 4) * D * D);
-  EXPECT_EQ(c.P[1].degree(), 4);
-  EXPECT_TRUE(c.P[0].all_coefficients_nonnegative());
-  EXPECT_TRUE(c.P[1].all_coefficients_nonnegative());
+  EXPECT_EQ(c.bounds.P[0].coefficient(0), 0);
+  EXPECT_EQ(c.bounds.P[0].coefficient(1), 3 + q(45, 4) * D);
+  EXPECT_EQ(c.bounds.P[0].coefficient(2), q(9, 2) * D + q(27, 8) * b + q(189, 160));
+  EXPECT_EQ(c.bounds.P[0].degree(), 2);
+  EXPECT_EQ(c.bounds.P[1].coefficient(1), q(7263, 4) * D * D);
+  EXPECT_EQ(c.bounds.P[1].degree(), 4);
+  EXPECT_TRUE(c.bounds.P[0].all_coefficients_nonnegative());
+  EXPECT_TRUE(c.bounds.P[1].all_coefficients_nonnegative());
 }
 
 TEST(ChainCertificate, PaperLambdaIsNotCertifiedButLambdaMinIs) {
@@ -128,15 +129,15 @@ TEST(ChainCertificate, PaperLambdaIsNotCertifiedButLambdaMinIs) {
   ASSERT_EQ(c.verdicts.size(), 2u);
   EXPECT_TRUE(c.verdicts[0].holds);
   EXPECT_FALSE(c.verdicts[1].holds);  // P_2(2/13) ~ 59.45 > 18
-  EXPECT_EQ(c.verdicts[1].value, c.P[1](q(2, 13)));
+  EXPECT_EQ(c.verdicts[1].value, c.bounds.P[1](q(2, 13)));
   const LambdaMin& lm = c.lambda_min;
   ASSERT_FALSE(lm.is_one);
   EXPECT_EQ(lm.binding_order, 2);
   // The rational upper approximation satisfies every inequality exactly...
-  for (int j = 1; j <= 2; ++j) EXPECT_LE(c.P[j - 1](1 / lm.upper), c.problem.R[j]);
+  for (int j = 1; j <= 2; ++j) EXPECT_LE(c.bounds.P[j - 1](1 / lm.upper), c.problem.R[j]);
   // ...and is within 1e-12 relative of the true lambda_min: a lambda 1e-12 below it fails.
   Rational below = lm.upper * (1 - q(1, 1000000000000L));
-  EXPECT_GT(c.P[1](1 / below), c.problem.R[2]);
+  EXPECT_GT(c.bounds.P[1](1 / below), c.problem.R[2]);
   // The exact representation isolates the root: a sign change of the polynomial in lambda.
   EXPECT_LE(lm.exact.lo, lm.upper);
   EXPECT_LT(lm.exact.poly(lm.exact.lo) * lm.exact.poly(lm.exact.hi), 0);
@@ -166,7 +167,7 @@ TEST(ChainCertificate, BoundsHoldAtExactDerivativesOfRandomStatesIncludingHugeOn
       auto d = exact_derivatives(c.feedback, x);
       ASSERT_LE(abs_q(d[0]), pr.R[0]) << "variant " << variant << " t=" << t;
       for (int j = 1; j <= 2; ++j) {
-        Rational bound = c.P[j - 1](1 / c.lambda_used);
+        Rational bound = c.bounds.P[j - 1](1 / c.lambda_used);
         ASSERT_LE(abs_q(d[j]), bound) << "variant " << variant << " order " << j << " state " << x[0] << ", " << x[1]
                                       << ", " << x[2] << " value " << d[j].get_d() << " bound " << bound.get_d();
       }
@@ -224,7 +225,7 @@ TEST(ChainCertificate, SingleIntegratorBoundIsR0SquaredTimesSigmaBarOverLambda) 
   pr.sigma = {paper_quartic()};
   ChainCertificate c = chain_certificate(pr);
   // U' = -(R_0/sigma_max) sigma'(L x/lambda) (L/lambda) U, so |U'| <= R_0^2 sigma-bar_1 L / (sigma_max lambda).
-  EXPECT_EQ(c.P[0], QPoly({q(0), q(3) * q(3) * q(3, 2) / 2}));
+  EXPECT_EQ(c.bounds.P[0], QPoly({q(0), q(3) * q(3) * q(3, 2) / 2}));
   EXPECT_EQ(c.lambda_min.upper, q(27, 2));  // 27/4 s <= 1/2 at s = 2/27: rational, exact
 }
 
@@ -240,8 +241,9 @@ TEST(ChainCertificate, PaperVariantComparesEveryOrderWithMinR) {
 
 TEST(ChainCertificate, ProofLogCitesOnlyEarlierFactsAndCoversEveryPolynomial) {
   ChainCertificate c = chain_certificate(paper_triple_integrator());
+  ProofLog log = chain_proof_log(c);
   std::set<std::string> seen;
-  for (const auto& f : c.log.facts()) {
+  for (const auto& f : log.facts()) {
     for (const auto& cite : f.cites) EXPECT_TRUE(seen.count(cite)) << f.id << " cites " << cite << " before it exists";
     seen.insert(f.id);
   }
@@ -249,9 +251,9 @@ TEST(ChainCertificate, ProofLogCitesOnlyEarlierFactsAndCoversEveryPolynomial) {
                          "verdict[2]", "sigma1.bar2"})
     EXPECT_TRUE(seen.count(id)) << id;
   // The logged P_2 coefficients are the certificate's.
-  for (const auto& f : c.log.facts()) {
+  for (const auto& f : log.facts()) {
     if (f.id == "P[2]") {
-      EXPECT_EQ(f.data["s_coefficients"].get<std::vector<std::string>>(), c.P[1].exact_coefficients());
+      EXPECT_EQ(f.data["s_coefficients"].get<std::vector<std::string>>(), c.bounds.P[1].exact_coefficients());
     }
   }
 }

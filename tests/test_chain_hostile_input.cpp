@@ -48,11 +48,11 @@ TEST(ChainEdgeCases, ExactLambdaMinIsolatesTheLargestRootNotAnEarlierOrdersRoot)
   ASSERT_LT(lambda1_hi, up1);
   // Make order 2 bind exactly at lambda_2, strictly between lambda_1 and its 15-digit rounding.
   Rational lambda2 = (lambda1_hi + up1) / 2;
-  pr.R[2] = c1.P[1](1 / lambda2);
+  pr.R[2] = c1.bounds.P[1](1 / lambda2);
   ChainCertificate c2 = chain_certificate(pr);
   const LambdaMin& lm = c2.lambda_min;
   // The smallest lambda with every P_j(1/lambda) <= R_j is lambda2 (order 2 fails below it).
-  EXPECT_GT(c2.P[1](1 / lambda1_hi), pr.R[2]);
+  EXPECT_GT(c2.bounds.P[1](1 / lambda1_hi), pr.R[2]);
   EXPECT_EQ(lm.binding_order, 2);
   EXPECT_LE(lm.exact.lo, lambda2);
   EXPECT_GE(lm.exact.hi, lambda2) << "reported exact lambda_min in [" << lm.exact.lo.get_d() << ", "

@@ -39,7 +39,7 @@ TEST(SupSearch, ChainFindsAtLeastAKnownValueAndStaysBelowTheCertificate) {
   for (int j = 1; j <= 2; ++j) {
     const OrderResult& r = rep.orders[j - 1];
     EXPECT_GE(r.sup_found, abs_q(known[j]).get_d()) << j;
-    EXPECT_LE(r.sup_found, cert.P[j - 1](Rational(1) / cert.lambda_used).get_d()) << j;
+    EXPECT_LE(r.sup_found, cert.bounds.P[j - 1](Rational(1) / cert.lambda_used).get_d()) << j;
     // The witness reproduces the value it reports.
     JetEvaluator<double> jet(L, 2);
     EXPECT_DOUBLE_EQ(std::fabs(jet.derivatives(r.witness)[j]), r.sup_found);

@@ -13,6 +13,7 @@
 #include "certify/sphere_sup.h"
 #include "skew_series.h"
 #include "spec/examples.h"
+#include "proof/build/skew_facts.h"
 #include "test_support.h"
 
 using namespace pbound;
@@ -223,8 +224,9 @@ TEST(SkewCertificate, VerdictsAtAGivenBetaAreExact) {
 
 TEST(SkewCertificate, ProofLogCitesOnlyEarlierFacts) {
   SkewCertificate c = skew_certificate(two_frequencies(q(1, 2), 2));
+  ProofLog log = skew_proof_log(c);
   std::set<std::string> seen;
-  for (const auto& f : c.log.facts()) {
+  for (const auto& f : log.facts()) {
     for (const auto& ci : f.cites) EXPECT_TRUE(seen.count(ci)) << f.id << " cites " << ci;
     seen.insert(f.id);
   }

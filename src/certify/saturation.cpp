@@ -58,29 +58,32 @@ std::string Saturation::formula(const std::string& var) const {
 
 Membership check_membership(const Saturation& sigma, int p, const std::string& field) {
   const auto& P = sigma.pieces();
-  auto fail = [&](const std::string& check, const std::string& where) {
-    throw InputError(field, "not in S(" + std::to_string(p) + "): " + check + " fails " + where);
+  auto fail = [&](MembershipCheck check, const std::string& what, const std::string& where,
+                  std::optional<Rational> at = std::nullopt, int order = -1) {
+    throw MembershipFailure(field, "not in S(" + std::to_string(p) + "): " + what + " fails " + where, check, at, order);
   };
   auto span = [&](std::size_t i) {
     return "on the piece [" + exact_string(P[i].from) + ", " + (P[i].to ? exact_string(*P[i].to) : "inf") + "]";
   };
   Membership m;
-  if (P.empty()) fail("structure", "(no pieces)");
-  if (P.front().from != 0) fail("structure", "(the first piece must start at r = 0)");
+  const auto S = MembershipCheck::Structure;
+  if (P.empty()) fail(S, "structure", "(no pieces)");
+  if (P.front().from != 0) fail(S, "structure", "(the first piece must start at r = 0)", Rational(0));
   for (std::size_t i = 0; i < P.size(); ++i) {
     bool last = i + 1 == P.size();
-    if (last != !P[i].to.has_value()) fail("structure", "(only the last piece may, and must, reach infinity)");
-    if (!last && *P[i].to <= P[i].from) fail("structure", span(i) + " (empty or reversed)");
-    if (!last && P[i + 1].from != *P[i].to) fail("structure", "at r = " + exact_string(*P[i].to) + " (pieces must be contiguous)");
+    if (last != !P[i].to.has_value()) fail(S, "structure", "(only the last piece may, and must, reach infinity)", P[i].from);
+    if (!last && *P[i].to <= P[i].from) fail(S, "structure", span(i) + " (empty or reversed)", P[i].from);
+    if (!last && P[i + 1].from != *P[i].to)
+      fail(S, "structure", "at r = " + exact_string(*P[i].to) + " (pieces must be contiguous)", *P[i].to);
   }
-  m.checks.push_back({"odd", "given on r >= 0 and extended by sigma(-r) = -sigma(r)"});
 
   const QPoly& first = P.front().poly;
   if (!(first.degree() == 1 && first.coefficient(0) == 0 && first.coefficient(1) > 0))
-    fail("linear zone (sigma(r) = alpha r near 0, alpha > 0)", span(0));
+    fail(MembershipCheck::LinearZone, "linear zone (sigma(r) = alpha r near 0, alpha > 0)", span(0), Rational(0));
   const QPoly& tail = P.back().poly;
   if (!(tail.degree() == 0 && tail.coefficient(0) > 0))
-    fail("saturation zone (sigma constant and positive for large r)", span(P.size() - 1));
+    fail(MembershipCheck::SaturationZone, "saturation zone (sigma constant and positive for large r)", span(P.size() - 1),
+         P.back().from);
   SaturationParams& sp = m.params;
   sp.alpha = first.coefficient(1);
   sp.sigma_max = tail.coefficient(0);
@@ -90,29 +93,28 @@ Membership check_membership(const Saturation& sigma, int p, const std::string& f
   std::size_t sat_begin = P.size() - 1;
   while (sat_begin > 0 && P[sat_begin - 1].poly == tail) --sat_begin;
   sp.S = P[sat_begin].from;
-  m.checks.push_back({"linear zone", "sigma(r) = " + exact_string(sp.alpha) + " r for 0 <= r <= " + exact_string(sp.L)});
-  m.checks.push_back({"saturation zone", "sigma(r) = " + exact_string(sp.sigma_max) + " for r >= " + exact_string(sp.S)});
+  m.linear_end = lin_end;
+  m.saturation_begin = sat_begin;
 
   for (std::size_t i = 0; i + 1 < P.size(); ++i) {
     const Rational& b = *P[i].to;
-    std::string agree;
+    BreakpointContact contact{b, {}};
     for (int k = 0; k <= p; ++k) {
       Rational left = P[i].poly.derivative(k)(b), right = P[i + 1].poly.derivative(k)(b);
       if (left != right)
-        fail("C^" + std::to_string(p), "at the breakpoint r = " + exact_string(b) + ": derivative of order " +
-                                           std::to_string(k) + " is " + exact_string(left) + " on the left and " +
-                                           exact_string(right) + " on the right");
-      agree += (k ? ", " : "") + exact_string(left);
+        fail(MembershipCheck::Smoothness, "C^" + std::to_string(p),
+             "at the breakpoint r = " + exact_string(b) + ": derivative of order " + std::to_string(k) + " is " +
+                 exact_string(left) + " on the left and " + exact_string(right) + " on the right",
+             b, k);
+      contact.derivatives.push_back(left);
     }
-    m.checks.push_back({"C^" + std::to_string(p) + " at breakpoint",
-                        "r = " + exact_string(b) + ": derivatives 0.." + std::to_string(p) + " agree (" + agree + ")"});
+    m.breakpoints.push_back(contact);
   }
   for (std::size_t i = lin_end + 1; i < sat_begin; ++i) {
-    if (!positive_on_half_open(P[i].poly, P[i].from, *P[i].to)) fail("r sigma(r) > 0", span(i));
+    if (!positive_on_half_open(P[i].poly, P[i].from, *P[i].to)) fail(MembershipCheck::Sign, "r sigma(r) > 0", span(i), P[i].from);
     QPoly gap = QPoly::constant(sp.sigma_max) - P[i].poly;
-    if (!nonnegative_on(gap, P[i].from, *P[i].to)) fail("|sigma(r)| <= sigma_max", span(i));
-    m.checks.push_back({"sign and bound",
-                        "0 < sigma(r) <= " + exact_string(sp.sigma_max) + " " + span(i) + " (exact root isolation)"});
+    if (!nonnegative_on(gap, P[i].from, *P[i].to)) fail(MembershipCheck::Bound, "|sigma(r)| <= sigma_max", span(i), P[i].from);
+    m.transition_pieces.push_back(i);
   }
   return m;
 }

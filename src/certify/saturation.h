@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "exact/extremum.h"
+#include "exact/input_error.h"
 #include "exact/poly.h"
 
 namespace pbound {
@@ -42,19 +43,35 @@ struct SaturationParams {
   Rational sigma_max, L, S, alpha;
 };
 
-// One check of S(p) membership that passed, for the proof log.
-struct MembershipCheck {
-  std::string name;    // e.g. "C^2 at breakpoint"
-  std::string detail;  // e.g. "r = 3/2: derivatives 0..2 agree (13/8, 3/2, 0)"
+// What S(p) membership was decided on (Definition 2), kept for reports and proof logs.
+struct BreakpointContact {
+  Rational r;                        // a breakpoint between two pieces
+  std::vector<Rational> derivatives;  // sigma^(k)(r), k = 0..p, equal from both sides
 };
 
 struct Membership {
   SaturationParams params;
-  std::vector<MembershipCheck> checks;
+  std::size_t linear_end = 0;        // pieces 0..linear_end are alpha r (so L = their end)
+  std::size_t saturation_begin = 0;  // pieces saturation_begin.. are sigma_max (so S = its start)
+  std::vector<BreakpointContact> breakpoints;
+  // The pieces strictly between, on each of which 0 < sigma(r) <= sigma_max was decided exactly.
+  std::vector<std::size_t> transition_pieces;
+};
+
+// Which requirement of Definition 2 (or |sigma| <= sigma_max) failed, and where.
+enum class MembershipCheck { Structure, LinearZone, SaturationZone, Smoothness, Sign, Bound };
+
+struct MembershipFailure : InputError {
+  MembershipFailure(const std::string& field, const std::string& problem, MembershipCheck check,
+                    std::optional<Rational> at, int derivative_order)
+      : InputError(field, problem), check(check), at(std::move(at)), derivative_order(derivative_order) {}
+  MembershipCheck check;
+  std::optional<Rational> at;  // the breakpoint (Smoothness) or the start of the failing piece
+  int derivative_order;        // Smoothness: the first order that differs; -1 otherwise
 };
 
 // Decides exactly that sigma is in S(p) and also bounded by sigma_max (which the Assertion-2
-// bounds use: |mu_i| <= mu_i^max). Throws InputError(field, "<check> fails at <where>") otherwise.
+// bounds use: |mu_i| <= mu_i^max). Throws MembershipFailure otherwise.
 Membership check_membership(const Saturation& sigma, int p, const std::string& field);
 
 // The S(2) function of the paper's Section 4.1, constants (2, 1, 2, 1).

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "certify/hemisphere_bound.h"
 #include "certify/hemisphere_field.h"
 #include "exact/mpoly.h"
-#include "proof/format/proof_log.h"
 #include "exact/real_roots.h"
 #include "certify/skew_problem.h"
 
@@ -42,20 +42,35 @@ struct SkewVerdict {
   bool holds;      // decided exactly (for j = 0: (c0 beta)^(2q) <= R_0^(2q))
 };
 
+// The bound of one power of beta in U^(j): sup_H |P_{j,k}| <= bound.upper.
+struct BetaPowerBound {
+  int beta_power;
+  HemisphereBound bound;
+};
+
 struct SkewCertificate {
   SkewProblem problem;
   HemisphereField field;
   std::vector<MPoly> U;  // U[j] = U^(j) as a polynomial on the hemisphere, j = 0..p
   std::vector<QPoly> M;  // M[j-1] = M_j(beta), j = 1..p
+  std::vector<std::vector<BetaPowerBound>> M_parts;  // [j-1]: the powers of beta present in U^(j)
   AmplitudeBound amplitude;
   BetaMax beta_max;
+  std::vector<std::optional<RealRoot>> order_roots;  // [j]: beta_j (nullopt: order j never binds)
   Rational beta_used;                // the given beta, or beta_max.lower
   std::vector<SkewVerdict> verdicts;  // orders 0..p at beta_used
-  ProofLog log;
 };
 
-// Runs the whole certificate. Precondition: `problem` passed parse_skew_problem (skew-symmetry
-// and controllability are re-checked here and recorded in the log).
+// The phases, in order (skew_certificate runs them all).
+// The hypotheses of Theorem 2, decided exactly: std::logic_error unless A' = -A and (A, b) is controllable.
+void check_skew_hypotheses(const SkewProblem& problem);
+// U^(0..p) as Lie derivatives along the hemisphere field; InputError("p") beyond the term budget.
+std::vector<MPoly> skew_derivatives(const SkewProblem& problem, const HemisphereField& field);
+// M_j(beta) from U^(j), per power of beta.
+std::vector<BetaPowerBound> order_bound(const MPoly& Uj, int q);
+AmplitudeBound skew_amplitude(const SkewProblem& problem, const HemisphereField& field);
+
+// Runs the whole certificate. Precondition: `problem` passed parse_skew_problem.
 SkewCertificate skew_certificate(const SkewProblem& problem);
 
 // A certified upper bound on sup_t |U^(j)(t)| at the gain beta > 0: M_j(beta) for j >= 1,

@@ -11,7 +11,28 @@ json constant_json(const Constant& c) {
   return {{"exact", exact_string(c.value)},
           {"decimal", decimal_string(c.value, 12)},
           {"enclosure", json::array({exact_string(c.enclosure.lo), exact_string(c.enclosure.hi)})},
-          {"how", c.how}};
+          {"how", c.extremum.describe()}};
+}
+
+// The S(p) checks that passed, as (name, detail) lines for the report.
+std::vector<std::pair<std::string, std::string>> membership_checks(const Membership& m, const Saturation& sigma, int p) {
+  const auto& sp = m.params;
+  std::vector<std::pair<std::string, std::string>> out = {
+      {"odd", "given on r >= 0 and extended by sigma(-r) = -sigma(r)"},
+      {"linear zone", "sigma(r) = " + exact_string(sp.alpha) + " r for 0 <= r <= " + exact_string(sp.L)},
+      {"saturation zone", "sigma(r) = " + exact_string(sp.sigma_max) + " for r >= " + exact_string(sp.S)}};
+  for (const auto& b : m.breakpoints) {
+    std::string agree;
+    for (std::size_t k = 0; k < b.derivatives.size(); ++k) agree += (k ? ", " : "") + exact_string(b.derivatives[k]);
+    out.push_back({"C^" + std::to_string(p) + " at breakpoint",
+                   "r = " + exact_string(b.r) + ": derivatives 0.." + std::to_string(p) + " agree (" + agree + ")"});
+  }
+  for (std::size_t i : m.transition_pieces) {
+    const auto& pc = sigma.pieces()[i];
+    out.push_back({"sign and bound", "0 < sigma(r) <= " + exact_string(sp.sigma_max) + " on the piece [" + exact_string(pc.from) + ", " +
+                                         exact_string(*pc.to) + "] (exact root isolation)"});
+  }
+  return out;
 }
 json rational_json(const Rational& r) { return {{"exact", exact_string(r)}, {"decimal", decimal_string(r, 12)}}; }
 std::string dec(const Rational& r) { return decimal_string(r, 10); }
@@ -34,7 +55,7 @@ json chain_report_json(const ChainCertificate& c) {
   for (int i = 0; i < pr.n; ++i) {
     const auto& m = c.membership[i];
     json checks = json::array();
-    for (const auto& ch : m.checks) checks.push_back({{"check", ch.name}, {"detail", ch.detail}});
+    for (const auto& [name, detail] : membership_checks(m, pr.sigma[i], pr.p)) checks.push_back({{"check", name}, {"detail", detail}});
     sat.push_back({{"description", pr.sigma[i].description()},
                    {"sigma_max", exact_string(m.params.sigma_max)},
                    {"L", exact_string(m.params.L)},
@@ -66,7 +87,7 @@ json chain_report_json(const ChainCertificate& c) {
     json b = {{"order", jj},
               {"R", exact_string(bound_for_order(pr, jj))},
               {"variable", "1/lambda"},
-              {"coefficients", c.P[jj - 1].exact_coefficients()}};
+              {"coefficients", c.bounds.P[jj - 1].exact_coefficients()}};
     if (pr.lambda) {
       const auto& v = c.verdicts[jj - 1];
       b["value"] = decimal_string(v.value, 12, Rounding::Up);
@@ -127,7 +148,7 @@ void print_chain_report(std::ostream& out, const ChainCertificate& c) {
     out << fmt::format("  sigma_{}: {}\n    (sigma_max, L, S, alpha) = ({}, {}, {}, {})\n", i + 1, pr.sigma[i].description(),
                        exact_string(m.params.sigma_max), exact_string(m.params.L), exact_string(m.params.S),
                        exact_string(m.params.alpha));
-    for (const auto& ch : m.checks) out << "    ok  " << ch.name << ": " << ch.detail << "\n";
+    for (const auto& [name, detail] : membership_checks(m, pr.sigma[i], pr.p)) out << "    ok  " << name << ": " << detail << "\n";
   }
   out << "\nConstants (Section 3.1):\n";
   auto line = [&](const std::string& name, const Rational& v, const std::string& how) {
@@ -136,15 +157,15 @@ void print_chain_report(std::ostream& out, const ChainCertificate& c) {
   };
   for (int i = 0; i < pr.n; ++i)
     for (int a = 1; a <= pr.p; ++a)
-      line(fmt::format("sigma_bar[{},{}]", i + 1, a), K.sigma_bar[i][a - 1].value, K.sigma_bar[i][a - 1].how);
+      line(fmt::format("sigma_bar[{},{}]", i + 1, a), K.sigma_bar[i][a - 1].value, K.sigma_bar[i][a - 1].extremum.describe());
   for (int i = 0; i + 1 < pr.n; ++i) {
     line(fmt::format("L_mu[{}]", i + 1), K.L_mu[i], "");
     line(fmt::format("S_mu[{}]", i + 1), K.S_mu[i], "");
     for (int a = 1; a <= pr.p; ++a) line(fmt::format("mu_bar[{},{}]", i + 1, a), K.mu_bar[i][a - 1], "");
-    line(fmt::format("b_mu[{}]", i + 1), K.b_mu[i].value, K.b_mu[i].how);
+    line(fmt::format("b_mu[{}]", i + 1), K.b_mu[i].value, K.b_mu[i].extremum.describe());
   }
-  if (K.b_under) line("b_under", K.b_under->value, K.b_under->how);
-  if (K.b_over) line("b_over", K.b_over->value, K.b_over->how);
+  if (K.b_under) line("b_under", K.b_under->value, K.b_under->extremum.describe());
+  if (K.b_over) line("b_over", K.b_over->value, K.b_over->extremum.describe());
   line("Delta", K.Delta, "");
   line("alpha_tilde", K.alpha_tilde, "");
   for (int q = 1; q <= pr.p; ++q) line(fmt::format("mu_tilde[{}]", q), K.mu_tilde_n[q - 1], "");
@@ -153,7 +174,7 @@ void print_chain_report(std::ostream& out, const ChainCertificate& c) {
   out << "  amplitude: sup |U| <= R_0 = " << exact_string(pr.R[0]) << " by construction\n";
   for (int j = 1; j <= pr.p; ++j) {
     out << fmt::format("  P_{}(s) =", j);
-    const auto& cf = c.P[j - 1].coefficients();
+    const auto& cf = c.bounds.P[j - 1].coefficients();
     bool first = true;
     for (std::size_t k = 0; k < cf.size(); ++k) {
       if (cf[k] == 0) continue;

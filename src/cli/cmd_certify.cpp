@@ -6,6 +6,7 @@
 #include "cli/chain_report.h"
 #include "cli/commands.h"
 #include "cli/emit_certificate.h"
+#include "proof/build/chain_facts.h"
 #include "cli/skew_report.h"
 #include "spec/spec.h"
 
@@ -29,7 +30,7 @@ int run_chain(const json& spec, const CertifyOptions& o) {
     if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
   }
   if (o.paper_min_R) pr.against_min_R = true;
-  return emit_certificate(chain_certificate(pr), o.proof_log, o.json, chain_report_json, print_chain_report);
+  return emit_certificate(chain_certificate(pr), o.proof_log, o.json, chain_proof_log, chain_report_json, print_chain_report);
 }
 }  // namespace
 

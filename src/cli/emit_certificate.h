@@ -9,12 +9,13 @@
 
 namespace pbound {
 
-template <class Certificate, class ToJson, class PrintText>
-int emit_certificate(const Certificate& cert, const std::string& proof_log, bool as_json, ToJson to_json,
+template <class Certificate, class BuildLog, class ToJson, class PrintText>
+int emit_certificate(const Certificate& cert, const std::string& proof_log, bool as_json, BuildLog build_log, ToJson to_json,
                      PrintText print_text) {
   if (!proof_log.empty()) {
-    write_text_file(proof_log, cert.log.jsonl());
-    write_text_file(markdown_path_for(proof_log), cert.log.markdown());
+    ProofLog log = build_log(cert);
+    write_text_file(proof_log, log.jsonl());
+    write_text_file(markdown_path_for(proof_log), log.markdown());
   }
   if (as_json)
     std::cout << to_json(cert).dump(2) << "\n";

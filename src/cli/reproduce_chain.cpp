@@ -31,7 +31,7 @@ void reproduce_triple_integrator(std::ostream& out) {
   for (int j = 1; j <= 2; ++j) {
     auto pp = printed(j);
     for (int k = 1; k <= 2 * j; ++k) {
-      Rational e = c.P[j - 1].coefficient(k);
+      Rational e = c.bounds.P[j - 1].coefficient(k);
       out << fmt::format("  {:<10} {:>12} {:>14} {:>9}\n", fmt::format("P_{} s^{}", j, k), d(pp[k]),
                          decimal_string(e, 7, Rounding::Up), d(e / pp[k], 3));
     }
@@ -66,20 +66,20 @@ void reproduce_triple_integrator(std::ostream& out) {
       << exact_string(mt1 * pr.R[0]) << " + " << exact_string(lin_per_delta) << " Delta.\n"
       << "    The printed 4.35 needs Delta = " << exact_string(delta_paper) << " = " << d(delta_paper)
       << "; the paper's definition gives Delta = (b_over - b_under) L R_0 / sigma_max = " << d(K.Delta, 7) << ",\n"
-      << "    with b_over = max sigma(r)/r ~ " << d(K.b_over->value, 7) << " (" << K.b_over->how << ")\n"
-      << "    and b_under = " << exact_string(K.b_under->value) << " (" << K.b_under->how << ").\n"
+      << "    with b_over = max sigma(r)/r ~ " << d(K.b_over->value, 7) << " (" << K.b_over->extremum.describe() << ")\n"
+      << "    and b_under = " << exact_string(K.b_under->value) << " (" << K.b_under->extremum.describe() << ").\n"
       << "    Since b_over >= alpha = 1 and b_under <= 2/(S + 2 mu_2 L) = 5/7, no reading of the definitions gives "
       << "Delta < 2/7.\n";
   // Independent confirmation: the s-coefficient of P_2 depends on Delta alone (Y_{i,2} has no constant term).
-  Rational p2_lin_per_delta2 = c.P[1].coefficient(1) / (K.Delta * K.Delta);
+  Rational p2_lin_per_delta2 = c.bounds.P[1].coefficient(1) / (K.Delta * K.Delta);
   out << "  - Confirmation: the s-coefficient of P_2 is " << exact_string(p2_lin_per_delta2)
       << " Delta^2 exactly; with Delta = " << exact_string(delta_paper) << " it is "
       << d(p2_lin_per_delta2 * delta_paper * delta_paper, 4) << ", the paper prints 26.2.\n"
       << "  - The printed s^2..s^4 coefficients are matched (to the printed digits) by the same recursion with\n"
       << "    Y_11 ~ 0.240 + 1.479 s and Y_21 ~ 0.240 + 1.298 s (an offline least-squares fit, docs/paper-comparison.md),\n"
-      << "    where the definitions give Y_11 = " << d(c.Y[0][0].coefficient(0), 4) << " + "
-      << d(c.Y[0][0].coefficient(1), 4) << " s and Y_21 = " << d(c.Y[1][0].coefficient(0), 4) << " + "
-      << d(c.Y[1][0].coefficient(1), 4) << " s: the paper's s-parts are larger, its Delta smaller;\n"
+      << "    where the definitions give Y_11 = " << d(c.bounds.Y[0][0].coefficient(0), 4) << " + "
+      << d(c.bounds.Y[0][0].coefficient(1), 4) << " s and Y_21 = " << d(c.bounds.Y[1][0].coefficient(0), 4) << " + "
+      << d(c.bounds.Y[1][0].coefficient(1), 4) << " s: the paper's s-parts are larger, its Delta smaller;\n"
       << "    no single constant of Section 3.1 explains the s-parts.\n\n";
   out << "The feedback at lambda = 6.5 (the paper's nu(x), in exact form):\n  " << c.feedback.formula() << "\n\n";
 }

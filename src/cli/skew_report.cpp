@@ -1,4 +1,5 @@
 #include "cli/emit_certificate.h"
+#include "proof/build/skew_facts.h"
 #include "cli/skew_report.h"
 
 #include <fmt/format.h>
@@ -155,7 +156,7 @@ int run_skew_certify(const json& spec, const SkewCertifyOptions& o) {
     pr.beta = parse_exact(json(o.beta), "--beta");
     if (*pr.beta <= 0) throw InputError("--beta", "must be positive, got " + o.beta);
   }
-  return emit_certificate(skew_certificate(pr), o.proof_log, o.json, skew_report_json, print_skew_report);
+  return emit_certificate(skew_certificate(pr), o.proof_log, o.json, skew_proof_log, skew_report_json, print_skew_report);
 }
 
 }  // namespace pbound

@@ -42,6 +42,10 @@ std::string ExtremumWitness::describe() const {
   return "";
 }
 
+std::string CertifiedExtremum::describe() const {
+  return std::string(exact() ? "exact" : "irrational, rounded safe") + ", attained at " + where.describe();
+}
+
 Rational safe_bound(const QInterval& enc, ExtremumKind kind) {
   if (enc.is_point()) return enc.lo;
   if (kind == ExtremumKind::Min) return round_dyadic(enc.lo, kValueBits, Rounding::Down);

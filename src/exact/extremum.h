@@ -28,6 +28,8 @@ struct CertifiedExtremum {
   Rational bound;
   ExtremumWitness where;
   bool exact() const { return enclosure.is_point(); }
+  // "exact, attained at r = 3/2" or "irrational, rounded safe, attained at r ~ ...".
+  std::string describe() const;
 };
 
 // Extremum of P(r)/r^e over [a, b] (b = nullopt means +infinity, allowed only for constant P).

@@ -23,6 +23,9 @@ std::string exact_string(const Rational& q);
 // (Up means the printed number is >= q).
 std::string decimal_string(const Rational& q, int digits = 12, Rounding dir = Rounding::Nearest);
 
+// The decimal with `digits` significant digits nearest q in the given direction (Up: >= q), exact.
+Rational decimal_round(const Rational& q, int digits, Rounding dir);
+
 // A dyadic rational r with r >= q (Up) or r <= q (Down) and |r - q| <= 2^-bits |q|.
 Rational round_dyadic(const Rational& q, int bits, Rounding dir);
 

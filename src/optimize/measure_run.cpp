@@ -59,7 +59,7 @@ void run_chain(const json& spec, const MeasureRequest& req, Measurement& m) {
   m.gain_value = exact_string(cert.lambda_used);
   add_orders(m, loop, domain_or_ball(ChainBox(cert.feedback, S), loop.n, req), req, req.radius);
   Rational s = Rational(1) / cert.lambda_used;
-  for (auto& o : m.orders) o.certified = cert.P[o.found.order - 1](s);
+  for (auto& o : m.orders) o.certified = cert.bounds.P[o.found.order - 1](s);
 }
 
 void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {

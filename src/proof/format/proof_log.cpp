@@ -1,5 +1,7 @@
 #include "proof/format/proof_log.h"
 
+#include "proof/format/rules.h"
+
 #include <sstream>
 #include <stdexcept>
 
@@ -8,6 +10,7 @@ namespace pbound {
 
 const std::string& ProofLog::add(Fact fact) {
   if (has(fact.id)) throw std::logic_error("proof log: duplicate fact id " + fact.id);
+  if (!find_rule(fact.rule)) throw std::logic_error("proof log: fact " + fact.id + " has unknown rule " + fact.rule);
   for (const auto& c : fact.cites)
     if (!has(c)) throw std::logic_error("proof log: fact " + fact.id + " cites unknown " + c);
   ids_.insert(fact.id);
@@ -20,9 +23,7 @@ bool ProofLog::has(const std::string& id) const { return ids_.count(id) > 0; }
 std::string ProofLog::jsonl() const {
   std::ostringstream out;
   for (const auto& f : facts_) {
-    nlohmann::json j = {{"id", f.id}, {"rule", f.rule}, {"statement", f.statement},
-                        {"cites", f.cites}, {"data", f.data}};
-    out << j.dump() << "\n";
+    out << fact_to_json(f).dump() << "\n";
   }
   return out.str();
 }
@@ -41,7 +42,7 @@ std::string ProofLog::markdown() const {
       section = head;
       out << "\n## " << section << "\n\n";
     }
-    out << "- **" << f.id << "** (" << f.rule << "): " << f.statement;
+    out << "- **" << f.id << "** (`" << f.rule << "`, " << find_rule(f.rule)->reference << "): " << f.statement;
     if (!f.cites.empty()) {
       out << "  \n  *from* ";
       for (std::size_t i = 0; i < f.cites.size(); ++i) out << (i ? ", " : "") << "`" << f.cites[i] << "`";
@@ -49,6 +50,20 @@ std::string ProofLog::markdown() const {
     out << "\n";
   }
   return out.str();
+}
+
+std::vector<Fact> read_proof_log(std::istream& in) {
+  std::vector<Fact> facts;
+  std::string line;
+  for (long k = 1; std::getline(in, line); ++k) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      facts.push_back(fact_from_json(nlohmann::json::parse(line)));
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("line " + std::to_string(k) + ": " + e.what());
+    }
+  }
+  return facts;
 }
 
 std::string markdown_path_for(const std::string& p) {

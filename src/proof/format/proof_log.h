@@ -1,26 +1,19 @@
 #pragma once
-// A proof log: the facts a certificate rests on, in the order they were derived.
-// Each fact names its rule (a definition, lemma or assertion of the paper, or an exact
-// computation), cites the facts it uses by id, and carries the exact values needed to
-// derive it again, so that an independent checker can replay the log entry by entry.
-#include <nlohmann/json.hpp>
+// A proof log: the facts a certificate rests on, in the order they were derived (fact.h).
+// Producers add facts; the checker reads logs back with read_proof_log().
+#include <istream>
 #include <string>
 #include <unordered_set>
 #include <vector>
 
-namespace pbound {
+#include "proof/format/fact.h"
 
-struct Fact {
-  std::string id;         // unique, e.g. "sigma1.bar2" or "Z[3,1]"
-  std::string rule;       // e.g. "Def. 2 (S(p)): C^p at a breakpoint", "Assertion 2: Z_{i,j}"
-  std::string statement;  // one human-readable line
-  std::vector<std::string> cites;
-  nlohmann::json data;    // exact values (rationals as "p/q" strings, polynomials as coefficient lists)
-};
+namespace pbound {
 
 class ProofLog {
  public:
-  // Records a fact and returns its id. Precondition: the id is new and every cited id exists.
+  // Records a fact and returns its id. Precondition (std::logic_error otherwise): the id is
+  // new, the rule is in the rule table and every cited id is an earlier fact.
   const std::string& add(Fact fact);
   bool has(const std::string& id) const;
   const std::vector<Fact>& facts() const { return facts_; }
@@ -32,6 +25,10 @@ class ProofLog {
   std::vector<Fact> facts_;
   std::unordered_set<std::string> ids_;
 };
+
+// Reads a JSON-lines proof log. Throws std::invalid_argument("line K: ...") on a line that is
+// not a fact (malformed JSON, missing or mistyped fields); blank lines are skipped.
+std::vector<Fact> read_proof_log(std::istream& in);
 
 // "out.jsonl" -> "out.md"; any other name gets ".md" appended.
 std::string markdown_path_for(const std::string& jsonl_path);
