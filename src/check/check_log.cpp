@@ -1,2 +1,72 @@
-// (being written: the independent checker)
-namespace pbound { namespace check {} }
+#include <set>
+
+#include "check/checker.h"
+
+namespace pbound::check {
+
+const Fact& Earlier::get(const std::string& id) const {
+  auto it = by_id_.find(id);
+  if (it == by_id_.end()) throw Mismatch("needs fact " + id + ", which is not an earlier fact");
+  return *it->second;
+}
+
+const Fact& Earlier::cited(const Fact& f, const std::string& id) const {
+  bool cites = false;
+  for (const auto& c : f.cites) cites = cites || c == id;
+  if (!cites) throw Mismatch("rests on fact " + id + " but does not cite it");
+  return get(id);
+}
+
+namespace {
+const RuleCheckers& all_checkers() {
+  static const RuleCheckers all = [] {
+    RuleCheckers r;
+    for (const auto& family : {chain_rule_checkers(), skew_rule_checkers(), tight_rule_checkers()}) r.insert(family.begin(), family.end());
+    return r;
+  }();
+  return all;
+}
+}  // namespace
+
+CheckResult check_log(const std::vector<Fact>& facts) {
+  CheckResult result;
+  Earlier earlier;
+  std::set<std::string> seen;
+  auto fail = [&](std::size_t index, const Fact* f, const std::string& what) {
+    result.failure = Failure{index, f ? f->id : "(end of log)", f ? f->rule : "", what};
+    return result;
+  };
+  if (facts.empty()) return fail(0, nullptr, "the log has no facts");
+  FinalClaims final_claims;
+  if (facts.front().rule == "chain.spec") final_claims = chain_final_claims;
+  else if (facts.front().rule == "skew.spec") final_claims = skew_final_claims;
+  else return fail(1, &facts.front(), "the first fact must state the problem (chain.spec or skew.spec)");
+
+  for (std::size_t i = 0; i < facts.size(); ++i) {
+    const Fact& f = facts[i];
+    if (!seen.insert(f.id).second) return fail(i + 1, &f, "duplicate fact id");
+    for (const auto& c : f.cites)
+      if (!earlier.has(c)) return fail(i + 1, &f, "cites " + c + ", which is not an earlier fact");
+    if (i > 0 && (f.rule == "chain.spec" || f.rule == "skew.spec")) return fail(i + 1, &f, "a second problem statement");
+    auto it = all_checkers().find(f.rule);
+    if (it == all_checkers().end()) return fail(i + 1, &f, "unknown rule");
+    try {
+      it->second(f, earlier);
+    } catch (const Mismatch& m) {
+      return fail(i + 1, &f, m.what());
+    } catch (const std::exception& e) {  // arithmetic on damaged data (division by zero, ...)
+      return fail(i + 1, &f, std::string("cannot be re-derived: ") + e.what());
+    }
+    earlier.add(f);
+    result.facts = i + 1;
+  }
+  try {
+    result.claims = final_claims(facts, earlier);
+  } catch (const std::exception& e) {
+    return fail(facts.size() + 1, nullptr, e.what());
+  }
+  result.ok = true;
+  return result;
+}
+
+}  // namespace pbound::check

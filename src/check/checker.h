@@ -47,6 +47,12 @@ RuleCheckers chain_rule_checkers();
 RuleCheckers skew_rule_checkers();
 RuleCheckers tight_rule_checkers();
 
+// After every fact passed: the final claims a log of that family must make (each order's
+// verdict, the threshold), confirmed and returned as JSON; throws Mismatch when one is missing.
+using FinalClaims = std::function<nlohmann::json(const std::vector<Fact>&, const Earlier&)>;
+nlohmann::json chain_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
+nlohmann::json skew_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
+
 struct Failure {
   std::size_t index = 0;  // 1-based position of the fact in the log
   std::string id, rule, what;

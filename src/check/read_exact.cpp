@@ -1,0 +1,96 @@
+#include "check/read_exact.h"
+
+#include "exact/rational.h"
+
+namespace pbound::check {
+
+using nlohmann::json;
+
+const json& field(const json& obj, const std::string& key) {
+  if (!obj.is_object() || !obj.contains(key)) throw Mismatch("missing field \"" + key + "\"");
+  return obj[key];
+}
+
+Rational rational_value(const json& v, const std::string& what) {
+  if (!v.is_string()) throw Mismatch(what + " is not an exact number (a string)");
+  try {
+    return parse_rational(v.get<std::string>());
+  } catch (const std::exception&) {
+    throw Mismatch(what + " is not an exact number");
+  }
+}
+
+Rational rational(const json& obj, const std::string& key) { return rational_value(field(obj, key), "\"" + key + "\""); }
+
+std::vector<Rational> rationals(const json& obj, const std::string& key) {
+  const json& v = field(obj, key);
+  if (!v.is_array()) throw Mismatch("\"" + key + "\" is not a list");
+  std::vector<Rational> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(rational_value(v[i], "\"" + key + "\"[" + std::to_string(i) + "]"));
+  return out;
+}
+
+QPoly poly(const json& obj, const std::string& key) { return QPoly(rationals(obj, key)); }
+
+int integer(const json& obj, const std::string& key) {
+  const json& v = field(obj, key);
+  if (!v.is_number_integer()) throw Mismatch("\"" + key + "\" is not an integer");
+  long long x = v.get<long long>();
+  if (x < -1000000 || x > 1000000) throw Mismatch("\"" + key + "\" is out of range");
+  return static_cast<int>(x);
+}
+
+bool boolean(const json& obj, const std::string& key) {
+  const json& v = field(obj, key);
+  if (!v.is_boolean()) throw Mismatch("\"" + key + "\" is not true or false");
+  return v.get<bool>();
+}
+
+void interval(const json& obj, const std::string& key, Rational& lo, Rational& hi) {
+  const json& v = field(obj, key);
+  if (!v.is_array() || v.size() != 2) throw Mismatch("\"" + key + "\" is not an interval [lo, hi]");
+  lo = rational_value(v[0], "\"" + key + "\"[0]");
+  hi = rational_value(v[1], "\"" + key + "\"[1]");
+  if (lo > hi) throw Mismatch("\"" + key + "\" has lo > hi");
+}
+
+MPoly mpoly(const json& obj, const std::string& key, int nvars) {
+  const json& v = field(obj, key);
+  if (!v.is_array()) throw Mismatch("\"" + key + "\" is not a list of terms");
+  MPoly P(nvars);
+  for (const auto& t : v) {
+    const json& e = field(t, "exponents");
+    if (!e.is_array() || static_cast<int>(e.size()) != nvars) throw Mismatch("a term of \"" + key + "\" has the wrong number of exponents");
+    Exponents ex;
+    for (const auto& k : e) {
+      if (!k.is_number_integer() || k.get<long long>() < 0 || k.get<long long>() > 100000)
+        throw Mismatch("a term of \"" + key + "\" has a bad exponent");
+      ex.push_back(static_cast<int>(k.get<long long>()));
+    }
+    QPoly c = poly(t, "beta_coefficients");
+    if (c.is_zero()) throw Mismatch("a term of \"" + key + "\" has a zero coefficient");
+    MPoly term = MPoly::term(nvars, ex, c);
+    if (P.terms().count(ex)) throw Mismatch("\"" + key + "\" repeats a monomial");
+    P += term;
+  }
+  return P;
+}
+
+void expect_equal(const Rational& claimed, const Rational& derived, const std::string& what) {
+  if (claimed != derived) throw Mismatch(what + " is " + exact_string(claimed) + ", the rule gives " + exact_string(derived));
+}
+
+void expect_equal(const QPoly& claimed, const QPoly& derived, const std::string& what) {
+  if (claimed == derived) return;
+  const int d = std::max(claimed.degree(), derived.degree());
+  for (int k = 0; k <= d; ++k)
+    if (claimed.coefficient(k) != derived.coefficient(k))
+      throw Mismatch(what + ": coefficient " + std::to_string(k) + " is " + exact_string(claimed.coefficient(k)) + ", the rule gives " +
+                     exact_string(derived.coefficient(k)));
+}
+
+void expect(bool ok, const std::string& what) {
+  if (!ok) throw Mismatch(what);
+}
+
+}  // namespace pbound::check

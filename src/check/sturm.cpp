@@ -1,0 +1,178 @@
+#include "check/sturm.h"
+
+#include <stdexcept>
+#include <vector>
+
+namespace pbound::check {
+
+namespace {
+// Quotient and remainder of a by b (b != 0), exact.
+void divide(const QPoly& a, const QPoly& b, QPoly& quotient, QPoly& remainder) {
+  std::vector<Rational> r = a.coefficients(), q;
+  const int db = b.degree();
+  const Rational& lead = b.coefficients().back();
+  if (static_cast<int>(r.size()) - 1 >= db) q.assign(r.size() - static_cast<std::size_t>(db), Rational(0));
+  for (int k = static_cast<int>(r.size()) - 1; k >= db; --k) {
+    if (r[k] == 0) continue;
+    Rational f = r[k] / lead;
+    q[static_cast<std::size_t>(k - db)] = f;
+    for (int i = 0; i <= db; ++i) r[static_cast<std::size_t>(k - db + i)] -= f * b.coefficients()[static_cast<std::size_t>(i)];
+  }
+  quotient = QPoly(q);
+  remainder = QPoly(r);
+}
+
+QPoly rem(const QPoly& a, const QPoly& b) {
+  QPoly q, r;
+  divide(a, b, q, r);
+  return r;
+}
+
+QPoly quo(const QPoly& a, const QPoly& b) {
+  QPoly q, r;
+  divide(a, b, q, r);
+  if (!r.is_zero()) throw std::logic_error("sturm: inexact division");
+  return q;
+}
+
+QPoly monic_gcd(QPoly a, QPoly b) {
+  while (!b.is_zero()) {
+    QPoly r = rem(a, b);
+    a = b;
+    b = r;
+  }
+  if (a.is_zero()) return a;
+  return a * Rational(1 / a.coefficients().back());
+}
+
+// p divided by gcd(p, p'): the same distinct roots, each simple.
+QPoly square_free(const QPoly& p) {
+  if (p.degree() <= 0) return p;
+  return quo(p, monic_gcd(p, p.derivative()));
+}
+
+int sign(const Rational& v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }
+
+// Sign of p at an end: the value at a rational, the leading behaviour at +-infinity.
+int sign_at(const QPoly& p, const Bound& x, bool upper_end) {
+  if (x) return sign(p(*x));
+  if (p.is_zero()) return 0;
+  int s = sign(p.coefficients().back());
+  return upper_end || p.degree() % 2 == 0 ? s : -s;
+}
+
+int variations(const std::vector<QPoly>& chain, const Bound& x, bool upper_end) {
+  int v = 0, last = 0;
+  for (const auto& q : chain) {
+    int s = sign_at(q, x, upper_end);
+    if (s == 0) continue;
+    if (last != 0 && s != last) ++v;
+    last = s;
+  }
+  return v;
+}
+
+std::vector<QPoly> sturm_chain(const QPoly& p) {
+  std::vector<QPoly> c = {p, p.derivative()};
+  while (!c.back().is_zero()) c.push_back(rem(c[c.size() - 2], c.back()) * Rational(-1));
+  c.pop_back();
+  return c;
+}
+
+// Roots in (a, b] of a square-free q: V(a) - V(b), zeros dropped from the sign sequence.
+int roots_in_half_open(const QPoly& q, const Bound& a, const Bound& b) {
+  auto chain = sturm_chain(q);
+  return variations(chain, a, false) - variations(chain, b, true);
+}
+
+// Yun's algorithm: the product of the square-free factors of odd multiplicity of p.
+QPoly odd_multiplicity_part(const QPoly& p) {
+  QPoly a0 = monic_gcd(p, p.derivative());
+  QPoly b = quo(p, a0), c = quo(p.derivative(), a0);
+  QPoly d = c - b.derivative();
+  QPoly odd = QPoly::constant(Rational(1));
+  for (int i = 1; b.degree() > 0; ++i) {
+    QPoly a = monic_gcd(b, d);
+    if (i % 2 == 1) odd = odd * a;
+    QPoly nb = quo(b, a);
+    c = quo(d, a);
+    b = nb;
+    d = c - b.derivative();
+  }
+  return odd;
+}
+
+// A rational in (a, b) (b possibly +infinity) where Q does not vanish; Q != 0.
+Rational nonroot_inside(const QPoly& Q, const Rational& a, const Bound& b) {
+  Rational lo = a, hi = b ? *b : a + 1;
+  Rational x = (lo + hi) / 2;
+  while (Q(x) == 0) {  // finitely many roots: halving towards a meets a non-root
+    hi = x;
+    x = (lo + hi) / 2;
+  }
+  return x;
+}
+}  // namespace
+
+int roots_in_open(const QPoly& p, const Bound& a, const Bound& b) {
+  if (p.is_zero()) throw std::invalid_argument("roots_in_open: zero polynomial");
+  QPoly q = square_free(p);
+  if (q.degree() <= 0) return 0;
+  int n = roots_in_half_open(q, a, b);
+  if (b && q(*b) == 0) --n;
+  return n;
+}
+
+bool nonnegative_on(const QPoly& Q, const Rational& a, const Bound& b) {
+  if (Q.is_zero()) return true;
+  if (b && *b == a) return Q(a) >= 0;
+  // The sign of Q is constant on (a, b) away from its zeros unless a root of odd multiplicity
+  // lies inside; the ends follow by continuity.
+  QPoly odd = odd_multiplicity_part(Q);
+  if (odd.degree() > 0 && roots_in_open(odd, a, b) > 0) return false;
+  return Q(nonroot_inside(Q, a, b)) > 0;
+}
+
+bool positive_on_half_open(const QPoly& Q, const Rational& a, const Rational& b) {
+  if (Q.is_zero() || Q(b) <= 0) return false;
+  if (Q.degree() > 0 && roots_in_open(Q, a, b) > 0) return false;
+  return true;  // no root in (a, b], positive at b
+}
+
+bool isolates_one_root(const Algebraic& x) {
+  if (x.poly.is_zero() || x.lo > x.hi) return false;
+  if (x.lo == x.hi) return x.poly(x.lo) == 0;
+  int n = roots_in_open(x.poly, x.lo, x.hi) + (x.poly(x.lo) == 0) + (x.poly(x.hi) == 0);
+  return n == 1;
+}
+
+void bisect(Algebraic& x) {
+  Rational mid = (x.lo + x.hi) / 2;
+  if (x.poly(mid) == 0) {
+    x.lo = x.hi = mid;
+    return;
+  }
+  Algebraic left{x.poly, x.lo, mid};
+  if (isolates_one_root(left)) x.hi = mid;
+  else x.lo = mid;
+}
+
+int compare(Algebraic x, Algebraic y) {
+  Rational lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
+  if (lo <= hi) {
+    QPoly g = monic_gcd(x.poly, y.poly);
+    if (g.degree() >= 1 && isolates_one_root(Algebraic{g, lo, hi})) {
+      // A common root in the overlap is the root of both intervals.
+      return 0;
+    }
+  }
+  for (int k = 0; k < 100000; ++k) {
+    if (x.hi < y.lo) return -1;
+    if (y.hi < x.lo) return 1;
+    if (x.lo < x.hi) bisect(x);
+    if (y.lo < y.hi) bisect(y);
+  }
+  throw std::runtime_error("compare: the roots did not separate");
+}
+
+}  // namespace pbound::check

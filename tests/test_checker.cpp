@@ -1,0 +1,204 @@
+// The independent checker (src/check/): every shipped example's proof log is accepted, and each
+// kind of tampering is rejected at the fact that carries it (or at the end, for a missing claim).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
+#include <functional>
+#include <sstream>
+
+#include "certify/chain_certificate.h"
+#include "certify/skew_certificate.h"
+#include "check/checker.h"
+#include "proof/build/chain_facts.h"
+#include "proof/build/skew_facts.h"
+#include "spec/examples.h"
+#include "spec/spec.h"
+#include "test_support.h"
+
+namespace {
+using namespace pbound;
+using nlohmann::json;
+
+std::vector<Fact> chain_log(const ChainProblem& pr) { return chain_proof_log(chain_certificate(pr)).facts(); }
+std::vector<Fact> skew_log(const SkewProblem& pr) { return skew_proof_log(skew_certificate(pr)).facts(); }
+
+Fact& fact(std::vector<Fact>& facts, const std::string& id) {
+  for (auto& f : facts)
+    if (f.id == id) return f;
+  throw std::runtime_error("no fact " + id);
+}
+
+std::string describe(const check::CheckResult& r) {
+  if (r.ok) return "OK (" + std::to_string(r.facts) + " facts)";
+  return "FAILED at " + std::to_string(r.failure->index) + " (" + r.failure->id + "): " + r.failure->what;
+}
+
+// Applies `tamper` to a copy of the log and expects the checker to reject it at fact `at`.
+void expect_rejected_at(std::vector<Fact> facts, const std::function<void(std::vector<Fact>&)>& tamper, const std::string& at,
+                        const std::string& what) {
+  tamper(facts);
+  check::CheckResult r = check::check_log(facts);
+  ASSERT_FALSE(r.ok) << what << ": the tampered log was accepted";
+  EXPECT_EQ(r.failure->id, at) << what << ": " << describe(r);
+}
+
+std::string plus_one(const std::string& q) { return exact_string(parse_rational(q) + 1); }
+
+TEST(Checker, AcceptsTheLogOfEveryShippedExampleWithACertificate) {
+  int checked = 0;
+  for (const auto& e : std::filesystem::directory_iterator(examples_dir())) {
+    json spec = load_spec_file(e.path().string());
+    std::string type = system_type(spec);
+    std::vector<Fact> facts;
+    if (type == "integrator_chain") facts = chain_log(parse_chain_problem(spec));
+    else if (type == "skew_symmetric") facts = skew_log(parse_skew_problem(spec));
+    else continue;  // the failing feedbacks have no certificate
+    check::CheckResult r = check::check_log(facts);
+    EXPECT_TRUE(r.ok) << e.path() << ": " << describe(r);
+    EXPECT_EQ(r.facts, facts.size());
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST(Checker, ConfirmsTheChainClaimsExactly) {
+  ChainCertificate c = chain_certificate(paper_triple_integrator());
+  check::CheckResult r = check::check_log(chain_proof_log(c).facts());
+  ASSERT_TRUE(r.ok) << describe(r);
+  EXPECT_EQ(r.claims["lambda_min_upper"], exact_string(c.lambda_min.upper));
+  EXPECT_EQ(r.claims["binding_order"], c.lambda_min.binding_order);
+  ASSERT_EQ(r.claims["verdicts"].size(), 2u);
+  EXPECT_FALSE(r.claims["verdicts"][1]["holds"].get<bool>());  // the paper's lambda = 6.5 fails order 2
+}
+
+TEST(Checker, RejectsATamperedChainLogAtTheTamperedFact) {
+  const std::vector<Fact> good = chain_log(paper_triple_integrator());
+  ASSERT_TRUE(check::check_log(good).ok);
+  expect_rejected_at(good, [](auto& f) {
+    auto& c = fact(f, "P[2]").data["s_coefficients"];
+    c[1] = plus_one(c[1]);
+  }, "P[2]", "a changed coefficient of a bound polynomial");
+  expect_rejected_at(good, [](auto& f) {
+    auto& c = fact(f, "Z[3,2]").data["s_coefficients"];
+    c[c.size() - 1] = plus_one(c[c.size() - 1]);
+  }, "Z[3,2]", "a changed coefficient of Z");
+  expect_rejected_at(good, [](auto& f) { fact(f, "Delta").data["value"] = "3/25"; }, "Delta", "the paper's Delta instead of the definition's");
+  expect_rejected_at(good, [](auto& f) {
+    auto& d = fact(f, "sigma1.bar1").data;
+    d["value"] = "1";
+    d["extremum"] = "1";
+    d["enclosure"] = json::array({"1", "1"});
+    d["extremum_enclosure"] = json::array({"1", "1"});
+  }, "sigma1.bar1", "a sigma-bar below the true max |sigma'| = 3/2");
+  expect_rejected_at(good, [](auto& f) {
+    auto& d = fact(f, "b_under").data;
+    d["value"] = "1";
+    d["extremum"] = "1";
+    d["enclosure"] = json::array({"1", "1"});
+    d["extremum_enclosure"] = json::array({"1", "1"});
+  }, "b_under", "a b-under above the true minimum");
+  for (std::size_t dropped : {std::size_t(3), std::size_t(12), std::size_t(20), std::size_t(30)}) {
+    std::string first_citer;
+    for (std::size_t k = dropped + 1; k < good.size() && first_citer.empty(); ++k)
+      if (std::count(good[k].cites.begin(), good[k].cites.end(), good[dropped].id)) first_citer = good[k].id;
+    ASSERT_FALSE(first_citer.empty()) << good[dropped].id;
+    expect_rejected_at(good, [&](auto& f) { f.erase(f.begin() + static_cast<long>(dropped)); }, first_citer,
+                       "dropped " + good[dropped].id + ": its first citer fails");
+  }
+  expect_rejected_at(good, [](auto& f) { f.erase(std::find_if(f.begin(), f.end(), [](const Fact& x) { return x.id == "verdict[2]"; })); },
+                     "(end of log)", "a dropped verdict");
+  expect_rejected_at(good, [](auto& f) { fact(f, "Y[1,1]").cites.push_back("P[2]"); }, "Y[1,1]", "a citation to a later fact");
+  expect_rejected_at(good, [](auto& f) { fact(f, "Y[1,1]").cites.push_back("nowhere"); }, "Y[1,1]", "a citation to a missing fact");
+  expect_rejected_at(good, [](auto& f) { f[0].data["R"][2] = "19"; }, "lambda_min", "a changed R_2");
+  expect_rejected_at(good, [](auto& f) { f[0].data["mu_max"][0] = "1/13"; }, "mu1", "a changed mu_1^max");
+  expect_rejected_at(good, [](auto& f) { f[0].data["saturations"][1][1]["coefficients"][0] = "-5"; }, "sigma2",
+                     "a changed saturation coefficient");
+  expect_rejected_at(good, [](auto& f) {
+    auto& iv = fact(f, "lambda_min").data["isolating_interval"];
+    iv[0] = plus_one(iv[0]);
+    iv[1] = plus_one(iv[1]);
+  }, "lambda_min", "lambda_min moved outside its root");
+  expect_rejected_at(good, [](auto& f) { fact(f, "lambda_min").data["binding_order"] = 1; }, "lambda_min", "a wrong binding order");
+  expect_rejected_at(good, [](auto& f) { fact(f, "lambda_min").data["upper"] = "17"; }, "lambda_min", "an upper lambda below lambda_min");
+  expect_rejected_at(good, [](auto& f) { fact(f, "verdict[2]").data["holds"] = true; }, "verdict[2]", "a flipped verdict");
+  expect_rejected_at(good, [](auto& f) { f.push_back(f[5]); }, good[5].id, "a duplicated id");
+  expect_rejected_at(good, [](auto& f) { fact(f, "Delta").rule = "chain.guess"; }, "Delta", "an unknown rule");
+}
+
+TEST(Checker, RejectsATamperedSkewLogAtTheTamperedFact) {
+  SkewProblem pr = parse_skew_problem(load_example("skew_two_frequencies"));
+  pr.beta.reset();
+  const std::vector<Fact> good = skew_log(pr);
+  ASSERT_TRUE(check::check_log(good).ok) << describe(check::check_log(good));
+  expect_rejected_at(good, [](auto& f) {
+    auto& c = fact(f, "M[2]").data["beta_coefficients"];
+    c[1] = exact_string(parse_rational(c[1]) / 2);
+  }, "M[2]", "a halved coefficient of M_2");
+  expect_rejected_at(good, [](auto& f) {
+    auto& t = fact(f, "M[1]").data["per_beta_power"][0]["terms"][0];
+    t["sup_upper"] = exact_string(parse_rational(t["sup_upper"]) / 2);
+  }, "M[1]", "a monomial sup below the truth");
+  expect_rejected_at(good, [](auto& f) {
+    auto& terms = fact(f, "U[1]").data["terms"];
+    terms[0]["beta_coefficients"][1] = plus_one(terms[0]["beta_coefficients"][1]);
+  }, "U[1]", "a changed term of U'");
+  expect_rejected_at(good, [](auto& f) { fact(f, "hemisphere_field").data["q"] = 2; }, "hemisphere_field", "a wrong q");
+  expect_rejected_at(good, [](auto& f) { f[0].data["A"][0][1] = "3"; }, "skew_symmetry", "A no longer skew-symmetric");
+  expect_rejected_at(good, [](auto& f) {
+    int b = fact(f, "beta_max").data["binding_order"];
+    fact(f, "beta_max").data["binding_order"] = b == 0 ? 1 : 0;
+  }, "beta_max", "a wrong binding order");
+  expect_rejected_at(good, [](auto& f) { fact(f, "beta_max").data["lower"] = "1"; }, "beta_max", "a beta above beta_max");
+  expect_rejected_at(good, [](auto& f) { fact(f, "amplitude").data["c0_upper"] = "1/1000"; }, "amplitude", "c0 rounded down");
+  expect_rejected_at(good, [](auto& f) { fact(f, "verdict[1]").data["holds"] = false; }, "verdict[1]", "a flipped verdict");
+}
+
+TEST(Checker, SkewBindingOrderIsDecidedExactlyWhenTheAmplitudeRootIsAHairBelowOrderOne) {
+  // R_0 chosen so that the amplitude's root c0 beta = R_0 sits just above order 1's root
+  // (0.3865587001031003...): comparing rounded roots picked the wrong order.
+  SkewProblem pr = paper_harmonic_oscillator();
+  pr.R[0] = parse_rational("0.386558700103100390");
+  SkewCertificate c = skew_certificate(pr);
+  ASSERT_TRUE(c.order_roots[1].has_value());
+  const RealRoot& r1 = *c.order_roots[1];
+  // Order 1 binds, and the exact beta_max interval is order 1's.
+  EXPECT_EQ(c.beta_max.binding_order, 1);
+  EXPECT_EQ(c.beta_max.exact.lo, r1.lo);
+  EXPECT_LE(c.beta_max.lower, r1.lo);
+  EXPECT_LE(c.M[0](c.beta_max.lower), pr.R[1]);
+  check::CheckResult r = check::check_log(skew_proof_log(c).facts());
+  EXPECT_TRUE(r.ok) << describe(r);
+}
+
+TEST(CheckCommand, ExitCodesSayOkFailedOrUnreadable) {
+  using pbound::testing::run_pbound;
+  const std::string dir = ::testing::TempDir();
+  const std::string good = dir + "/pbound_check_good.jsonl", bad = dir + "/pbound_check_bad.jsonl";
+  auto c = run_pbound("certify " + pbound::testing::source_path("examples/triple_integrator.json") + " --proof-log " + good, 60);
+  ASSERT_EQ(c.exit_code, 0) << c.out;
+  auto ok = run_pbound("check " + good, 60);
+  EXPECT_EQ(ok.exit_code, 0) << ok.out;
+  EXPECT_NE(ok.out.find("OK"), std::string::npos) << ok.out;
+  // Flip the order-2 verdict in the file.
+  std::ifstream in(good);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  auto pos = s.find("\"holds\":false");
+  ASSERT_NE(pos, std::string::npos);
+  s.replace(pos, 13, "\"holds\":true ");
+  std::ofstream(bad) << s;
+  auto failed = run_pbound("check " + bad + " --json", 60);
+  EXPECT_EQ(failed.exit_code, 1) << failed.out;
+  json j = json::parse(failed.out);
+  EXPECT_EQ(j["status"], "FAILED");
+  EXPECT_EQ(j["failure"]["id"], "verdict[2]");
+  std::ofstream(bad) << "{not json\n";
+  auto unreadable = run_pbound("check " + bad, 60);
+  EXPECT_EQ(unreadable.exit_code, 2) << unreadable.out;
+  EXPECT_EQ(pbound::testing::line_count(unreadable.out), 1) << unreadable.out;
+}
+
+}  // namespace
