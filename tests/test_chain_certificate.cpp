@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "certify/chain_certificate.h"
+
+#include <cmath>
+
+#include "numeric/jets.h"
 #include "spec/examples.h"
 #include "proof/build/chain_facts.h"
 #include "spec/spec.h"
@@ -177,6 +181,7 @@ TEST(ChainCertificate, BoundsHoldAtExactDerivativesOfRandomStatesIncludingHugeOn
 
 TEST(ChainFeedback, OriginalCoordinatesFormulaEqualsUpsilonOfHx) {
   ChainCertificate c = chain_certificate(paper_triple_integrator());
+  JetEvaluator<double> jets(chain_closed_loop(c.feedback, 2), 0);  // the floating-point path of measure
   std::mt19937 rng(3);
   for (int t = 0; t < 300; ++t) {
     auto x = random_state(rng, 3, t % 4);
@@ -184,7 +189,8 @@ TEST(ChainFeedback, OriginalCoordinatesFormulaEqualsUpsilonOfHx) {
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) y[i] += c.feedback.H[i][k] * x[k];
     ASSERT_EQ(c.feedback(x), upsilon(c, y)) << "x = " << x[0] << ", " << x[1] << ", " << x[2];
-    ASSERT_NEAR(c.feedback(std::vector<double>{x[0].get_d(), x[1].get_d(), x[2].get_d()}), c.feedback(x).get_d(), 1e-9);
+    std::vector<double> xd{x[0].get_d(), x[1].get_d(), x[2].get_d()};
+    ASSERT_NEAR(jets.feedback(xd.data()), c.feedback(x).get_d(), 1e-9 * (1 + std::fabs(c.feedback(x).get_d())));
   }
 }
 

@@ -213,7 +213,12 @@ void expect_jets_match_simulation(const ClosedLoop& L, Nu nu, const std::vector<
 TEST(DoubleJet, ChainJetsMatchFiniteDifferencesOfOdeintSimulation) {
   ChainFeedback f = pbound::testing::paper_chain_feedback(q(13, 2));
   ClosedLoop L = chain_closed_loop(f, 2);
-  auto nu = [&](const std::vector<double>& x) { return f(x); };
+  // The simulated feedback is the exact one at the (exactly converted) double state: a path
+  // independent of the jets' floating-point saturations.
+  auto nu = [&](const std::vector<double>& x) {
+    std::vector<Rational> xq(x.begin(), x.end());
+    return f(xq).get_d();
+  };
   // In the quartic zones of the levels (checked below to give a nonzero U'') and in the
   // linear zone.
   for (std::vector<double> x0 : {std::vector<double>{3.1, -1.2, 0.4}, {-0.3, 0.25, -0.1}, {20.0, -4.0, 0.5}}) {

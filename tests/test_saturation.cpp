@@ -2,6 +2,8 @@
 // and safe-direction rounding of irrational extrema.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "certify/saturation.h"
 #include "exact/sign_conditions.h"
 #include "exact/input_error.h"
@@ -19,13 +21,24 @@ Saturation three_pieces(const QPoly& transition, const Rational& c) {
                     "test");
 }
 
-std::string membership_error(const Saturation& s, int p) {
+// The failure of check_membership, or nullopt when sigma is in S(p).
+std::optional<MembershipFailure> membership_failure(const Saturation& s, int p) {
   try {
     check_membership(s, p, "saturation");
-  } catch (const InputError& e) {
-    return e.what();
+  } catch (const MembershipFailure& e) {
+    return e;
   }
-  return "";
+  return std::nullopt;
+}
+
+::testing::AssertionResult fails_with(const Saturation& s, int p, MembershipCheck check, std::optional<Rational> at = std::nullopt,
+                                      int order = -1) {
+  auto f = membership_failure(s, p);
+  if (!f) return ::testing::AssertionFailure() << "accepted in S(" << p << ")";
+  if (f->check != check) return ::testing::AssertionFailure() << "failed another check: " << f->what();
+  if (at && f->at != at) return ::testing::AssertionFailure() << "failed elsewhere: " << f->what();
+  if (order >= 0 && f->derivative_order != order) return ::testing::AssertionFailure() << "failed at another order: " << f->what();
+  return ::testing::AssertionSuccess();
 }
 }  // namespace
 
@@ -38,9 +51,7 @@ TEST(PaperQuartic, IsInS2WithConstants_2_1_2_1) {
 }
 
 TEST(PaperQuartic, IsNotC3) {
-  std::string e = membership_error(paper_quartic(), 3);
-  EXPECT_NE(e.find("C^3"), std::string::npos) << e;
-  EXPECT_NE(e.find("r = 1"), std::string::npos) << e;  // the third derivative jumps at r = 1
+  EXPECT_TRUE(fails_with(paper_quartic(), 3, MembershipCheck::Smoothness, q(1), 3));  // the third derivative jumps at r = 1
 }
 
 TEST(PaperQuartic, DerivativeBoundsAreThreeHalvesAndNineHalves) {
@@ -62,7 +73,6 @@ TEST(PaperQuartic, OddExtensionEvaluatesExactly) {
   Saturation s = paper_quartic();
   for (Rational r : {q(0), q(1, 3), q(5, 4), q(7, 4), q(3), q(100)}) {
     EXPECT_EQ(s(Rational(-r)), Rational(-s(r)));
-    EXPECT_NEAR(s(r.get_d()), s(r).get_d(), 1e-12);
   }
   EXPECT_EQ(s(q(3, 2)), q(13, 8));
 }
@@ -71,45 +81,37 @@ TEST(Membership, RejectsADerivativeJumpAndNamesTheBreakpoint) {
   // r -> 2 - 1/r on [1, 2] is C^0 at 1 but its slope there is 1 and its curvature -2: not C^2.
   // Use an explicit polynomial: 1 + (r-1) - (r-1)^2 has slope 1 at r = 1 but second derivative -2.
   QPoly t = poly({q(-1), q(3), q(-1)});  // -1 + 3r - r^2: value 1, slope 1, curvature -2 at r = 1
-  std::string e = membership_error(three_pieces(t, t(q(2))), 2);
-  EXPECT_NE(e.find("C^2"), std::string::npos) << e;
-  EXPECT_NE(e.find("r = 1"), std::string::npos) << e;
-  EXPECT_NE(e.find("order 2"), std::string::npos) << e;
+  EXPECT_TRUE(fails_with(three_pieces(t, t(q(2))), 2, MembershipCheck::Smoothness, q(1), 2));
 }
 
 TEST(Membership, RejectsASignChange) {
   // A C^0 transition from 1 at r = 1 down through 0 to -1/2 at r = 2, then constant -1/2: the
   // tail is not positive.
   QPoly t = poly({q(5, 2), q(-3, 2)});
-  std::string e = membership_error(three_pieces(t, q(-1, 2)), 0);
-  EXPECT_NE(e.find("saturation zone"), std::string::npos) << e;
+  EXPECT_TRUE(fails_with(three_pieces(t, q(-1, 2)), 0, MembershipCheck::SaturationZone));
   // A transition that dips below zero inside but ends positive: 1 at 1, -1 at 3/2, 1 at 2.
   QPoly dip = poly({q(17), q(-24), q(8)});  // 8r^2 - 24r + 17: 1 at r = 1 and r = 2, -1 at r = 3/2
   Saturation s({{q(0), q(1), poly({q(0), q(1)})}, {q(1), q(2), dip}, {q(2), std::nullopt, QPoly::constant(q(1))}}, "dip");
-  e = membership_error(s, 0);
-  EXPECT_NE(e.find("r sigma(r) > 0"), std::string::npos) << e;
-  EXPECT_NE(e.find("[1, 2]"), std::string::npos) << e;
+  EXPECT_TRUE(fails_with(s, 0, MembershipCheck::Sign, q(1)));
 }
 
 TEST(Membership, RejectsAnOvershootAboveSigmaMax) {
   // Rises from 1 at r = 1 to 5/4 and comes back to 1 at r = 2: |sigma| exceeds sigma_max = 1.
   QPoly bump = poly({q(-1), q(3), q(-1)});  // 1 at 1, 5/4 at 3/2, 1 at 2
-  std::string e = membership_error(three_pieces(bump, q(1)), 0);
-  EXPECT_NE(e.find("sigma_max"), std::string::npos) << e;
+  EXPECT_TRUE(fails_with(three_pieces(bump, q(1)), 0, MembershipCheck::Bound, q(1)));
 }
 
 TEST(Membership, RejectsStructuralProblems) {
-  EXPECT_NE(membership_error(Saturation({{q(0), q(1), poly({q(1), q(1)})}, {q(1), std::nullopt, QPoly::constant(q(2))}}, "x"), 0)
-                .find("linear zone"),
-            std::string::npos);
-  EXPECT_NE(membership_error(Saturation({{q(0), q(1), poly({q(0), q(1)})}, {q(2), std::nullopt, QPoly::constant(q(1))}}, "x"), 0)
-                .find("contiguous"),
-            std::string::npos);
-  EXPECT_NE(membership_error(Saturation({{q(0), q(1), poly({q(0), q(1)})}, {q(1), q(3), QPoly::constant(q(1))}}, "x"), 0)
-                .find("infinity"),
-            std::string::npos);
-  EXPECT_NE(membership_error(Saturation({{q(1), std::nullopt, QPoly::constant(q(1))}}, "x"), 0).find("r = 0"),
-            std::string::npos);
+  EXPECT_TRUE(fails_with(Saturation({{q(0), q(1), poly({q(1), q(1)})}, {q(1), std::nullopt, QPoly::constant(q(2))}}, "x"), 0,
+                         MembershipCheck::LinearZone));
+  // Pieces on [0, 1] and from 2 on: not contiguous at r = 1.
+  EXPECT_TRUE(fails_with(Saturation({{q(0), q(1), poly({q(0), q(1)})}, {q(2), std::nullopt, QPoly::constant(q(1))}}, "x"), 0,
+                         MembershipCheck::Structure, q(1)));
+  // The last piece ends at 3 instead of reaching infinity.
+  EXPECT_TRUE(fails_with(Saturation({{q(0), q(1), poly({q(0), q(1)})}, {q(1), q(3), QPoly::constant(q(1))}}, "x"), 0,
+                         MembershipCheck::Structure, q(1)));
+  // The first piece starts at 1 instead of 0.
+  EXPECT_TRUE(fails_with(Saturation({{q(1), std::nullopt, QPoly::constant(q(1))}}, "x"), 0, MembershipCheck::Structure, q(0)));
 }
 
 TEST(Hermite, GeneratesAnSpFunctionOfDegreeAtMost2pPlus1ForP1To6) {
@@ -128,14 +130,14 @@ TEST(Hermite, GeneratesAnSpFunctionOfDegreeAtMost2pPlus1ForP1To6) {
       EXPECT_EQ(t.derivative(k)(q(2)), k == 0 ? q(3, 2) : q(0)) << "p=" << p << " k=" << k;
     }
     // Lowest degree: it is not C^(p+1) (else a lower-degree solution would exist for p+1 conditions).
-    EXPECT_FALSE(membership_error(s, p + 1).empty()) << "p=" << p;
+    EXPECT_TRUE(fails_with(s, p + 1, MembershipCheck::Smoothness)) << "p=" << p;
   }
 }
 
 TEST(Hermite, RejectsParametersWhoseTransitionLeavesSp) {
   // sigma_max below alpha L: the transition must come down, and |sigma| exceeds sigma_max on [0, L].
   Saturation s = hermite_saturation(2, q(1, 2), q(1), q(2), q(1), "saturation");
-  EXPECT_FALSE(membership_error(s, 2).empty());
+  EXPECT_TRUE(membership_failure(s, 2).has_value());
   // A very short transition with a large rise overshoots or is fine; one far too steep must still
   // be decided exactly (no crash): sigma_max = 100 over [1, 1.01].
   Saturation steep = hermite_saturation(3, q(100), q(1), q(101, 100), q(1), "saturation");

@@ -198,7 +198,7 @@ LambdaMin smallest_lambda(const ChainProblem& pr, const std::vector<QPoly>& P) {
     Rational lambda = r.lo == r.hi ? Rational(1 / r.lo) : decimal_round(1 / r.lo, 15, Rounding::Up);
     return Rational(1 / std::max(lambda, Rational(1)));
   };
-  AdmissibleThreshold t = largest_admissible(constraints, Rational(1), pick);
+  AdmissibleThreshold t = largest_admissible(constraints, Rational(1), pick, 60);
   LambdaMin lm;
   lm.is_one = t.capped;
   lm.upper = 1 / t.safe;

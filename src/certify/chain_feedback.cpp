@@ -64,16 +64,6 @@ Rational ChainFeedback::operator()(const std::vector<Rational>& x) const {
   return -inner;
 }
 
-double ChainFeedback::operator()(const std::vector<double>& x) const {
-  double inner = 0;
-  for (int i = 0; i < n; ++i) {
-    double arg = inner;
-    for (int c = 0; c < n; ++c) arg += k[i][c].get_d() * x[c];
-    inner = a[i].get_d() * sigma[i](arg);
-  }
-  return -inner;
-}
-
 std::string ChainFeedback::formula() const {
   std::string inner;
   for (int i = 0; i < n; ++i) {

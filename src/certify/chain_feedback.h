@@ -24,7 +24,6 @@ struct ChainFeedback {
 
   // nu(x), exact. Precondition: x.size() == n.
   Rational operator()(const std::vector<Rational>& x) const;
-  double operator()(const std::vector<double>& x) const;
   // The law written out like the paper's nu(x) in Section 4.1, and the h_i rows.
   std::string formula() const;
 };

@@ -24,16 +24,6 @@ Rational Saturation::operator()(const Rational& r) const {
   return r < 0 ? Rational(-v) : v;
 }
 
-double Saturation::operator()(double r) const {
-  double a = std::fabs(r);
-  std::size_t i = 0;
-  while (i + 1 < pieces_.size() && a > pieces_[i].to->get_d()) ++i;
-  double v = 0;
-  const auto& c = pieces_[i].poly.coefficients();
-  for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * a + it->get_d();
-  return r < 0 ? -v : v;
-}
-
 std::string Saturation::formula(const std::string& var) const {
   std::string out;
   for (std::size_t i = 0; i < pieces_.size(); ++i) {

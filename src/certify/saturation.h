@@ -28,7 +28,6 @@ class Saturation {
   // Index of the piece holding |r| (the left one at a breakpoint).
   std::size_t piece_index(const Rational& abs_r) const;
   Rational operator()(const Rational& r) const;  // exact, odd extension
-  double operator()(double r) const;             // floating point, for display and simulation
 
   // "r if |r| <= 1; sign(r)(-4 + 15|r| - ...) if 1 <= |r| <= 3/2; ...", in variable `var`.
   std::string formula(const std::string& var = "r") const;

@@ -40,10 +40,7 @@ Rational skew_bound(const SkewCertificate& c, int j, const Rational& beta) {
 
 double skew_bound(const SkewCertificate& c, int j, double beta) {
   if (j == 0) return c.amplitude.c0_upper.get_d() * beta;
-  double v = 0;
-  const auto& cf = c.M.at(static_cast<std::size_t>(j - 1)).coefficients();
-  for (std::size_t k = cf.size(); k-- > 0;) v = v * beta + cf[k].get_d();
-  return v;
+  return c.M.at(static_cast<std::size_t>(j - 1)).approximate(beta);
 }
 
 void check_skew_hypotheses(const SkewProblem& pr) {

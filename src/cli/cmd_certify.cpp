@@ -8,6 +8,7 @@
 #include "cli/emit_certificate.h"
 #include "proof/build/chain_facts.h"
 #include "cli/skew_report.h"
+#include "spec/gains.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -24,11 +25,7 @@ struct CertifyOptions {
 
 int run_chain(const json& spec, const CertifyOptions& o) {
   ChainProblem pr = parse_chain_problem(spec);
-  if (!o.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems; for an integrator_chain use --lambda");
-  if (!o.lambda.empty()) {
-    pr.lambda = parse_exact(json(o.lambda), "--lambda");
-    if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
-  }
+  apply_gain(pr, {o.lambda, o.beta});
   if (o.paper_min_R) pr.against_min_R = true;
   return emit_certificate(chain_certificate(pr), o.proof_log, o.json, chain_proof_log, chain_report_json, print_chain_report);
 }

@@ -1,4 +1,5 @@
 #include "cli/emit_certificate.h"
+#include "spec/gains.h"
 #include "proof/build/skew_facts.h"
 #include "cli/skew_report.h"
 
@@ -150,12 +151,8 @@ void print_skew_report(std::ostream& out, const SkewCertificate& c) {
 }
 
 int run_skew_certify(const json& spec, const SkewCertifyOptions& o) {
-  if (!o.lambda.empty()) throw InputError("--lambda", "is the gain of integrator chains; skew-symmetric systems take --beta");
   SkewProblem pr = parse_skew_problem(spec);
-  if (!o.beta.empty()) {
-    pr.beta = parse_exact(json(o.beta), "--beta");
-    if (*pr.beta <= 0) throw InputError("--beta", "must be positive, got " + o.beta);
-  }
+  apply_gain(pr, {o.lambda, o.beta});
   return emit_certificate(skew_certificate(pr), o.proof_log, o.json, skew_proof_log, skew_report_json, print_skew_report);
 }
 

@@ -30,18 +30,19 @@ void check_premise(const QPoly& Q, std::size_t k) {
                               " is negative, so the inequality need not be monotone");
 }
 
-// The unique positive root of a constraint that satisfies the premise and is not constant.
-RealRoot positive_root(const QPoly& Q) {
-  Rational hi = 1;
+// The unique positive root of a constraint that satisfies the premise and is not constant,
+// isolated in (0, hi] with hi the cap when Q(cap) > 0, else the first power of 2 where Q > 0.
+RealRoot positive_root(const QPoly& Q, const std::optional<Rational>& cap, int bits) {
+  Rational hi = cap ? *cap : Rational(1);
   while (Q(hi) <= 0) hi *= 2;
-  auto roots = isolate_roots(Q, Rational(0), hi, 64);
+  auto roots = isolate_roots(Q, Rational(0), hi, bits);
   if (roots.size() != 1) throw std::logic_error("largest_admissible: a monotone constraint must have one positive root");
   return roots.front();
 }
 }  // namespace
 
 AdmissibleThreshold largest_admissible(const std::vector<QPoly>& constraints, const std::optional<Rational>& cap,
-                                       const std::function<Rational(const RealRoot&)>& pick) {
+                                       const std::function<Rational(const RealRoot&)>& pick, int bits) {
   AdmissibleThreshold out;
   out.capped = true;
   out.roots.assign(constraints.size(), std::nullopt);
@@ -50,7 +51,7 @@ AdmissibleThreshold largest_admissible(const std::vector<QPoly>& constraints, co
     check_premise(Q, k);
     if (Q.degree() == 0) continue;
     if (cap && Q(*cap) <= 0) continue;  // t_k >= cap
-    RealRoot r = positive_root(Q);
+    RealRoot r = positive_root(Q, cap, bits);
     out.roots[k] = r;
     if (out.capped || compare(r, out.root) < 0) {
       out.capped = false;

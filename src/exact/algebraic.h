@@ -32,7 +32,8 @@ struct AdmissibleThreshold {
 // constraint, and throws std::logic_error otherwise. Constraints that are constant and
 // negative never bind and are skipped. Throws std::domain_error naming the constraint whose
 // premise (Q(0) < 0, nonnegative coefficients above degree 0) fails.
+// Each root is isolated to `bits` of relative precision (isolate_roots).
 AdmissibleThreshold largest_admissible(const std::vector<QPoly>& constraints, const std::optional<Rational>& cap,
-                                       const std::function<Rational(const RealRoot&)>& pick);
+                                       const std::function<Rational(const RealRoot&)>& pick, int bits = 64);
 
 }  // namespace pbound

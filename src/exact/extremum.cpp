@@ -25,10 +25,18 @@ QInterval value_at(const QPoly& P, int e, const Rational& x) {
   return QInterval::point(v);
 }
 
+// Is candidate a preferable as the witness? The witness must reach the combined enclosure's
+// near end (the max of the lower ends for a max, the min of the upper ends for a min), so the
+// candidate whose near end is best is the one that proves it.
 bool better(const QInterval& a, const QInterval& b, ExtremumKind kind) {
-  // Is candidate a preferable as the witness? (the larger upper end, or smaller lower end)
-  if (kind == ExtremumKind::Min) return a.lo < b.lo;
-  return a.hi > b.hi;
+  if (kind == ExtremumKind::Min) return a.hi < b.hi;
+  return a.lo > b.lo;
+}
+
+// Is candidate a's value proven at least as good as b's (so a attains the extremum of the two)?
+bool dominates(const QInterval& a, const QInterval& b, ExtremumKind kind) {
+  if (kind == ExtremumKind::Min) return a.hi <= b.lo;
+  return a.lo >= b.hi;
 }
 }  // namespace
 
@@ -43,7 +51,8 @@ std::string ExtremumWitness::describe() const {
 }
 
 std::string CertifiedExtremum::describe() const {
-  return std::string(exact() ? "exact" : "irrational, rounded safe") + ", attained at " + where.describe();
+  return std::string(exact() ? "exact" : "irrational, rounded safe") + (attained ? ", attained at " : ", reached within the enclosure at ") +
+         where.describe();
 }
 
 Rational safe_bound(const QInterval& enc, ExtremumKind kind) {
@@ -105,6 +114,7 @@ CertifiedExtremum piece_extremum(const QPoly& P0, int e, const Rational& a, cons
     CertifiedExtremum x;
     x.enclosure = kind == ExtremumKind::MaxAbs ? abs(c.value) : c.value;
     x.where = c.where;
+    x.attained = c.where.kind != ExtremumWitness::Kind::Infinity;  // a limit at infinity is approached, not attained
     parts.push_back(x);
   }
   return combine_extrema(parts, kind);
@@ -113,15 +123,23 @@ CertifiedExtremum piece_extremum(const QPoly& P0, int e, const Rational& a, cons
 CertifiedExtremum combine_extrema(const std::vector<CertifiedExtremum>& parts, ExtremumKind kind) {
   if (parts.empty()) throw std::invalid_argument("combine_extrema: nothing to combine");
   CertifiedExtremum best = parts.front();
+  std::size_t witness = 0;
   for (std::size_t i = 1; i < parts.size(); ++i) {
     const auto& v = parts[i].enclosure;
-    if (better(v, best.enclosure, kind)) best.where = parts[i].where;
+    if (better(v, parts[witness].enclosure, kind)) {
+      best.where = parts[i].where;
+      witness = i;
+    }
     if (kind == ExtremumKind::Min)
       best.enclosure = {std::min(best.enclosure.lo, v.lo), std::min(best.enclosure.hi, v.hi)};
     else
       best.enclosure = {std::max(best.enclosure.lo, v.lo), std::max(best.enclosure.hi, v.hi)};
   }
   best.bound = safe_bound(best.enclosure, kind);
+  best.attained = true;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (i != witness && !(parts[witness].attained && dominates(parts[witness].enclosure, parts[i].enclosure, kind))) best.attained = false;
+  best.attained = best.attained && parts[witness].attained;
   return best;
 }
 

@@ -2,7 +2,12 @@
 // Certified extrema of g(r) = P(r) / r^e (e = 0 or 1) over an interval, from exact real
 // root isolation of the derivative's numerator (P' for e = 0, r P' - P for e = 1).
 // Contract: `enclosure` contains the true extremum; `bound` is a rational on the safe side
-// (>= the true value for Max and MaxAbs, <= for Min) within 2^-64 relative of it.
+// (>= the true value for Max and MaxAbs, <= for Min). Its distance to the true value is at most
+// 2^-64 relative, except when the value at an irrational critical point is so close to 0 that
+// refining the root to 2^-4096 relative does not make the enclosure relatively narrow (a value
+// of exactly 0 at an irrational point): then the enclosure is what that refinement gives.
+// `where` reaches the enclosure's near end (the lower end of a max, the upper end of a min);
+// `attained` says whether it is also proven to be the point of the extremum.
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +32,7 @@ struct CertifiedExtremum {
   QInterval enclosure;
   Rational bound;
   ExtremumWitness where;
+  bool attained = true;  // `where` is proven to be a point of the extremum (not only to reach the near end)
   bool exact() const { return enclosure.is_point(); }
   // "exact, attained at r = 3/2" or "irrational, rounded safe, attained at r ~ ...".
   std::string describe() const;

@@ -82,9 +82,7 @@ double MPoly::evaluate(const std::vector<double>& v, double beta) const {
   if (static_cast<int>(v.size()) != nvars_) throw std::logic_error("MPoly: point of the wrong dimension");
   double sum = 0;
   for (const auto& [e, c] : terms_) {
-    double cb = 0;
-    const auto& cf = c.coefficients();
-    for (std::size_t k = cf.size(); k-- > 0;) cb = cb * beta + cf[k].get_d();
+    double cb = c.approximate(beta);
     for (std::size_t i = 0; i < e.size(); ++i)
       if (e[i]) cb *= std::pow(v[i], e[i]);
     sum += cb;

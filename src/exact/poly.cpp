@@ -34,6 +34,12 @@ Rational QPoly::operator()(const Rational& x) const {
   return r;
 }
 
+double QPoly::approximate(double x) const {
+  double v = 0;
+  for (auto it = c_.rbegin(); it != c_.rend(); ++it) v = v * x + it->get_d();
+  return v;
+}
+
 QPoly QPoly::derivative(int order) const {
   QPoly d = *this;
   for (int o = 0; o < order && !d.c_.empty(); ++o) {

@@ -23,6 +23,8 @@ class QPoly {
   Rational coefficient(int k) const;  // zero beyond the degree
 
   Rational operator()(const Rational& x) const;  // exact Horner evaluation
+  // Horner in double, for display, search and simulation only: never a certified number.
+  double approximate(double x) const;
   QPoly derivative(int order = 1) const;
   QPoly compose_affine(const Rational& a, const Rational& b) const;  // p(a x + b)
   QPoly reversed(int d) const;  // x^d p(1/x), precondition d >= degree()

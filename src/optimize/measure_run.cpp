@@ -1,5 +1,7 @@
 #include "optimize/measure_run.h"
 
+#include "spec/gains.h"
+
 #include <cmath>
 #include <fmt/format.h>
 
@@ -44,12 +46,8 @@ SearchDomain domain_or_ball(SearchDomain compact, int n, const MeasureRequest& r
 }
 
 void run_chain(const json& spec, const MeasureRequest& req, Measurement& m) {
-  if (!req.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems; integrator chains take --lambda");
   ChainProblem pr = parse_chain_problem(spec);
-  if (!req.lambda.empty()) {
-    pr.lambda = parse_exact(json(req.lambda), "--lambda");
-    if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + req.lambda);
-  }
+  apply_gain(pr, {req.lambda, req.beta});
   ChainCertificate cert = chain_certificate(pr);
   ClosedLoop loop = chain_closed_loop(cert.feedback, pr.p);
   std::vector<Rational> S;
@@ -63,12 +61,8 @@ void run_chain(const json& spec, const MeasureRequest& req, Measurement& m) {
 }
 
 void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
-  if (!req.lambda.empty()) throw InputError("--lambda", "applies to integrator chains; skew_symmetric systems take --beta");
   SkewProblem pr = parse_skew_problem(spec);
-  if (!req.beta.empty()) {
-    pr.beta = parse_exact(json(req.beta), "--beta");
-    if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + req.beta);
-  }
+  apply_gain(pr, {req.lambda, req.beta});
   SkewCertificate cert = skew_certificate(pr);
   const Rational& beta = cert.beta_used;  // the given beta, or the largest certified one
   ClosedLoop loop = skew_closed_loop(pr, beta);
@@ -80,8 +74,7 @@ void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
 }
 
 void run_failing(const ClosedLoop& loop, const MeasureRequest& req, Measurement& m) {
-  if (!req.lambda.empty()) throw InputError("--lambda", "applies to integrator chains only");
-  if (!req.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems only");
+  reject_gains({req.lambda, req.beta});
   m.feedback = loop.description;
   std::vector<double> radii = req.radius ? std::vector<double>{*req.radius} : std::vector<double>{10, 100, 1000};
   for (double R : radii) add_orders(m, loop, Ball{loop.n, R}, req, R);
