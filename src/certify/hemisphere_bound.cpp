@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "certify/skew_problem.h"
 #include "certify/sphere_sup.h"
 
 namespace pbound {
@@ -20,8 +21,8 @@ long weighted_degree(const Exponents& e, int q) {
   return d;
 }
 
-// (|w|^2 + tau^(2q))^r expanded, n = number of w variables.
-RationalTerms sphere_power(int n, int q, int r) {
+// (sum D_i w_i^2 + tau^(2q))^r expanded, n = number of w variables.
+RationalTerms sphere_power(int n, int q, int r, const std::vector<Rational>& metric) {
   RationalTerms out{{Exponents(static_cast<std::size_t>(n + 1), 0), Rational(1)}};
   for (int step = 0; step < r; ++step) {
     RationalTerms next;
@@ -29,7 +30,7 @@ RationalTerms sphere_power(int n, int q, int r) {
       for (int i = 0; i <= n; ++i) {
         Exponents f = e;
         f[static_cast<std::size_t>(i)] += i < n ? 2 : 2 * q;
-        add(next, f, c);
+        add(next, f, i < n ? c * metric_weight(metric, i) : c);
       }
     }
     out.swap(next);
@@ -38,13 +39,13 @@ RationalTerms sphere_power(int n, int q, int r) {
 }
 }  // namespace
 
-Rational monomial_bound(const RationalTerms& P, int q) {
+Rational monomial_bound(const RationalTerms& P, int q, const std::vector<Rational>& metric) {
   Rational sum;
-  for (const auto& [e, c] : P) sum += abs_q(c) * hemisphere_monomial_sup(e, q).upper;
+  for (const auto& [e, c] : P) sum += abs_q(c) * hemisphere_monomial_sup(e, q, metric).upper;
   return sum;
 }
 
-RationalTerms homogenize_on_hemisphere(const RationalTerms& P, int q) {
+RationalTerms homogenize_on_hemisphere(const RationalTerms& P, int q, const std::vector<Rational>& metric) {
   if (P.empty()) return P;
   const int n = static_cast<int>(P.begin()->first.size()) - 1;
   const long period = 2L * q;
@@ -61,7 +62,7 @@ RationalTerms homogenize_on_hemisphere(const RationalTerms& P, int q) {
     long d = weighted_degree(e, q);
     int r = static_cast<int>((top[d % period] - d) / period);
     auto it = powers.find(r);
-    if (it == powers.end()) it = powers.emplace(r, sphere_power(n, q, r)).first;
+    if (it == powers.end()) it = powers.emplace(r, sphere_power(n, q, r, metric)).first;
     for (const auto& [f, cf] : it->second) {
       Exponents g = e;
       for (std::size_t i = 0; i < g.size(); ++i) g[i] += f[i];
@@ -71,11 +72,11 @@ RationalTerms homogenize_on_hemisphere(const RationalTerms& P, int q) {
   return out;
 }
 
-HemisphereBound hemisphere_sup_bound(const RationalTerms& P, int q) {
-  HemisphereBound best{monomial_bound(P, q), "monomial", P};
-  RationalTerms H = homogenize_on_hemisphere(P, q);
+HemisphereBound hemisphere_sup_bound(const RationalTerms& P, int q, const std::vector<Rational>& metric) {
+  HemisphereBound best{monomial_bound(P, q, metric), "monomial", P};
+  RationalTerms H = homogenize_on_hemisphere(P, q, metric);
   if (H != P) {
-    Rational h = monomial_bound(H, q);
+    Rational h = monomial_bound(H, q, metric);
     if (h < best.upper) best = {h, "homogenized", H};
   }
   return best;

@@ -25,13 +25,16 @@ struct HemisphereBound {
   RationalTerms rewritten;  // the polynomial whose monomial bound is `upper` (equal to P on H)
 };
 
+// `metric`: a diagonal D (empty = I); H is then sum D_i w_i^2 + tau^(2q) = 1 and the lift
+// multiplies by (sum D_i w_i^2 + tau^(2q))^r (sphere_sup.h has the weighted monomial sup).
+
 // Sum of |c_e| times the rounded-up sup of |v^e| on H.
-Rational monomial_bound(const RationalTerms& P, int q);
+Rational monomial_bound(const RationalTerms& P, int q, const std::vector<Rational>& metric = {});
 
 // P lifted class by class as described above (equal to P on H).
-RationalTerms homogenize_on_hemisphere(const RationalTerms& P, int q);
+RationalTerms homogenize_on_hemisphere(const RationalTerms& P, int q, const std::vector<Rational>& metric = {});
 
-HemisphereBound hemisphere_sup_bound(const RationalTerms& P, int q);
+HemisphereBound hemisphere_sup_bound(const RationalTerms& P, int q, const std::vector<Rational>& metric = {});
 
 // The coefficient of beta^k of every term of P (a polynomial in w, tau with coefficients in Q[beta]).
 RationalTerms beta_coefficient(const MPoly& P, int k);

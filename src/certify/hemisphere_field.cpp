@@ -17,7 +17,8 @@ namespace pbound {
 // Every right-hand side is a polynomial in (w, tau) with coefficients in Q[beta]; the map
 // x -> (w, tau) is smooth on R^n, so along every trajectory d/dt P(w, tau) = (L P)(w, tau)
 // with L the Lie derivative of this field, and U^(j)(t) = (L^j u)(w(t), tau(t)).
-HemisphereField hemisphere_field(const RationalMatrix& A, const std::vector<Rational>& b, const Rational& alpha) {
+HemisphereField hemisphere_field(const RationalMatrix& A, const std::vector<Rational>& b, const Rational& alpha,
+                                 const std::vector<Rational>& metric) {
   const int n = static_cast<int>(b.size());
   if (static_cast<int>(A.size()) != n) throw std::logic_error("hemisphere_field: A and b disagree on n");
   Rational gamma = 2 * alpha - 1;
@@ -25,8 +26,10 @@ HemisphereField hemisphere_field(const RationalMatrix& A, const std::vector<Rati
   if (gamma < 0) throw std::logic_error("hemisphere_field: alpha < 1/2");
   if (!gamma.get_den().fits_sint_p() || !gamma.get_num().fits_sint_p() || gamma > 64)
     throw std::logic_error("hemisphere_field: 2 alpha - 1 too large");
+  if (!metric.empty() && static_cast<int>(metric.size()) != n) throw std::logic_error("hemisphere_field: metric of the wrong size");
   HemisphereField f;
   f.n = n;
+  f.metric = metric;
   f.q = static_cast<int>(gamma.get_den().get_si());
   f.m = static_cast<int>(gamma.get_num().get_si());
   const int nv = n + 1;
@@ -37,7 +40,7 @@ HemisphereField hemisphere_field(const RationalMatrix& A, const std::vector<Rati
     return MPoly::term(nv, e, QPoly(1));
   };
   MPoly bw(nv);
-  for (int i = 0; i < n; ++i) bw += MPoly::variable(nv, i) * QPoly::constant(b[i]);
+  for (int i = 0; i < n; ++i) bw += MPoly::variable(nv, i) * QPoly::constant(b[i] * metric_weight(metric, i));  // b'D w
   f.u = bw * tau_pow(f.m) * (beta * Rational(-1));
   MPoly tu = tau_pow(f.q) * f.u;  // s u
   for (int i = 0; i < n; ++i) {
@@ -63,7 +66,7 @@ std::vector<std::string> HemisphereField::names() const {
 std::optional<std::vector<Rational>> hemisphere_point(const HemisphereField& f, const std::vector<Rational>& x) {
   if (static_cast<int>(x.size()) != f.n) throw std::logic_error("hemisphere_point: wrong dimension");
   Rational G = 1;
-  for (const auto& xi : x) G += xi * xi;
+  for (int i = 0; i < f.n; ++i) G += metric_weight(f.metric, i) * x[i] * x[i];
   auto root = exact_root(G, 2 * f.q);  // G^(1/(2q)) = 1/tau
   if (!root) return std::nullopt;
   Rational tau = 1 / *root;
@@ -81,7 +84,7 @@ std::vector<double> hemisphere_point(const HemisphereField& f, const std::vector
   double mx = 1;
   for (double xi : x) mx = std::max(mx, std::fabs(xi));
   double g = 1 / (mx * mx);
-  for (double xi : x) g += (xi / mx) * (xi / mx);
+  for (int i = 0; i < f.n; ++i) g += metric_weight(f.metric, i).get_d() * (x[i] / mx) * (x[i] / mx);
   double s = 1 / (mx * std::sqrt(g));  // G^(-1/2)
   std::vector<double> v;
   for (double xi : x) v.push_back(xi * s);

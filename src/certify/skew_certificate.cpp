@@ -104,16 +104,32 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
     for (const auto& row : pr.A) A.push_back(rat_list(row));
     json spec = {{"n", n}, {"p", p}, {"A", A}, {"b", rat_list(pr.b)}, {"R", rat_list(pr.R)}, {"alpha", exact_string(pr.alpha)}};
     if (pr.beta) spec["beta"] = exact_string(*pr.beta);
+    if (!pr.metric.empty()) spec["metric"] = rat_list(pr.metric);
     log.add({"spec", "input", "skew-symmetric system of dimension " + std::to_string(n) + ", p = " + std::to_string(p) +
                                   ", alpha = " + exact_string(pr.alpha),
              {}, spec});
   }
   // The hypotheses of Theorem 2, checked exactly again (the parser already rejected bad input).
+  const auto& D = pr.metric;
+  if (!D.empty() && static_cast<int>(D.size()) != n) throw std::logic_error("skew_certificate: metric of the wrong size");
+  for (const auto& d : D)
+    if (d <= 0) throw std::logic_error("skew_certificate: the metric is not positive definite");
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < n; ++k)
-      if (pr.A[i][k] != -pr.A[k][i]) throw std::logic_error("skew_certificate: A is not skew-symmetric");
-  log.add({"skew_symmetry", "Theorem 2 hypothesis: A' = -A (exact comparison of all entries)",
-           "A[i][k] = -A[k][i] for all i, k, hence x'Ax = 0 for every x", {"spec"}, json::object()});
+      if (metric_weight(D, i) * pr.A[i][k] != -metric_weight(D, k) * pr.A[k][i])
+        throw std::logic_error("skew_certificate: A is not skew-symmetric (in the metric D)");
+  if (D.empty())
+    log.add({"skew_symmetry", "Theorem 2 hypothesis: A' = -A (exact comparison of all entries)",
+             "A[i][k] = -A[k][i] for all i, k, hence x'Ax = 0 for every x", {"spec"}, json::object()});
+  else
+    log.add({"skew_symmetry", "Theorem 2 hypothesis in the metric |x|_D^2 = sum D_i x_i^2: A'D + DA = 0 (exact comparison)",
+             "D_i A[i][k] = -D_k A[k][i] for all i, k, hence x'DAx = 0 for every x; D = (" +
+                 [&] {
+                   std::string s;
+                   for (std::size_t i = 0; i < D.size(); ++i) s += (i ? ", " : "") + exact_string(D[i]);
+                   return s;
+                 }() + "), all > 0",
+             {"spec"}, {{"metric", rat_list(D)}}});
   int rk = rank(kalman_matrix(pr.A, pr.b));
   if (rk < n) throw std::logic_error("skew_certificate: (A, b) is not controllable");
   log.add({"controllability", "Theorem 2 hypothesis: (A, b) controllable (exact rank of the Kalman matrix)",
@@ -121,7 +137,7 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
 
   // The closed loop on the hemisphere (see hemisphere_field.cpp for the derivation).
   HemisphereField& f = cert.field;
-  f = hemisphere_field(pr.A, pr.b, pr.alpha);
+  f = hemisphere_field(pr.A, pr.b, pr.alpha, pr.metric);
   const auto names = f.names();
   {
     json comps = json::array();
@@ -171,11 +187,11 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
     for (int k = 0; k <= Uj.beta_degree(); ++k) {
       RationalTerms Pk = beta_coefficient(Uj, k);
       if (Pk.empty()) continue;
-      HemisphereBound hb = hemisphere_sup_bound(Pk, f.q);
+      HemisphereBound hb = hemisphere_sup_bound(Pk, f.q, pr.metric);
       coef[static_cast<std::size_t>(k)] = hb.upper;
       json monos = json::array();
       for (const auto& [e, c] : hb.rewritten) {
-        MonomialSup ms = hemisphere_monomial_sup(e, f.q);
+        MonomialSup ms = hemisphere_monomial_sup(e, f.q, pr.metric);
         monos.push_back({{"exponents", e},
                          {"coefficient", exact_string(c)},
                          {"sup_power", exact_string(ms.power)},
@@ -199,8 +215,8 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
   // (Cauchy-Schwarz, equality for x parallel to b) = |b| gamma^(gamma/2) / (1+gamma)^((1+gamma)/2).
   AmplitudeBound& amp = cert.amplitude;
   {
-    Rational b2;
-    for (const auto& bi : pr.b) b2 += bi * bi;
+    Rational b2;  // |b|_D^2: b'D x <= |b|_D |x|_D (Cauchy-Schwarz in the metric D)
+    for (int i = 0; i < n; ++i) b2 += metric_weight(D, i) * pr.b[i] * pr.b[i];
     Rational gamma(f.m, f.q);
     gamma.canonicalize();
     amp.root = 2 * f.q;

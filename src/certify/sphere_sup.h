@@ -16,6 +16,9 @@ struct MonomialSup {
 };
 
 // e has n + 1 entries: the exponents of w_1..w_n, then of tau.
-MonomialSup hemisphere_monomial_sup(const Exponents& e, int q);
+// With a diagonal metric D (empty = I) the hemisphere is sum D_i w_i^2 + tau^(2q) = 1; in
+// v_i = sqrt(D_i) w_i it is the Euclidean one and w^a = v^a prod D_i^(-a_i/2), so
+// sup^(2q) gains the exact rational factor prod D_i^(-q a_i).
+MonomialSup hemisphere_monomial_sup(const Exponents& e, int q, const std::vector<Rational>& metric = {});
 
 }  // namespace pbound

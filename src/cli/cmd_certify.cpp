@@ -6,6 +6,7 @@
 #include "cli/chain_report.h"
 #include "cli/commands.h"
 #include "cli/emit_certificate.h"
+#include "cli/lti_report.h"
 #include "cli/skew_report.h"
 #include "spec/spec.h"
 
@@ -51,10 +52,11 @@ void register_certify(CLI::App& app, CommandRunner& run) {
         if (o->paper_min_R) throw InputError("--paper-min-R", "applies to integrator_chain systems only");
         return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
       }
+      if (type == "lti") return run_lti_certify(spec, {o->lambda, o->beta, o->proof_log, o->json, o->paper_min_R});
       if (type == "ssy_double_integrator" || type == "oscillator_saturated")
         throw InputError("system.type", "'" + type + "' has no certificate: the paper shows this feedback is not " +
                                             "p-bounded for p >= 1 (Remark 1, Section 2.3); see pbound measure --radius");
-      throw InputError("system.type", "unknown system type '" + type + "' (integrator_chain, skew_symmetric)");
+      throw InputError("system.type", "unknown system type '" + type + "' (integrator_chain, skew_symmetric, lti)");
     };
   });
 }

@@ -18,17 +18,20 @@ std::string vec_string(const std::vector<Rational>& v) {
   return s + ")";
 }
 
-// nu(x) = -beta (b'x) / (1 + |x|^2)^alpha with b'x written out.
+// nu(x) = -beta (b'x) / (1 + |x|^2)^alpha with b'x written out (b'D x and |x|_D^2 with a metric).
 std::string feedback_formula(const SkewProblem& pr, const Rational& beta) {
   std::string bx;
   for (int i = 0; i < pr.n; ++i) {
-    const Rational& c = pr.b[i];
+    const Rational c = pr.b[i] * metric_weight(pr.metric, i);
     if (c == 0) continue;
     std::string term = (c == 1 ? "" : c == -1 ? "-" : exact_string(c) + " ") + "x" + std::to_string(i + 1);
     bx += bx.empty() ? term : (term[0] == '-' ? " - " + term.substr(1) : " + " + term);
   }
   std::string G = "1";
-  for (int i = 1; i <= pr.n; ++i) G += " + x" + std::to_string(i) + "^2";
+  for (int i = 1; i <= pr.n; ++i) {
+    const Rational d = metric_weight(pr.metric, i - 1);
+    G += " + " + (d == 1 ? std::string() : exact_string(d) + " ") + "x" + std::to_string(i) + "^2";
+  }
   std::string den = pr.alpha == Rational(1, 2) ? "sqrt(" + G + ")" : "(" + G + ")^(" + exact_string(pr.alpha) + ")";
   return "nu(x) = -(" + exact_string(beta) + ") (" + bx + ") / " + den;
 }
@@ -58,6 +61,11 @@ json skew_report_json(const SkewCertificate& c) {
   for (const auto& x : pr.b) b.push_back(exact_string(x));
   for (const auto& x : pr.R) R.push_back(exact_string(x));
   j["system"] = {{"type", "skew_symmetric"}, {"n", pr.n}, {"A", A}, {"b", b}};
+  if (!pr.metric.empty()) {
+    std::vector<std::string> D;
+    for (const auto& x : pr.metric) D.push_back(exact_string(x));
+    j["system"]["metric_D"] = D;
+  }
   j["p"] = pr.p;
   j["R"] = R;
   j["alpha"] = exact_string(pr.alpha);
@@ -113,7 +121,12 @@ void print_skew_report(std::ostream& out, const SkewCertificate& c) {
   out << "  A = ";
   for (int i = 0; i < pr.n; ++i) out << (i ? ", " : "[") << vec_string(pr.A[i]);
   out << "]\n  b = " << vec_string(pr.b) << "\n  bounds R_0..R_p: " << vec_string(pr.R) << "\n";
-  out << "  checks: A' = -A (exact); (A, b) controllable (Kalman rank n, exact)\n\n";
+  if (pr.metric.empty())
+    out << "  checks: A' = -A (exact); (A, b) controllable (Kalman rank n, exact)\n\n";
+  else
+    out << "  metric |x|_D^2 = sum D_i x_i^2, D = " << vec_string(pr.metric)
+        << "\n  checks: A'D + D A = 0 (exact); (A, b) controllable (Kalman rank n, exact)\n"
+        << "  (below, w = x/sqrt(1+|x|_D^2), b'w means b'D w, and |w| is |w|_D)\n\n";
   const auto names = c.field.names();
   out << "Hemisphere coordinates (Section 3.2): w = x/sqrt(1+|x|^2), s = 1/sqrt(1+|x|^2)";
   if (c.field.q > 1) out << ", tau = s^(1/" << c.field.q << ")";

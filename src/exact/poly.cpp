@@ -140,16 +140,22 @@ std::vector<std::string> QPoly::exact_coefficients() const {
   return v;
 }
 
+QPolyDivision divide(const QPoly& a, const QPoly& b) {
+  if (b.is_zero()) throw std::invalid_argument("divide: division by the zero polynomial");
+  QPolyDivision d{QPoly(), a};
+  const Rational lead = b.coefficients().back();
+  while (!d.remainder.is_zero() && d.remainder.degree() >= b.degree()) {
+    QPoly t = QPoly::monomial(d.remainder.coefficients().back() / lead, d.remainder.degree() - b.degree());
+    d.quotient += t;
+    d.remainder -= t * b;
+  }
+  return d;
+}
+
 QPoly gcd(const QPoly& a0, const QPoly& b0) {
   QPoly a = a0, b = b0;
   while (!b.is_zero()) {
-    // a <- a mod b (exact long division over the rationals)
-    QPoly r = a;
-    const Rational lead = b.coefficients().back();
-    while (!r.is_zero() && r.degree() >= b.degree()) {
-      Rational f = r.coefficients().back() / lead;
-      r -= QPoly::monomial(f, r.degree() - b.degree()) * b;
-    }
+    QPoly r = divide(a, b).remainder;
     a = b;
     b = r;
   }

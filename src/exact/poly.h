@@ -52,6 +52,12 @@ class QPoly {
 // The monic greatest common divisor (zero when both are zero).
 QPoly gcd(const QPoly& a, const QPoly& b);
 
+// Exact long division a = quotient b + remainder, deg remainder < deg b. Precondition: b != 0.
+struct QPolyDivision {
+  QPoly quotient, remainder;
+};
+QPolyDivision divide(const QPoly& a, const QPoly& b);
+
 // Primitive integer polynomial with the same roots (content removed, positive leading term
 // not enforced). Used by exact root isolation.
 std::vector<Integer> integer_multiple(const QPoly& p);

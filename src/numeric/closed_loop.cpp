@@ -21,7 +21,9 @@ ClosedLoop skew_closed_loop(const SkewProblem& pr, const Rational& beta) {
   c.p = pr.p;
   c.A = pr.A;
   c.b = pr.b;
-  c.law = RationalDecayLaw{beta, pr.alpha, pr.b};
+  std::vector<Rational> form = pr.b;
+  for (int i = 0; i < pr.n; ++i) form[i] *= metric_weight(pr.metric, i);
+  c.law = RationalDecayLaw{beta, pr.alpha, form, {}, pr.metric};
   c.description = "nu(x) = -" + exact_string(beta) + " b'x / (1 + |x|^2)^(" + exact_string(pr.alpha) + ")";
   return c;
 }

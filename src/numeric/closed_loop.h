@@ -28,9 +28,14 @@ struct SaturationSumLaw {
 };
 
 // nu(x) = -beta b'x / (1 + |x|^2)^alpha, Theorem 2, eq. (Yfeed), alpha >= 1/2 rational.
+// More generally |x|^2 is the quadratic form sum_i weights_i (rows_i' x)^2 (rows empty: the
+// coordinates x_i; weights empty: all 1), which the LTI reduction uses for a metric in
+// transformed coordinates (certify/lti_transform.h).
 struct RationalDecayLaw {
   Rational beta, alpha;
   std::vector<Rational> b;
+  std::vector<std::vector<Rational>> rows;
+  std::vector<Rational> weights;
 };
 
 using FeedbackLaw = std::variant<NestedSaturationLaw, SaturationSumLaw, RationalDecayLaw>;
@@ -47,6 +52,7 @@ struct ClosedLoop {
 // The chain x_i' = x_{i+1}, x_n' = u with the feedback of Theorem 1.
 ClosedLoop chain_closed_loop(const ChainFeedback& f, int p);
 // x' = A x + b u with nu = -beta b'x/(1+|x|^2)^alpha.
+// With a metric D (skew_problem.h): nu = -beta b'D x/(1+|x|_D^2)^alpha.
 ClosedLoop skew_closed_loop(const SkewProblem& pr, const Rational& beta);
 
 }  // namespace pbound

@@ -50,6 +50,8 @@ struct JetEvaluator<T>::Impl {
   // Rational-decay law.
   Rational alpha;
   T beta, minus_alpha;
+  std::vector<T> weights;  // of the metric (empty: 1)
+  std::vector<T> y;        // workspace: the series of the metric's rows
   // Workspace, sized for order + 1 terms.
   std::vector<T> X, arg, inner, s, t1, t2, G, h, bx, Ux;
 
@@ -77,6 +79,8 @@ struct JetEvaluator<T>::Impl {
     } else {
       const auto& D = std::get<RationalDecayLaw>(loop.law);
       forms.emplace_back(D.b);
+      for (const auto& row : D.rows) forms.emplace_back(row);  // forms[1..]: the metric's rows
+      for (const auto& w : D.weights) weights.push_back(ScalarTraits<T>::from(w));
       alpha = D.alpha;
       beta = ScalarTraits<T>::from(D.beta);
       minus_alpha = ScalarTraits<T>::from(Rational(-D.alpha));
@@ -86,7 +90,7 @@ struct JetEvaluator<T>::Impl {
                                   std::to_string(loop.p) + " of the saturations");
     std::size_t len = static_cast<std::size_t>(ord) + 1;
     X.assign(len * n, T(0));
-    for (auto* v : {&arg, &inner, &s, &t1, &t2, &G, &h, &bx, &Ux}) v->assign(len, T(0));
+    for (auto* v : {&arg, &inner, &s, &t1, &t2, &G, &h, &bx, &Ux, &y}) v->assign(len, T(0));
   }
 
   // Ux[0..len) = coefficients of nu(x(t)) from X's first len coefficients.
@@ -111,8 +115,15 @@ struct JetEvaluator<T>::Impl {
       for (int k = 0; k < len; ++k) {
         bx[k] = forms[0].at(Xp, n, k);
         T g(k == 0 ? 1 : 0);
-        for (int i = 0; i < n; ++i)
-          for (int m = 0; m <= k; ++m) g += X[m * n + i] * X[(k - m) * n + i];
+        const int terms = forms.size() > 1 ? static_cast<int>(forms.size()) - 1 : n;
+        for (int i = 0; i < terms; ++i) {
+          // Coefficient k of (row_i'x(t))^2, or of x_i(t)^2 without rows.
+          if (forms.size() > 1)
+            for (int m = 0; m <= k; ++m) y[m] = forms[1 + i].at(Xp, n, m);
+          T sq(0);
+          for (int m = 0; m <= k; ++m) sq += forms.size() > 1 ? T(y[m] * y[k - m]) : T(X[m * n + i] * X[(k - m) * n + i]);
+          g += weights.empty() ? sq : T(weights[i] * sq);
+        }
         G[k] = g;
       }
       h[0] = ScalarTraits<T>::pow_neg(G[0], alpha);

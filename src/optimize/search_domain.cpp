@@ -2,36 +2,11 @@
 
 #include <stdexcept>
 
+#include "exact/linear_algebra.h"
+
 namespace pbound {
 
 namespace {
-std::vector<std::vector<Rational>> inverse(std::vector<std::vector<Rational>> M) {
-  int n = static_cast<int>(M.size());
-  std::vector<std::vector<Rational>> I(n, std::vector<Rational>(n, Rational(0)));
-  for (int i = 0; i < n; ++i) I[i][i] = 1;
-  for (int c = 0; c < n; ++c) {
-    int piv = c;
-    while (piv < n && M[piv][c] == 0) ++piv;
-    if (piv == n) throw std::logic_error("ChainBox: the gain matrix is singular");
-    std::swap(M[c], M[piv]);
-    std::swap(I[c], I[piv]);
-    Rational d = M[c][c];
-    for (int k = 0; k < n; ++k) {
-      M[c][k] /= d;
-      I[c][k] /= d;
-    }
-    for (int r = 0; r < n; ++r)
-      if (r != c && M[r][c] != 0) {
-        Rational m = M[r][c];
-        for (int k = 0; k < n; ++k) {
-          M[r][k] -= m * M[c][k];
-          I[r][k] -= m * I[c][k];
-        }
-      }
-  }
-  return I;
-}
-
 template <class T>
 std::vector<SaturationJet<T>> jets_of(const std::vector<Saturation>& s) {
   std::vector<SaturationJet<T>> out;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "certify/chain_certificate.h"
+#include "certify/lti_certificate.h"
 #include "certify/saturation.h"
 #include "certify/skew_problem.h"
 #include "exact/input_error.h"
@@ -28,6 +29,17 @@ ChainProblem parse_chain_problem(const json& spec);
 //        "alpha": "1/2", "beta": "0.35"}. Checks exactly: A square and skew-symmetric, (A, b)
 // controllable, alpha >= 1/2, R has p + 1 positive entries, beta > 0. Throws InputError.
 SkewProblem parse_skew_problem(const json& spec);
+// p, R, alpha and beta of a skew-type spec (shared with the LTI parser).
+void parse_skew_gains(const json& spec, SkewProblem& pr);
+// A square matrix of exact numbers, dimension 1..max_n.
+RationalMatrix parse_square_matrix(const json& v, const std::string& field, int max_n);
+
+// Spec: {"system": {"type": "lti", "A": [[..]], "b": [..]}, "p": .., "R": [..], then the keys of
+// the case the reduction lands in: Case 1 (critical eigenvalues zero) those of an
+// integrator_chain ("saturation", "mu_max", "lambda", "against_min_R"), Case 2 (simple
+// imaginary critical eigenvalues) those of a skew_symmetric system ("alpha", "beta").
+// Systems outside the paper are InputError("system", reason) (certify/lti_transform.h).
+LtiProblem parse_lti_problem(const json& spec);
 
 // Field readers shared by every spec parser. `field` is the path shown in messages.
 const json& require(const json& obj, const std::string& key, const std::string& field);

@@ -1,0 +1,124 @@
+#include "cli/lti_report.h"
+
+#include <iostream>
+
+#include "cli/chain_report.h"
+#include "cli/emit_certificate.h"
+#include "cli/skew_report.h"
+#include "spec/spec.h"
+
+namespace pbound {
+
+using nlohmann::json;
+
+namespace {
+json rat_list(const std::vector<Rational>& v) {
+  json a = json::array();
+  for (const auto& x : v) a.push_back(exact_string(x));
+  return a;
+}
+json matrix_json(const RationalMatrix& M) {
+  json a = json::array();
+  for (const auto& row : M) a.push_back(rat_list(row));
+  return a;
+}
+std::string vec_text(const std::vector<Rational>& v) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + exact_string(v[i]);
+  return s + ")";
+}
+std::string matrix_text(const RationalMatrix& M) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < M.size(); ++i) s += (i ? ", " : "") + vec_text(M[i]);
+  return s + "]";
+}
+bool is_chain(const LtiCertificate& c) { return c.problem.reduction.kind == LtiCase::IntegratorChain; }
+}  // namespace
+
+json lti_report_json(const LtiCertificate& c) {
+  const LtiReduction& R = c.problem.reduction;
+  json j;
+  j["system"] = {{"type", "lti"}, {"n", R.n}, {"A", matrix_json(R.A)}, {"b", rat_list(R.b)}};
+  j["case"] = is_chain(c) ? "integrator_chain" : "skew_symmetric";
+  json red = {{"characteristic_polynomial", R.chi.exact_coefficients()},
+              {"critical_factor", R.critical.exact_coefficients()},
+              {"stable_factor", R.stable.exact_coefficients()},
+              {"critical_dimension", R.r},
+              {"Pi", matrix_json(R.Pi)},
+              {"A2", matrix_json(R.A2)},
+              {"B2", rat_list(R.B2)},
+              {"T", matrix_json(R.T)},
+              {"M", matrix_json(R.M)},
+              {"F", matrix_json(R.F)},
+              {"g", rat_list(R.g)}};
+  if (!is_chain(c)) {
+    red["Q"] = matrix_json(R.Q);
+    red["metric_D"] = rat_list(R.D);
+  }
+  j["reduction"] = red;
+  json sub = is_chain(c) ? chain_report_json(*c.chain) : skew_report_json(*c.skew);
+  for (const char* key : {"status", "lambda_min", "lambda_min_upper", "lambda", "beta_max", "beta_max_lower", "beta"})
+    if (sub.contains(key)) j[key] = sub[key];
+  j["certificate_in_reduced_coordinates"] = sub;
+  json fb = {{"formula", c.feedback.formula}, {"coordinates_M", matrix_json(R.M)}};
+  if (is_chain(c)) {
+    json k = json::array();
+    for (const auto& row : c.feedback.k) k.push_back(rat_list(row));
+    fb["k"] = k;
+    fb["a"] = sub["feedback"]["a"];
+  } else {
+    fb["form"] = rat_list(c.feedback.form);
+    fb["metric_D"] = rat_list(R.D);
+    fb["beta"] = exact_string(c.skew->beta_used);
+    fb["alpha"] = exact_string(c.skew->problem.alpha);
+  }
+  j["feedback"] = fb;
+  return j;
+}
+
+void print_lti_report(std::ostream& out, const LtiCertificate& c) {
+  const LtiReduction& R = c.problem.reduction;
+  out << "LTI system x' = A x + b u, n = " << R.n << "\n  A = " << matrix_text(R.A) << "\n  b = " << vec_text(R.b) << "\n";
+  out << "Exact reduction (docs/lti.md):\n";
+  out << "  chi_A(s) = " << R.chi.to_string("s") << "\n";
+  out << "  critical factor (Re = 0): " << R.critical.to_string("s") << "; stable factor (Re < 0): " << R.stable.to_string("s")
+      << "\n";
+  out << "  x2 = Pi x, Pi = " << matrix_text(R.Pi) << "\n  A2 = " << matrix_text(R.A2) << ", B2 = " << vec_text(R.B2)
+      << "  ((A2, B2) controllable: (A, b) stabilizable)\n";
+  if (is_chain(c)) {
+    out << "  Case 1 (every critical eigenvalue is 0): z = M x is an integrator chain of dimension " << R.r
+        << ", M = " << matrix_text(R.M) << "\n";
+  } else {
+    out << "  Case 2 (simple imaginary critical eigenvalues): Q = " << matrix_text(R.Q) << " > 0, A2'Q + Q A2 = 0\n";
+    out << "  y = M x, M = " << matrix_text(R.M) << ": y' = F y + g u with F'D + D F = 0, D = " << vec_text(R.D) << "\n";
+    out << "  F = " << matrix_text(R.F) << ", g = " << vec_text(R.g) << "\n";
+  }
+  out << "\nCertificate of the reduced system (the bounds on U^(j) are the same for the original system):\n\n";
+  if (is_chain(c))
+    print_chain_report(out, *c.chain);
+  else
+    print_skew_report(out, *c.skew);
+  out << "\nFeedback in the original coordinates:\n  " << c.feedback.formula << "\n";
+}
+
+int run_lti_certify(const json& spec, const LtiCertifyOptions& o) {
+  LtiProblem pr = parse_lti_problem(spec);
+  if (pr.chain) {
+    if (!o.beta.empty()) throw InputError("--beta", "does not apply: this system reduces to an integrator chain (Case 1); use --lambda");
+    if (!o.lambda.empty()) {
+      pr.chain->lambda = parse_exact(json(o.lambda), "--lambda");
+      if (*pr.chain->lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
+    }
+    if (o.paper_min_R) pr.chain->against_min_R = true;
+  } else {
+    if (!o.lambda.empty()) throw InputError("--lambda", "does not apply: this system reduces to a skew-symmetric one (Case 2); use --beta");
+    if (o.paper_min_R) throw InputError("--paper-min-R", "applies to integrator chains (Case 1) only");
+    if (!o.beta.empty()) {
+      pr.skew->beta = parse_exact(json(o.beta), "--beta");
+      if (*pr.skew->beta <= 0) throw InputError("--beta", "must be positive, got " + o.beta);
+    }
+  }
+  return emit_certificate(lti_certificate(pr), o.proof_log, o.json, lti_report_json, print_lti_report);
+}
+
+}  // namespace pbound

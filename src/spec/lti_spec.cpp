@@ -1,0 +1,48 @@
+#include "spec/spec.h"
+
+namespace pbound {
+
+namespace {
+const std::set<std::string> kChainKeys = {"saturation", "mu_max", "lambda", "against_min_R"};
+const std::set<std::string> kSkewKeys = {"alpha", "beta"};
+
+// A key of the other case is a mistake worth naming: the case follows from A, not from the spec.
+void reject_keys_of_other_case(const json& spec, const std::set<std::string>& keys, const std::string& why) {
+  for (const auto& k : keys)
+    if (spec.contains(k)) throw InputError(k, "does not apply: " + why);
+}
+}  // namespace
+
+LtiProblem parse_lti_problem(const json& spec) {
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "name", "comment"}, "");
+  const json& sys = require(spec, "system", "");
+  reject_unknown_keys(sys, {"type", "A", "b"}, "system");
+  RationalMatrix A = parse_square_matrix(require(sys, "A", "system"), "system.A", 16);
+  std::vector<Rational> b = parse_exact_list(require(sys, "b", "system"), "system.b");
+  if (b.size() != A.size()) throw InputError("system.b", "must have n = " + std::to_string(A.size()) + " entries");
+  LtiProblem pr;
+  pr.reduction = lti_reduce(A, b);
+  const LtiReduction& R = pr.reduction;
+  if (R.kind == LtiCase::IntegratorChain) {
+    reject_keys_of_other_case(spec, kSkewKeys,
+                              "every critical eigenvalue of A is zero (Case 1): the feedback is Theorem 1's nested "
+                              "saturation, which takes saturation/lambda, not alpha/beta");
+    json chain = spec;
+    chain["system"] = {{"type", "integrator_chain"}, {"n", R.r}};
+    pr.chain = parse_chain_problem(chain);
+  } else {
+    reject_keys_of_other_case(spec, kChainKeys,
+                              "the critical eigenvalues of A are simple and imaginary (Case 2): the feedback is Theorem "
+                              "2's -beta b'x/(1+|x|^2)^alpha, which takes alpha/beta, not saturation/lambda");
+    SkewProblem s;
+    s.n = R.r;
+    s.A = R.F;
+    s.b = R.g;
+    s.metric = R.D;
+    parse_skew_gains(spec, s);
+    pr.skew = s;
+  }
+  return pr;
+}
+
+}  // namespace pbound
