@@ -103,20 +103,10 @@ void print_lti_report(std::ostream& out, const LtiCertificate& c) {
 
 int run_lti_certify(const json& spec, const LtiCertifyOptions& o) {
   LtiProblem pr = parse_lti_problem(spec);
-  if (pr.chain) {
-    if (!o.beta.empty()) throw InputError("--beta", "does not apply: this system reduces to an integrator chain (Case 1); use --lambda");
-    if (!o.lambda.empty()) {
-      pr.chain->lambda = parse_exact(json(o.lambda), "--lambda");
-      if (*pr.chain->lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
-    }
-    if (o.paper_min_R) pr.chain->against_min_R = true;
-  } else {
-    if (!o.lambda.empty()) throw InputError("--lambda", "does not apply: this system reduces to a skew-symmetric one (Case 2); use --beta");
-    if (o.paper_min_R) throw InputError("--paper-min-R", "applies to integrator chains (Case 1) only");
-    if (!o.beta.empty()) {
-      pr.skew->beta = parse_exact(json(o.beta), "--beta");
-      if (*pr.skew->beta <= 0) throw InputError("--beta", "must be positive, got " + o.beta);
-    }
+  set_lti_gain(pr, o.lambda, o.beta);
+  if (o.paper_min_R) {
+    if (!pr.chain) throw InputError("--paper-min-R", "applies to integrator chains (Case 1) only");
+    pr.chain->against_min_R = true;
   }
   return emit_certificate(lti_certificate(pr), o.proof_log, o.json, lti_report_json, print_lti_report);
 }

@@ -28,4 +28,21 @@ ClosedLoop skew_closed_loop(const SkewProblem& pr, const Rational& beta) {
   return c;
 }
 
+ClosedLoop lti_closed_loop(const LtiCertificate& cert) {
+  const LtiReduction& R = cert.problem.reduction;
+  ClosedLoop c;
+  c.n = R.n;
+  c.A = R.A;
+  c.b = R.b;
+  c.description = cert.feedback.formula;
+  if (cert.chain) {
+    c.p = cert.chain->problem.p;
+    c.law = NestedSaturationLaw{cert.feedback.k, cert.chain->feedback.a, cert.chain->feedback.sigma};
+  } else {
+    c.p = cert.skew->problem.p;
+    c.law = RationalDecayLaw{cert.skew->beta_used, cert.skew->problem.alpha, cert.feedback.form, R.M, R.D};
+  }
+  return c;
+}
+
 }  // namespace pbound

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "certify/chain_feedback.h"
+#include "certify/lti_certificate.h"
 #include "certify/saturation.h"
 #include "certify/skew_problem.h"
 
@@ -54,5 +55,7 @@ ClosedLoop chain_closed_loop(const ChainFeedback& f, int p);
 // x' = A x + b u with nu = -beta b'x/(1+|x|^2)^alpha.
 // With a metric D (skew_problem.h): nu = -beta b'D x/(1+|x|_D^2)^alpha.
 ClosedLoop skew_closed_loop(const SkewProblem& pr, const Rational& beta);
+// The original x' = A x + b u of an LTI certificate with its feedback nu(x) = nu_c(M x).
+ClosedLoop lti_closed_loop(const LtiCertificate& cert);
 
 }  // namespace pbound

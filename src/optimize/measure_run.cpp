@@ -79,6 +79,54 @@ void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
   for (auto& o : m.orders) o.certified = skew_bound(cert, o.found.order, beta);
 }
 
+// The search runs on the certified coordinates z = M x, where the sup lives (the chain's box or
+// the compactified R^r): U^(j) depends on the state only through z. Each witness z is lifted to
+// the state x = E z of the original system (M E = I), and the proven lower bound is evaluated
+// on the original closed loop (A, b, nu(x) = nu_c(M x)) at that x.
+void run_lti(const json& spec, const MeasureRequest& req, Measurement& m) {
+  LtiProblem pr = parse_lti_problem(spec);
+  set_lti_gain(pr, req.lambda, req.beta);
+  LtiCertificate cert = lti_certificate(pr);
+  ClosedLoop full = lti_closed_loop(cert);
+  const LtiReduction& R = pr.reduction;
+  ClosedLoop reduced;
+  std::optional<SearchDomain> dom;
+  if (cert.chain) {
+    reduced = chain_closed_loop(cert.chain->feedback, pr.chain->p);
+    std::vector<Rational> S;
+    for (const auto& sp : cert.chain->constants.sigma) S.push_back(sp.S);
+    dom = domain_or_ball(ChainBox(cert.chain->feedback, S), R.r, req);
+    m.gain_name = "lambda";
+    m.gain_value = exact_string(cert.chain->lambda_used);
+  } else {
+    reduced = skew_closed_loop(cert.skew->problem, cert.skew->beta_used);
+    dom = domain_or_ball(Compactified{R.r}, R.r, req);
+    m.gain_name = "beta";
+    m.gain_value = exact_string(cert.skew->beta_used);
+  }
+  m.feedback = full.description;
+  SearchReport rep = search_sup(reduced, *dom, req.search);
+  m.domain = "certified coordinates z = M x (dimension " + std::to_string(R.r) + "): " + rep.domain +
+             "; witnesses lifted to x = E z, verified on the original (A, b)";
+  for (auto o : rep.orders) {
+    if (!o.witness.empty()) {
+      std::vector<double> x(static_cast<std::size_t>(R.n), 0.0);
+      for (int i = 0; i < R.n; ++i)
+        for (int k = 0; k < R.r; ++k) x[i] += R.E[i][k].get_d() * o.witness[k];
+      o.witness = x;
+      double s = 0;
+      for (double v : x) s += v * v;
+      o.witness_norm = std::sqrt(s);
+    }
+    MeasuredOrder mo{o, req.radius, verified_lower(full, o), std::nullopt};
+    if (cert.chain)
+      mo.certified = cert.chain->P[o.order - 1](Rational(1) / cert.chain->lambda_used);
+    else
+      mo.certified = skew_bound(*cert.skew, o.order, cert.skew->beta_used);
+    m.orders.push_back(mo);
+  }
+}
+
 void run_failing(const ClosedLoop& loop, const MeasureRequest& req, Measurement& m) {
   if (!req.lambda.empty()) throw InputError("--lambda", "applies to integrator chains only");
   if (!req.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems only");
@@ -99,11 +147,12 @@ Measurement measure_spec(const json& spec, const MeasureRequest& req) {
   m.system_type = system_type(spec);
   if (m.system_type == "integrator_chain") run_chain(spec, req, m);
   else if (m.system_type == "skew_symmetric") run_skew(spec, req, m);
+  else if (m.system_type == "lti") run_lti(spec, req, m);
   else if (m.system_type == "ssy_double_integrator") run_failing(parse_ssy_double_integrator(spec), req, m);
   else if (m.system_type == "oscillator_saturated") run_failing(parse_oscillator_saturated(spec), req, m);
   else
     throw InputError("system.type", "unknown system type '" + m.system_type +
-                                        "' (integrator_chain, skew_symmetric, ssy_double_integrator, oscillator_saturated)");
+                                        "' (integrator_chain, skew_symmetric, lti, ssy_double_integrator, oscillator_saturated)");
   return m;
 }
 

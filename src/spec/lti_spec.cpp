@@ -45,4 +45,20 @@ LtiProblem parse_lti_problem(const json& spec) {
   return pr;
 }
 
+void set_lti_gain(LtiProblem& pr, const std::string& lambda, const std::string& beta) {
+  if (pr.chain) {
+    if (!beta.empty()) throw InputError("--beta", "does not apply: this system reduces to an integrator chain (Case 1); use --lambda");
+    if (!lambda.empty()) {
+      pr.chain->lambda = parse_exact(json(lambda), "--lambda");
+      if (*pr.chain->lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + lambda);
+    }
+  } else {
+    if (!lambda.empty()) throw InputError("--lambda", "does not apply: this system reduces to a skew-symmetric one (Case 2); use --beta");
+    if (!beta.empty()) {
+      pr.skew->beta = parse_exact(json(beta), "--beta");
+      if (*pr.skew->beta <= 0) throw InputError("--beta", "must be positive, got " + beta);
+    }
+  }
+}
+
 }  // namespace pbound

@@ -40,6 +40,8 @@ RationalMatrix parse_square_matrix(const json& v, const std::string& field, int 
 // imaginary critical eigenvalues) those of a skew_symmetric system ("alpha", "beta").
 // Systems outside the paper are InputError("system", reason) (certify/lti_transform.h).
 LtiProblem parse_lti_problem(const json& spec);
+// Applies a --lambda (Case 1) or --beta (Case 2) option given as exact text (empty: none).
+void set_lti_gain(LtiProblem& pr, const std::string& lambda, const std::string& beta);
 
 // Field readers shared by every spec parser. `field` is the path shown in messages.
 const json& require(const json& obj, const std::string& key, const std::string& field);
