@@ -57,7 +57,7 @@ json lti_report_json(const LtiCertificate& c) {
   }
   j["reduction"] = red;
   json sub = is_chain(c) ? chain_report_json(*c.chain) : skew_report_json(*c.skew);
-  for (const char* key : {"status", "lambda_min", "lambda_min_upper", "lambda", "beta_max", "beta_max_lower", "beta"})
+  for (const char* key : {"status", "lambda_min", "lambda_min_upper", "lambda", "beta_max", "beta_max_lower", "beta", "bounds", "amplitude"})
     if (sub.contains(key)) j[key] = sub[key];
   j["certificate_in_reduced_coordinates"] = sub;
   json fb = {{"formula", c.feedback.formula}, {"coordinates_M", matrix_json(R.M)}};
