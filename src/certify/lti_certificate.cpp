@@ -2,21 +2,13 @@
 
 #include <stdexcept>
 
+#include "exact/exact_json.h"
+
 namespace pbound {
 
 namespace {
 using nlohmann::json;
 
-json rat_list(const std::vector<Rational>& v) {
-  json a = json::array();
-  for (const auto& x : v) a.push_back(exact_string(x));
-  return a;
-}
-json matrix_json(const RationalMatrix& M) {
-  json a = json::array();
-  for (const auto& row : M) a.push_back(rat_list(row));
-  return a;
-}
 
 std::string linear_form(const std::vector<Rational>& c) {
   std::string s;
@@ -34,7 +26,7 @@ std::vector<Rational> row_times(const std::vector<Rational>& row, const Rational
 
 void log_reduction(ProofLog& log, const LtiReduction& R) {
   log.add({"lti_spec", "input", "single-input LTI system of dimension " + std::to_string(R.n), {},
-           {{"A", matrix_json(R.A)}, {"b", rat_list(R.b)}}});
+           {{"A", exact_json(R.A)}, {"b", exact_json(R.b)}}});
   log.add({"lti_spectrum",
            "exact split of chi_A: critical = gcd(chi(s), chi(-s)), stable = chi / critical; Routh array of stable, "
            "real-root count of critical(sqrt(t)) on t <= 0",
@@ -45,22 +37,22 @@ void log_reduction(ProofLog& log, const LtiReduction& R) {
             {"stable", R.stable.exact_coefficients()}}});
   log.add({"lti_projection", "Section 2.1: x2 = Pi x, rows of Pi a basis of ker critical(A') (annihilates ker stable(A))",
            "Pi A = A2 Pi and B2 = Pi b (exact), so x2' = A2 x2 + B2 u does not depend on the stable part",
-           {"lti_spectrum"}, {{"Pi", matrix_json(R.Pi)}, {"A2", matrix_json(R.A2)}, {"B2", rat_list(R.B2)}}});
+           {"lti_spectrum"}, {{"Pi", exact_json(R.Pi)}, {"A2", exact_json(R.A2)}, {"B2", exact_json(R.B2)}}});
   log.add({"lti_stabilizable", "exact Kalman rank of (A2, B2)",
            "(A2, B2) is controllable, hence (A, b) is stabilizable", {"lti_projection"}, {{"rank", R.r}}});
   if (R.kind == LtiCase::IntegratorChain) {
     log.add({"lti_coordinates", "Case 1: all critical eigenvalues zero; z = T x2 with T rows c'A2^(i-1), c' the last row of K^-1",
              "T A2 = J T and T B2 = e_" + std::to_string(R.r) + " (exact): z is an integrator chain of dimension " +
                  std::to_string(R.r) + "; z = M x, M = T Pi",
-             {"lti_stabilizable"}, {{"T", matrix_json(R.T)}, {"M", matrix_json(R.M)}}});
+             {"lti_stabilizable"}, {{"T", exact_json(R.T)}, {"M", exact_json(R.M)}}});
   } else {
     log.add({"lti_coordinates",
              "Case 2: simple critical eigenvalues on the imaginary axis; Q > 0 with A2'Q + Q A2 = 0, Q = L D L', y = L' x2",
              "A2'Q + Q A2 = 0, L D L' = Q with D > 0, F = L' A2 L'^-1 satisfies F'D + D F = 0 (exact); "
              "x2'Q x2 = |y|_D^2; y = M x, M = L' Pi",
              {"lti_stabilizable"},
-             {{"Q", matrix_json(R.Q)}, {"D", rat_list(R.D)}, {"T", matrix_json(R.T)}, {"F", matrix_json(R.F)},
-              {"g", rat_list(R.g)}, {"M", matrix_json(R.M)}}});
+             {{"Q", exact_json(R.Q)}, {"D", exact_json(R.D)}, {"T", exact_json(R.T)}, {"F", exact_json(R.F)},
+              {"g", exact_json(R.g)}, {"M", exact_json(R.M)}}});
   }
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/chain_report.h"
+#include "exact/exact_json.h"
 #include "cli/emit_certificate.h"
 #include "cli/skew_report.h"
 #include "spec/spec.h"
@@ -12,16 +13,6 @@ namespace pbound {
 using nlohmann::json;
 
 namespace {
-json rat_list(const std::vector<Rational>& v) {
-  json a = json::array();
-  for (const auto& x : v) a.push_back(exact_string(x));
-  return a;
-}
-json matrix_json(const RationalMatrix& M) {
-  json a = json::array();
-  for (const auto& row : M) a.push_back(rat_list(row));
-  return a;
-}
 std::string vec_text(const std::vector<Rational>& v) {
   std::string s = "(";
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + exact_string(v[i]);
@@ -38,37 +29,37 @@ bool is_chain(const LtiCertificate& c) { return c.problem.reduction.kind == LtiC
 json lti_report_json(const LtiCertificate& c) {
   const LtiReduction& R = c.problem.reduction;
   json j;
-  j["system"] = {{"type", "lti"}, {"n", R.n}, {"A", matrix_json(R.A)}, {"b", rat_list(R.b)}};
+  j["system"] = {{"type", "lti"}, {"n", R.n}, {"A", exact_json(R.A)}, {"b", exact_json(R.b)}};
   j["case"] = is_chain(c) ? "integrator_chain" : "skew_symmetric";
   json red = {{"characteristic_polynomial", R.chi.exact_coefficients()},
               {"critical_factor", R.critical.exact_coefficients()},
               {"stable_factor", R.stable.exact_coefficients()},
               {"critical_dimension", R.r},
-              {"Pi", matrix_json(R.Pi)},
-              {"A2", matrix_json(R.A2)},
-              {"B2", rat_list(R.B2)},
-              {"T", matrix_json(R.T)},
-              {"M", matrix_json(R.M)},
-              {"F", matrix_json(R.F)},
-              {"g", rat_list(R.g)}};
+              {"Pi", exact_json(R.Pi)},
+              {"A2", exact_json(R.A2)},
+              {"B2", exact_json(R.B2)},
+              {"T", exact_json(R.T)},
+              {"M", exact_json(R.M)},
+              {"F", exact_json(R.F)},
+              {"g", exact_json(R.g)}};
   if (!is_chain(c)) {
-    red["Q"] = matrix_json(R.Q);
-    red["metric_D"] = rat_list(R.D);
+    red["Q"] = exact_json(R.Q);
+    red["metric_D"] = exact_json(R.D);
   }
   j["reduction"] = red;
   json sub = is_chain(c) ? chain_report_json(*c.chain) : skew_report_json(*c.skew);
   for (const char* key : {"status", "lambda_min", "lambda_min_upper", "lambda", "beta_max", "beta_max_lower", "beta", "bounds", "amplitude"})
     if (sub.contains(key)) j[key] = sub[key];
   j["certificate_in_reduced_coordinates"] = sub;
-  json fb = {{"formula", c.feedback.formula}, {"coordinates_M", matrix_json(R.M)}};
+  json fb = {{"formula", c.feedback.formula}, {"coordinates_M", exact_json(R.M)}};
   if (is_chain(c)) {
     json k = json::array();
-    for (const auto& row : c.feedback.k) k.push_back(rat_list(row));
+    for (const auto& row : c.feedback.k) k.push_back(exact_json(row));
     fb["k"] = k;
     fb["a"] = sub["feedback"]["a"];
   } else {
-    fb["form"] = rat_list(c.feedback.form);
-    fb["metric_D"] = rat_list(R.D);
+    fb["form"] = exact_json(c.feedback.form);
+    fb["metric_D"] = exact_json(R.D);
     fb["beta"] = exact_string(c.skew->beta_used);
     fb["alpha"] = exact_string(c.skew->problem.alpha);
   }
