@@ -243,6 +243,37 @@ TEST(LtiCertificate, HiddenOscillatorBoundsContainIntervalJetsOfTheOriginalLoop)
   }
 }
 
+// Case 2 beyond a single oscillator: a simple zero with two frequencies, and the critical factor
+// s^4 + 3 s^2 + 1 (irreducible over Q: its frequencies are irrational) in companion form behind
+// a change of coordinates. The reduction stays rational, the certificate is found, and interval
+// jets of the original loop stay below it.
+TEST(LtiCertificate, SimpleZeroAndIrrationalFrequenciesReduceExactlyAndCertify) {
+  std::mt19937 rng(17);
+  std::vector<Hidden> systems = {
+      hide(mat({{0, 0, 0, 0, 0}, {0, 0, 1, 0, 0}, {0, -1, 0, 0, 0}, {0, 0, 0, 0, 2}, {0, 0, 0, -2, 0}}), vec({1, 1, 0, 0, 1}),
+           random_invertible(rng, 5)),
+      hide(mat({{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}, {-1, 0, -3, 0}}), vec({0, 0, 0, 1}), random_invertible(rng, 4)),
+  };
+  for (const Hidden& h : systems) {
+    LtiCertificate c = lti_certificate(parse_lti_problem(lti_spec(h, {{"p", 1}, {"R", {"1", "1"}}, {"alpha", "1/2"}})));
+    ASSERT_TRUE(c.skew);
+    const LtiReduction& R = c.problem.reduction;
+    EXPECT_EQ(multiply(R.M, h.A), multiply(R.F, R.M));
+    EXPECT_EQ(multiply(R.M, h.b), R.g);
+    JetEvaluator<Interval> jet(lti_closed_loop(c), 1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int t = 0; t < 100; ++t) {
+      double scale = std::pow(10.0, t % 5 - 1);
+      std::vector<Interval> x;
+      for (std::size_t i = 0; i < h.b.size(); ++i) x.emplace_back(u(rng) * scale);
+      auto D = jet.derivatives(x);
+      for (int j = 0; j <= 1; ++j)
+        EXPECT_LE(std::max(std::fabs(D[j].lo()), std::fabs(D[j].hi())),
+                  skew_bound(*c.skew, j, c.skew->beta_used).get_d() * (1 + 1e-12));
+    }
+  }
+}
+
 TEST(LtiCli, CertifiedBetaMaxOfHiddenOscillatorIsConfirmedByMeasure) {
   Hidden o = oscillator_with_hurwitz_block();
   std::mt19937 rng(2);
@@ -305,6 +336,13 @@ TEST(LtiCli, SystemsOutsideThePaperExitWithCodeTwoAndTheirReason) {
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.out;
     EXPECT_NE(r.out.find(c.reason), std::string::npos) << c.name << ": " << r.out;
     EXPECT_EQ(pbound::testing::line_count(r.out), 1) << c.name << ": " << r.out;
+  }
+  // The shipped rejected examples (tests/data/): same exit code and reason.
+  for (const auto& [file, reason] : {std::pair<std::string, std::string>{"tests/data/lti_rejected_unstable.json", "positive real part"},
+                                     {"tests/data/lti_rejected_repeated_pair.json", "repeated pair"}}) {
+    auto r = run_pbound("certify " + source_path(file), 30);
+    EXPECT_EQ(r.exit_code, 2) << file << ": " << r.out;
+    EXPECT_NE(r.out.find(reason), std::string::npos) << file << ": " << r.out;
   }
   // The case decides which keys apply.
   auto wrong = run_pbound("certify " + write_spec_file("lti_wrong_keys", R"({"system": {"type": "lti", "A": [["0", "5"], ["-5", "0"]], "b": ["0", "1"]}, "p": 1, "R": ["2", "2"], "alpha": "1/2", "lambda": "2"})"), 30);
