@@ -274,6 +274,27 @@ TEST(LtiCertificate, SimpleZeroAndIrrationalFrequenciesReduceExactlyAndCertify) 
   }
 }
 
+// metric_scale c replaces Q by c Q (still invariant and > 0): with c = 2/15 the rotated
+// oscillator's form is the paper's frame P^-T P^-1 exactly, and the bounds still contain the jets.
+TEST(LtiCertificate, MetricScaleRescalesTheInvariantFormAndStaysSound) {
+  nlohmann::json spec = load_spec_file(source_path("examples/lti_oscillator_rotated.json"));
+  spec["metric_scale"] = "2/15";
+  LtiCertificate c = lti_certificate(parse_lti_problem(spec));
+  ASSERT_TRUE(c.skew);
+  RationalMatrix Pinv = inverse(mat({{1, 2}, {-1, 3}}));
+  EXPECT_EQ(c.problem.reduction.Q, multiply(transpose(Pinv), Pinv));
+  JetEvaluator<Interval> jet(lti_closed_loop(c), 1);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int t = 0; t < 100; ++t) {
+    double scale = std::pow(10.0, t % 6 - 2);
+    auto D = jet.derivatives(std::vector<Interval>{Interval(u(rng) * scale), Interval(u(rng) * scale)});
+    EXPECT_LE(std::max(std::fabs(D[1].lo()), std::fabs(D[1].hi())), skew_bound(*c.skew, 1, c.skew->beta_used).get_d() * (1 + 1e-12));
+  }
+  spec["metric_scale"] = "0";
+  EXPECT_THROW(parse_lti_problem(spec), InputError);
+}
+
 TEST(LtiCli, CertifiedBetaMaxOfHiddenOscillatorIsConfirmedByMeasure) {
   Hidden o = oscillator_with_hurwitz_block();
   std::mt19937 rng(2);

@@ -4,7 +4,7 @@ namespace pbound {
 
 namespace {
 const std::set<std::string> kChainKeys = {"saturation", "mu_max", "lambda", "against_min_R"};
-const std::set<std::string> kSkewKeys = {"alpha", "beta"};
+const std::set<std::string> kSkewKeys = {"alpha", "beta", "metric_scale"};
 
 // A key of the other case is a mistake worth naming: the case follows from A, not from the spec.
 void reject_keys_of_other_case(const json& spec, const std::set<std::string>& keys, const std::string& why) {
@@ -14,7 +14,7 @@ void reject_keys_of_other_case(const json& spec, const std::set<std::string>& ke
 }  // namespace
 
 LtiProblem parse_lti_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "name", "comment"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "metric_scale", "name", "comment"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "A", "b"}, "system");
   RationalMatrix A = parse_square_matrix(require(sys, "A", "system"), "system.A", 16);
@@ -34,6 +34,14 @@ LtiProblem parse_lti_problem(const json& spec) {
     reject_keys_of_other_case(spec, kChainKeys,
                               "the critical eigenvalues of A are simple and imaginary (Case 2): the feedback is Theorem "
                               "2's -beta b'x/(1+|x|^2)^alpha, which takes alpha/beta, not saturation/lambda");
+    // Any c Q with c > 0 is an invariant form too: the user may rescale the metric (a gain).
+    if (spec.contains("metric_scale")) {
+      Rational c = parse_exact(spec["metric_scale"], "metric_scale");
+      if (c <= 0) throw InputError("metric_scale", "must be positive, got " + exact_string(c));
+      for (auto& row : pr.reduction.Q)
+        for (auto& x : row) x *= c;
+      for (auto& d : pr.reduction.D) d *= c;
+    }
     SkewProblem s;
     s.n = R.r;
     s.A = R.F;
