@@ -163,6 +163,34 @@ TEST(LtiReduction, TransformIdentitiesHoldExactly) {
   }
 }
 
+// Random small integer systems hit every branch (Re > 0, Hurwitz, uncontrollable, repeated or
+// mixed critical eigenvalues, both cases): each is either refused as outside the paper
+// (InputError) or reduced with the exact identities; never another failure.
+TEST(LtiReduction, RandomSystemsAreRefusedOrReducedWithExactIdentities) {
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<long> d(-1, 1);
+  int reduced = 0, refused = 0;
+  for (int t = 0; t < 400; ++t) {
+    const int n = 2 + t % 3;
+    RationalMatrix A(static_cast<std::size_t>(n), std::vector<Rational>(static_cast<std::size_t>(n)));
+    std::vector<Rational> b(static_cast<std::size_t>(n));
+    for (auto& row : A)
+      for (auto& x : row) x = q(d(rng));
+    for (auto& x : b) x = q(d(rng));
+    try {
+      LtiReduction R = lti_reduce(A, b);
+      ++reduced;
+      EXPECT_EQ(multiply(R.M, A), multiply(R.F, R.M));
+      EXPECT_EQ(multiply(R.M, b), R.g);
+      EXPECT_EQ(rank(kalman_matrix(R.F, R.g)), R.r);
+    } catch (const InputError&) {
+      ++refused;
+    }
+  }
+  EXPECT_GT(reduced, 10);
+  EXPECT_GT(refused, 10);
+}
+
 TEST(LtiReduction, InvariantFormOfASkewMatrixIsTheIdentity) {
   RationalMatrix A = mat({{0, 1, 0, 0}, {-1, 0, 0, 0}, {0, 0, 0, 2}, {0, 0, -2, 0}});
   EXPECT_EQ(invariant_quadratic_form(A), identity_matrix(4));
