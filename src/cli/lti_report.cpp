@@ -84,7 +84,8 @@ void print_lti_report(std::ostream& out, const LtiCertificate& c) {
     out << "  y = M x, M = " << matrix_text(R.M) << ": y' = F y + g u with F'D + D F = 0, D = " << vec_text(R.D) << "\n";
     out << "  F = " << matrix_text(R.F) << ", g = " << vec_text(R.g) << "\n";
   }
-  out << "\nCertificate of the reduced system (the bounds on U^(j) are the same for the original system):\n\n";
+  out << "\nCertificate of the reduced system (the bounds on U^(j) are the same for the original system; its\n"
+         "\"original coordinates\" below are the certified coordinates " << (is_chain(c) ? "z" : "y") << " = M x):\n\n";
   if (is_chain(c))
     print_chain_report(out, *c.chain);
   else
