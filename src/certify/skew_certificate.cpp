@@ -44,9 +44,15 @@ double skew_bound(const SkewCertificate& c, int j, double beta) {
 }
 
 void check_skew_hypotheses(const SkewProblem& pr) {
+  // With a diagonal metric D (skew_problem.h), "skew-symmetric" means A'D + DA = 0.
+  const auto& D = pr.metric;
+  if (!D.empty() && static_cast<int>(D.size()) != pr.n) throw std::logic_error("skew_certificate: metric of the wrong size");
+  for (const auto& d : D)
+    if (d <= 0) throw std::logic_error("skew_certificate: the metric is not positive definite");
   for (int i = 0; i < pr.n; ++i)
     for (int k = 0; k < pr.n; ++k)
-      if (pr.A[i][k] != -pr.A[k][i]) throw std::logic_error("skew_certificate: A is not skew-symmetric");
+      if (metric_weight(D, i) * pr.A[i][k] != -metric_weight(D, k) * pr.A[k][i])
+        throw std::logic_error("skew_certificate: A is not skew-symmetric (in the metric D)");
   if (rank(kalman_matrix(pr.A, pr.b)) < pr.n) throw std::logic_error("skew_certificate: (A, b) is not controllable");
 }
 
@@ -70,11 +76,11 @@ std::vector<MPoly> skew_derivatives(const SkewProblem& pr, const HemisphereField
 
 // M_j(beta) = sum_k beta^k B_{j,k}, where U^(j) = sum_k beta^k P_{j,k}(w, tau) and B_{j,k} >= sup_H |P_{j,k}|
 // (hemisphere_bound.h). Valid for every beta > 0 since |U^(j)| <= sum_k beta^k |P_{j,k}|.
-std::vector<BetaPowerBound> order_bound(const MPoly& Uj, int q) {
+std::vector<BetaPowerBound> order_bound(const MPoly& Uj, int q, const std::vector<Rational>& metric) {
   std::vector<BetaPowerBound> parts;
   for (int k = 0; k <= Uj.beta_degree(); ++k) {
     RationalTerms Pk = beta_coefficient(Uj, k);
-    if (!Pk.empty()) parts.push_back({k, hemisphere_sup_bound(Pk, q)});
+    if (!Pk.empty()) parts.push_back({k, hemisphere_sup_bound(Pk, q, metric)});
   }
   return parts;
 }
@@ -84,7 +90,7 @@ std::vector<BetaPowerBound> order_bound(const MPoly& Uj, int q) {
 AmplitudeBound skew_amplitude(const SkewProblem& pr, const HemisphereField& f) {
   AmplitudeBound amp;
   Rational b2;
-  for (const auto& bi : pr.b) b2 += bi * bi;
+  for (int i = 0; i < pr.n; ++i) b2 += metric_weight(pr.metric, i) * pr.b[i] * pr.b[i];  // |b|_D^2 (Cauchy-Schwarz in D)
   Rational gamma(f.m, f.q);
   gamma.canonicalize();
   amp.root = 2 * f.q;
@@ -100,10 +106,10 @@ SkewCertificate skew_certificate(const SkewProblem& pr) {
   cert.problem = pr;
   const int p = pr.p;
   check_skew_hypotheses(pr);
-  cert.field = hemisphere_field(pr.A, pr.b, pr.alpha);
+  cert.field = hemisphere_field(pr.A, pr.b, pr.alpha, pr.metric);
   cert.U = skew_derivatives(pr, cert.field);
   for (int j = 1; j <= p; ++j) {
-    cert.M_parts.push_back(order_bound(cert.U[j], cert.field.q));
+    cert.M_parts.push_back(order_bound(cert.U[j], cert.field.q, pr.metric));
     std::vector<Rational> coef(static_cast<std::size_t>(std::max(cert.U[j].beta_degree() + 1, 0)));
     for (const auto& part : cert.M_parts.back()) coef[static_cast<std::size_t>(part.beta_power)] = part.bound.upper;
     cert.M.push_back(QPoly(coef));

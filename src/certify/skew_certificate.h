@@ -67,7 +67,7 @@ void check_skew_hypotheses(const SkewProblem& problem);
 // U^(0..p) as Lie derivatives along the hemisphere field; InputError("p") beyond the term budget.
 std::vector<MPoly> skew_derivatives(const SkewProblem& problem, const HemisphereField& field);
 // M_j(beta) from U^(j), per power of beta.
-std::vector<BetaPowerBound> order_bound(const MPoly& Uj, int q);
+std::vector<BetaPowerBound> order_bound(const MPoly& Uj, int q, const std::vector<Rational>& metric = {});
 AmplitudeBound skew_amplitude(const SkewProblem& problem, const HemisphereField& field);
 
 // Runs the whole certificate. Precondition: `problem` passed parse_skew_problem.

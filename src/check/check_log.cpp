@@ -21,7 +21,8 @@ namespace {
 const RuleCheckers& all_checkers() {
   static const RuleCheckers all = [] {
     RuleCheckers r;
-    for (const auto& family : {chain_rule_checkers(), skew_rule_checkers(), tight_rule_checkers()}) r.insert(family.begin(), family.end());
+    for (const auto& family : {chain_rule_checkers(), skew_rule_checkers(), lti_rule_checkers(), tight_rule_checkers()})
+      r.insert(family.begin(), family.end());
     return r;
   }();
   return all;
@@ -37,17 +38,22 @@ CheckResult check_log(const std::vector<Fact>& facts) {
     return result;
   };
   if (facts.empty()) return fail(0, nullptr, "the log has no facts");
+  // The problem statement: first, or right after an LTI reduction (lti.spec, lti.reduction).
+  const bool lti = facts.front().rule == "lti.spec";
+  const std::size_t spec_at = lti ? 2 : 0;
+  if (spec_at >= facts.size()) return fail(facts.size(), &facts.back(), "the log ends before the problem statement");
   FinalClaims final_claims;
-  if (facts.front().rule == "chain.spec") final_claims = chain_final_claims;
-  else if (facts.front().rule == "skew.spec") final_claims = skew_final_claims;
-  else return fail(1, &facts.front(), "the first fact must state the problem (chain.spec or skew.spec)");
+  if (facts[spec_at].rule == "chain.spec") final_claims = chain_final_claims;
+  else if (facts[spec_at].rule == "skew.spec") final_claims = skew_final_claims;
+  else return fail(spec_at + 1, &facts[spec_at], "must state the problem (chain.spec or skew.spec)");
 
   for (std::size_t i = 0; i < facts.size(); ++i) {
     const Fact& f = facts[i];
     if (!seen.insert(f.id).second) return fail(i + 1, &f, "duplicate fact id");
     for (const auto& c : f.cites)
       if (!earlier.has(c)) return fail(i + 1, &f, "cites " + c + ", which is not an earlier fact");
-    if (i > 0 && (f.rule == "chain.spec" || f.rule == "skew.spec")) return fail(i + 1, &f, "a second problem statement");
+    if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec")) return fail(i + 1, &f, "a second problem statement");
+    if (i > 0 && f.rule == "lti.spec") return fail(i + 1, &f, "a second LTI system");
     auto it = all_checkers().find(f.rule);
     if (it == all_checkers().end()) return fail(i + 1, &f, "unknown rule");
     try {
@@ -62,6 +68,11 @@ CheckResult check_log(const std::vector<Fact>& facts) {
   }
   try {
     result.claims = final_claims(facts, earlier);
+    if (lti) {
+      bool linked = earlier.has("lti_link") && earlier.get("lti_link").rule == "lti.link";
+      if (!linked) throw Mismatch("the log does not link the certificate to the LTI reduction");
+      result.claims["reduced_from"] = "lti";
+    }
   } catch (const std::exception& e) {
     return fail(facts.size() + 1, nullptr, e.what());
   }

@@ -46,6 +46,7 @@ using RuleCheckers = std::map<std::string, RuleChecker>;
 RuleCheckers chain_rule_checkers();
 RuleCheckers skew_rule_checkers();
 RuleCheckers tight_rule_checkers();
+RuleCheckers lti_rule_checkers();
 
 // After every fact passed: the final claims a log of that family must make (each order's
 // verdict, the threshold), confirmed and returned as JSON; throws Mismatch when one is missing.

@@ -18,6 +18,8 @@ struct SkewSpec {
   std::vector<Rational> b, R;
   Rational alpha;
   std::optional<Rational> beta;
+  std::vector<Rational> metric;  // D (empty: the Euclidean norm); docs/lti.md
+  Rational weight(int i) const { return metric.empty() ? Rational(1) : metric[static_cast<std::size_t>(i)]; }
 };
 
 SkewSpec read_spec(const Fact& f) {
@@ -38,6 +40,11 @@ SkewSpec read_spec(const Fact& f) {
   s.R = rationals(d, "R");
   s.alpha = rational(d, "alpha");
   if (d.contains("beta")) s.beta = rational(d, "beta");
+  if (d.contains("metric")) {
+    s.metric = rationals(d, "metric");
+    expect(static_cast<int>(s.metric.size()) == s.n, "the metric must have n entries");
+    for (const auto& w : s.metric) expect(w > 0, "the metric must be positive definite");
+  }
   return s;
 }
 
@@ -90,7 +97,7 @@ Field derive_field(const SkewSpec& s) {
   };
   MPoly bw(nv);
   for (int i = 0; i < s.n; ++i)
-    if (s.b[i] != 0) bw += MPoly::variable(nv, i) * QPoly::constant(s.b[i]);
+    if (s.b[i] != 0) bw += MPoly::variable(nv, i) * QPoly::constant(s.b[i] * s.weight(i));  // b'D w
   F.u = bw * tau(F.m) * (beta * Rational(-1));
   for (int i = 0; i < s.n; ++i) {
     MPoly wi(nv);
@@ -124,8 +131,8 @@ void add_term(Terms& P, const Exponents& e, const Rational& c) {
 }
 
 // The lift of docs/skew-certificate.md: terms whose weighted degree q|a| + c agree modulo 2q are
-// multiplied by (|w|^2 + tau^(2q))^r (equal to 1 on the hemisphere) up to the largest in their class.
-Terms lift(const Terms& P, int q) {
+// multiplied by (sum D_i w_i^2 + tau^(2q))^r (equal to 1 on the hemisphere) up to the largest in their class.
+Terms lift(const Terms& P, int q, const SkewSpec& s) {
   if (P.empty()) return P;
   const int n = static_cast<int>(P.begin()->first.size()) - 1;
   auto degree = [&](const Exponents& e) {
@@ -149,7 +156,7 @@ Terms lift(const Terms& P, int q) {
         for (int i = 0; i <= n; ++i) {
           Exponents h = g;
           h[static_cast<std::size_t>(i)] += i < n ? 2 : 2 * q;
-          add_term(next, h, cg);
+          add_term(next, h, i < n ? cg * s.weight(i) : cg);
         }
       power.swap(next);
     }
@@ -158,16 +165,19 @@ Terms lift(const Terms& P, int q) {
   return out;
 }
 
-// sup over the hemisphere of |w^a tau^c|, to the power 2q: prod (q a_i / N)^(q a_i) (c / N)^c, N = q|a| + c.
-Rational monomial_sup_power(const Exponents& e, int q) {
+// sup over the hemisphere of |w^a tau^c|, to the power 2q: prod (q a_i / N)^(q a_i) (c / N)^c, N = q|a| + c,
+// times prod D_i^(-q a_i) in the metric D (w_i^2 = y_i / D_i).
+Rational monomial_sup_power(const Exponents& e, int q, const SkewSpec& s) {
   const std::size_t n = e.size() - 1;
   long N = e.back();
   for (std::size_t i = 0; i < n; ++i) N += static_cast<long>(q) * e[i];
-  if (N == 0) return Rational(1);
+  if (N == 0) return Rational(1);  // the constant monomial
   Rational r(1);
   for (std::size_t i = 0; i < n; ++i)
     if (e[i] > 0) r *= pow_q(Rational(static_cast<long>(q) * e[i], N), q * e[i]);
   if (e.back() > 0) r *= pow_q(Rational(e.back(), N), e.back());
+  for (std::size_t i = 0; i < n; ++i)
+    if (e[i] > 0) r *= pow_q(1 / s.weight(static_cast<int>(i)), q * e[i]);
   return r;
 }
 
@@ -183,7 +193,7 @@ void skew_symmetry_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   SkewSpec s = spec_of(E);
   for (int i = 0; i < s.n; ++i)
-    for (int k = 0; k < s.n; ++k) expect(s.A[i][k] == -s.A[k][i], "A is not skew-symmetric");
+    for (int k = 0; k < s.n; ++k) expect(s.weight(i) * s.A[i][k] == -s.weight(k) * s.A[k][i], "A is not skew-symmetric (in the metric D)");
 }
 
 void controllability_rule(const Fact& f, const Earlier& E) {
@@ -263,7 +273,7 @@ void m_rule(const Fact& f, const Earlier& E) {
     const json& part = *by_power[k];
     const json& method = field(part, "method");
     expect(method.is_string(), "\"method\" must be a string");
-    Terms rewritten = method.get<std::string>() == "homogenized" ? lift(Pk, q) : Pk;
+    Terms rewritten = method.get<std::string>() == "homogenized" ? lift(Pk, q, s) : Pk;
     expect(method.get<std::string>() == "homogenized" || method.get<std::string>() == "monomial", "unknown method");
     const json& terms = field(part, "terms");
     expect(terms.is_array() && terms.size() == rewritten.size(), "the bounded polynomial of beta^" + std::to_string(k) + " differs");
@@ -274,7 +284,7 @@ void m_rule(const Fact& f, const Earlier& E) {
       const json& ex = field(term, "exponents");
       expect(ex.is_array() && ex == json(e), "the bounded polynomial of beta^" + std::to_string(k) + " has another monomial");
       expect_equal(rational(term, "coefficient"), c, "a coefficient of the bounded polynomial");
-      Rational power = monomial_sup_power(e, q);
+      Rational power = monomial_sup_power(e, q, s);
       expect_equal(rational(term, "sup_power"), power, "a monomial's sup^(2q)");
       expect(integer(term, "root") == 2 * q, "a monomial's root is not 2q");
       Rational up = rational(term, "sup_upper");
@@ -297,7 +307,7 @@ void amplitude_rule(const Fact& f, const Earlier& E) {
   int m, q;
   exponents_of(s, m, q);
   Rational b2;
-  for (const auto& bi : s.b) b2 += bi * bi;
+  for (int i = 0; i < s.n; ++i) b2 += s.weight(i) * s.b[i] * s.b[i];  // |b|_D^2
   Rational gamma(m, q);
   gamma.canonicalize();
   Rational power = pow_q(b2, q) * pow_q(gamma, m) / pow_q(1 + gamma, q + m);

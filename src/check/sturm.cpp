@@ -123,6 +123,28 @@ int roots_in_open(const QPoly& p, const Bound& a, const Bound& b) {
   return n;
 }
 
+int roots_with_multiplicity(const QPoly& p, const Bound& a, const Bound& b) {
+  // Yun's factors f_i (roots of multiplicity exactly i): sum over i of i times the roots of f_i.
+  QPoly a0 = monic_gcd(p, p.derivative());
+  QPoly bb = quo(p, a0), c = quo(p.derivative(), a0);
+  QPoly d = c - bb.derivative();
+  int total = 0;
+  for (int i = 1; bb.degree() > 0; ++i) {
+    QPoly f = monic_gcd(bb, d);
+    if (f.degree() > 0) {
+      int n = roots_in_open(f, a, b);
+      if (a && f(*a) == 0) ++n;
+      if (b && f(*b) == 0) ++n;
+      total += i * n;
+    }
+    QPoly nb = quo(bb, f);
+    c = quo(d, f);
+    bb = nb;
+    d = c - bb.derivative();
+  }
+  return total;
+}
+
 bool nonnegative_on(const QPoly& Q, const Rational& a, const Bound& b) {
   if (Q.is_zero()) return true;
   if (b && *b == a) return Q(a) >= 0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "certify/chain_feedback.h"
+#include "certify/lti_certificate.h"
 #include "certify/saturation.h"
 #include "certify/skew_problem.h"
 
@@ -28,9 +29,14 @@ struct SaturationSumLaw {
 };
 
 // nu(x) = -beta b'x / (1 + |x|^2)^alpha, Theorem 2, eq. (Yfeed), alpha >= 1/2 rational.
+// More generally |x|^2 is the quadratic form sum_i weights_i (rows_i' x)^2 (rows empty: the
+// coordinates x_i; weights empty: all 1), which the LTI reduction uses for a metric in
+// transformed coordinates (certify/lti_transform.h).
 struct RationalDecayLaw {
   Rational beta, alpha;
   std::vector<Rational> b;
+  std::vector<std::vector<Rational>> rows;
+  std::vector<Rational> weights;
 };
 
 using FeedbackLaw = std::variant<NestedSaturationLaw, SaturationSumLaw, RationalDecayLaw>;
@@ -47,6 +53,9 @@ struct ClosedLoop {
 // The chain x_i' = x_{i+1}, x_n' = u with the feedback of Theorem 1.
 ClosedLoop chain_closed_loop(const ChainFeedback& f, int p);
 // x' = A x + b u with nu = -beta b'x/(1+|x|^2)^alpha.
+// With a metric D (skew_problem.h): nu = -beta b'D x/(1+|x|_D^2)^alpha.
 ClosedLoop skew_closed_loop(const SkewProblem& pr, const Rational& beta);
+// The original x' = A x + b u of an LTI certificate with its feedback nu(x) = nu_c(M x).
+ClosedLoop lti_closed_loop(const LtiCertificate& cert);
 
 }  // namespace pbound

@@ -56,6 +56,13 @@ const std::vector<RuleInfo>& rule_table() {
        "binding_order, polynomial, isolating_interval, lower"},
       {"skew.verdict", "Theorem 2 at a given beta", "M_j(beta) <= R_j (or (c0 beta)^(2q) <= R_0^(2q)) holds or fails, exactly",
        "order, beta, value, R, holds"},
+      // General LTI systems (docs/lti.md): the reduction to a certified chain or skew system.
+      {"lti.spec", "Section 2.1, input", "the system x' = A x + b u", "A, b"},
+      {"lti.reduction", "Section 2.1 and docs/lti.md",
+       "chi_A = critical * stable with stable Hurwitz and critical of degree r; z = M x solves z' = F z + g u; Case 1: F = J_r, g = e_r; Case 2: F'D + DF = 0 with D > 0",
+       "case, chi, critical, stable, Pi, A2, B2, T, M, F, g, D (Case 2)"},
+      {"lti.link", "docs/lti.md", "the chain or skew certificate that follows is for the reduction's (F, g) (and metric D)", "(none)"},
+      {"lti.feedback", "docs/lti.md", "the certified feedback in the original coordinates, nu(x) = nu_c(M x)", "formula"},
   };
   return table;
 }

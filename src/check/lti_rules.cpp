@@ -1,0 +1,189 @@
+// Re-derivation of the LTI reduction (docs/lti.md, the paper's Section 2.1): the facts that make
+// the chain or skew certificate that follows a certificate of the original system x' = A x + b u.
+#include "check/checker.h"
+#include "check/read_exact.h"
+#include "exact/linear_algebra.h"
+
+namespace pbound::check {
+
+namespace {
+using nlohmann::json;
+
+RationalMatrix matrix(const json& obj, const std::string& key, std::size_t rows, std::size_t cols) {
+  const json& v = field(obj, key);
+  expect(v.is_array() && v.size() == rows, "\"" + key + "\" must have " + std::to_string(rows) + " rows");
+  RationalMatrix M;
+  for (const auto& row : v) {
+    json r = {{"row", row}};
+    M.push_back(rationals(r, "row"));
+    expect(M.back().size() == cols, "\"" + key + "\" must have " + std::to_string(cols) + " columns");
+  }
+  return M;
+}
+
+RationalMatrix mul(const RationalMatrix& X, const RationalMatrix& Y) {
+  RationalMatrix Z(X.size(), std::vector<Rational>(Y.empty() ? 0 : Y[0].size()));
+  for (std::size_t i = 0; i < X.size(); ++i)
+    for (std::size_t k = 0; k < Y.size(); ++k)
+      for (std::size_t j = 0; j < Z[i].size(); ++j) Z[i][j] += X[i][k] * Y[k][j];
+  return Z;
+}
+
+std::vector<Rational> mul(const RationalMatrix& X, const std::vector<Rational>& v) {
+  std::vector<Rational> y(X.size());
+  for (std::size_t i = 0; i < X.size(); ++i)
+    for (std::size_t k = 0; k < v.size(); ++k) y[i] += X[i][k] * v[k];
+  return y;
+}
+
+// det(s I - A) by the Faddeev-LeVerrier recurrence (exact over Q).
+QPoly characteristic(const RationalMatrix& A) {
+  const std::size_t n = A.size();
+  std::vector<Rational> c(n + 1);
+  c[n] = 1;
+  RationalMatrix Mk(n, std::vector<Rational>(n));  // M_0 = 0
+  for (std::size_t k = 1; k <= n; ++k) {
+    RationalMatrix AM = mul(A, Mk);
+    for (std::size_t i = 0; i < n; ++i) AM[i][i] += c[n - k + 1];
+    Mk = AM;  // M_k = A M_{k-1} + c_{n-k+1} I
+    RationalMatrix AMk = mul(A, Mk);
+    Rational tr;
+    for (std::size_t i = 0; i < n; ++i) tr += AMk[i][i];
+    c[n - k] = -tr / Rational(static_cast<long>(k));
+  }
+  return QPoly(c);
+}
+
+// Every root of p has a negative real part (Routh: the first column never vanishes and keeps its sign).
+bool hurwitz(const QPoly& p) {
+  if (p.degree() <= 0) return !p.is_zero();
+  const int n = p.degree();
+  std::vector<Rational> r0, r1;
+  for (int k = n; k >= 0; k -= 2) r0.push_back(p.coefficient(k));
+  for (int k = n - 1; k >= 0; k -= 2) r1.push_back(p.coefficient(k));
+  const int sign = p.coefficient(n) > 0 ? 1 : -1;
+  for (int row = 0; row < n; ++row) {
+    if (r1.empty() || r1[0] == 0 || (r1[0] > 0 ? 1 : -1) != sign) return false;
+    std::vector<Rational> r2;
+    for (std::size_t k = 0; k + 1 < r0.size(); ++k) {
+      Rational next = k + 1 < r1.size() ? r1[k + 1] : Rational(0);
+      r2.push_back((r1[0] * r0[k + 1] - r0[0] * next) / r1[0]);
+    }
+    r0 = r1;
+    r1 = r2;
+  }
+  return true;
+}
+
+QPoly mirrored(const QPoly& p) {  // p(-s)
+  std::vector<Rational> c = p.coefficients();
+  for (std::size_t k = 1; k < c.size(); k += 2) c[k] = -c[k];
+  return QPoly(c);
+}
+
+// Every root of p lies on the imaginary axis: p(s) = s^k h(s^2) up to the sign symmetry
+// p(-s) = +-p(s), and h has all its roots real and <= 0 (counted with multiplicity).
+bool roots_on_imaginary_axis(const QPoly& p) {
+  QPoly m = mirrored(p);
+  if (!(m == p || m == p * Rational(-1))) return false;
+  std::vector<Rational> c = p.coefficients();
+  std::size_t k = 0;
+  while (k < c.size() && c[k] == 0) ++k;
+  std::vector<Rational> h;
+  for (std::size_t i = k; i < c.size(); i += 2) h.push_back(c[i]);
+  QPoly H(h);
+  if (H.degree() <= 0) return true;
+  return roots_with_multiplicity(H, std::nullopt, Rational(0)) == H.degree();
+}
+
+struct LtiSystem {
+  RationalMatrix A;
+  std::vector<Rational> b;
+};
+
+LtiSystem read_system(const Fact& f) {
+  LtiSystem s;
+  s.b = rationals(f.data, "b");
+  expect(!s.b.empty(), "b must not be empty");
+  s.A = matrix(f.data, "A", s.b.size(), s.b.size());
+  return s;
+}
+
+void spec_rule(const Fact& f, const Earlier&) { read_system(f); }
+
+void reduction_rule(const Fact& f, const Earlier& E) {
+  LtiSystem sys = read_system(E.cited(f, "lti_spec"));
+  const std::size_t n = sys.b.size();
+  const json& d = f.data;
+  QPoly chi = poly(d, "chi"), critical = poly(d, "critical"), stable = poly(d, "stable");
+  expect_equal(chi, characteristic(sys.A), "chi_A");
+  expect_equal(critical * stable, chi, "critical * stable");
+  expect(hurwitz(stable), "the stable factor has a root with Re >= 0");
+  expect(roots_on_imaginary_axis(critical), "the critical factor has a root off the imaginary axis");
+  const std::size_t r = static_cast<std::size_t>(critical.degree());
+  expect(r >= 1 && r <= n, "the critical part must have dimension 1..n");
+  RationalMatrix Pi = matrix(d, "Pi", r, n), A2 = matrix(d, "A2", r, r), T = matrix(d, "T", r, r), M = matrix(d, "M", r, n),
+                 F = matrix(d, "F", r, r);
+  std::vector<Rational> B2 = rationals(d, "B2"), g = rationals(d, "g");
+  expect(B2.size() == r && g.size() == r, "B2 and g must have r entries");
+  // x2 = Pi x follows the critical part alone, and the rest of the state is the stable factor's.
+  expect(mul(Pi, sys.A) == mul(A2, Pi), "Pi A differs from A2 Pi");
+  expect(mul(Pi, sys.b) == B2, "Pi b differs from B2");
+  expect(rank(Pi) == static_cast<int>(r), "Pi does not have rank r");
+  expect_equal(characteristic(A2), critical, "chi_A2");
+  expect(rank(kalman_matrix(A2, B2)) == static_cast<int>(r), "(A2, B2) is not controllable");
+  // z = M x = T x2 solves z' = F z + g u.
+  expect(rank(T) == static_cast<int>(r), "T is not invertible");
+  expect(M == mul(T, Pi), "M differs from T Pi");
+  expect(mul(F, T) == mul(T, A2), "F T differs from T A2");
+  expect(mul(T, B2) == g, "T B2 differs from g");
+  const json& kind = field(d, "case");
+  expect(kind.is_string(), "\"case\" must be a string");
+  if (kind == "integrator_chain") {
+    for (std::size_t i = 0; i < r; ++i) {
+      for (std::size_t j = 0; j < r; ++j) expect(F[i][j] == (j == i + 1 ? 1 : 0), "F is not the Jordan block J_r");
+      expect(g[i] == (i + 1 == r ? 1 : 0), "g is not e_r");
+    }
+  } else if (kind == "skew_symmetric") {
+    std::vector<Rational> D = rationals(d, "D");
+    expect(D.size() == r, "D must have r entries");
+    for (const auto& w : D) expect(w > 0, "D is not positive definite");
+    for (std::size_t i = 0; i < r; ++i)
+      for (std::size_t j = 0; j < r; ++j) expect(D[i] * F[i][j] == -D[j] * F[j][i], "F'D + D F is not 0");
+    QPoly dc = critical.derivative();
+    expect(gcd(critical, dc).degree() == 0, "a critical eigenvalue is repeated");
+  } else {
+    throw Mismatch("\"case\" must be integrator_chain or skew_symmetric");
+  }
+}
+
+void link_rule(const Fact& f, const Earlier& E) {
+  const Fact& red = E.cited(f, "lti_reduction");
+  const Fact& spec = E.cited(f, "spec");
+  const json& d = red.data;
+  const std::size_t r = rationals(d, "g").size();
+  RationalMatrix F = matrix(d, "F", r, r);
+  if (field(d, "case") == "integrator_chain") {
+    expect(spec.rule == "chain.spec" && integer(spec.data, "n") == static_cast<int>(r), "the chain certificate is not of length r");
+  } else {
+    expect(spec.rule == "skew.spec", "the certificate after a Case 2 reduction must be a skew one");
+    const std::size_t n = static_cast<std::size_t>(integer(spec.data, "n"));
+    expect(n == r, "the skew system is not of dimension r");
+    expect(matrix(spec.data, "A", n, n) == F, "the skew system's A is not the reduction's F");
+    expect(rationals(spec.data, "b") == rationals(d, "g"), "the skew system's b is not the reduction's g");
+    expect(spec.data.contains("metric") && rationals(spec.data, "metric") == rationals(d, "D"), "the skew system's metric is not D");
+  }
+}
+
+void feedback_rule(const Fact& f, const Earlier& E) {
+  E.cited(f, "lti_reduction");
+  E.cited(f, "lti_link");
+  expect(field(f.data, "formula").is_string(), "the formula must be a string");
+}
+}  // namespace
+
+RuleCheckers lti_rule_checkers() {
+  return {{"lti.spec", spec_rule}, {"lti.reduction", reduction_rule}, {"lti.link", link_rule}, {"lti.feedback", feedback_rule}};
+}
+
+}  // namespace pbound::check
