@@ -13,5 +13,8 @@ using CommandRunner = std::function<int()>;
 void register_certify(CLI::App& app, CommandRunner& run);
 void register_reproduce(CLI::App& app, CommandRunner& run);
 void register_measure(CLI::App& app, CommandRunner& run);
+void register_simulate(CLI::App& app, CommandRunner& run);
+void register_report(CLI::App& app, CommandRunner& run);
+void register_export(CLI::App& app, CommandRunner& run);
 
 }  // namespace pbound

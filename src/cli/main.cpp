@@ -11,12 +11,15 @@ int main(int argc, char** argv) {
   pbound::register_certify(app, run);
   pbound::register_reproduce(app, run);
   pbound::register_measure(app, run);
+  pbound::register_simulate(app, run);
+  pbound::register_report(app, run);
+  pbound::register_export(app, run);
   auto known = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands({})) if (sub->check_name(name)) return true;
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::cerr << "pbound: error: unknown command '" << argv[1] << "' (certify, measure, reproduce; see pbound --help)\n";
+    std::cerr << "pbound: error: unknown command '" << argv[1] << "' (certify, measure, reproduce, simulate, report, export; see pbound --help)\n";
     return 2;
   }
   try {

@@ -33,6 +33,8 @@ std::string feedback_formula(const SkewProblem& pr, const Rational& beta) {
   return "nu(x) = -(" + exact_string(beta) + ") (" + bx + ") / " + den;
 }
 
+}  // namespace
+
 std::string poly_decimal(const QPoly& P, const std::string& var) {
   std::string s;
   const auto& cf = P.coefficients();
@@ -43,7 +45,6 @@ std::string poly_decimal(const QPoly& P, const std::string& var) {
   }
   return s.empty() ? "0" : s;
 }
-}  // namespace
 
 json skew_report_json(const SkewCertificate& c) {
   const auto& pr = c.problem;

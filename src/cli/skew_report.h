@@ -10,6 +10,8 @@
 namespace pbound {
 
 nlohmann::json skew_report_json(const SkewCertificate& cert);
+// "c0 + c1 var + c2 var^2 ..." with the coefficients rounded up (8 digits); zero terms omitted.
+std::string poly_decimal(const QPoly& P, const std::string& var);
 void print_skew_report(std::ostream& out, const SkewCertificate& cert);
 
 // Options of `pbound certify` that a skew-symmetric spec uses.

@@ -3,10 +3,8 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "certify/chain_certificate.h"
-#include "certify/skew_certificate.h"
-#include "spec/failing_feedbacks.h"
 #include "numeric/jets.h"
+#include "optimize/certified_loop.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -42,50 +40,6 @@ SearchDomain domain_or_ball(SearchDomain compact, int n, const MeasureRequest& r
   if (req.radius) return Ball{n, *req.radius};
   return compact;
 }
-
-void run_chain(const json& spec, const MeasureRequest& req, Measurement& m) {
-  if (!req.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems; integrator chains take --lambda");
-  ChainProblem pr = parse_chain_problem(spec);
-  if (!req.lambda.empty()) {
-    pr.lambda = parse_exact(json(req.lambda), "--lambda");
-    if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + req.lambda);
-  }
-  ChainCertificate cert = chain_certificate(pr);
-  ClosedLoop loop = chain_closed_loop(cert.feedback, pr.p);
-  std::vector<Rational> S;
-  for (const auto& sp : cert.constants.sigma) S.push_back(sp.S);
-  m.feedback = loop.description;
-  m.gain_name = "lambda";
-  m.gain_value = exact_string(cert.lambda_used);
-  add_orders(m, loop, domain_or_ball(ChainBox(cert.feedback, S), loop.n, req), req, req.radius);
-  Rational s = Rational(1) / cert.lambda_used;
-  for (auto& o : m.orders) o.certified = cert.P[o.found.order - 1](s);
-}
-
-void run_skew(const json& spec, const MeasureRequest& req, Measurement& m) {
-  if (!req.lambda.empty()) throw InputError("--lambda", "applies to integrator chains; skew_symmetric systems take --beta");
-  SkewProblem pr = parse_skew_problem(spec);
-  if (!req.beta.empty()) {
-    pr.beta = parse_exact(json(req.beta), "--beta");
-    if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + req.beta);
-  }
-  SkewCertificate cert = skew_certificate(pr);
-  const Rational& beta = cert.beta_used;  // the given beta, or the largest certified one
-  ClosedLoop loop = skew_closed_loop(pr, beta);
-  m.feedback = loop.description;
-  m.gain_name = "beta";
-  m.gain_value = exact_string(beta);
-  add_orders(m, loop, domain_or_ball(Compactified{loop.n}, loop.n, req), req, req.radius);
-  for (auto& o : m.orders) o.certified = skew_bound(cert, o.found.order, beta);
-}
-
-void run_failing(const ClosedLoop& loop, const MeasureRequest& req, Measurement& m) {
-  if (!req.lambda.empty()) throw InputError("--lambda", "applies to integrator chains only");
-  if (!req.beta.empty()) throw InputError("--beta", "applies to skew_symmetric systems only");
-  m.feedback = loop.description;
-  std::vector<double> radii = req.radius ? std::vector<double>{*req.radius} : std::vector<double>{10, 100, 1000};
-  for (double R : radii) add_orders(m, loop, Ball{loop.n, R}, req, R);
-}
 }  // namespace
 
 Measurement measure_spec(const json& spec, const MeasureRequest& req) {
@@ -95,15 +49,23 @@ Measurement measure_spec(const json& spec, const MeasureRequest& req) {
     throw InputError("--time-limit", "must be a finite number of seconds >= 0");
   if (req.radius && !(*req.radius > 0 && *req.radius <= 1e100))
     throw InputError("--radius", "must be a positive number <= 1e100");
+  return measure_certified(certified_loop(spec, req.lambda, req.beta), req);
+}
+
+Measurement measure_certified(const CertifiedLoop& c, const MeasureRequest& req) {
   Measurement m;
-  m.system_type = system_type(spec);
-  if (m.system_type == "integrator_chain") run_chain(spec, req, m);
-  else if (m.system_type == "skew_symmetric") run_skew(spec, req, m);
-  else if (m.system_type == "ssy_double_integrator") run_failing(parse_ssy_double_integrator(spec), req, m);
-  else if (m.system_type == "oscillator_saturated") run_failing(parse_oscillator_saturated(spec), req, m);
-  else
-    throw InputError("system.type", "unknown system type '" + m.system_type +
-                                        "' (integrator_chain, skew_symmetric, ssy_double_integrator, oscillator_saturated)");
+  m.system_type = c.system_type;
+  m.feedback = c.loop.description;
+  m.gain_name = c.gain_name;
+  m.gain_value = c.gain_value;
+  if (c.compact) {
+    add_orders(m, c.loop, domain_or_ball(*c.compact, c.loop.n, req), req, req.radius);
+    for (auto& o : m.orders) o.certified = c.bound[o.found.order];
+  } else {
+    // The failing feedbacks have no compact domain: search balls of growing radius.
+    std::vector<double> radii = req.radius ? std::vector<double>{*req.radius} : std::vector<double>{10, 100, 1000};
+    for (double R : radii) add_orders(m, c.loop, Ball{c.loop.n, R}, req, R);
+  }
   return m;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "exact/rational.h"
+#include "optimize/certified_loop.h"
 #include "optimize/sup_search.h"
 
 namespace pbound {
@@ -33,6 +34,8 @@ struct Measurement {
 
 // Runs the whole measurement. Throws InputError on bad specs or options.
 Measurement measure_spec(const nlohmann::json& spec, const MeasureRequest& req);
+// The search part alone, for a loop already certified (req.lambda / req.beta are not used).
+Measurement measure_certified(const CertifiedLoop& c, const MeasureRequest& req);
 
 nlohmann::json measurement_json(const Measurement& m);
 void print_measurement(std::ostream& out, const Measurement& m);

@@ -35,7 +35,7 @@ void check_system(const json& spec, const std::set<std::string>& top) {
 }  // namespace
 
 ClosedLoop parse_ssy_double_integrator(const json& spec) {
-  check_system(spec, {"system", "p", "a", "b", "c", "d", "saturation", "name", "comment"});
+  check_system(spec, {"system", "p", "a", "b", "c", "d", "saturation", "name", "comment", "simulation"});
   ClosedLoop c;
   c.n = 2;
   c.p = order(spec);
@@ -50,7 +50,7 @@ ClosedLoop parse_ssy_double_integrator(const json& spec) {
 }
 
 ClosedLoop parse_oscillator_saturated(const json& spec) {
-  check_system(spec, {"system", "p", "omega", "saturation", "name", "comment"});
+  check_system(spec, {"system", "p", "omega", "saturation", "name", "comment", "simulation"});
   ClosedLoop c;
   c.n = 2;
   c.p = order(spec);

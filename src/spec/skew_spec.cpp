@@ -4,7 +4,7 @@
 namespace pbound {
 
 SkewProblem parse_skew_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "alpha", "beta", "name", "comment"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "alpha", "beta", "name", "comment", "simulation"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "A", "b"}, "system");
   SkewProblem pr;

@@ -134,7 +134,7 @@ std::vector<Rational> parse_bounds(const json& spec, int p) {
 }
 
 ChainProblem parse_chain_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "name", "comment"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "name", "comment", "simulation"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "n"}, "system");
   ChainProblem pr;

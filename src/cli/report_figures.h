@@ -1,0 +1,24 @@
+#pragma once
+// Figures of a simulation in the manner of the paper's Figures 2 and 3: one panel per state
+// and per signal U, U', ..., U^(p) against t, every run in grey, the highlighted run (the
+// paper's initial condition) in black, the bounds R_j as dashed lines. Drawn by gnuplot
+// (Debian's gnuplot-nox: svg and pngcairo terminals), from a data file and a script written
+// next to the figures so that a reader can re-plot them.
+#include <string>
+#include <vector>
+
+#include "optimize/certified_loop.h"
+#include "optimize/simulate_spec.h"
+
+namespace pbound {
+
+struct FigureFiles {
+  std::string svg, png, data, script;  // names relative to the report folder
+};
+
+// Writes `<stem>.dat`, `<stem>.gp`, `<stem>.svg` and `<stem>.png` into `dir` (which exists).
+// Throws std::runtime_error when gnuplot is missing or fails, or a figure is missing or empty.
+FigureFiles write_figures(const std::string& dir, const std::string& stem, const CertifiedLoop& c,
+                          const SimulationResult& sim);
+
+}  // namespace pbound
