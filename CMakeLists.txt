@@ -83,3 +83,7 @@ if(PBOUND_BENCH_SOURCES)
     PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(pbound_bench pbound)
 endif()
+
+# The report tests decode PNG figures and Chromium screenshots (libpng's simplified API).
+find_package(PNG REQUIRED)
+target_link_libraries(pbound_tests PRIVATE PNG::PNG)

@@ -1,4 +1,4 @@
-# make run   : install what is missing, build, reproduce the paper's examples
+# make run   : install what is missing, build, reproduce the paper's examples, write build/report/index.html
 # make test  : install what is missing, build, run the whole test suite
 BUILD ?= build
 JOBS ?= 2
@@ -17,6 +17,7 @@ build: configure
 
 run: build
 	$(BUILD)/pbound reproduce
+	$(BUILD)/pbound report examples/triple_integrator.json examples/harmonic_oscillator.json -o $(BUILD)/report
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

@@ -1,7 +1,6 @@
 #include "cli/export_c.h"
 
 #include <cstdint>
-#include <cstdlib>
 #include <fmt/format.h>
 
 #include "cli/simulation_text.h"
@@ -20,10 +19,9 @@ std::string spec_hash(const nlohmann::json& spec) {
 }
 
 namespace {
-// The double nearest to q, written so that a C compiler reads back that double: 17 significant
-// digits of q (exact decimal), rounded to the nearest double by strtod, then printed with %.17g.
+// The double nearest to q, printed with %.17g so that a C compiler reads back that double.
 std::string c_double(const Rational& q) {
-  double d = std::strtod(decimal_string(q, 17).c_str(), nullptr);
+  double d = nearest_double(q);
   std::string s = fmt::format("{:.17g}", d);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // a double literal, not an int
   return s;

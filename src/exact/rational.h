@@ -26,6 +26,9 @@ std::string decimal_string(const Rational& q, int digits = 12, Rounding dir = Ro
 // A dyadic rational r with r >= q (Up) or r <= q (Down) and |r - q| <= 2^-bits |q|.
 Rational round_dyadic(const Rational& q, int bits, Rounding dir);
 
+// The double nearest to q (ties to even; +-inf beyond the doubles), by MPFR.
+double nearest_double(const Rational& q);
+
 // floor(log2 |q|) for q != 0.
 long floor_log2(const Rational& q);
 

@@ -12,7 +12,7 @@ namespace {
 constexpr double kMaxStateMagnitude = 1e12;
 
 double state_entry(const json& v, const std::string& field) {
-  double d = parse_exact(v, field).get_d();
+  double d = nearest_double(parse_exact(v, field));
   if (!(std::fabs(d) <= kMaxStateMagnitude)) throw InputError(field, "must have magnitude <= 1e12");
   return d;
 }
