@@ -1,6 +1,7 @@
 #include "cli/report_figures.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
@@ -14,13 +15,31 @@ namespace pbound {
 namespace {
 namespace fs = std::filesystem;
 
-// Blocks separated by two blank lines: gnuplot's `index k` selects run k.
-std::string data_text(const SimulationResult& sim) {
+// Points per run in a figure, about (plus the peaks of the signals).
+constexpr double kFigureResolution = 2000;
+
+// True when some signal has a local maximum of its magnitude at recorded time m.
+bool at_a_peak(const Trajectory& tr, std::size_t m) {
+  if (m == 0 || m + 1 >= tr.size()) return true;
+  for (int j = 0; j <= tr.p; ++j) {
+    double a = std::fabs(tr.signal(m, j));
+    if (a >= std::fabs(tr.signal(m - 1, j)) && a >= std::fabs(tr.signal(m + 1, j)) && a > 0) return true;
+  }
+  return false;
+}
+
+// Blocks separated by two blank lines: gnuplot's `index k` selects run k. Recorded times
+// closer than `spacing` to the last written one are dropped unless a signal peaks there, so
+// the figures stay small (long runs have thousands of steps) without losing the peaks.
+std::string data_text(const SimulationResult& sim, double spacing) {
   std::string s;
   for (std::size_t k = 0; k < sim.runs.size(); ++k) {
     const Trajectory& tr = sim.runs[k];
     s += fmt::format("# run {}\n", k + 1);
+    double last = -INFINITY;
     for (std::size_t m = 0; m < tr.size(); ++m) {
+      if (tr.t[m] - last < spacing && !at_a_peak(tr, m)) continue;
+      last = tr.t[m];
       s += fmt::format("{:.10g}", tr.t[m]);
       for (int i = 0; i < tr.n; ++i) s += fmt::format(" {:.10g}", tr.state(m, i));
       for (int j = 0; j <= tr.p; ++j) s += fmt::format(" {:.10g}", tr.signal(m, j));
@@ -99,7 +118,7 @@ FigureFiles write_figures(const std::string& dir, const std::string& stem, const
                           const SimulationResult& sim) {
   FigureFiles f{stem + ".svg", stem + ".png", stem + ".dat", stem + ".gp"};
   fs::path d = fs::absolute(dir);
-  write_text_file((d / f.data).string(), data_text(sim));
+  write_text_file((d / f.data).string(), data_text(sim, sim.t_end / kFigureResolution));
   const int rows = std::max(c.loop.n, c.loop.p + 1);
   const int width = 1100, height = 230 * rows + 40;
   std::string data = quoted((d / f.data).string());
