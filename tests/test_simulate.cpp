@@ -145,7 +145,7 @@ TEST(SimulateCli, CsvHasAHeaderAndOneRowPerRecordedTime) {
 TEST(SimulateCli, BadOptionsExitWithCode2AndOneLine) {
   std::string spec = source_path("examples/triple_integrator.json");
   for (std::string args : {"--x0 1,2", "--x0 1,2,x", "--x0 1,,3", "--x0 1,2,3,", "--t-end -1", "--t-end 1e9",
-                           "--beta 1", "--dt -1", "--x0 1e300,0,0"}) {
+                           "--beta 1", "--dt -1", "--x0 1e300,0,0", "--t-end 100 --dt 1e-6"}) {
     auto r = run_pbound("simulate " + spec + " " + args, 30);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(testing::line_count(r.out), 1) << args << ": " << r.out;

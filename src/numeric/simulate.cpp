@@ -88,6 +88,8 @@ std::vector<Trajectory> simulate(const ClosedLoop& loop, const std::vector<std::
                                  const SimulationOptions& o) {
   if (!(o.t_end > 0)) throw std::invalid_argument("simulate: t_end must be > 0");
   std::vector<Trajectory> out;
+  std::size_t stored = 0;
+  const std::size_t per_time = 1 + loop.n + loop.p + 1;
   for (std::size_t r = 0; r < x0s.size(); ++r) {
     if (static_cast<int>(x0s[r].size()) != loop.n) throw std::invalid_argument("simulate: x0 has the wrong dimension");
     Trajectory tr;
@@ -97,6 +99,8 @@ std::vector<Trajectory> simulate(const ClosedLoop& loop, const std::vector<std::
     Run run(loop, tr);
     auto system = [&run](const State& x, State& dx, double t) { run.field(x, dx, t); };
     auto observer = [&](const State& x, double t) {
+      if ((stored += per_time) > o.max_doubles)
+        throw RecordLimit("simulate: more than " + std::to_string(o.max_doubles / per_time) + " recorded times");
       run.record(x, t);
       if (o.progress) o.progress(r, x0s.size(), t);
     };

@@ -6,6 +6,7 @@
 // control at tight tolerances. This is numerics for looking at the loop, not a proof: the
 // certified bounds come from the certificates alone.
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "numeric/closed_loop.h"
@@ -17,6 +18,9 @@ struct SimulationOptions {
   double abs_tol = 1e-10, rel_tol = 1e-10;
   // Every accepted step is recorded; with record_dt > 0 also t = dt, 2 dt, ... (dense output).
   double record_dt = 0;
+  // At most this many stored doubles over all runs (t, x and U per recorded time); beyond it
+  // simulate throws RecordLimit rather than exhaust memory (400 MB by default).
+  std::size_t max_doubles = 50000000;
   // Called after each recorded time (run index, number of runs, t); for progress lines. May be empty.
   std::function<void(std::size_t, std::size_t, double)> progress;
 };
@@ -36,7 +40,11 @@ struct Trajectory {
   double signal(std::size_t k, int j) const { return U[k * (p + 1) + j]; }
 };
 
-// Precondition: every x0 has loop.n entries; options.t_end > 0.
+struct RecordLimit : std::length_error {
+  using std::length_error::length_error;
+};
+
+// Precondition: every x0 has loop.n entries; options.t_end > 0. Throws RecordLimit.
 std::vector<Trajectory> simulate(const ClosedLoop& loop, const std::vector<std::vector<double>>& x0s,
                                  const SimulationOptions& options);
 

@@ -11,7 +11,6 @@ SimulationResult simulate_spec(const json& spec, const CertifiedLoop& c, const S
   r.t_end = req.t_end ? check_horizon(*req.t_end, "--t-end") : setup.t_end;
   if (!(req.record_dt >= 0 && req.record_dt <= r.t_end))
     throw InputError("--dt", "must be in [0, t_end] (0: record every integrator step)");
-  if (req.record_dt > 0 && r.t_end / req.record_dt > 1e7) throw InputError("--dt", "more than 1e7 recorded times per run");
   std::vector<std::vector<double>> x0s;
   for (std::size_t k = 0; k < req.x0.size(); ++k) x0s.push_back(parse_state_text(req.x0[k], n, "--x0"));
   if (x0s.empty()) x0s = default_initial_conditions(setup, n);
@@ -19,9 +18,19 @@ SimulationResult simulate_spec(const json& spec, const CertifiedLoop& c, const S
   r.first_is_highlight = !req.x0.empty() || !setup.x0.empty();
   SimulationOptions o;
   o.t_end = r.t_end;
+  const double per_time = c.loop.n + c.loop.p + 2;  // t, x, U..U^(p)
+  if (req.record_dt > 0 && (r.t_end / req.record_dt + 1) * per_time * x0s.size() > o.max_doubles)
+    throw InputError("--dt", "the grid needs more than " + std::to_string(static_cast<long>(o.max_doubles / per_time)) +
+                                 " recorded times in all; use a larger --dt, a shorter horizon or fewer --x0");
   o.record_dt = req.record_dt > 0 || req.record_points <= 0 ? req.record_dt : r.t_end / req.record_points;
   o.progress = req.progress;
-  r.runs = simulate(c.loop, x0s, o);
+  try {
+    r.runs = simulate(c.loop, x0s, o);
+  } catch (const RecordLimit&) {
+    throw InputError(req.t_end ? "--t-end" : "simulation.t_end",
+                     "the runs need more than " + std::to_string(static_cast<long>(o.max_doubles / per_time)) +
+                         " recorded times in all; shorten the horizon, use fewer --x0 or a larger --dt");
+  }
   return r;
 }
 
