@@ -93,7 +93,9 @@ std::string skew_body(const CertifiedLoop& c) {
   std::string denominator = law.alpha == Rational(1, 2) ? "sqrt(g)"
                             : law.alpha == 1            ? "g"
                                                         : "pow(g, " + c_double(law.alpha) + ")";
-  return f + fmt::format("  return -{} * bx / {};\n}}\n", c_double(law.beta), denominator);
+  // 1 + |x|^2 overflows beyond |x| ~ 1e154 (then u is NaN or 0): said in the header.
+  return "/* For |x| < 1e150: beyond, 1 + |x|^2 overflows the doubles. */\n" + f +
+         fmt::format("  return -{} * bx / {};\n}}\n", c_double(law.beta), denominator);
 }
 
 std::string summary(const CertifiedLoop& c, const nlohmann::json& spec) {

@@ -87,7 +87,8 @@ std::string conservativeness_table(const ReportSection& s) {
       if (o.found.order == j && (!m || o.found.sup_found > m->found.sup_found)) m = &o;
     h += "<tr><td class=l>" + html_escape(signal_name(j)) + "</td>";
     if (!c.R.empty()) h += "<td>" + exact_string(c.R[j]) + "</td><td>" + decimal_up(c.bound[j], 8) + "</td>";
-    h += "<td>" + (m ? decimal_down(m->verified_lower, 8) : std::string("-")) + "</td>";
+    std::string where = m && m->radius ? " (|x| &le; " + decimal(*m->radius, 6) + ")" : "";
+    h += "<td>" + (m ? decimal_down(m->verified_lower, 8) + where : std::string("-")) + "</td>";
     h += "<td>" + decimal(along, 8) + "</td>";
     if (!c.bound.empty()) {
       double best = std::max(along, m ? m->verified_lower : 0.0);
