@@ -17,7 +17,7 @@ namespace pbound {
 namespace {
 struct SimulateOptions {
   std::string spec_path, lambda, beta, csv;
-  double t_end = 0, dt = 0;
+  double t_end = 0;
   bool json = false;
   SimulateRequest req;
 };
