@@ -14,7 +14,7 @@ void reject_keys_of_other_case(const json& spec, const std::set<std::string>& ke
 }  // namespace
 
 LtiProblem parse_lti_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "metric_scale", "name", "comment"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "metric_scale", "name", "comment", "simulation"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "A", "b"}, "system");
   RationalMatrix A = parse_square_matrix(require(sys, "A", "system"), "system.A", 16);

@@ -35,7 +35,7 @@ void parse_skew_gains(const json& spec, SkewProblem& pr) {
 }
 
 SkewProblem parse_skew_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "alpha", "beta", "name", "comment"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "alpha", "beta", "name", "comment", "simulation"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "A", "b"}, "system");
   SkewProblem pr;
