@@ -6,6 +6,8 @@
 
 #include <stdexcept>
 
+#include "exact/isolation_budget.h"
+
 namespace pbound {
 
 namespace {
@@ -15,7 +17,9 @@ using Bound = AK::Bound;
 
 Poly1 to_cgal(const QPoly& p) {
   std::vector<CGAL::Gmpz> v;
-  for (const auto& c : integer_multiple(p)) v.emplace_back(c.get_mpz_t());
+  std::vector<Integer> ints = integer_multiple(p);
+  require_isolation_budget(ints);  // before CGAL: its modular gcd may never end (isolation_budget.h)
+  for (const auto& c : ints) v.emplace_back(c.get_mpz_t());
   return Poly1(v.begin(), v.end());
 }
 
