@@ -6,6 +6,7 @@
 
 #include "exact/sign_conditions.h"
 #include "exact/input_error.h"
+#include "exact/isolation_budget.h"
 
 namespace pbound {
 
@@ -139,32 +140,28 @@ Saturation hermite_saturation(int p, const Rational& sigma_max, const Rational& 
   if (L <= 0) throw InputError(field + ".L", "must be positive");
   if (alpha <= 0) throw InputError(field + ".alpha", "must be positive");
   if (S <= L) throw InputError(field + ".S", "must exceed L");
-  // T(L + t) = sum_m c_m t^m: c_0 = alpha L, c_1 = alpha, c_2..c_p = 0 fix the contact with
-  // alpha r at t = 0; c_{p+1}..c_{2p+1} solve T^(k)(S) = (sigma_max, 0, ..., 0), k = 0..p.
-  const int N = 2 * p + 2;
-  std::vector<Rational> c(static_cast<std::size_t>(N));
-  c[0] = alpha * L;
-  if (p >= 1) c[1] = alpha;
-  Rational h = S - L;
-  auto dcoef = [&](int m, int k) {  // d^k/dt^k t^m at t = h
-    if (k > m) return Rational(0);
-    Rational f(1);
-    for (int i = 0; i < k; ++i) f *= (m - i);
-    Rational hp(1);
-    for (int i = 0; i < m - k; ++i) hp *= h;
-    return Rational(f * hp);
-  };
+  // T(r) = alpha r + g(u), u = (r - L)/(S - L), g(u) = sum_{m=p+1}^{2p+1} d_m u^m: the factor
+  // u^(p+1) gives the contact of order p with alpha r at r = L; the p + 1 conditions at u = 1,
+  // T(S) = sigma_max, T'(S) = ... = T^(p)(S) = 0, read g(1) = sigma_max - alpha S,
+  // g'(1) = -alpha (S - L), g^(k)(1) = 0 for k >= 2. In u the matrix (falling factorials
+  // m!/(m-k)!, a confluent Vandermonde system) does not depend on L and S: solving it costs
+  // the same for any spec, and only the final change of variable carries their bit sizes.
+  const Rational h = S - L;
   const int U = p + 1;
   RationalMatrix M(static_cast<std::size_t>(U), std::vector<Rational>(static_cast<std::size_t>(U)));
   std::vector<Rational> rhs(static_cast<std::size_t>(U));
-  for (int k = 0; k <= p; ++k) {
-    rhs[k] = k == 0 ? sigma_max : Rational(0);
-    for (int m = 0; m <= p; ++m) rhs[k] -= c[static_cast<std::size_t>(m)] * dcoef(m, k);
-    for (int u = 0; u < U; ++u) M[k][u] = dcoef(p + 1 + u, k);
-  }
+  rhs[0] = sigma_max - alpha * S;
+  if (p >= 1) rhs[1] = -alpha * h;
+  for (int k = 0; k <= p; ++k)
+    for (int u = 0; u < U; ++u) {
+      Rational f(1);
+      for (int i = 0; i < k; ++i) f *= (p + 1 + u - i);
+      M[k][u] = f;
+    }
   std::vector<Rational> tail = solve(M, rhs);  // invertible: a confluent Vandermonde system
-  for (int u = 0; u < U; ++u) c[static_cast<std::size_t>(p + 1 + u)] = tail[u];
-  QPoly transition = QPoly(c).compose_affine(Rational(1), -L);
+  std::vector<Rational> d(static_cast<std::size_t>(2 * p + 2));
+  for (int u = 0; u < U; ++u) d[static_cast<std::size_t>(p + 1 + u)] = tail[u];
+  QPoly transition = QPoly({Rational(0), alpha}) + QPoly(d).compose_affine(Rational(1 / h), Rational(-L / h));
   std::vector<SaturationPiece> pieces = {
       {Rational(0), L, QPoly({Rational(0), alpha})},
       {L, S, transition},
@@ -173,6 +170,26 @@ Saturation hermite_saturation(int p, const Rational& sigma_max, const Rational& 
   return Saturation(pieces, "hermite (p = " + std::to_string(p) + ", sigma_max = " + exact_string(sigma_max) +
                                 ", L = " + exact_string(L) + ", S = " + exact_string(S) +
                                 ", alpha = " + exact_string(alpha) + ")");
+}
+
+void check_saturation_cost(const Saturation& sigma, int p, const std::string& field) {
+  const auto& P = sigma.pieces();
+  if (P.empty()) return;
+  const QPoly line({Rational(0), P.front().poly.coefficient(1)});
+  const QPoly top = QPoly::constant(P.back().poly.coefficient(0));
+  auto check = [&](const QPoly& q, const std::string& what) {
+    if (auto why = isolation_over_budget(q))
+      throw InputError(field, "is too large to decide exactly: " + what + ": " + *why +
+                                  "; use smaller numbers (fewer digits, a smaller S/L ratio) or a lower order");
+  };
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const QPoly& q = P[i].poly;
+    if (q.degree() < 2) continue;
+    std::string piece = "piece " + std::to_string(i + 1);
+    for (int a = 0; a <= p + 1 && a <= q.degree(); ++a) check(q.derivative(a), piece + ", derivative " + std::to_string(a));
+    check(top - q, piece + " against sigma_max");
+    check(line - q, piece + " against the linear zone");
+  }
 }
 
 namespace {

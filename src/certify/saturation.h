@@ -57,6 +57,12 @@ struct Membership {
 // bounds use: |mu_i| <= mu_i^max). Throws InputError(field, "<check> fails at <where>") otherwise.
 Membership check_membership(const Saturation& sigma, int p, const std::string& field);
 
+// Refuses, before any root isolation, a saturation whose exact decision would exceed the
+// isolation budget (exact/isolation_budget.h): every polynomial the membership check and the
+// extrema of Lemma 2 isolate for orders up to p (derivatives 0..p+1 of each piece, the gaps to
+// sigma_max and to alpha r) is checked. Throws InputError(field, ...) naming the piece.
+void check_saturation_cost(const Saturation& sigma, int p, const std::string& field);
+
 // The S(2) function of the paper's Section 4.1, constants (2, 1, 2, 1).
 Saturation paper_quartic();
 

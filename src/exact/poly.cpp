@@ -44,12 +44,42 @@ QPoly QPoly::derivative(int order) const {
   return d;
 }
 
+namespace {
+Integer common_denominator(const std::vector<Rational>& c, std::vector<Integer>& numerators);
+}  // namespace
+
 QPoly QPoly::compose_affine(const Rational& a, const Rational& b) const {
-  // Horner in polynomials: r = r*(a x + b) + c_k.
-  QPoly lin({b, a});
-  QPoly r;
-  for (auto it = c_.rbegin(); it != c_.rend(); ++it) r = r * lin + QPoly::constant(*it);
-  return r;
+  // In integers, reducing once at the end: with a x + b = (u x + v)/w and c_k = C_k / D,
+  // D w^deg p(a x + b) = sum_k C_k w^(deg-k) (u x + v)^k. (Horner over rationals spent seconds
+  // in gcds for a degree-61 hermite transition with 1e297-sized L and S.)
+  if (c_.empty()) return QPoly();
+  const std::size_t deg = c_.size() - 1;
+  Integer u = a.get_num() * b.get_den(), v = b.get_num() * a.get_den(), w = a.get_den() * b.get_den();
+  std::vector<Integer> C;
+  Integer D = common_denominator(c_, C);
+  std::vector<Integer> wpow(deg + 1, Integer(1));
+  for (std::size_t k = 1; k <= deg; ++k) wpow[k] = wpow[k - 1] * w;
+  std::vector<Integer> sum(deg + 1), power{Integer(1)};  // power = (u x + v)^k
+  for (std::size_t k = 0; k <= deg; ++k) {
+    if (k > 0) {
+      std::vector<Integer> next(power.size() + 1);
+      for (std::size_t i = 0; i < power.size(); ++i) {
+        mpz_addmul(next[i].get_mpz_t(), power[i].get_mpz_t(), v.get_mpz_t());
+        mpz_addmul(next[i + 1].get_mpz_t(), power[i].get_mpz_t(), u.get_mpz_t());
+      }
+      power.swap(next);
+    }
+    if (C[k] == 0) continue;
+    Integer f = C[k] * wpow[deg - k];
+    for (std::size_t i = 0; i < power.size(); ++i) mpz_addmul(sum[i].get_mpz_t(), f.get_mpz_t(), power[i].get_mpz_t());
+  }
+  Integer den = D * wpow[deg];
+  std::vector<Rational> out(deg + 1);
+  for (std::size_t i = 0; i <= deg; ++i) {
+    mpq_set_num(out[i].get_mpq_t(), sum[i].get_mpz_t());
+    mpq_set_den(out[i].get_mpq_t(), den.get_mpz_t());
+  }
+  return QPoly(std::move(out));
 }
 
 QPoly QPoly::reversed(int d) const {

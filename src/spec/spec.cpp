@@ -5,21 +5,76 @@
 
 namespace pbound {
 
+namespace {
+// Reads at most kMaxSpecBytes + 1 bytes, so that a huge file (or /dev/zero) is refused before
+// it is parsed: parsing a 45 MB spec took 654 MB.
+std::string read_spec_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("spec", "cannot read file '" + echo_input(path) + "'");
+  std::string text(kMaxSpecBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw InputError("spec", "cannot read file '" + echo_input(path) + "'");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxSpecBytes)
+    throw InputError("spec", "'" + echo_input(path) + "' is larger than " + std::to_string(kMaxSpecBytes / 1024) +
+                                 " KiB, the limit for a spec file");
+  return text;
+}
+
+// Rejects a key given twice in one object (nlohmann::json would keep the last one silently:
+// a second "system" turned a chain spec into a skew spec). Keeps the keys of every open object.
+class DuplicateKeyCheck {
+ public:
+  bool operator()(json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: open_.push_back({true, child_path(), {}}); break;
+      case json::parse_event_t::array_start: open_.push_back({false, child_path(), {}}); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end: open_.pop_back(); break;
+      case json::parse_event_t::key: {
+        last_key_ = parsed.get<std::string>();
+        Frame& top = open_.back();
+        if (!top.keys.insert(last_key_).second)
+          throw InputError(top.path.empty() ? "spec" : top.path,
+                           "duplicate key \"" + echo_input(last_key_) + "\" (a key may appear only once in an object)");
+        break;
+      }
+      case json::parse_event_t::value: break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool is_object;
+    std::string path;  // as in error messages: "saturation.pieces[]"
+    std::set<std::string> keys;
+  };
+  std::string child_path() const {
+    if (open_.empty()) return "";
+    const Frame& top = open_.back();
+    if (!top.is_object) return top.path + "[]";
+    return top.path.empty() ? last_key_ : top.path + "." + last_key_;
+  }
+  std::vector<Frame> open_;
+  std::string last_key_;
+};
+}  // namespace
+
 json load_spec_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("spec", "cannot read file '" + path + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
+  std::string text = read_spec_text(path);
+  const std::string shown = echo_input(path);
   try {
-    json j = json::parse(buf.str());
-    if (!j.is_object()) throw InputError("spec", "the top level of '" + path + "' must be a JSON object");
+    DuplicateKeyCheck dup;
+    json j = json::parse(text, [&dup](int, json::parse_event_t e, json& parsed) { return dup(e, parsed); });
+    if (!j.is_object()) throw InputError("spec", "the top level of '" + shown + "' must be a JSON object");
     return j;
   } catch (const json::parse_error& e) {
     std::string what = e.what();
-    throw InputError("spec", "malformed JSON in '" + path + "': " + what.substr(what.find(']') + 2));
+    throw InputError("spec", "malformed JSON in '" + shown + "': " + echo_input(what.substr(what.find(']') + 2), 200));
   } catch (const json::exception& e) {  // e.g. a number literal that overflows a double
     std::string what = e.what();
-    throw InputError("spec", "unreadable JSON in '" + path + "': " + what.substr(what.find(']') + 2) +
+    throw InputError("spec", "unreadable JSON in '" + shown + "': " + echo_input(what.substr(what.find(']') + 2), 200) +
                                  " (write exact numbers as strings)");
   }
 }
@@ -121,7 +176,7 @@ Saturation parse_saturation(const json& v, const std::string& field) {
     }
     return Saturation(pieces, "piecewise (" + std::to_string(pieces.size()) + " pieces)");
   }
-  throw InputError(field + ".type", "unknown saturation type '" + type + "' (paper_quartic, piecewise, hermite)");
+  throw InputError(field + ".type", "unknown saturation type '" + echo_input(type) + "' (paper_quartic, piecewise, hermite)");
 }
 
 std::vector<Rational> parse_bounds(const json& spec, int p) {
@@ -153,12 +208,16 @@ ChainProblem parse_chain_problem(const json& spec) {
   // Membership decides the saturation parameters that mu_max is checked against (here, to name
   // the spec's field in errors; chain_certificate checks again and logs every check). One
   // saturation object shared by all levels is checked once.
+  // The cost of deciding each saturation exactly is checked first (a refusal names the field).
+  auto decide = [&](const Saturation& s, const std::string& field) {
+    check_saturation_cost(s, pr.p, field);
+    return check_membership(s, pr.p, field).params;
+  };
   std::vector<SaturationParams> params;
   if (sat.is_array()) {
-    for (int i = 0; i < pr.n; ++i)
-      params.push_back(check_membership(pr.sigma[i], pr.p, "saturation[" + std::to_string(i) + "]").params);
+    for (int i = 0; i < pr.n; ++i) params.push_back(decide(pr.sigma[i], "saturation[" + std::to_string(i) + "]"));
   } else {
-    params.assign(static_cast<std::size_t>(pr.n), check_membership(pr.sigma[0], pr.p, "saturation").params);
+    params.assign(static_cast<std::size_t>(pr.n), decide(pr.sigma[0], "saturation"));
   }
   if (spec.contains("mu_max")) {
     pr.mu_max = parse_exact_list(spec["mu_max"], "mu_max");

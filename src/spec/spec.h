@@ -16,7 +16,9 @@ namespace pbound {
 
 using nlohmann::json;
 
-// Reads and parses a JSON file; a missing file or malformed JSON is an InputError("spec", ...).
+// Reads and parses a JSON file; a missing file, a file above kMaxSpecBytes (checked before
+// parsing), malformed JSON or a key repeated in an object is an InputError.
+constexpr std::size_t kMaxSpecBytes = 4u << 20;
 json load_spec_file(const std::string& path);
 
 // The value of system.type ("integrator_chain", "skew_symmetric", ...).
