@@ -20,10 +20,13 @@ SkewProblem parse_skew_problem(const json& spec) {
   }
   for (int i = 0; i < pr.n; ++i)
     for (int j = 0; j < pr.n; ++j)
-      if (pr.A[i][j] != -pr.A[j][i])
+      if (i == j && pr.A[i][i] != 0)
+        throw InputError("system.A", "is not skew-symmetric: the diagonal entry A[" + std::to_string(i) + "][" +
+                                         std::to_string(i) + "] = " + echo_input(exact_string(pr.A[i][i])) + " must be 0");
+      else if (pr.A[i][j] != -pr.A[j][i])
         throw InputError("system.A", "is not skew-symmetric: A[" + std::to_string(i) + "][" + std::to_string(j) + "] = " +
-                                         exact_string(pr.A[i][j]) + " but A[" + std::to_string(j) + "][" + std::to_string(i) +
-                                         "] = " + exact_string(pr.A[j][i]));
+                                         echo_input(exact_string(pr.A[i][j])) + " but A[" + std::to_string(j) + "][" + std::to_string(i) +
+                                         "] = " + echo_input(exact_string(pr.A[j][i])));
   pr.b = parse_exact_list(require(sys, "b", "system"), "system.b");
   if (static_cast<int>(pr.b.size()) != pr.n)
     throw InputError("system.b", "must have n = " + std::to_string(pr.n) + " entries");
