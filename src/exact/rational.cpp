@@ -2,6 +2,8 @@
 
 #include <cctype>
 
+#include "exact/input_error.h"
+
 namespace pbound {
 
 namespace {
@@ -20,7 +22,7 @@ Integer pow10(unsigned long e) {
 
 Rational parse_rational(const std::string& text) {
   auto fail = [&]() -> Rational {
-    throw std::invalid_argument("'" + text + "' is not an exact number (use 3, -7/12, 6.5 or 1e-3)");
+    throw std::invalid_argument("'" + echo_input(text) + "' is not an exact number (use 3, -7/12, 6.5 or 1e-3)");
   };
   std::string s = text;
   if (s.empty()) return fail();
@@ -37,7 +39,7 @@ Rational parse_rational(const std::string& text) {
     std::string num = body.substr(0, slash), den = body.substr(slash + 1);
     if (!all_digits(num) || !all_digits(den)) return fail();
     Integer d(den, 10);
-    if (d == 0) throw std::invalid_argument("'" + text + "' has a zero denominator");
+    if (d == 0) throw std::invalid_argument("'" + echo_input(text) + "' has a zero denominator");
     value = Rational(Integer(num, 10), d);
   } else {
     std::string mant = body;

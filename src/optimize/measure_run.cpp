@@ -102,7 +102,7 @@ Measurement measure_spec(const json& spec, const MeasureRequest& req) {
   else if (m.system_type == "ssy_double_integrator") run_failing(parse_ssy_double_integrator(spec), req, m);
   else if (m.system_type == "oscillator_saturated") run_failing(parse_oscillator_saturated(spec), req, m);
   else
-    throw InputError("system.type", "unknown system type '" + m.system_type +
+    throw InputError("system.type", "unknown system type '" + echo_input(m.system_type) +
                                         "' (integrator_chain, skew_symmetric, ssy_double_integrator, oscillator_saturated)");
   return m;
 }
