@@ -64,6 +64,7 @@ target_compile_options(pbound PRIVATE -Wall -Wextra)
 
 enable_testing()
 file(GLOB PBOUND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+list(APPEND PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/output_files.cpp)  # tests/test_output_files.cpp
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
 target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest GTest::gtest_main)
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)

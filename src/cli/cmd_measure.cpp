@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "optimize/measure_run.h"
 #include "spec/spec.h"
 
@@ -21,10 +22,11 @@ void register_measure(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<MeasureOptions>();
   auto* cmd = app.add_subcommand("measure", "Search the actual sup of |U^(j)| (a lower bound) and compare with the certificate");
   cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
-  auto* lam = cmd->add_option("--lambda", o->lambda, "integrator chains: the gain lambda >= 1");
-  cmd->add_option("--beta", o->beta, "skew-symmetric systems: the gain beta > 0")->excludes(lam);
+  auto* lam = cmd->add_option("--lambda", o->lambda, "integrator chains: the gain lambda >= 1")->check(non_empty_value());
+  cmd->add_option("--beta", o->beta, "skew-symmetric systems: the gain beta > 0")->excludes(lam)->check(non_empty_value());
   cmd->add_flag("--json", o->json, "print one JSON object");
-  cmd->add_option("--seed", o->req.search.seed, "seed of the random polish starts (default 1)");
+  cmd->add_option("--seed", o->req.search.seed, "seed of the random polish starts (default 1)")
+      ->check(non_negative_integer());
   cmd->add_option("--max-evals", o->req.search.max_evals, "jet evaluations per order (default 30000)");
   cmd->add_option("--time-limit", o->req.search.time_limit, "seconds for the whole search, 0 = none (default)");
   auto* rad = cmd->add_option("--radius", o->radius, "search the ball |x| <= R (failing feedbacks: default 10, 100, 1000)");

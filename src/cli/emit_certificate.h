@@ -12,10 +12,9 @@ namespace pbound {
 template <class Certificate, class ToJson, class PrintText>
 int emit_certificate(const Certificate& cert, const std::string& proof_log, bool as_json, ToJson to_json,
                      PrintText print_text) {
-  if (!proof_log.empty()) {
-    write_text_file(proof_log, cert.log.jsonl());
-    write_text_file(markdown_path_for(proof_log), cert.log.markdown());
-  }
+  if (!proof_log.empty())
+    write_files_atomically({{proof_log, cert.log.jsonl(), "--proof-log"},
+                            {markdown_path_for(proof_log), cert.log.markdown(), "--proof-log"}});
   if (as_json)
     std::cout << to_json(cert).dump(2) << "\n";
   else

@@ -2,12 +2,16 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/output_files.h"
+#include "cli/run_budget.h"
 #include "exact/input_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"pbound: global stabilization with certified bounds on the feedback and its derivatives"};
   app.require_subcommand(1);
   pbound::CommandRunner run;
+  pbound::RunBudget budget;
+  pbound::add_budget_options(app, budget);  // before the subcommands, which inherit them
   pbound::register_certify(app, run);
   pbound::register_reproduce(app, run);
   pbound::register_measure(app, run);
@@ -16,7 +20,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::cerr << "pbound: error: unknown command '" << argv[1] << "' (certify, measure, reproduce; see pbound --help)\n";
+    std::cerr << "pbound: error: unknown command '" << pbound::echo_input(argv[1]) << "' (certify, measure, reproduce; see pbound --help)\n";
     return 2;
   }
   try {
@@ -26,16 +30,22 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "pbound: error: " << e.what() << "\n";
+    std::cerr << "pbound: error: " << pbound::echo_input(e.what(), 1000) << "\n";
     return 2;
   }
+  pbound::enforce_run_budget(budget);
   try {
-    return run ? run() : 2;
+    int code = run ? run() : 2;
+    pbound::finish_stdout();  // a failed write of the result is an error, not exit 0
+    return code;
   } catch (const pbound::InputError& e) {
     std::cerr << "pbound: error: " << e.what() << "\n";
     return 2;
+  } catch (const pbound::OutputError& e) {
+    std::cerr << "pbound: error: " << pbound::echo_input(e.what(), 1000) << "\n";
+    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "pbound: internal error: " << e.what() << "\n";
+    std::cerr << "pbound: internal error: " << pbound::echo_input(e.what(), 1000) << "\n";
     return 1;
   }
 }

@@ -1,0 +1,100 @@
+#include "cli/run_budget.h"
+
+#include <gmp.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <string>
+#include <thread>
+
+#include "cli/output_files.h"
+
+namespace pbound {
+
+namespace {
+// Filled before any limit can be reached, so that reporting needs no allocation.
+char g_memory_message[256];
+char g_time_message[256];
+
+[[noreturn]] void stop_with(const char* message) {
+  abandon_pending_output();
+  ssize_t ignored = ::write(2, message, std::strlen(message));
+  (void)ignored;
+  ::_exit(2);
+}
+
+void out_of_memory() { stop_with(g_memory_message); }
+
+void* gmp_alloc(std::size_t n) {
+  void* p = std::malloc(n);
+  if (!p) out_of_memory();
+  return p;
+}
+void* gmp_realloc(void* old, std::size_t, std::size_t n) {
+  void* p = std::realloc(old, n);
+  if (!p) out_of_memory();
+  return p;
+}
+void gmp_free(void* p, std::size_t) { std::free(p); }
+
+std::string number(double x) {
+  std::string s = std::to_string(x);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (s.back() == '.') s.pop_back();
+  return s;
+}
+}  // namespace
+
+void add_budget_options(CLI::App& app, RunBudget& budget) {
+  app.fallthrough();
+  app.add_option("--max-seconds", budget.max_seconds,
+                 "stop with exit code 2 after this many seconds of wall-clock time (default 60)")
+      ->check(CLI::Range(0.001, 1e6));
+  app.add_option("--max-memory", budget.max_memory_mib,
+                 "stop with exit code 2 when the process needs more than this many MiB (default 4096)")
+      ->check(CLI::Range(64L, 1L << 30));
+}
+
+void enforce_run_budget(const RunBudget& budget) {
+  // Memory: never raise a limit the caller already set lower (ulimit -v).
+  rlim_t want = static_cast<rlim_t>(budget.max_memory_mib) << 20;
+  rlimit rl{};
+  long effective_mib = budget.max_memory_mib;
+  bool outer_limit = false;
+  if (::getrlimit(RLIMIT_AS, &rl) == 0) {
+    if (rl.rlim_cur != RLIM_INFINITY && rl.rlim_cur < want) {
+      want = rl.rlim_cur;
+      effective_mib = static_cast<long>(rl.rlim_cur >> 20);
+      outer_limit = true;
+    }
+    rl.rlim_cur = want;
+    if (rl.rlim_max != RLIM_INFINITY && rl.rlim_max < want) rl.rlim_cur = rl.rlim_max;
+    ::setrlimit(RLIMIT_AS, &rl);
+  }
+  std::snprintf(g_memory_message, sizeof g_memory_message,
+                "pbound: error: budget: stopped at the memory limit of %ld MiB (%s); the exact computation this "
+                "input asks for is larger (lower p, n or the numbers' sizes, or raise --max-memory)\n",
+                effective_mib, outer_limit ? "the limit this process was started with" : "--max-memory");
+  std::set_new_handler(out_of_memory);
+  mp_set_memory_functions(gmp_alloc, gmp_realloc, gmp_free);
+
+  const std::string secs = number(budget.max_seconds);
+  std::snprintf(g_time_message, sizeof g_time_message,
+                "pbound: error: budget: stopped after %s s, the time limit (--max-seconds %s); the computation this "
+                "input asks for is larger (lower p, n or the numbers' sizes, or raise --max-seconds)\n",
+                secs.c_str(), secs.c_str());
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(budget.max_seconds));
+  std::thread([deadline] {
+    std::this_thread::sleep_until(deadline);
+    stop_with(g_time_message);
+  }).detach();
+}
+
+}  // namespace pbound
