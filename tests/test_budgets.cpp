@@ -1,0 +1,163 @@
+// Bounded time and memory for every input (issue 10): each reproducer family ends within its
+// budget with exit code 2 and one line (or a correct result), never a hang, an abort or
+// megabytes of stderr. Every child process runs under a wall-clock and a memory cap.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "exact/budget_error.h"
+#include "exact/isolation_budget.h"
+#include "exact/real_roots.h"
+#include "test_support.h"
+
+using namespace pbound;
+using pbound::testing::line_count;
+using pbound::testing::q;
+using pbound::testing::RunResult;
+using pbound::testing::run_pbound;
+using pbound::testing::write_spec_file;
+
+namespace {
+constexpr int kTimeout = 120;           // s, far above any budget used below: a hang fails
+constexpr long kMemoryKb = 6L << 20;    // 6 GiB around the child
+
+void expect_refused_in_one_line(const RunResult& r, const std::string& what, const std::string& must_contain = "") {
+  EXPECT_EQ(r.exit_code, 2) << what << ": " << r.out.substr(0, 400);
+  EXPECT_EQ(line_count(r.out), 1) << what << ": " << r.out.substr(0, 400);
+  EXPECT_EQ(r.out.find("primes"), std::string::npos) << what;
+  if (!must_contain.empty()) {
+    EXPECT_NE(r.out.find(must_contain), std::string::npos) << what << ": " << r.out.substr(0, 400);
+  }
+}
+
+std::string hermite_chain(int n, int chain_p, int hermite_p, const std::string& sigma_max, const std::string& L,
+                          const std::string& S) {
+  std::string R;
+  for (int j = 0; j <= chain_p; ++j) R += std::string(j ? ", " : "") + "\"" + std::to_string(1 << j) + "\"";
+  return R"({"system": {"type": "integrator_chain", "n": )" + std::to_string(n) + R"(}, "p": )" + std::to_string(chain_p) +
+         R"(, "R": [)" + R + R"(], "saturation": {"type": "hermite", "p": )" + std::to_string(hermite_p) +
+         R"(, "sigma_max": ")" + sigma_max + R"(", "L": ")" + L + R"(", "S": ")" + S + R"(", "alpha": "1"}})";
+}
+
+std::string skew_spec(const std::string& A, const std::string& b, int p, const std::string& alpha) {
+  std::string R;
+  for (int j = 0; j <= p; ++j) R += std::string(j ? ", " : "") + "\"1\"";
+  return R"({"system": {"type": "skew_symmetric", "A": )" + A + R"(, "b": )" + b + R"(}, "p": )" + std::to_string(p) +
+         R"(, "R": [)" + R + R"(], "alpha": ")" + alpha + R"("})";
+}
+const std::string kTwoFrequencies = R"([["0","1","0","0"],["-1","0","0","0"],["0","0","0","2"],["0","0","-2","0"]])";
+}  // namespace
+
+// Reproducer 1: a hermite transition with a repeated root of multiplicity p + 1 at L = 1e-297
+// made CGAL's modular gcd run out of primes and print forever. Refused before any isolation,
+// naming the saturation; variants: other orders, other extreme ranges, other dimensions.
+TEST(Budgets, HermiteSaturationWithExtremeRangeIsRefusedInOneLineNamingTheSaturation) {
+  struct Case { int n, p, hp; const char *smax, *L, *S; };
+  for (const Case& c : {Case{1, 1, 30, "1e300", "1e-297", "1e297"}, Case{4, 3, 30, "1e300", "1e-297", "1e297"},
+                        Case{2, 2, 20, "1e250", "1e-250", "1e200"}, Case{3, 1, 12, "7/3", "1/1e290", "1e299"}}) {
+    std::string what = "n = " + std::to_string(c.n) + ", hermite p = " + std::to_string(c.hp) + ", L = " + c.L;
+    std::string spec = write_spec_file("budget_hermite", hermite_chain(c.n, c.p, c.hp, c.smax, c.L, c.S));
+    for (const char* cmd : {"certify ", "measure --max-evals 100 "})
+      expect_refused_in_one_line(run_pbound(cmd + spec, kTimeout, kMemoryKb), std::string(cmd) + what, "saturation");
+  }
+}
+
+// Reproducer 2: the same saturation at a lower order passes the isolation budget but its
+// constants make the Assertion-2 expansion grow to gigabytes (4.2 GB, then SIGABRT under a
+// 4 GB cap). Under a memory budget it stops with one line, not "GNU MP: Cannot allocate".
+TEST(Budgets, ExpansionThatOutgrowsTheMemoryBudgetStopsWithOneLine) {
+  std::string spec = write_spec_file("budget_memory", hermite_chain(4, 3, 6, "1e300", "1e-297", "1e297"));
+  RunResult r = run_pbound("certify " + spec + " --max-memory 300", kTimeout, kMemoryKb);
+  expect_refused_in_one_line(r, "hermite p = 6, --max-memory 300", "budget");
+}
+
+// The same input under the time budget instead (the default budget stops it at 60 s).
+TEST(Budgets, ExpansionThatOutgrowsTheTimeBudgetStopsWithOneLine) {
+  std::string spec = write_spec_file("budget_time", hermite_chain(4, 3, 6, "1e300", "1e-297", "1e297"));
+  RunResult r = run_pbound("certify " + spec + " --max-seconds 2", kTimeout, kMemoryKb);
+  expect_refused_in_one_line(r, "hermite p = 6, --max-seconds 2", "--max-seconds 2");
+}
+
+// Reproducer 3: skew systems with a fractional alpha (2 alpha - 1 = 127/128) ran for minutes.
+// Variants: another dimension, another order, another fraction.
+TEST(Budgets, SkewSystemWithFractionalAlphaEndsWithinItsTimeBudget) {
+  struct Case { std::string A, b; int p; const char* alpha; };
+  for (const Case& c : {Case{kTwoFrequencies, R"(["0","1","0","1"])", 12, "255/256"},
+                        Case{R"([["0","5"],["-5","0"]])", R"(["0","1"])", 8, "255/256"},
+                        Case{R"([["0","5"],["-5","0"]])", R"(["0","1"])", 12, "383/256"}}) {
+    std::string spec = write_spec_file("budget_skew", skew_spec(c.A, c.b, c.p, c.alpha));
+    RunResult r = run_pbound("certify " + spec + " --max-seconds 3", kTimeout, kMemoryKb);
+    std::string what = "skew p = " + std::to_string(c.p) + ", alpha = " + c.alpha;
+    if (r.exit_code == 0) continue;  // a correct result within the budget is fine
+    expect_refused_in_one_line(r, what, "budget");
+  }
+}
+
+// Reproducer 3, dense: a 32-dimensional skew A with 900-bit entries took 85 s in the exact rank
+// of the Kalman matrix; full rank is now proved modulo a prime.
+TEST(Budgets, DenseHighDimensionalSkewSystemIsDecidedWithinTheDefaultBudget) {
+  const int n = 32;
+  std::mt19937 rng(5);
+  std::vector<std::vector<std::string>> A(n, std::vector<std::string>(n, "0"));
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      Integer v = 1;
+      for (int k = 0; k < 30; ++k) v = v * 1073741824 + static_cast<unsigned long>(rng() % 1073741824);  // ~900 bits
+      A[i][j] = v.get_str();
+      A[j][i] = "-" + v.get_str();
+    }
+  std::string rows = "[", b = "[";
+  for (int i = 0; i < n; ++i) {
+    rows += std::string(i ? "," : "") + "[";
+    for (int j = 0; j < n; ++j) rows += std::string(j ? "," : "") + "\"" + A[i][j] + "\"";
+    rows += "]";
+    b += std::string(i ? "," : "") + "\"" + std::to_string(i + 1) + "\"";
+  }
+  std::string spec = write_spec_file("budget_dense", skew_spec(rows + "]", b + "]", 0, "1/2"));
+  RunResult r = run_pbound("certify " + spec, kTimeout, kMemoryKb);
+  EXPECT_TRUE(r.exit_code == 0 || (r.exit_code == 2 && line_count(r.out) == 1)) << r.out.substr(0, 400);
+}
+
+// The isolation budget itself: a repeated root with huge coefficients is refused before CGAL
+// (whose modular gcd would not end); the same shape with small coefficients is isolated, with
+// the multiplicity; a square-free polynomial with large coefficients is within budget.
+TEST(IsolationBudget, RepeatedRootWithHugeCoefficientsIsRefusedBeforeCgal) {
+  Integer big;
+  mpz_ui_pow_ui(big.get_mpz_t(), 2, 1000);
+  QPoly lin({Rational(-1) / Rational(big + 1), Rational(1)});  // r - 1/(2^1000 + 1)
+  QPoly P = QPoly::constant(Rational(1));
+  for (int i = 0; i < 53; ++i) P *= lin;  // a gcd(P, P') of about 52 000 bits
+  P *= QPoly({Rational(-2), Rational(0), Rational(1)});
+  ASSERT_TRUE(isolation_over_budget(P).has_value());
+  EXPECT_THROW(isolate_all_roots(P), BudgetExceeded);
+  EXPECT_THROW(count_roots(P, Rational(0), Rational(2)), BudgetExceeded);
+}
+
+TEST(IsolationBudget, RepeatedRootWithSmallCoefficientsIsIsolatedWithItsMultiplicity) {
+  QPoly P = QPoly({q(-1), q(1)}) * QPoly({q(-1), q(1)}) * QPoly({q(-2), q(1)});  // (r - 1)^2 (r - 2)
+  EXPECT_FALSE(isolation_over_budget(P).has_value());
+  auto roots = isolate_all_roots(P);
+  ASSERT_EQ(roots.size(), 2u);
+  EXPECT_EQ(roots[0].lo, q(1));
+  EXPECT_EQ(roots[0].multiplicity, 2);
+  EXPECT_EQ(roots[1].lo, q(2));
+}
+
+TEST(IsolationBudget, SquareFreePolynomialWithLargeCoefficientsIsWithinBudget) {
+  Integer big;
+  mpz_ui_pow_ui(big.get_mpz_t(), 3, 20000);  // about 31 700 bits
+  QPoly P({Rational(-big), q(0), q(1)});     // r^2 - 3^20000: roots +-3^10000
+  EXPECT_FALSE(isolation_over_budget(P).has_value());
+  auto roots = isolate_all_roots(P);
+  ASSERT_EQ(roots.size(), 2u);
+  Integer r;
+  mpz_ui_pow_ui(r.get_mpz_t(), 3, 10000);
+  EXPECT_EQ(roots[1].lo, Rational(r));
+}
+
+TEST(IsolationBudget, DegreeSquaredTimesBitsAboveTheBudgetIsRefused) {
+  std::vector<Integer> c(1001, Integer(1));
+  mpz_ui_pow_ui(c.back().get_mpz_t(), 2, 3000);  // 1000^2 x 3001 > 2e9
+  EXPECT_TRUE(isolation_over_budget(c).has_value());
+  EXPECT_THROW(require_isolation_budget(c), BudgetExceeded);
+}
