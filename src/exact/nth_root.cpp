@@ -1,5 +1,6 @@
 #include "exact/nth_root.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace pbound {
@@ -10,11 +11,6 @@ Integer floor_root(const Integer& N, int D, bool& exact) {
   Integer f;
   exact = mpz_root(f.get_mpz_t(), N.get_mpz_t(), static_cast<unsigned long>(D)) != 0;
   return f;
-}
-Integer ipow(const Integer& a, unsigned long k) {
-  Integer r;
-  mpz_pow_ui(r.get_mpz_t(), a.get_mpz_t(), k);
-  return r;
 }
 }  // namespace
 
@@ -30,23 +26,27 @@ std::optional<Rational> exact_root(const Rational& r, int D) {
 
 Rational root_upper(const Rational& r, int D, int bits) {
   if (auto e = exact_root(r, D)) return *e;
-  // r^(1/D) = (num den^(D-1))^(1/D) / den. Scale by 2^(k D) so that the integer root has more
-  // than `bits` bits; then ceil(root)/ (den 2^k) >= r^(1/D) and exceeds it by at most one unit
-  // of 2^-k/den, i.e. by less than 2^-bits relative.
-  const Integer& num = r.get_num();
-  const Integer& den = r.get_den();
-  Integer N = num * ipow(den, static_cast<unsigned long>(D - 1));
-  long nbits = static_cast<long>(mpz_sizeinbase(N.get_mpz_t(), 2));
-  long k = bits + 2 - nbits / D;
-  if (k < 0) k = 0;
-  Integer scaled = N;
-  mpz_mul_2exp(scaled.get_mpz_t(), scaled.get_mpz_t(), static_cast<unsigned long>(k * D));
-  bool exact = false;
-  Integer f = floor_root(scaled, D, exact);
-  if (!exact) f += 1;
-  Integer d = den;
-  mpz_mul_2exp(d.get_mpz_t(), d.get_mpz_t(), static_cast<unsigned long>(k));
-  Rational v(f, d);
+  // r^(1/D) <= ceil((num 2^(kD))^(1/D)) 2^-k / (floor((den 2^(jD))^(1/D)) 2^-j), with k and j
+  // chosen so that both integer roots have more than bits + 3 bits: each is then within
+  // 2^-(bits+3) relative of num^(1/D) and den^(1/D), and the quotient within 2^-bits of
+  // r^(1/D). Numerator and denominator are rooted separately: the single root of
+  // num den^(D-1) had D times their size (25e6 bits for D = 256, minutes per monomial).
+  auto scaled_root = [&](const Integer& x, bool up, long& shift) {
+    long nbits = static_cast<long>(mpz_sizeinbase(x.get_mpz_t(), 2));
+    shift = std::max(0L, bits + 4 - nbits / D);
+    Integer scaled = x;
+    mpz_mul_2exp(scaled.get_mpz_t(), scaled.get_mpz_t(), static_cast<unsigned long>(shift * D));
+    bool exact = false;
+    Integer f = floor_root(scaled, D, exact);
+    if (up && !exact) f += 1;
+    return f;
+  };
+  long k = 0, j = 0;
+  Integer top = scaled_root(r.get_num(), true, k), bottom = scaled_root(r.get_den(), false, j);
+  Integer num = top, den = bottom;
+  if (j > k) mpz_mul_2exp(num.get_mpz_t(), num.get_mpz_t(), static_cast<unsigned long>(j - k));
+  else mpz_mul_2exp(den.get_mpz_t(), den.get_mpz_t(), static_cast<unsigned long>(k - j));
+  Rational v(num, den);
   v.canonicalize();
   return v;
 }
