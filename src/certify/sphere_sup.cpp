@@ -32,9 +32,7 @@ MonomialSup hemisphere_monomial_sup(const Exponents& e, int q) {
     pw.canonicalize();
     s.power *= pw;
   }
-  auto ex = exact_root(s.power, s.root);
-  s.exact = ex.has_value();
-  s.upper = ex ? *ex : root_upper(s.power, s.root, 64);
+  s.upper = root_upper(s.power, s.root, 64, &s.exact);  // one pair of integer roots per monomial
   return s;
 }
 
