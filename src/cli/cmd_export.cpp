@@ -28,7 +28,7 @@ void register_export(CLI::App& app, CommandRunner& run) {
       if (o->lang != "c") throw InputError("--lang", "unknown language '" + o->lang + "' (c)");
       json spec = load_spec_file(o->spec_path);
       CertifiedLoop c = certified_loop(spec, o->lambda, o->beta);
-      write_text_file(o->output, controller_header_c(c, spec));
+      write_files_atomically({{o->output, controller_header_c(c, spec), "-o"}}, {o->spec_path});
       for (std::size_t j = 0; j < c.bound.size(); ++j)
         if (c.bound[j] > c.R[j])
           std::cerr << "pbound: warning: at " << c.gain_name << " = " << c.gain_value << " the certificate does not prove |"

@@ -86,7 +86,7 @@ void register_report(CLI::App& app, CommandRunner& run) {
       std::vector<ReportSection> sections;
       for (std::size_t i = 0; i < o->specs.size(); ++i) sections.push_back(build_section(o->specs[i], *o, stems[i]));
       fs::path index = fs::path(o->dir) / "index.html";
-      write_text_file(index.string(), report_html(sections));
+      write_files_atomically({{index.string(), report_html(sections), "-o"}}, o->specs);
       std::cout << "report written to " << index.string() << "\n";
       return 0;
     };

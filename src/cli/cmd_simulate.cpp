@@ -86,7 +86,7 @@ void register_simulate(CLI::App& app, CommandRunner& run) {
       o->req.progress = progress_line(tty);
       SimulationResult r = simulate_spec(spec, c, o->req);
       if (tty) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
-      if (!o->csv.empty()) write_text_file(o->csv, trajectories_csv(r));
+      if (!o->csv.empty()) write_files_atomically({{o->csv, trajectories_csv(r), "--csv"}}, {o->spec_path});
       if (o->json)
         std::cout << simulation_json(c, r).dump(2) << "\n";
       else

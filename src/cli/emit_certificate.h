@@ -14,8 +14,7 @@ int emit_certificate(const Certificate& cert, const std::string& proof_log, bool
                      PrintText print_text) {
   if (!proof_log.empty()) {
     ProofLog log = build_log(cert);
-    write_text_file(proof_log, log.jsonl());
-    write_text_file(markdown_path_for(proof_log), log.markdown());
+    write_files_atomically({{proof_log, log.jsonl(), "--proof-log"}, {markdown_path_for(proof_log), log.markdown(), "--proof-log"}});
   }
   if (as_json)
     std::cout << to_json(cert).dump(2) << "\n";

@@ -118,7 +118,7 @@ FigureFiles write_figures(const std::string& dir, const std::string& stem, const
                           const SimulationResult& sim) {
   FigureFiles f{stem + ".svg", stem + ".png", stem + ".dat", stem + ".gp"};
   fs::path d = fs::absolute(dir);
-  write_text_file((d / f.data).string(), data_text(sim, sim.t_end / kFigureResolution));
+  write_files_atomically({{(d / f.data).string(), data_text(sim, sim.t_end / kFigureResolution), "-o"}});
   const int rows = std::max(c.loop.n, c.loop.p + 1);
   const int width = 1100, height = 230 * rows + 40;
   std::string data = quoted((d / f.data).string());
@@ -134,7 +134,7 @@ FigureFiles write_figures(const std::string& dir, const std::string& stem, const
   script += fmt::format("set terminal pngcairo size {},{} enhanced font 'DejaVu Sans,10' background rgb 'white'\n",
                         width, height);
   script += "set output " + quoted((d / f.png).string()) + "\n" + body + "set output\n";
-  write_text_file((d / f.script).string(), script);
+  write_files_atomically({{(d / f.script).string(), script, "-o"}});
   run_gnuplot((d / f.script).string());
   check_output(d / f.svg);
   check_output(d / f.png);
