@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/emit_certificate.h"
 #include "cli/skew_report.h"
+#include "cli/tight_report.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -19,6 +20,7 @@ struct CertifyOptions {
   std::string proof_log;
   bool json = false;
   bool paper_min_R = false;
+  TightCliOptions tight;
 };
 
 int run_chain(const json& spec, const CertifyOptions& o) {
@@ -29,6 +31,7 @@ int run_chain(const json& spec, const CertifyOptions& o) {
     if (*pr.lambda < 1) throw InputError("--lambda", "must be >= 1 (Theorem 1's construction), got " + o.lambda);
   }
   if (o.paper_min_R) pr.against_min_R = true;
+  if (o.tight.tight) return run_chain_tight_certify(chain_certificate(pr), o.tight, o.json, o.proof_log);
   return emit_certificate(chain_certificate(pr), o.proof_log, o.json, chain_report_json, print_chain_report);
 }
 }  // namespace
@@ -42,6 +45,7 @@ void register_certify(CLI::App& app, CommandRunner& run) {
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--proof-log", o->proof_log, "write every fact of the certificate to FILE (JSON lines) and FILE.md");
   cmd->add_flag("--paper-min-R", o->paper_min_R, "integrator chains: compare every order with min(R_1..R_p), as the paper does");
+  add_tight_options(cmd, o->tight, true);
   cmd->callback([o, &run]() {
     run = [o]() {
       json spec = load_spec_file(o->spec_path);
@@ -49,6 +53,7 @@ void register_certify(CLI::App& app, CommandRunner& run) {
       if (type == "integrator_chain") return run_chain(spec, *o);
       if (type == "skew_symmetric") {
         if (o->paper_min_R) throw InputError("--paper-min-R", "applies to integrator_chain systems only");
+        if (o->tight.tight) throw InputError("--tight", "is implemented for integrator_chain systems only on this build");
         return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
       }
       if (type == "ssy_double_integrator" || type == "oscillator_saturated")

@@ -13,5 +13,6 @@ using CommandRunner = std::function<int()>;
 void register_certify(CLI::App& app, CommandRunner& run);
 void register_reproduce(CLI::App& app, CommandRunner& run);
 void register_measure(CLI::App& app, CommandRunner& run);
+void register_tune(CLI::App& app, CommandRunner& run);
 
 }  // namespace pbound

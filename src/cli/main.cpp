@@ -11,12 +11,13 @@ int main(int argc, char** argv) {
   pbound::register_certify(app, run);
   pbound::register_reproduce(app, run);
   pbound::register_measure(app, run);
+  pbound::register_tune(app, run);
   auto known = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands({})) if (sub->check_name(name)) return true;
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::cerr << "pbound: error: unknown command '" << argv[1] << "' (certify, measure, reproduce; see pbound --help)\n";
+    std::cerr << "pbound: error: unknown command '" << argv[1] << "' (certify, measure, reproduce, tune; see pbound --help)\n";
     return 2;
   }
   try {

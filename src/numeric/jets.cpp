@@ -183,5 +183,6 @@ template class JetEvaluator<double>;
 template class JetEvaluator<Rational>;
 template class JetEvaluator<Interval>;
 template class JetEvaluator<Tangent>;
+template class JetEvaluator<IntervalGrad>;
 
 }  // namespace pbound

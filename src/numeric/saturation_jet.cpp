@@ -82,24 +82,25 @@ void SaturationJet<T>::compose(const T* f, T* out, T* tmp1, T* tmp2, int len) co
     // Every piece the enclosure of f(0) meets, with f(0) restricted to that piece; joined.
     bool any = false;
     std::vector<T> g(f, f + len);
+    using Tr = ScalarTraits<T>;
     for (const auto& pc : impl_->pieces) {
       Interval r0;
-      if (!intersect(f[0], Interval(pc.dlo, pc.dhi), r0)) continue;
+      if (!intersect(Tr::range(f[0]), Interval(pc.dlo, pc.dhi), r0)) continue;
       // Centered form: expand the piece at the midpoint m of its argument range (Taylor
       // shift, computed at the point m) and compose with f - m, whose constant term is small
       // and centered. Plain Horner on the wide constant term would multiply its width by
       // sum_k k |c_k| |r|^(k-1) at every nesting level (the dependency problem).
-      Interval m(r0.mid());
-      std::vector<Interval> c = pc.c;
+      T m(r0.mid());
+      std::vector<T> c = pc.c;
       for (int i = 0; i < pc.deg; ++i)
         for (int k = pc.deg - 1; k >= i; --k) c[k] += m * c[k + 1];
-      g[0] = r0 - m;
+      g[0] = Tr::with_range(f[0], r0) - m;
       series_poly(c.data(), pc.deg, g.data(), tmp1, tmp2, len);
       for (int k = 0; k < len; ++k) out[k] = any ? hull(out[k], tmp1[k]) : tmp1[k];
       any = true;
     }
     if (!any)  // f(0) is NaN-free and the pieces cover the line, so this cannot happen
-      for (int k = 0; k < len; ++k) out[k] = Interval::whole();
+      for (int k = 0; k < len; ++k) out[k] = T(Interval::whole());
   } else {
     if constexpr (!std::is_same_v<T, Rational>) {
       if (std::isnan(ScalarTraits<T>::key(f[0]))) {  // no piece holds NaN: the jet is NaN
@@ -124,5 +125,6 @@ template class SaturationJet<double>;
 template class SaturationJet<Rational>;
 template class SaturationJet<Interval>;
 template class SaturationJet<Tangent>;
+template class SaturationJet<IntervalGrad>;
 
 }  // namespace pbound

@@ -11,6 +11,7 @@
 #include "exact/nth_root.h"
 #include "exact/rational.h"
 #include "numeric/interval.h"
+#include "numeric/interval_grad.h"
 #include "numeric/tangent.h"
 
 namespace pbound {
@@ -70,6 +71,32 @@ struct ScalarTraits<Interval> {
   static Interval from(const Rational& q) { return Interval::enclose(q); }
   static Interval pow_neg(const Interval& g, const Rational& a) { return pow_neg_rational(g, a); }
   static double to_double(const Interval& t) { return t.mid(); }
+  // Interval scalars choose saturation pieces by their value range.
+  static const Interval& range(const Interval& t) { return t; }
+  static Interval with_range(const Interval&, const Interval& r) { return r; }
+};
+
+template <>
+struct ScalarTraits<IntervalGrad> {
+  using Key = double;  // unused: intervals choose pieces by intersection
+  static constexpr bool is_interval = true;
+  static IntervalGrad from(const Rational& q) { return IntervalGrad(Interval::enclose(q)); }
+  // h = g^(-a), h' = -a h g' / g.
+  static IntervalGrad pow_neg(const IntervalGrad& g, const Rational& a) {
+    IntervalGrad h(pow_neg_rational(g.v, a));
+    h.dim = g.dim;
+    Interval f = -(Interval::enclose(a) * h.v) / g.v;
+    for (int i = 0; i < g.dim; ++i) h.g[i] = f * g.g[i];
+    return h;
+  }
+  static double to_double(const IntervalGrad& t) { return t.v.mid(); }
+  static const Interval& range(const IntervalGrad& t) { return t.v; }
+  // The same gradient, the value restricted to r (a piece's part of the range).
+  static IntervalGrad with_range(const IntervalGrad& t, const Interval& r) {
+    IntervalGrad o = t;
+    o.v = r;
+    return o;
+  }
 };
 
 }  // namespace pbound

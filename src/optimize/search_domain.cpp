@@ -63,6 +63,8 @@ ChainBox::ChainBox(const ChainFeedback& f, const std::vector<Rational>& S_sigma)
   std::get<0>(sats_) = jets_of<double>(f.sigma);
   std::get<1>(sats_) = jets_of<Tangent>(f.sigma);
   std::get<2>(sats_) = jets_of<Rational>(f.sigma);
+  std::get<3>(sats_) = jets_of<Interval>(f.sigma);
+  std::get<4>(sats_) = jets_of<IntervalGrad>(f.sigma);
 }
 
 std::vector<Rational> ChainBox::clamp(const std::vector<Rational>& x) const { return clamp_impl(*this, x); }

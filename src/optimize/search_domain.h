@@ -64,7 +64,8 @@ class ChainBox {
   std::vector<std::vector<Rational>> Kinv_;
   std::vector<Rational> S_;
   std::vector<double> lo_, hi_;
-  std::tuple<std::vector<SaturationJet<double>>, std::vector<SaturationJet<Tangent>>, std::vector<SaturationJet<Rational>>>
+  std::tuple<std::vector<SaturationJet<double>>, std::vector<SaturationJet<Tangent>>, std::vector<SaturationJet<Rational>>,
+             std::vector<SaturationJet<Interval>>, std::vector<SaturationJet<IntervalGrad>>>
       sats_;
 };
 

@@ -1,0 +1,113 @@
+#include "cli/tight_report.h"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "cli/chain_report.h"
+#include "cli/output_files.h"
+#include "exact/input_error.h"
+#include "optimize/shard.h"
+#include "proof/build/tight_facts.h"
+
+namespace pbound {
+
+void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard) {
+  CLI::Option* tight =
+      cmd->add_flag("--tight", o.tight, "tight bounds by interval branch-and-bound (proven upper, witnessed lower)");
+  cmd->add_option("--gap", o.gap, "--tight: relative gap target between proven upper and witnessed lower (default 0.01)")
+      ->needs(tight);
+  cmd->add_option("--max-boxes", o.max_boxes, "--tight: boxes evaluated per order at most (default 4e6)")->needs(tight);
+  cmd->add_option("--time-limit", o.time_limit, "--tight: seconds per order at most (verdict then machine-dependent)")
+      ->needs(tight);
+  cmd->add_option("--threads", o.threads, "--tight: worker threads (default: all cores; the verdict does not depend on it)")
+      ->needs(tight);
+  if (with_shard)
+    cmd->add_option("--shard", o.shard, "--tight: K/N, certify the K-th of N disjoint slabs of the domain")->needs(tight);
+}
+
+TightRequest tight_request(const TightCliOptions& o) {
+  if (!(o.gap > 0 && o.gap < 1)) throw InputError("--gap", "must be in (0, 1), got " + fmt::format("{}", o.gap));
+  if (o.max_boxes <= 0) throw InputError("--max-boxes", "must be positive, got " + std::to_string(o.max_boxes));
+  if (o.time_limit && !(*o.time_limit > 0 && std::isfinite(*o.time_limit)))
+    throw InputError("--time-limit", "must be a positive finite number of seconds");
+  if (o.threads < 0 || o.threads > 256) throw InputError("--threads", "must be in [0, 256] (0: all cores)");
+  TightRequest r;
+  r.bnb.gap = o.gap;
+  r.bnb.max_boxes = o.max_boxes;
+  r.bnb.time_limit = o.time_limit.value_or(0);
+  r.bnb.threads = o.threads;
+  if (!o.shard.empty()) r.shard = parse_shard(o.shard);
+  return r;
+}
+
+namespace {
+std::string exact_list(const std::vector<Rational>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + decimal_string(v[i], 8);
+  return "(" + s + ")";
+}
+}  // namespace
+
+nlohmann::json tight_order_json(const TightOrder& t) {
+  nlohmann::json j;
+  j["order"] = t.order;
+  j["status"] = status_name(t.status);
+  j["upper"] = decimal_string(t.bnb.upper, 10, Rounding::Up);
+  j["lower"] = decimal_string(t.bnb.lower, 10, Rounding::Down);
+  j["upper_exact"] = exact_string(t.bnb.upper);
+  j["lower_exact"] = exact_string(t.bnb.lower);
+  std::vector<std::string> w;
+  for (const auto& q : t.witness_state) w.push_back(exact_string(q));
+  j["witness"] = w;
+  j["gap"] = fmt::format("{:.4g}", relative_gap(t.bnb.upper, t.bnb.lower));
+  j["boxes"] = t.bnb.boxes;
+  j["seconds"] = t.bnb.seconds;
+  j["gap_reached"] = t.bnb.gap_reached;
+  j["budget_hit"] = t.bnb.budget_hit;
+  j["time_limit_hit"] = t.bnb.time_hit;
+  return j;
+}
+
+void print_tight_order(std::ostream& out, const TightOrder& t) {
+  out << fmt::format("  U^({}): {:<10} max |U^({})| in [{}, {}]  (R_{} = {}, gap {:.3g}, {} boxes, {:.2f} s{})\n", t.order,
+                     status_name(t.status), t.order, decimal_string(t.bnb.lower, 8, Rounding::Down),
+                     decimal_string(t.bnb.upper, 8, Rounding::Up), t.order, decimal_string(t.R, 8),
+                     relative_gap(t.bnb.upper, t.bnb.lower), t.bnb.boxes, t.bnb.seconds,
+                     t.bnb.budget_hit ? ", box budget reached" : t.bnb.time_hit ? ", time limit reached" : "");
+  out << "          witness x = " << exact_list(t.witness_state) << ", exact U^(" << t.order
+      << ") = " << decimal_string(t.bnb.witness_value, 10) << "\n";
+}
+
+int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json, const std::string& proof_log) {
+  TightRequest req = tight_request(o);
+  req.bnb.keep_cover = !proof_log.empty();
+  std::vector<TightOrder> orders = tight_chain_orders(cert, cert.feedback, req);
+  TightStatus all = overall(orders);
+  if (!proof_log.empty()) write_text_file(proof_log, tight_chain_log(cert, cert.feedback, req, orders));
+  if (as_json) {
+    nlohmann::json j = chain_report_json(cert);
+    for (const auto& t : orders) {
+      nlohmann::json& b = j["bounds"][t.order - 1];
+      for (auto& [k, v] : tight_order_json(t).items()) b[k] = v;
+    }
+    j["tight"] = {{"status", status_name(all)},
+                  {"lambda", exact_string(cert.lambda_used)},
+                  {"gap_target", o.gap},
+                  {"domain", req.shard ? shard_text(*req.shard) : "ChainBox (docs/where-the-sup-lives.md)"}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("Tight bounds (interval branch-and-bound over the ChainBox{}), lambda = {}:\n",
+                             req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.lambda_used, 12));
+    for (const auto& t : orders) print_tight_order(std::cout, t);
+    std::cout << "  status: " << status_name(all) << "\n";
+    const Rational s = Rational(1) / cert.lambda_used;
+    std::cout << "  (the recursion's bounds P_j(1/lambda):";
+    for (int j = 1; j <= cert.problem.p; ++j) std::cout << " " << decimal_string(cert.P[j - 1](s), 8, Rounding::Up);
+    std::cout << ")\n";
+  }
+  return 0;
+}
+
+}  // namespace pbound

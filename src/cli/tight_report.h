@@ -1,0 +1,40 @@
+#pragma once
+// `certify --tight` and `tune --tight`: the options shared by both (validated into a
+// TightRequest), and the text / JSON rendering of tight verdicts.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "optimize/tight_certify.h"
+#include "optimize/tight_tune.h"
+
+namespace CLI {
+class App;
+}
+
+namespace pbound {
+
+struct TightCliOptions {
+  bool tight = false;
+  double gap = 0.01;
+  long max_boxes = 4000000;
+  std::optional<double> time_limit;
+  int threads = 0;
+  std::string shard;  // "K/N"
+};
+
+// Adds --tight, --gap, --max-boxes, --time-limit, --threads, --shard to a subcommand.
+void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard);
+// Throws InputError on a gap outside (0, 1), non-positive budgets, a malformed shard.
+TightRequest tight_request(const TightCliOptions& o);
+
+// `certify --tight` for a chain certificate (at cert.lambda_used): prints text or JSON,
+// writes the proof log when proof_log is not empty. Returns the exit code.
+int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json,
+                            const std::string& proof_log);
+
+nlohmann::json tight_order_json(const TightOrder& t);
+void print_tight_order(std::ostream& out, const TightOrder& t);
+
+}  // namespace pbound

@@ -1,0 +1,214 @@
+#include "optimize/branch_and_bound.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <queue>
+#include <thread>
+
+namespace pbound {
+
+double relative_gap(const Rational& upper, const Rational& lower) {
+  if (upper <= 0) return 0;
+  return Rational((upper - lower) / upper).get_d();
+}
+
+namespace {
+constexpr int kBatch = 64;  // leaves bisected per round (fixed: the cover must not depend on threads)
+
+double abs_upper(const Interval& e) { return std::max(std::fabs(e.lo()), std::fabs(e.hi())); }
+double abs_lower(const Interval& e) { return e.contains_zero() ? 0.0 : std::min(std::fabs(e.lo()), std::fabs(e.hi())); }
+
+// Every enclosure is widened by 2^-30 of its magnitude (outward): a checker that re-derives it
+// with other arithmetic (check/tight_rules.cpp) then has room for its own rounding.
+Interval with_slack(const Interval& e) {
+  double eps = std::ldexp(std::max(std::fabs(e.lo()), std::fabs(e.hi())), -30) + 1e-300;
+  return e + Interval(-eps, eps);
+}
+
+struct Open {
+  double up;
+  long node;
+  std::vector<double> lo, hi;
+  Interval enc;
+};
+struct Later {  // max-heap on the upper bound, ties by node id (deterministic)
+  bool operator()(const Open& a, const Open& b) const { return a.up != b.up ? a.up < b.up : a.node > b.node; }
+};
+
+struct Child {
+  std::vector<double> lo, hi, mid;
+  Interval enc, at_mid;
+};
+
+std::vector<double> midpoint(const std::vector<double>& lo, const std::vector<double>& hi) {
+  std::vector<double> m(lo.size());
+  for (std::size_t i = 0; i < lo.size(); ++i) m[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
+  return m;
+}
+
+// The largest double that is <= q (q finite), so that d <= down(q) implies d <= q.
+double down(const Rational& q) {
+  double d = q.get_d();
+  if (Rational(d) > q) d = std::nextafter(d, -INFINITY);
+  return d;
+}
+
+// Evaluates every child with one evaluator per thread; child i goes to thread i % threads.
+void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluator>>& ev) {
+  int T = static_cast<int>(ev.size());
+  std::vector<std::exception_ptr> errors(T);
+  auto work = [&](int t) {
+    try {
+      for (std::size_t i = t; i < kids.size(); i += T) {
+        kids[i].enc = ev[t]->enclose(kids[i].lo, kids[i].hi, &kids[i].at_mid);
+      }
+    } catch (...) {
+      errors[t] = std::current_exception();
+    }
+  };
+  if (T == 1 || kids.size() < 2) {
+    work(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < T; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (auto& th : pool) th.join();
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+}  // namespace
+
+BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
+  auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const int n = obj.dim();
+  BnbResult res;
+  res.root_lo = o.root_lo.empty() ? obj.lower() : o.root_lo;
+  res.root_hi = o.root_hi.empty() ? obj.upper() : o.root_hi;
+  std::vector<double> scale(n);
+  for (int i = 0; i < n; ++i) scale[i] = res.root_hi[i] > res.root_lo[i] ? res.root_hi[i] - res.root_lo[i] : 1.0;
+
+  int T = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::unique_ptr<TightEvaluator>> ev;
+  for (int t = 0; t < T; ++t) ev.push_back(obj.evaluator());
+
+  const bool decide = o.threshold.has_value();
+  const double R = decide ? down(*o.threshold) : 0;
+
+  double best = -1;  // proven lower bound of |F| at `best_at`
+  std::vector<double> best_at;
+  auto offer = [&](const Interval& at, const std::vector<double>& v) {
+    double l = abs_lower(at);
+    if (l > best) {
+      best = l;
+      best_at = v;
+    }
+  };
+  for (const auto& s : o.seeds) {  // clamp seeds into the domain
+    std::vector<double> v = s;
+    for (int i = 0; i < n; ++i) v[i] = std::min(std::max(v[i], res.root_lo[i]), res.root_hi[i]);
+    offer(ev[0]->at_point(v), v);
+  }
+
+  std::priority_queue<Open, std::vector<Open>, Later> open;
+  double closed_max = 0;
+  auto close = [&](Open&& b) {
+    closed_max = std::max(closed_max, b.up);
+    if (o.keep_cover) res.leaves.push_back({b.node, std::move(b.lo), std::move(b.hi), b.enc});
+  };
+  res.tree.push_back({});
+  {
+    std::vector<Child> root(1);
+    root[0].lo = res.root_lo;
+    root[0].hi = res.root_hi;
+    root[0].mid = midpoint(root[0].lo, root[0].hi);
+    evaluate(root, ev);
+    root[0].enc = with_slack(root[0].enc);
+    res.boxes = 1;
+    offer(root[0].at_mid, root[0].mid);
+    open.push({abs_upper(root[0].enc), 0, root[0].lo, root[0].hi, root[0].enc});
+  }
+
+  while (!open.empty()) {
+    double U = std::max(closed_max, open.top().up);
+    if (decide && U <= R) {
+      res.decided_below = true;
+      break;
+    }
+    if (decide && best > R) {
+      res.decided_above = true;
+      break;
+    }
+    if (U - best <= o.gap * U) {
+      res.gap_reached = true;
+      break;
+    }
+    if (res.boxes >= o.max_boxes) {
+      res.budget_hit = true;
+      break;
+    }
+    if (o.time_limit > 0 && elapsed() > o.time_limit) {
+      res.time_hit = true;
+      break;
+    }
+    std::vector<Open> parents;
+    std::vector<Child> kids;
+    while (!open.empty() && static_cast<int>(parents.size()) < kBatch) {
+      Open b = open.top();
+      open.pop();
+      int d = 0;
+      for (int i = 1; i < n; ++i)
+        if ((b.hi[i] - b.lo[i]) / scale[i] > (b.hi[d] - b.lo[d]) / scale[d]) d = i;
+      double m = b.lo[d] + 0.5 * (b.hi[d] - b.lo[d]);
+      if (!(b.lo[d] < m && m < b.hi[d])) {  // too thin to split: it stays a leaf
+        close(std::move(b));
+        continue;
+      }
+      long left = static_cast<long>(res.tree.size());
+      res.tree[b.node] = {d, m, left};
+      res.tree.push_back({});
+      res.tree.push_back({});
+      Child lo{b.lo, b.hi, {}, {}, {}}, hi{b.lo, b.hi, {}, {}, {}};
+      lo.hi[d] = m;
+      hi.lo[d] = m;
+      lo.mid = midpoint(lo.lo, lo.hi);
+      hi.mid = midpoint(hi.lo, hi.hi);
+      kids.push_back(std::move(lo));
+      kids.push_back(std::move(hi));
+      parents.push_back(std::move(b));
+    }
+    evaluate(kids, ev);
+    for (Child& c : kids) c.enc = with_slack(c.enc);
+    res.boxes += static_cast<long>(kids.size());
+    for (const Child& c : kids) offer(c.at_mid, c.mid);
+    for (std::size_t i = 0; i < kids.size(); ++i) {
+      long node = res.tree[parents[i / 2].node].left + static_cast<long>(i % 2);
+      Open b{abs_upper(kids[i].enc), node, std::move(kids[i].lo), std::move(kids[i].hi), kids[i].enc};
+      if (b.up <= best || (decide && b.up <= R))
+        close(std::move(b));
+      else
+        open.push(std::move(b));
+    }
+  }
+  double U = closed_max;
+  while (!open.empty()) {
+    Open b = open.top();
+    open.pop();
+    U = std::max(U, b.up);
+    close(std::move(b));
+  }
+  if (o.keep_cover)
+    std::sort(res.leaves.begin(), res.leaves.end(), [](const BnbLeaf& a, const BnbLeaf& b) { return a.node < b.node; });
+  res.upper = Rational(U);
+  res.witness = best_at;
+  res.witness_value = obj.exact(best_at);
+  res.lower = abs_q(res.witness_value);
+  if (res.lower > res.upper) throw std::logic_error("branch-and-bound: exact witness value above the proven bound");
+  res.seconds = elapsed();
+  return res;
+}
+
+}  // namespace pbound

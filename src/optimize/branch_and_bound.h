@@ -1,0 +1,70 @@
+#pragma once
+// Interval branch-and-bound for max |F| over a box (optimize/tight_objective.h).
+//
+// * Upper bound: the max over the current leaves of the cover of the upper end of |enclosure|.
+//   Every leaf stays in the cover (pruned or not), so the bound is the max over a cover of the
+//   domain: it holds whatever the lower bound was when a leaf was pruned.
+// * Lower bound: |F| at points (box midpoints, and seeds from the sup search), enclosed
+//   rigorously; the final witness is re-evaluated exactly (rational jets).
+// * Branching: the open leaf with the largest upper bound first; it is bisected at the midpoint
+//   of its widest coordinate, widths scaled by the domain's. A leaf whose upper bound does not
+//   exceed the lower bound is closed (pruned).
+// * Decision mode (threshold R): leaves with upper <= R are closed too, and the search stops as
+//   soon as the upper bound is <= R or a point with |F| > R is found.
+// * Threads evaluate the children of a fixed-size batch of leaves; the batch, the order in which
+//   results are merged, and so the whole cover and verdict, do not depend on the thread count
+//   (only a time limit makes a run depend on the machine).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exact/rational.h"
+#include "optimize/tight_objective.h"
+
+namespace pbound {
+
+struct BnbOptions {
+  double gap = 0.01;             // stop when upper - lower <= gap * upper
+  long max_boxes = 4000000;      // boxes evaluated (children of bisections)
+  double time_limit = 0;         // seconds, 0: none
+  int threads = 0;               // 0: all cores
+  std::optional<Rational> threshold;  // decision mode: decide max |F| <= threshold
+  std::vector<std::vector<double>> seeds;  // points whose |F| seeds the lower bound
+  bool keep_cover = false;       // record leaves and the bisection tree (proof logs)
+  std::vector<double> root_lo, root_hi;  // domain override (a shard); empty: the objective's
+};
+
+// A node of the bisection tree: a leaf (dim < 0) or split at `at` along `dim` into children
+// `left` (below) and left + 1 (above).
+struct BnbNode {
+  int dim = -1;
+  double at = 0;
+  long left = -1;
+};
+
+struct BnbLeaf {
+  long node = 0;
+  std::vector<double> lo, hi;
+  Interval enclosure;  // contains F over the box
+};
+
+struct BnbResult {
+  Rational upper;                // proven: max |F| over the domain <= upper
+  Rational lower;                // exact |F(witness)|
+  std::vector<double> witness;   // search variables (exact doubles)
+  Rational witness_value;        // F(witness), exact (signed)
+  long boxes = 0;                // enclosures computed
+  double seconds = 0;
+  bool gap_reached = false, budget_hit = false, time_hit = false;
+  bool decided_above = false, decided_below = false;  // decision mode outcomes
+  std::vector<BnbNode> tree;     // keep_cover: node 0 is the root
+  std::vector<BnbLeaf> leaves;   // keep_cover: every leaf, in node order
+  std::vector<double> root_lo, root_hi;
+};
+
+BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& options);
+
+// upper - lower relative to upper (0 when upper is 0).
+double relative_gap(const Rational& upper, const Rational& lower);
+
+}  // namespace pbound

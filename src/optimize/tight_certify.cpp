@@ -1,0 +1,101 @@
+#include "optimize/tight_certify.h"
+
+#include <tuple>
+
+#include "optimize/sup_search.h"
+#include "optimize/tight_chain.h"
+
+namespace pbound {
+
+std::string status_name(TightStatus s) {
+  switch (s) {
+    case TightStatus::Certified: return "CERTIFIED";
+    case TightStatus::Violated: return "VIOLATED";
+    default: return "UNDECIDED";
+  }
+}
+
+ChainFeedback chain_feedback_at(const ChainCertificate& cert, const Rational& lambda) {
+  return chain_feedback(cert.problem.sigma, cert.constants.sigma, cert.problem.mu_max, cert.problem.R[0], lambda);
+}
+
+std::vector<Rational> saturation_ends(const ChainCertificate& cert) {
+  std::vector<Rational> S;
+  for (const auto& sp : cert.constants.sigma) S.push_back(sp.S);
+  return S;
+}
+
+namespace {
+TightStatus verdict(const BnbResult& r, const Rational& R) {
+  if (r.upper <= R) return TightStatus::Certified;
+  if (r.lower > R) return TightStatus::Violated;
+  return TightStatus::Undecided;
+}
+
+// Seeds of the lower bound: the sup search's witness of each order (index j - 1), as
+// saturation arguments. One search covers every order.
+std::vector<std::vector<double>> seeds(const ChainTightObjective& obj, long evals) {
+  std::vector<std::vector<double>> out;
+  if (evals <= 0) return out;
+  SearchOptions so;
+  so.max_evals = evals;
+  so.starts = 2;
+  SearchReport rep = search_sup(obj.loop(), obj.box(), so);
+  for (const auto& o : rep.orders) {
+    std::vector<double> w;
+    if (!o.witness.empty()) {
+      w.resize(obj.dim());
+      obj.box().arguments(o.witness.data(), w.data());
+    }
+    out.push_back(w);
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req) {
+  std::vector<TightOrder> out;
+  const int p = cert.problem.p;
+  std::vector<Rational> S = saturation_ends(cert);
+  std::vector<std::vector<double>> found = seeds(ChainTightObjective(f, S, p, p), req.seed_evals);
+  for (int j = 1; j <= p; ++j) {
+    ChainTightObjective obj(f, S, p, j);
+    TightOrder t;
+    t.order = j;
+    t.R = bound_for_order(cert.problem, j);
+    BnbOptions o = req.bnb;
+    if (j <= static_cast<int>(found.size()) && !found[j - 1].empty()) o.seeds.push_back(found[j - 1]);
+    if (req.shard) std::tie(o.root_lo, o.root_hi) = shard_box(obj.lower(), obj.upper(), *req.shard);
+    if (req.decide_only) o.threshold = t.R;
+    t.bnb = maximize_abs(obj, o);
+    t.status = verdict(t.bnb, t.R);
+    // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left.
+    if (t.status == TightStatus::Undecided && !req.decide_only && t.bnb.gap_reached) {
+      o.threshold = t.R;
+      o.max_boxes = std::max(1L, req.bnb.max_boxes - t.bnb.boxes);
+      o.seeds.push_back(t.bnb.witness);
+      BnbResult d = maximize_abs(obj, o);
+      if (verdict(d, t.R) != TightStatus::Undecided) {
+        d.boxes += t.bnb.boxes;
+        d.seconds += t.bnb.seconds;
+        t.bnb = std::move(d);
+        t.status = verdict(t.bnb, t.R);
+      }
+    }
+    t.witness_state = obj.state(t.bnb.witness);
+    out.push_back(std::move(t));
+    if (req.stop_at_violation && out.back().status == TightStatus::Violated) break;
+  }
+  return out;
+}
+
+TightStatus overall(const std::vector<TightOrder>& orders) {
+  bool all = true;
+  for (const auto& o : orders) {
+    if (o.status == TightStatus::Violated) return TightStatus::Violated;
+    if (o.status != TightStatus::Certified) all = false;
+  }
+  return all ? TightStatus::Certified : TightStatus::Undecided;
+}
+
+}  // namespace pbound

@@ -1,0 +1,51 @@
+#pragma once
+// Tight certificates for integrator chains: for each order j = 1..p, max |F_j| over the
+// ChainBox enclosed by branch-and-bound (optimize/branch_and_bound.h), and a three-valued
+// verdict against R_j:
+//   CERTIFIED  the proven upper bound is <= R_j;
+//   VIOLATED   a state with |F_j| > R_j, confirmed by exact rational jets;
+//   UNDECIDED  the budget ran out with lower <= R_j < upper.
+// And tuning on these verdicts: the smallest lambda >= 1 with every order CERTIFIED, as a
+// bracket [refuted, certified] (optimize/tight_tune.h).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "certify/chain_certificate.h"
+#include "optimize/branch_and_bound.h"
+#include "optimize/shard.h"
+
+namespace pbound {
+
+enum class TightStatus { Certified, Violated, Undecided };
+std::string status_name(TightStatus s);  // "CERTIFIED", "VIOLATED", "UNDECIDED"
+
+struct TightOrder {
+  int order = 0;
+  Rational R;
+  TightStatus status = TightStatus::Undecided;
+  BnbResult bnb;
+  std::vector<Rational> witness_state;  // original coordinates, exact
+};
+
+struct TightRequest {
+  BnbOptions bnb;             // gap, budgets, threads, cover recording, shard box
+  long seed_evals = 3000;     // sup-search evaluations per order that seed the lower bound (0: none)
+  bool decide_only = false;   // stop at the verdict (tuning) instead of at the gap
+  std::optional<Shard> shard;       // certify one slab of the domain only
+  bool stop_at_violation = false;  // skip the orders after a VIOLATED one (tuning)
+};
+
+// The chain feedback at `lambda` for the problem's saturations, mu^max and R_0.
+ChainFeedback chain_feedback_at(const ChainCertificate& cert, const Rational& lambda);
+// S_{sigma_i}, i = 1..n.
+std::vector<Rational> saturation_ends(const ChainCertificate& cert);
+
+// Every order 1..p of the feedback f, each against bound_for_order(problem, j).
+std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const ChainFeedback& f,
+                                           const TightRequest& req);
+
+// CERTIFIED when all are, VIOLATED when one is, UNDECIDED otherwise.
+TightStatus overall(const std::vector<TightOrder>& orders);
+
+}  // namespace pbound

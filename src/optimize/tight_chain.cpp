@@ -1,0 +1,131 @@
+#include "optimize/tight_chain.h"
+
+#include <stdexcept>
+
+#include "exact/linear_algebra.h"
+#include "numeric/jets.h"
+#include "numeric/saturation_jet.h"
+
+namespace pbound {
+
+namespace {
+// The same closed loop in the coordinates r = K x: A -> K A K^{-1}, b -> K b, k_i -> e_i.
+ClosedLoop in_argument_coordinates(const ClosedLoop& loop, const ChainFeedback& f) {
+  const int n = f.n;
+  RationalMatrix KA(n, std::vector<Rational>(n, Rational(0)));
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < n; ++c)
+      for (int m = 0; m < n; ++m) KA[i][c] += f.k[i][m] * loop.A[m][c];
+  ClosedLoop out = loop;
+  for (int c = 0; c < n; ++c) {  // column c of K A K^{-1} is K A (K^{-1} e_c)
+    std::vector<Rational> e(n, Rational(0));
+    e[c] = 1;
+    std::vector<Rational> col = solve(f.k, e);
+    for (int i = 0; i < n; ++i) {
+      Rational s = 0;
+      for (int m = 0; m < n; ++m) s += KA[i][m] * col[m];
+      out.A[i][c] = s;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    Rational s = 0;
+    for (int m = 0; m < n; ++m) s += f.k[i][m] * loop.b[m];
+    out.b[i] = s;
+  }
+  auto& law = std::get<NestedSaturationLaw>(out.law);
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < n; ++c) law.k[i][c] = Rational(i == c ? 1 : 0);
+  return out;
+}
+
+// r_i = w_i - a_{i-1} sigma_{i-1}(w_{i-1}).
+template <class T>
+void arguments_to_r(const ChainFeedback& f, const std::vector<SaturationJet<T>>& sat, const T* w, T* r) {
+  for (int i = 0; i < f.n; ++i) {
+    r[i] = w[i];
+    if (i > 0) r[i] -= T(Interval::enclose(f.a[i - 1])) * sat[i - 1].value(w[i - 1]);
+  }
+}
+
+template <class T>
+std::vector<SaturationJet<T>> saturation_jets(const ChainFeedback& f) {
+  std::vector<SaturationJet<T>> out;
+  for (const auto& s : f.sigma) out.emplace_back(s);
+  return out;
+}
+
+class ChainTightEvaluator : public TightEvaluator {
+ public:
+  ChainTightEvaluator(const ChainFeedback& f, const ClosedLoop& argument_loop, int order)
+      : f_(f), order_(order), grad_(argument_loop, order), point_(argument_loop, order), n_(f.n),
+        sat_grad_(saturation_jets<IntervalGrad>(f)), sat_(saturation_jets<Interval>(f)) {}
+
+  Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid) override {
+    std::vector<IntervalGrad> w(n_), x(n_);
+    std::vector<double> c(n_);
+    for (int i = 0; i < n_; ++i) {
+      w[i] = IntervalGrad::variable(Interval(lo[i], hi[i]), i, n_);
+      c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
+    }
+    arguments_to_r(f_, sat_grad_, w.data(), x.data());
+    std::vector<IntervalGrad> D(order_ + 1);
+    grad_.derivatives(x.data(), D.data());
+    const IntervalGrad& F = D[order_];
+    Interval mv = at_point(c);
+    if (at_mid) *at_mid = mv;
+    for (int i = 0; i < n_ && i < F.dim; ++i) mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(c[i]));
+    Interval out;
+    if (!intersect(mv, F.v, out)) out = mv;  // both contain the range: they cannot be disjoint
+    return out;
+  }
+
+  Interval at_point(const std::vector<double>& v) override {
+    std::vector<Interval> w(v.begin(), v.end()), x(n_), D(order_ + 1);
+    arguments_to_r(f_, sat_, w.data(), x.data());
+    point_.derivatives(x.data(), D.data());
+    return D[order_];
+  }
+
+ private:
+  const ChainFeedback& f_;
+  int order_;
+  JetEvaluator<IntervalGrad> grad_;
+  JetEvaluator<Interval> point_;
+  int n_;
+  std::vector<SaturationJet<IntervalGrad>> sat_grad_;
+  std::vector<SaturationJet<Interval>> sat_;
+};
+}  // namespace
+
+ChainTightObjective::ChainTightObjective(const ChainFeedback& f, const std::vector<Rational>& S_sigma, int p, int order)
+    : box_(f, S_sigma), f_(f), loop_(chain_closed_loop(f, p)), argument_loop_(in_argument_coordinates(loop_, f)),
+      order_(order) {
+  if (f.n > IntervalGrad::kMaxDim)
+    throw std::invalid_argument("tight bounds: n = " + std::to_string(f.n) + " exceeds the supported " +
+                                std::to_string(IntervalGrad::kMaxDim));
+  for (const Rational& s : S_sigma) hi_.push_back(Interval::enclose(s).hi());
+}
+
+std::vector<double> ChainTightObjective::lower() const {
+  std::vector<double> lo;
+  for (double h : hi_) lo.push_back(-h);
+  return lo;
+}
+std::vector<double> ChainTightObjective::upper() const { return hi_; }
+
+std::unique_ptr<TightEvaluator> ChainTightObjective::evaluator() const {
+  return std::make_unique<ChainTightEvaluator>(f_, argument_loop_, order_);
+}
+
+std::vector<Rational> ChainTightObjective::state(const std::vector<double>& w) const {
+  std::vector<Rational> wq(w.begin(), w.end()), x(w.size());
+  box_.to_state(wq.data(), x.data());
+  return x;
+}
+
+Rational ChainTightObjective::exact(const std::vector<double>& w) const {
+  JetEvaluator<Rational> jet(loop_, order_);
+  return jet.derivatives(state(w))[order_];
+}
+
+}  // namespace pbound

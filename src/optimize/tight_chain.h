@@ -1,0 +1,50 @@
+#pragma once
+// The tight-bound objective for integrator chains: F_j over the ChainBox of saturation
+// arguments w (docs/where-the-sup-lives.md: the sup over all states equals the max over this
+// box, for j <= p). The box's ends are the S_{sigma_i} rounded outward to doubles (a larger
+// box only adds states, so the max over it is still the sup).
+//
+// Enclosure over a box W (centered / mean-value form, first order with interval gradients):
+//   F(W) is contained in F(c) + sum_i G_i (W_i - c_i),  c the midpoint, G = grad F(W),
+// with F(c) from interval jets at the point and G from the jets run on IntervalGrad with w_i
+// seeded by e_i (numeric/interval_grad.h). It is intersected with the natural interval
+// extension (the value part of the same IntervalGrad run). The mean-value term's width is
+// |G| |W| with |G - grad F(c)| = O(|W|), so the overestimation over the true range is O(|W|^2)
+// (tests/test_tight.cpp measures the ratio as boxes shrink).
+//
+// The jets run in the coordinates r = K x (r_i = k_i'x = w_i - a_{i-1} sigma_{i-1}(w_{i-1})),
+// where the loop is r' = K A K^{-1} r + K b u and the saturation arguments are r_i plus the
+// inner terms. Running them on x = K^{-1} r would lose the box: K's rows grow like lambda^i
+// and k_i'x recombines wide intervals of x with large cancellation (the wrapping effect).
+#include "certify/chain_feedback.h"
+#include "numeric/closed_loop.h"
+#include "optimize/search_domain.h"
+#include "optimize/tight_objective.h"
+
+namespace pbound {
+
+class ChainTightObjective : public TightObjective {
+ public:
+  // order: j in 1..p (0 is allowed: the amplitude). S_sigma: S of each sigma_i.
+  ChainTightObjective(const ChainFeedback& f, const std::vector<Rational>& S_sigma, int p, int order);
+  int dim() const override { return box_.n(); }
+  std::vector<double> lower() const override;
+  std::vector<double> upper() const override;
+  std::unique_ptr<TightEvaluator> evaluator() const override;
+  Rational exact(const std::vector<double>& w) const override;
+  std::vector<Rational> state(const std::vector<double>& w) const override;
+
+  const ChainBox& box() const { return box_; }
+  const ClosedLoop& loop() const { return loop_; }
+  int order() const { return order_; }
+
+ private:
+  ChainBox box_;
+  ChainFeedback f_;
+  ClosedLoop loop_;      // in x (search seeds, exact values)
+  ClosedLoop argument_loop_;  // in r = K x (enclosures)
+  int order_;
+  std::vector<double> hi_;
+};
+
+}  // namespace pbound

@@ -1,0 +1,40 @@
+#pragma once
+// What the branch-and-bound (optimize/branch_and_bound.h) maximizes: |F(v)| over a box of
+// search variables v, where F(v) = U^(j) at the state that v stands for. An objective
+// provides, per thread, a rigorous enclosure of F over a box, a rigorous enclosure of F at a
+// point, and the exact value of F at a point with exact (double = dyadic) coordinates.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exact/rational.h"
+#include "numeric/interval.h"
+
+namespace pbound {
+
+// One thread's evaluators (jets hold workspace, so each thread has its own).
+class TightEvaluator {
+ public:
+  virtual ~TightEvaluator() = default;
+  // Contains F(v) for every v in the box [lo, hi] (rigorous, outward rounded); at_mid, when
+  // not null, receives the enclosure of F at the box's midpoint lo + (hi - lo)/2 (computed anyway).
+  virtual Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid = nullptr) = 0;
+  // Contains F(v) at the point v (rigorous).
+  virtual Interval at_point(const std::vector<double>& v) = 0;
+};
+
+class TightObjective {
+ public:
+  virtual ~TightObjective() = default;
+  virtual int dim() const = 0;
+  // The domain: a box whose ends are doubles (exact), covering the set that carries the sup.
+  virtual std::vector<double> lower() const = 0;
+  virtual std::vector<double> upper() const = 0;
+  virtual std::unique_ptr<TightEvaluator> evaluator() const = 0;
+  // F(v) exactly (v's doubles are exact rationals).
+  virtual Rational exact(const std::vector<double>& v) const = 0;
+  // The state (original coordinates) that v stands for, exactly.
+  virtual std::vector<Rational> state(const std::vector<double>& v) const = 0;
+};
+
+}  // namespace pbound

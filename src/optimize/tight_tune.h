@@ -1,0 +1,31 @@
+#pragma once
+// The smallest lambda >= 1 whose tight certificate holds at every order, as a bracket:
+// `lambda` is CERTIFIED at every order (each proven by branch-and-bound), and `refuted`, at
+// most a relative `bracket` below it, has an order with an exact witness |F_j| > R_j, or
+// lambda is the floor 1. Bisection between a refuted and a certified gain; the certified end
+// starts at the recursion's lambda_min (certified by Assertion 2, hence by the tight bound
+// whenever the budget suffices). The certified region need not be an interval in lambda:
+// what is returned is exactly what was proven, a certified gain and a refuted neighbour.
+#include <optional>
+#include <vector>
+
+#include "optimize/tight_certify.h"
+
+namespace pbound {
+
+struct ChainTuneResult {
+  TightStatus status = TightStatus::Undecided;  // CERTIFIED: a certified lambda was found
+  Rational lambda;                   // certified at every order
+  std::vector<TightOrder> orders;    // the verdicts at lambda
+  bool at_floor = false;             // lambda = 1: nothing more aggressive is allowed
+  std::optional<Rational> refuted;   // a more aggressive lambda with a violated order
+  std::optional<TightOrder> refuting;  // that order, its witness and exact value
+  bool bracket_reached = false;
+  int steps = 0;                     // gains judged
+  double seconds = 0;
+};
+
+// bracket: relative width (refuted >= lambda (1 - bracket)).
+ChainTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& req, double bracket);
+
+}  // namespace pbound
