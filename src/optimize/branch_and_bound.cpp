@@ -107,9 +107,12 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       best_at = v;
     }
   };
-  for (const auto& s : o.seeds) {  // clamp seeds into the domain
+  // Seeds are clamped into the objective's domain, not into a shard: any state gives a lower
+  // bound on the sup, and pruning a shard's boxes below it does not change the max over shards.
+  const std::vector<double> dlo = obj.lower(), dhi = obj.upper();
+  for (const auto& s : o.seeds) {
     std::vector<double> v = s;
-    for (int i = 0; i < n; ++i) v[i] = std::min(std::max(v[i], res.root_lo[i]), res.root_hi[i]);
+    for (int i = 0; i < n; ++i) v[i] = std::min(std::max(v[i], dlo[i]), dhi[i]);
     offer(ev[0]->at_point(v), v);
   }
 
