@@ -88,6 +88,8 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
   BnbResult res;
   res.root_lo = o.root_lo.empty() ? obj.lower() : o.root_lo;
   res.root_hi = o.root_hi.empty() ? obj.upper() : o.root_hi;
+  res.domain_lo = obj.lower();
+  res.domain_hi = obj.upper();
   std::vector<double> scale(n);
   for (int i = 0; i < n; ++i) scale[i] = res.root_hi[i] > res.root_lo[i] ? res.root_hi[i] - res.root_lo[i] : 1.0;
 

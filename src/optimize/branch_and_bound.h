@@ -59,7 +59,8 @@ struct BnbResult {
   bool decided_above = false, decided_below = false;  // decision mode outcomes
   std::vector<BnbNode> tree;     // keep_cover: node 0 is the root
   std::vector<BnbLeaf> leaves;   // keep_cover: every leaf, in node order
-  std::vector<double> root_lo, root_hi;
+  std::vector<double> root_lo, root_hi;      // the box covered (a shard's slab, or the domain)
+  std::vector<double> domain_lo, domain_hi;  // the objective's whole domain
 };
 
 BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& options);

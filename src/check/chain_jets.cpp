@@ -1,0 +1,307 @@
+#include "check/chain_jets.h"
+
+#include <array>
+#include <functional>
+#include <optional>
+
+#include "check/checker.h"
+
+namespace pbound::check {
+
+namespace {
+using nlohmann::json;
+
+Rational rat(const json& v, const std::string& what) {
+  if (!v.is_string()) throw Mismatch(what + ": not a rational string");
+  try {
+    return parse_rational(v.get<std::string>());
+  } catch (const std::exception&) {
+    throw Mismatch(what + ": '" + v.get<std::string>() + "' is not a rational");
+  }
+}
+std::vector<Rational> rats(const json& v, std::size_t size, const std::string& what) {
+  if (!v.is_array() || v.size() != size) throw Mismatch(what + ": expected a list of " + std::to_string(size));
+  std::vector<Rational> out;
+  for (const auto& x : v) out.push_back(rat(x, what));
+  return out;
+}
+
+Rational eval_derivative(const std::vector<Rational>& c, int order, const Rational& x) {
+  Rational s = 0;
+  for (int k = static_cast<int>(c.size()) - 1; k >= order; --k) {
+    Rational f = 1;
+    for (int t = 0; t < order; ++t) f *= k - t;
+    s = s * x + f * c[k];
+  }
+  return s;
+}
+
+std::vector<std::vector<Rational>> inverse(std::vector<std::vector<Rational>> M) {
+  const int n = static_cast<int>(M.size());
+  std::vector<std::vector<Rational>> I(n, std::vector<Rational>(n, Rational(0)));
+  for (int i = 0; i < n; ++i) I[i][i] = 1;
+  for (int c = 0; c < n; ++c) {
+    int piv = c;
+    while (piv < n && M[piv][c] == 0) ++piv;
+    if (piv == n) throw Mismatch("tight.spec: the gain matrix K is singular");
+    std::swap(M[c], M[piv]);
+    std::swap(I[c], I[piv]);
+    Rational d = M[c][c];
+    for (int t = 0; t < n; ++t) M[c][t] /= d, I[c][t] /= d;
+    for (int r = 0; r < n; ++r)
+      if (r != c && M[r][c] != 0) {
+        Rational f = M[r][c];
+        for (int t = 0; t < n; ++t) M[r][t] -= f * M[c][t], I[r][t] -= f * I[c][t];
+      }
+  }
+  return I;
+}
+
+// A dyadic interval with a gradient (forward mode) of at most 8 components.
+struct DG {
+  DInterval v;
+  std::array<DInterval, 8> g{};
+  int dim = 0;
+};
+DG operator+(const DG& a, const DG& b) {
+  DG r = a.dim >= b.dim ? a : b;
+  const DG& o = a.dim >= b.dim ? b : a;
+  r.v = a.v + b.v;
+  for (int i = 0; i < o.dim; ++i) r.g[i] = a.g[i] + b.g[i];
+  return r;
+}
+DG operator-(const DG& a) {
+  DG r = a;
+  r.v = -a.v;
+  for (int i = 0; i < a.dim; ++i) r.g[i] = -a.g[i];
+  return r;
+}
+DG operator-(const DG& a, const DG& b) { return a + (-b); }
+DG operator*(const DG& a, const DG& b) {
+  DG r;
+  r.dim = a.dim > b.dim ? a.dim : b.dim;
+  r.v = a.v * b.v;
+  for (int i = 0; i < r.dim; ++i) {
+    if (i < a.dim && i < b.dim) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
+    else if (i < a.dim) r.g[i] = a.g[i] * b.v;
+    else r.g[i] = a.v * b.g[i];
+  }
+  return r;
+}
+DG hull(const DG& a, const DG& b) {
+  DG r = a.dim >= b.dim ? a : b;
+  r.v = hull(a.v, b.v);
+  for (int i = 0; i < r.dim; ++i) {
+    DInterval z = DInterval::point(Dyadic{});
+    r.g[i] = hull(i < a.dim ? a.g[i] : z, i < b.dim ? b.g[i] : z);
+  }
+  return r;
+}
+
+template <class S>
+S konst(const Rational& q);
+template <>
+DG konst<DG>(const Rational& q) {
+  DG d;
+  d.v = DInterval::from(q);
+  return d;
+}
+template <>
+Rational konst<Rational>(const Rational& q) {
+  return q;
+}
+
+template <class S>
+std::vector<S> series_mul(const std::vector<S>& a, const std::vector<S>& b, int len) {
+  std::vector<S> out(len);
+  for (int t = 0; t < len; ++t) {
+    S s = a[0] * b[t];
+    for (int m = 1; m <= t; ++m) s = s + a[m] * b[t - m];
+    out[t] = s;
+  }
+  return out;
+}
+
+template <class S>
+std::vector<S> horner(const std::vector<S>& c, const std::vector<S>& g, int len) {
+  std::vector<S> out(len, konst<S>(0));
+  out[0] = c.back();
+  for (int i = static_cast<int>(c.size()) - 2; i >= 0; --i) {
+    out = series_mul(out, g, len);
+    out[0] = out[0] + c[i];
+  }
+  return out;
+}
+
+// sigma composed with the series f (len terms), exactly: the piece holding f_0 (the left one at
+// a breakpoint, where the C^p pieces agree up to order p).
+std::vector<Rational> compose(const std::vector<CheckPiece>& pieces, const std::vector<Rational>& f, int len) {
+  for (const auto& pc : pieces)
+    if (pc.to_inf || f[0] <= pc.to) return horner(pc.c, f, len);
+  throw Mismatch("checker: no saturation piece holds the argument");
+}
+
+// sigma composed with f (len terms) on dyadic intervals: every piece that f_0's range meets,
+// with f_0 restricted to it and the piece re-expanded at the midpoint m of that part; joined.
+std::vector<DG> compose(const std::vector<CheckPiece>& pieces, const std::vector<DG>& f, int len) {
+  std::optional<std::vector<DG>> out;
+  for (const auto& pc : pieces) {
+    DInterval dom = f[0].v, part;
+    if (pc.from_inf) dom.lo = f[0].v.lo;
+    else dom.lo = Dyadic::from(pc.from, Dir::Down);
+    dom.hi = pc.to_inf ? f[0].v.hi : Dyadic::from(pc.to, Dir::Up);
+    if (!intersect(f[0].v, dom, part)) continue;
+    Dyadic mid = add(part.lo, part.hi, Dir::Down);
+    if (mid.m != 0) mid.e -= 1;  // exact halving
+    DInterval m = DInterval::point(mid);
+    std::vector<DInterval> cs;
+    for (const auto& q : pc.c) cs.push_back(DInterval::from(q));
+    const int deg = static_cast<int>(cs.size()) - 1;
+    for (int i = 0; i < deg; ++i)
+      for (int k = deg - 1; k >= i; --k) cs[k] = cs[k] + m * cs[k + 1];
+    std::vector<DG> c(cs.size()), g = f;
+    for (std::size_t k = 0; k < cs.size(); ++k) c[k].v = cs[k];
+    g[0].v = part - m;
+    std::vector<DG> r = horner(c, g, len);
+    if (out)
+      for (int t = 0; t < len; ++t) (*out)[t] = hull((*out)[t], r[t]);
+    else
+      out = r;
+  }
+  if (!out) throw Mismatch("checker: no saturation piece meets the argument range");
+  return *out;
+}
+
+// F_j at w (any scalar), in the coordinates r = K x; xr receives r.
+template <class S>
+S jet(const CheckChain& c, int j, const std::vector<S>& w, std::vector<S>& r) {
+  const int n = c.n;
+  r.assign(n, konst<S>(0));
+  for (int i = 0; i < n; ++i) {
+    r[i] = w[i];
+    if (i > 0) r[i] = r[i] - konst<S>(c.a[i - 1]) * compose(c.sigma[i - 1], std::vector<S>{w[i - 1]}, 1)[0];
+  }
+  std::vector<std::vector<S>> X(j + 1, std::vector<S>(n, konst<S>(0)));
+  X[0] = r;
+  S U = konst<S>(0);
+  for (int k = 0; k <= j; ++k) {
+    const int len = k + 1;
+    std::vector<S> inner(len, konst<S>(0)), arg(len, konst<S>(0));
+    for (int i = 0; i < n; ++i) {
+      for (int t = 0; t < len; ++t) arg[t] = X[t][i] + inner[t];
+      std::vector<S> s = compose(c.sigma[i], arg, len);
+      for (int t = 0; t < len; ++t) inner[t] = konst<S>(c.a[i]) * s[t];
+    }
+    U = -inner[k];
+    if (k == j) break;
+    S inv = konst<S>(Rational(1, k + 1));
+    for (int i = 0; i < n; ++i) {
+      S acc = konst<S>(c.br[i]) * U;
+      for (int col = 0; col < n; ++col)
+        if (c.Ar[i][col] != 0) acc = acc + konst<S>(c.Ar[i][col]) * X[k][col];
+      X[k + 1][i] = acc * inv;
+    }
+  }
+  Rational fact = 1;
+  for (int t = 2; t <= j; ++t) fact *= t;
+  return konst<S>(fact) * U;
+}
+}  // namespace
+
+CheckChain chain_from_spec(const json& d) {
+  CheckChain c;
+  if (!d.is_object() || d.value("system", "") != "integrator_chain") throw Mismatch("tight.spec: not an integrator_chain");
+  if (!d.contains("n") || !d["n"].is_number_integer() || !d.contains("p") || !d["p"].is_number_integer())
+    throw Mismatch("tight.spec: n and p must be integers");
+  c.n = d["n"];
+  c.p = d["p"];
+  if (c.n < 1 || c.n > 8 || c.p < 0 || c.p > 16) throw Mismatch("tight.spec: n or p out of range");
+  if (!d.contains("k") || !d["k"].is_array() || d["k"].size() != static_cast<std::size_t>(c.n))
+    throw Mismatch("tight.spec: k must have n rows");
+  for (const auto& row : d["k"]) c.k.push_back(rats(row, c.n, "tight.spec k"));
+  c.a = rats(d.at("a"), c.n, "tight.spec a");
+  c.Kinv = inverse(c.k);
+  // A is the chain's shift (x_i' = x_{i+1}), b = e_n: (K A)[i][col] = K[i][col - 1], K b = column n of K.
+  c.Ar.assign(c.n, std::vector<Rational>(c.n, Rational(0)));
+  for (int i = 0; i < c.n; ++i)
+    for (int col = 0; col < c.n; ++col)
+      for (int m = 1; m < c.n; ++m) c.Ar[i][col] += c.k[i][m - 1] * c.Kinv[m][col];
+  for (int i = 0; i < c.n; ++i) c.br.push_back(c.k[i][c.n - 1]);
+  const json& sig = d.at("sigma");
+  if (!sig.is_array() || sig.size() != static_cast<std::size_t>(c.n)) throw Mismatch("tight.spec: sigma must have n entries");
+  for (int i = 0; i < c.n; ++i) {
+    std::vector<CheckPiece> pos;
+    const std::string what = "tight.spec sigma_" + std::to_string(i + 1);
+    if (!sig[i].is_array() || sig[i].empty()) throw Mismatch(what + ": no pieces");
+    for (const auto& pj : sig[i]) {
+      CheckPiece pc;
+      pc.from = rat(pj.at("from"), what);
+      pc.to_inf = pj.at("to").is_null();
+      if (!pc.to_inf) pc.to = rat(pj.at("to"), what);
+      if (!pj.at("coefficients").is_array() || pj.at("coefficients").empty()) throw Mismatch(what + ": empty polynomial");
+      for (const auto& x : pj.at("coefficients")) pc.c.push_back(rat(x, what));
+      pos.push_back(pc);
+    }
+    // Contiguous from 0 to infinity, constant on the last piece, C^p at every breakpoint, and
+    // odd and C^p at 0 (the even derivatives of order <= p vanish there).
+    if (pos[0].from != 0) throw Mismatch(what + ": the first piece must start at 0");
+    for (std::size_t t = 0; t < pos.size(); ++t) {
+      bool last = t + 1 == pos.size();
+      if (pos[t].to_inf != last) throw Mismatch(what + ": only the last piece may reach infinity");
+      if (!last && !(pos[t].from < pos[t].to && pos[t].to == pos[t + 1].from)) throw Mismatch(what + ": pieces not contiguous");
+      if (!last)
+        for (int o = 0; o <= c.p; ++o)
+          if (eval_derivative(pos[t].c, o, pos[t].to) != eval_derivative(pos[t + 1].c, o, pos[t].to))
+            throw Mismatch(what + ": not C^p at a breakpoint");
+    }
+    for (std::size_t k = 1; k < pos.back().c.size(); ++k)
+      if (pos.back().c[k] != 0) throw Mismatch(what + ": the last piece is not constant");
+    for (int o = 0; o <= c.p; o += 2)
+      if (eval_derivative(pos[0].c, o, Rational(0)) != 0) throw Mismatch(what + ": not odd and C^p at 0");
+    std::vector<CheckPiece> line;
+    for (std::size_t t = pos.size(); t-- > 0;) {  // r < 0: -P(-r) on [-to, -from]
+      CheckPiece m;
+      m.from_inf = pos[t].to_inf;
+      if (!pos[t].to_inf) m.from = -pos[t].to;
+      m.to = -pos[t].from;
+      for (std::size_t k = 0; k < pos[t].c.size(); ++k) m.c.push_back(k % 2 == 0 ? Rational(-pos[t].c[k]) : pos[t].c[k]);
+      line.push_back(m);
+    }
+    for (const auto& pc : pos) line.push_back(pc);
+    c.sigma.push_back(line);
+    c.sigma_pos.push_back(pos);
+  }
+  return c;
+}
+
+DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>& lo, const std::vector<Rational>& hi) {
+  const int n = c.n;
+  std::vector<DG> w(n), r, wc(n), rc;
+  std::vector<Dyadic> mid(n);
+  for (int i = 0; i < n; ++i) {
+    w[i].v = {Dyadic::from(lo[i], Dir::Down), Dyadic::from(hi[i], Dir::Up)};
+    w[i].dim = n;
+    for (int t = 0; t < n; ++t) w[i].g[t] = DInterval::point(Dyadic::from(Rational(t == i ? 1 : 0), Dir::Down));
+    mid[i] = Dyadic::from(Rational((lo[i] + hi[i]) / 2), Dir::Down);  // any point of the box serves
+    if (compare(mid[i], w[i].v.lo) < 0) mid[i] = w[i].v.lo;
+    wc[i].v = DInterval::point(mid[i]);
+  }
+  DG F = jet(c, j, w, r);
+  DG Fc = jet(c, j, wc, rc);
+  DInterval mv = Fc.v;
+  for (int i = 0; i < n; ++i) mv = mv + F.g[i] * (w[i].v - DInterval::point(mid[i]));
+  DInterval out;
+  if (!intersect(mv, F.v, out)) out = mv;
+  return out;
+}
+
+Rational exact_chain(const CheckChain& c, int j, const std::vector<Rational>& w, std::vector<Rational>& x) {
+  std::vector<Rational> r;
+  Rational F = jet(c, j, w, r);
+  x.assign(c.n, Rational(0));
+  for (int i = 0; i < c.n; ++i)
+    for (int t = 0; t < c.n; ++t) x[i] += c.Kinv[i][t] * r[t];
+  return F;
+}
+
+}  // namespace pbound::check

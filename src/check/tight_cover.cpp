@@ -1,0 +1,79 @@
+#include "check/tight_cover.h"
+
+#include <map>
+
+#include "check/checker.h"
+
+namespace pbound::check {
+
+namespace {
+using nlohmann::json;
+
+const Fact& find(const std::vector<Fact>& log, const std::string& id) {
+  for (const auto& f : log)
+    if (f.id == id) return f;
+  throw Mismatch("shards: a log has no fact '" + id + "'");
+}
+Rational rat(const json& v) {
+  if (!v.is_string()) throw Mismatch("shards: not a rational");
+  return parse_rational(v.get<std::string>());
+}
+}  // namespace
+
+std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fact>>& logs) {
+  if (logs.empty()) throw Mismatch("shards: no logs");
+  const json spec = find(logs[0], "tight.spec").data;
+  const json& dom0 = find(logs[0], "tight.domain").data;
+  std::map<int, const json*> slabs;  // k -> domain data
+  int N = 0;
+  for (const auto& log : logs) {
+    if (find(log, "tight.spec").data != spec) throw Mismatch("shards: the logs certify different closed loops");
+    const json& d = find(log, "tight.domain").data;
+    if (d.at("domain_lo") != dom0.at("domain_lo") || d.at("domain_hi") != dom0.at("domain_hi"))
+      throw Mismatch("shards: the logs have different domains");
+    int k = 1, n = 1;
+    if (d.contains("shard")) k = d["shard"].at("k"), n = d["shard"].at("n");
+    if (N == 0) N = n;
+    if (n != N) throw Mismatch("shards: the logs split the domain into different numbers of shards");
+    if (!slabs.emplace(k, &d).second) throw Mismatch("shards: shard " + std::to_string(k) + " appears twice");
+  }
+  if (static_cast<int>(slabs.size()) != N) throw Mismatch("shards: " + std::to_string(slabs.size()) + " of " + std::to_string(N) + " shards given");
+  const json& dlo = dom0.at("domain_lo");
+  const json& dhi = dom0.at("domain_hi");
+  Rational edge = rat(dlo[0]);
+  int expect = 1;
+  for (const auto& [k, d] : slabs) {
+    if (k != expect++) throw Mismatch("shards: shard " + std::to_string(expect - 1) + " is missing");
+    const json& lo = d->at("lo");
+    const json& hi = d->at("hi");
+    if (rat(lo[0]) != edge) throw Mismatch("shards: shard " + std::to_string(k) + " does not start where the previous ends");
+    for (std::size_t i = 1; i < lo.size(); ++i)
+      if (rat(lo[i]) != rat(dlo[i]) || rat(hi[i]) != rat(dhi[i]))
+        throw Mismatch("shards: shard " + std::to_string(k) + " is not the whole domain in coordinate " + std::to_string(i + 1));
+    edge = rat(hi[0]);
+  }
+  if (edge != rat(dhi[0])) throw Mismatch("shards: the last shard does not end at the domain's end");
+  // Per order: every log must bound it.
+  std::map<int, CombinedBound> by_order;
+  std::map<int, int> count;
+  for (const auto& log : logs)
+    for (const auto& f : log)
+      if (f.rule == "tight.bound") {
+        int j = f.data.at("order");
+        CombinedBound& b = by_order[j];
+        b.order = j;
+        b.R = rat(f.data.at("R"));
+        b.upper = std::max(b.upper, rat(f.data.at("upper")));
+        b.lower = std::max(b.lower, rat(f.data.at("lower")));
+        ++count[j];
+      }
+  std::vector<CombinedBound> out;
+  for (auto& [j, b] : by_order) {
+    if (count[j] != N) throw Mismatch("shards: order " + std::to_string(j) + " is not bounded in every shard");
+    b.status = b.upper <= b.R ? "CERTIFIED" : b.lower > b.R ? "VIOLATED" : "UNDECIDED";
+    out.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace pbound::check

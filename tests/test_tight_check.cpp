@@ -1,0 +1,156 @@
+// The checker of tight certificates (check/tight_rules.cpp, check/tight_cover.h) on proof logs
+// written by `pbound certify --tight --proof-log`: an honest log passes, and each tampering
+// (a dropped leaf, a shrunk enclosure, a moved box edge, a changed witness, a raised claim)
+// is caught; shards are combined only when their slabs tile the domain.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <optional>
+
+#include "check/chain_jets.h"
+#include "check/checker.h"
+#include "check/dyadic_interval.h"
+#include "check/tight_cover.h"
+#include "test_support.h"
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+
+std::vector<Fact> read_log(const std::string& path) {
+  std::vector<Fact> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) out.push_back(fact_from_json(nlohmann::json::parse(line)));
+  return out;
+}
+
+// The facts in order, each by its rule's checker (what the lead's check_log does for tight.*).
+std::optional<std::string> failure(const std::vector<Fact>& facts) {
+  auto rules = check::tight_rule_checkers();
+  check::Earlier earlier;
+  for (const Fact& f : facts) {
+    auto it = rules.find(f.rule);
+    if (it == rules.end()) return "unknown rule " + f.rule;
+    try {
+      it->second(f, earlier);
+    } catch (const check::Mismatch& m) {
+      return f.id + ": " + m.what();
+    }
+    earlier.add(f);
+  }
+  return std::nullopt;
+}
+
+const std::vector<Fact>& honest_log() {
+  static const std::vector<Fact> log = [] {
+    std::string path = ::testing::TempDir() + "/pbound_tight_" + std::to_string(::getpid()) + ".jsonl";
+    RunResult r = run_pbound("certify " + source_path("examples/triple_integrator.json") +
+                                 " --tight --gap 0.5 --max-boxes 600 --proof-log " + path,
+                             120);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return read_log(path);
+  }();
+  return log;
+}
+
+std::size_t index_of(const std::vector<Fact>& log, const std::string& rule, int nth = 0) {
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i].rule == rule && nth-- == 0) return i;
+  return log.size();
+}
+
+TEST(TightChecker, AnHonestLogPasses) {
+  ASSERT_GT(honest_log().size(), 10u);
+  EXPECT_EQ(failure(honest_log()), std::nullopt);
+}
+
+TEST(TightChecker, ADroppedLeafIsCaught) {
+  std::vector<Fact> log = honest_log();
+  std::size_t i = index_of(log, "tight.leaf", 3);
+  std::string id = log[i].id;
+  log.erase(log.begin() + static_cast<long>(i));
+  for (auto& f : log) f.cites.erase(std::remove(f.cites.begin(), f.cites.end(), id), f.cites.end());
+  EXPECT_NE(failure(log), std::nullopt);
+}
+
+TEST(TightChecker, AShrunkEnclosureIsCaught) {
+  std::vector<Fact> log = honest_log();
+  Fact& leaf = log[index_of(log, "tight.leaf", 5)];
+  Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
+  leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
+  auto f = failure(log);
+  ASSERT_NE(f, std::nullopt);
+  EXPECT_NE(f->find("does not contain"), std::string::npos) << *f;
+}
+
+TEST(TightChecker, AMovedBoxEdgeIsCaught) {
+  std::vector<Fact> log = honest_log();
+  Fact& leaf = log[index_of(log, "tight.leaf", 2)];
+  Rational lo = parse_rational(leaf.data["lo"][0]), hi = parse_rational(leaf.data["hi"][0]);
+  leaf.data["hi"][0] = exact_string(Rational((lo + hi) / 2));  // the leaf now covers less
+  EXPECT_NE(failure(log), std::nullopt);
+}
+
+TEST(TightChecker, AChangedWitnessIsCaught) {
+  std::vector<Fact> log = honest_log();
+  Fact& w = log[index_of(log, "tight.witness")];
+  Rational v = parse_rational(w.data["value"]);
+  w.data["value"] = exact_string(Rational(v * Rational(11, 10)));
+  EXPECT_NE(failure(log), std::nullopt);
+  std::vector<Fact> log2 = honest_log();
+  Fact& w2 = log2[index_of(log2, "tight.witness")];
+  w2.data["w"][0] = exact_string(Rational(parse_rational(w2.data["w"][0]) + Rational(1, 1024)));
+  EXPECT_NE(failure(log2), std::nullopt);
+}
+
+TEST(TightChecker, ALoweredBoundOrAFalseVerdictIsCaught) {
+  std::vector<Fact> log = honest_log();
+  Fact& b = log[index_of(log, "tight.bound")];
+  b.data["upper"] = exact_string(Rational(parse_rational(b.data["upper"]) / 2));
+  EXPECT_NE(failure(log), std::nullopt);
+  std::vector<Fact> log2 = honest_log();
+  Fact& b2 = log2[index_of(log2, "tight.bound", 1)];  // U'': UNDECIDED at this budget
+  b2.data["status"] = b2.data["status"] == "CERTIFIED" ? "VIOLATED" : "CERTIFIED";
+  EXPECT_NE(failure(log2), std::nullopt);
+}
+
+TEST(TightChecker, DyadicArithmeticEnclosesExactResults) {
+  std::mt19937 rng(3);
+  for (int t = 0; t < 2000; ++t) {
+    Rational a = random_rational(rng, 1L << 40, 1L << 20), b = random_rational(rng, 1000, 1L << 30);
+    if (t % 3 == 0) b *= Rational(1, 1L << 50);  // very different magnitudes
+    check::DInterval A = check::DInterval::from(a), B = check::DInterval::from(b);
+    using Case = std::pair<check::DInterval, Rational>;
+    for (const auto& [r, e] : {Case{A + B, a + b}, Case{A - B, a - b}, Case{A * B, a * b}}) {
+      EXPECT_LE(r.lo.exact(), Rational(e));
+      EXPECT_GE(r.hi.exact(), Rational(e));
+      EXPECT_LE(Rational(r.hi.exact() - r.lo.exact()), abs_q(Rational(e)) * Rational(1, 1L << 58) + Rational(1, 1L << 62));
+    }
+  }
+}
+
+TEST(TightShardCover, ShardsThatTileTheDomainCombineAndAMissingOneIsRefused) {
+  std::vector<std::vector<Fact>> logs;
+  for (int k = 1; k <= 4; ++k) {
+    std::string path = ::testing::TempDir() + "/pbound_shard_" + std::to_string(::getpid()) + "_" + std::to_string(k) + ".jsonl";
+    RunResult r = run_pbound("certify " + source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 300 --shard " +
+                                 std::to_string(k) + "/4 --proof-log " + path,
+                             120);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    logs.push_back(read_log(path));
+    EXPECT_EQ(failure(logs.back()), std::nullopt);
+  }
+  auto combined = check::combine_tight_shards(logs);
+  ASSERT_EQ(combined.size(), 2u);
+  for (const auto& b : combined) EXPECT_LE(b.lower, b.upper);
+  std::vector<std::vector<Fact>> three(logs.begin(), logs.begin() + 3);
+  EXPECT_THROW(check::combine_tight_shards(three), check::Mismatch);
+  std::vector<std::vector<Fact>> twice = logs;
+  twice[3] = logs[2];
+  EXPECT_THROW(check::combine_tight_shards(twice), check::Mismatch);
+}
+
+}  // namespace
+}  // namespace pbound
