@@ -53,7 +53,7 @@ void register_certify(CLI::App& app, CommandRunner& run) {
       if (type == "integrator_chain") return run_chain(spec, *o);
       if (type == "skew_symmetric") {
         if (o->paper_min_R) throw InputError("--paper-min-R", "applies to integrator_chain systems only");
-        if (o->tight.tight) throw InputError("--tight", "is implemented for integrator_chain systems only on this build");
+        if (o->tight.tight) return run_skew_tight_certify(spec, o->beta, o->tight, o->json, o->proof_log);
         return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
       }
       if (type == "ssy_double_integrator" || type == "oscillator_saturated")

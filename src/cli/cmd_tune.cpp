@@ -2,6 +2,7 @@
 // Chains: the smallest certified lambda; skew-symmetric systems: the largest certified beta.
 // Without --tight, the recursion's (Assertion 2) or the hemisphere certificate's value, as
 // `certify` gives it; with --tight, a bracket [refuted, certified] from tight certificates.
+#include <cmath>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -22,12 +23,55 @@ struct TuneOptions {
   TightCliOptions tight;
 };
 
-nlohmann::json refuted_json(const ChainTuneResult& r) {
+nlohmann::json refuted_json(const TightTuneResult& r, const std::string& gain) {
   if (!r.refuted) return nullptr;
   nlohmann::json j = tight_order_json(*r.refuting);
-  j["lambda"] = exact_string(*r.refuted);
-  j["lambda_decimal"] = decimal_string(*r.refuted, 12);
+  j[gain] = decimal_string(*r.refuted, 12);
+  j[gain + "_exact"] = exact_string(*r.refuted);
   return j;
+}
+
+// The bracket as text and JSON, for lambda (chains: smaller is more aggressive) or beta.
+int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::string& gain, const std::string& certificate_gain,
+                const std::string& certificate_name) {
+  if (o.json) {
+    nlohmann::json j = {{"status", status_name(r.status)},
+                        {"method", "tight"},
+                        {gain, decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)},
+                        {gain + "_exact", exact_string(r.gain)},
+                        {"at_floor", r.at_floor},
+                        {"bracket", o.bracket},
+                        {"bracket_reached", r.bracket_reached},
+                        {"refuted", refuted_json(r, gain)},
+                        {certificate_name, certificate_gain},
+                        {"steps", r.steps},
+                        {"seconds", r.seconds}};
+    j["orders"] = nlohmann::json::array();
+    for (const auto& t : r.orders) j["orders"].push_back(tight_order_json(t));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "Tuning " << gain << " on tight certificates (" << r.steps << " gains judged, "
+            << fmt::format("{:.1f}", r.seconds) << " s)\n";
+  std::cout << "  " << certificate_name << ": " << certificate_gain << "\n";
+  if (r.status != TightStatus::Certified) {
+    std::cout << "  status: " << status_name(r.status) << " at " << gain << " = " << decimal_string(r.gain, 12)
+              << " (raise --max-boxes or --time-limit)\n";
+    for (const auto& t : r.orders) print_tight_order(std::cout, t);
+    return 0;
+  }
+  std::cout << "  certified " << gain << ": " << decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)
+            << " = " << exact_string(r.gain) << (r.at_floor ? "  (the floor lambda = 1 of Theorem 1's construction)" : "")
+            << "\n";
+  for (const auto& t : r.orders) print_tight_order(std::cout, t);
+  if (r.refuted) {
+    std::cout << "  refuted " << gain << ":   " << decimal_string(*r.refuted, 12) << "  ("
+              << fmt::format("{:.3g}", std::fabs(Rational((r.gain - *r.refuted) / r.gain).get_d()) * 100) << "% more aggressive)\n";
+    print_tight_order(std::cout, *r.refuting);
+  } else if (!r.at_floor) {
+    std::cout << "  no more aggressive " << gain << " was refuted within the budget (bracket open)\n";
+  }
+  return 0;
 }
 
 int tune_chain(const json& spec, const TuneOptions& o) {
@@ -45,52 +89,15 @@ int tune_chain(const json& spec, const TuneOptions& o) {
     return 0;
   }
   TightRequest req = tight_request(o.tight);
-  ChainTuneResult r = tune_chain_tight(cert, req, o.bracket);
-  if (o.json) {
-    nlohmann::json j = {{"status", status_name(r.status)},
-                        {"method", "tight"},
-                        {"lambda", decimal_string(r.lambda, 12, Rounding::Up)},
-                        {"lambda_exact", exact_string(r.lambda)},
-                        {"at_floor", r.at_floor},
-                        {"bracket", o.bracket},
-                        {"bracket_reached", r.bracket_reached},
-                        {"refuted", refuted_json(r)},
-                        {"recursion_lambda", recursion},
-                        {"steps", r.steps},
-                        {"seconds", r.seconds}};
-    j["orders"] = nlohmann::json::array();
-    for (const auto& t : r.orders) j["orders"].push_back(tight_order_json(t));
-    std::cout << j.dump(2) << "\n";
-    return 0;
-  }
-  std::cout << "Tuning lambda on tight certificates (" << r.steps << " gains judged, "
-            << fmt::format("{:.1f}", r.seconds) << " s)\n";
-  std::cout << "  recursion's smallest lambda: " << recursion << "\n";
-  if (r.status != TightStatus::Certified) {
-    std::cout << "  status: " << status_name(r.status) << " at lambda = " << decimal_string(r.lambda, 12)
-              << " (raise --max-boxes or --time-limit)\n";
-    for (const auto& t : r.orders) print_tight_order(std::cout, t);
-    return 0;
-  }
-  std::cout << "  certified lambda: " << decimal_string(r.lambda, 12, Rounding::Up) << " = " << exact_string(r.lambda)
-            << (r.at_floor ? "  (the floor lambda = 1 of Theorem 1's construction)" : "") << "\n";
-  for (const auto& t : r.orders) print_tight_order(std::cout, t);
-  if (r.refuted) {
-    std::cout << "  refuted lambda:   " << decimal_string(*r.refuted, 12) << "  ("
-              << fmt::format("{:.3g}", Rational((r.lambda - *r.refuted) / r.lambda).get_d() * 100) << "% below)\n";
-    print_tight_order(std::cout, *r.refuting);
-  } else if (!r.at_floor) {
-    std::cout << "  no more aggressive lambda was refuted within the budget (bracket open)\n";
-  }
-  return 0;
+  return print_tuned(tune_chain_tight(cert, req, o.bracket), o, "lambda", recursion, "recursion_lambda");
 }
 
 int tune_skew(const json& spec, const TuneOptions& o) {
-  if (o.tight.tight) throw InputError("--tight", "tune --tight is implemented for integrator_chain systems only on this build");
   SkewProblem pr = parse_skew_problem(spec);
   pr.beta.reset();
   SkewCertificate cert = skew_certificate(pr);
   std::string beta = decimal_string(cert.beta_max.lower, 12, Rounding::Down);
+  if (o.tight.tight) return print_tuned(tune_skew_tight(cert, tight_request(o.tight), o.bracket), o, "beta", beta, "hemisphere_beta");
   if (o.json)
     std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "hemisphere"}, {"beta", beta},
                                 {"beta_exact", exact_string(cert.beta_max.lower)}}.dump(2)

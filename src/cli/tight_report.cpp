@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "cli/chain_report.h"
+#include "cli/skew_report.h"
+#include "spec/spec.h"
 #include "cli/output_files.h"
 #include "exact/input_error.h"
 #include "optimize/shard.h"
@@ -61,6 +63,12 @@ nlohmann::json tight_order_json(const TightOrder& t) {
   std::vector<std::string> w;
   for (const auto& q : t.witness_state) w.push_back(exact_string(q));
   j["witness"] = w;
+  if (t.witness_state.empty()) j["witness_at_infinity"] = true;
+  if (!t.witness_point.empty()) {
+    std::vector<std::string> h;
+    for (const auto& q : t.witness_point) h.push_back(exact_string(q));
+    j["witness_hemisphere"] = h;
+  }
   j["gap"] = fmt::format("{:.4g}", relative_gap(t.bnb.upper, t.bnb.lower));
   j["boxes"] = t.bnb.boxes;
   j["seconds"] = t.bnb.seconds;
@@ -76,8 +84,12 @@ void print_tight_order(std::ostream& out, const TightOrder& t) {
                      decimal_string(t.bnb.upper, 8, Rounding::Up), t.order, decimal_string(t.R, 8),
                      relative_gap(t.bnb.upper, t.bnb.lower), t.bnb.boxes, t.bnb.seconds,
                      t.bnb.budget_hit ? ", box budget reached" : t.bnb.time_hit ? ", time limit reached" : "");
-  out << "          witness x = " << exact_list(t.witness_state) << ", exact U^(" << t.order
-      << ") = " << decimal_string(t.bnb.witness_value, 10) << "\n";
+  if (t.witness_state.empty())
+    out << "          witness at infinity, hemisphere point (w, tau) = " << exact_list(t.witness_point)
+        << ": U^(" << t.order << ") tends to " << decimal_string(t.bnb.witness_value, 10) << " along that direction\n";
+  else
+    out << "          witness x = " << exact_list(t.witness_state) << ", exact U^(" << t.order
+        << ") = " << decimal_string(t.bnb.witness_value, 10) << "\n";
 }
 
 int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json, const std::string& proof_log) {
@@ -106,6 +118,44 @@ int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions&
     std::cout << "  (the recursion's bounds P_j(1/lambda):";
     for (int j = 1; j <= cert.problem.p; ++j) std::cout << " " << decimal_string(cert.P[j - 1](s), 8, Rounding::Up);
     std::cout << ")\n";
+  }
+  return 0;
+}
+
+int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
+                           const std::string& proof_log) {
+  if (!proof_log.empty()) throw InputError("--proof-log", "tight proof logs are written for integrator chains only");
+  SkewProblem pr = parse_skew_problem(spec);
+  if (!beta.empty()) {
+    pr.beta = parse_exact(nlohmann::json(beta), "--beta");
+    if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + beta);
+  }
+  TightRequest req = tight_request(o);
+  SkewCertificate cert = skew_certificate(pr);
+  std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
+  TightStatus all = overall(orders);
+  if (as_json) {
+    nlohmann::json j = skew_report_json(cert);
+    nlohmann::json amplitude;
+    for (const auto& t : orders) {
+      if (t.order == 0) {
+        amplitude = tight_order_json(t);
+        continue;
+      }
+      nlohmann::json& b = j["bounds"][t.order - 1];
+      for (auto& [k, v] : tight_order_json(t).items()) b[k] = v;
+    }
+    j["tight"] = {{"status", status_name(all)},
+                  {"beta", exact_string(cert.beta_used)},
+                  {"gap_target", o.gap},
+                  {"amplitude", amplitude},
+                  {"domain", req.shard ? shard_text(*req.shard) : "closed hemisphere (docs/tight-bounds.md)"}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("Tight bounds (interval branch-and-bound over the closed hemisphere{}), beta = {}:\n",
+                             req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.beta_used, 12));
+    for (const auto& t : orders) print_tight_order(std::cout, t);
+    std::cout << "  status: " << status_name(all) << "\n";
   }
   return 0;
 }

@@ -34,6 +34,10 @@ TightRequest tight_request(const TightCliOptions& o);
 int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json,
                             const std::string& proof_log);
 
+// `certify --tight` for a skew-symmetric spec (at the given beta, else the certificate's).
+int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
+                           const std::string& proof_log);
+
 nlohmann::json tight_order_json(const TightOrder& t);
 void print_tight_order(std::ostream& out, const TightOrder& t);
 

@@ -147,7 +147,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       res.decided_above = true;
       break;
     }
-    if (U - best <= o.gap * U) {
+    if (!decide && U - best <= o.gap * U) {  // a decision runs to its verdict, not to the gap
       res.gap_reached = true;
       break;
     }

@@ -10,7 +10,7 @@
 //   of its widest coordinate, widths scaled by the domain's. A leaf whose upper bound does not
 //   exceed the lower bound is closed (pruned).
 // * Decision mode (threshold R): leaves with upper <= R are closed too, and the search stops as
-//   soon as the upper bound is <= R or a point with |F| > R is found.
+//   soon as the upper bound is <= R or a point with |F| > R is found (not at the gap).
 // * Threads evaluate the children of a fixed-size batch of leaves; the batch, the order in which
 //   results are merged, and so the whole cover and verdict, do not depend on the thread count
 //   (only a time limit makes a run depend on the machine).

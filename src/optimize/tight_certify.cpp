@@ -4,6 +4,9 @@
 
 #include "optimize/sup_search.h"
 #include "optimize/tight_chain.h"
+#include "optimize/tight_skew.h"
+#include "certify/hemisphere_field.h"
+#include <functional>
 
 namespace pbound {
 
@@ -53,28 +56,30 @@ std::vector<std::vector<double>> seeds(const ChainTightObjective& obj, long eval
 }
 }  // namespace
 
-std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req) {
+namespace {
+using ObjectiveFor = std::function<std::unique_ptr<TightObjective>(int order)>;
+
+// Orders first..last: seeds[j] (may be empty) seeds order j, R[j] is its bound.
+std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int last, const std::vector<Rational>& R,
+                                     const std::vector<std::vector<double>>& seeds, const TightRequest& req) {
   std::vector<TightOrder> out;
-  const int p = cert.problem.p;
-  std::vector<Rational> S = saturation_ends(cert);
-  std::vector<std::vector<double>> found = seeds(ChainTightObjective(f, S, p, p), req.seed_evals);
-  for (int j = 1; j <= p; ++j) {
-    ChainTightObjective obj(f, S, p, j);
+  for (int j = first; j <= last; ++j) {
+    std::unique_ptr<TightObjective> obj = make(j);
     TightOrder t;
     t.order = j;
-    t.R = bound_for_order(cert.problem, j);
+    t.R = R[j];
     BnbOptions o = req.bnb;
-    if (j <= static_cast<int>(found.size()) && !found[j - 1].empty()) o.seeds.push_back(found[j - 1]);
-    if (req.shard) std::tie(o.root_lo, o.root_hi) = shard_box(obj.lower(), obj.upper(), *req.shard);
+    if (j < static_cast<int>(seeds.size()) && !seeds[j].empty()) o.seeds.push_back(seeds[j]);
+    if (req.shard) std::tie(o.root_lo, o.root_hi) = shard_box(obj->lower(), obj->upper(), *req.shard);
     if (req.decide_only) o.threshold = t.R;
-    t.bnb = maximize_abs(obj, o);
+    t.bnb = maximize_abs(*obj, o);
     t.status = verdict(t.bnb, t.R);
     // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left.
     if (t.status == TightStatus::Undecided && !req.decide_only && t.bnb.gap_reached) {
       o.threshold = t.R;
       o.max_boxes = std::max(1L, req.bnb.max_boxes - t.bnb.boxes);
       o.seeds.push_back(t.bnb.witness);
-      BnbResult d = maximize_abs(obj, o);
+      BnbResult d = maximize_abs(*obj, o);
       if (verdict(d, t.R) != TightStatus::Undecided) {
         d.boxes += t.bnb.boxes;
         d.seconds += t.bnb.seconds;
@@ -82,11 +87,37 @@ std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const C
         t.status = verdict(t.bnb, t.R);
       }
     }
-    t.witness_state = obj.state(t.bnb.witness);
+    t.witness_state = obj->state(t.bnb.witness);
+    if (const auto* sk = dynamic_cast<const SkewTightObjective*>(obj.get())) t.witness_point = sk->hemisphere_point(t.bnb.witness);
     out.push_back(std::move(t));
     if (req.stop_at_violation && out.back().status == TightStatus::Violated) break;
   }
   return out;
+}
+}  // namespace
+
+std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req) {
+  const int p = cert.problem.p;
+  std::vector<Rational> S = saturation_ends(cert), R(p + 1);
+  for (int j = 1; j <= p; ++j) R[j] = bound_for_order(cert.problem, j);
+  std::vector<std::vector<double>> found = seeds(ChainTightObjective(f, S, p, p), req.seed_evals);
+  found.insert(found.begin(), std::vector<double>{});  // index by order
+  return tight_orders([&](int j) { return std::make_unique<ChainTightObjective>(f, S, p, j); }, 1, p, R, found, req);
+}
+
+std::vector<TightOrder> tight_skew_orders(const SkewCertificate& cert, const Rational& beta, const TightRequest& req) {
+  const int p = cert.problem.p;
+  std::vector<std::vector<double>> found(p + 1);
+  if (req.seed_evals > 0) {  // the sup search over the compactified state space, mapped onto the hemisphere
+    SearchOptions so;
+    so.max_evals = req.seed_evals;
+    so.starts = 2;
+    SearchReport rep = search_sup(skew_closed_loop(cert.problem, beta), Compactified{cert.field.n}, so);
+    for (const auto& o : rep.orders)
+      if (!o.witness.empty() && o.order <= p) found[o.order] = hemisphere_point(cert.field, o.witness);
+  }
+  return tight_orders([&](int j) { return std::make_unique<SkewTightObjective>(cert, beta, j); }, 0, p, cert.problem.R,
+                      found, req);
 }
 
 TightStatus overall(const std::vector<TightOrder>& orders) {

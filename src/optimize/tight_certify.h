@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "certify/chain_certificate.h"
+#include "certify/skew_certificate.h"
 #include "optimize/branch_and_bound.h"
 #include "optimize/shard.h"
 
@@ -25,7 +26,8 @@ struct TightOrder {
   Rational R;
   TightStatus status = TightStatus::Undecided;
   BnbResult bnb;
-  std::vector<Rational> witness_state;  // original coordinates, exact
+  std::vector<Rational> witness_state;  // original coordinates, exact (empty: a limit at infinity)
+  std::vector<Rational> witness_point;  // skew systems: the exact hemisphere point (w, tau)
 };
 
 struct TightRequest {
@@ -44,6 +46,10 @@ std::vector<Rational> saturation_ends(const ChainCertificate& cert);
 // Every order 1..p of the feedback f, each against bound_for_order(problem, j).
 std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const ChainFeedback& f,
                                            const TightRequest& req);
+
+// Skew-symmetric systems: every order 0..p (the amplitude is not bounded by construction
+// here) at gain beta, over the closed hemisphere (optimize/tight_skew.h), against R_j.
+std::vector<TightOrder> tight_skew_orders(const SkewCertificate& cert, const Rational& beta, const TightRequest& req);
 
 // CERTIFIED when all are, VIOLATED when one is, UNDECIDED otherwise.
 TightStatus overall(const std::vector<TightOrder>& orders);

@@ -1,6 +1,7 @@
 #include "optimize/tight_tune.h"
 
 #include <chrono>
+#include <optional>
 
 namespace pbound {
 
@@ -16,6 +17,12 @@ Judged judge(const ChainCertificate& cert, const Rational& lambda, const TightRe
   j.status = overall(j.orders);
   return j;
 }
+Judged judge(const SkewCertificate& cert, const Rational& beta, const TightRequest& req) {
+  Judged j;
+  j.orders = tight_skew_orders(cert, beta, req);
+  j.status = overall(j.orders);
+  return j;
+}
 
 const TightOrder* violated_order(const std::vector<TightOrder>& orders) {
   for (const auto& o : orders)
@@ -24,12 +31,12 @@ const TightOrder* violated_order(const std::vector<TightOrder>& orders) {
 }
 }  // namespace
 
-ChainTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& request, double bracket) {
+TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& request, double bracket) {
   auto start = std::chrono::steady_clock::now();
   TightRequest req = request;
   req.decide_only = true;
   req.stop_at_violation = true;
-  ChainTuneResult res;
+  TightTuneResult res;
   auto refute = [&](const Rational& lambda, const Judged& j) {
     res.refuted = lambda;
     res.refuting = *violated_order(j.orders);
@@ -39,7 +46,7 @@ ChainTuneResult tune_chain_tight(const ChainCertificate& cert, const TightReques
   ++res.steps;
   if (floor.status == TightStatus::Certified) {
     res.status = TightStatus::Certified;
-    res.lambda = 1;
+    res.gain = 1;
     res.orders = std::move(floor.orders);
     res.at_floor = res.bracket_reached = true;
   } else {
@@ -65,13 +72,69 @@ ChainTuneResult tune_chain_tight(const ChainCertificate& cert, const TightReques
           if (m.status == TightStatus::Violated) refute(lo, m);
         }
       }
-      res.lambda = hi;
+      res.gain = hi;
       res.bracket_reached = res.refuted && Rational((hi - *res.refuted) / hi) <= Rational(bracket);
     } else {
       res.status = top.status == TightStatus::Violated ? TightStatus::Violated : TightStatus::Undecided;
       res.orders = std::move(top.orders);
-      res.lambda = hi;
+      res.gain = hi;
     }
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+TightTuneResult tune_skew_tight(const SkewCertificate& cert, const TightRequest& request, double bracket) {
+  auto start = std::chrono::steady_clock::now();
+  TightRequest req = request;
+  req.decide_only = true;
+  req.stop_at_violation = true;
+  TightTuneResult res;
+  Rational lo = cert.beta_max.lower;  // certified by the hemisphere certificate (Theorem 2)
+  Judged base = judge(cert, lo, req);
+  ++res.steps;
+  res.orders = std::move(base.orders);
+  res.gain = lo;
+  if (base.status != TightStatus::Certified) {
+    res.status = base.status;
+  } else {
+    res.status = TightStatus::Certified;
+    // A refuted beta above: double until one order is VIOLATED (at most 2^12 times beta_max).
+    std::optional<Rational> hi;
+    Rational b = lo;
+    for (int k = 0; k < 12 && !hi; ++k) {
+      b *= 2;
+      Judged m = judge(cert, b, req);
+      ++res.steps;
+      if (m.status == TightStatus::Certified) {
+        lo = b;
+        res.orders = std::move(m.orders);
+      } else {
+        hi = b;
+        if (m.status == TightStatus::Violated) {
+          res.refuted = b;
+          res.refuting = *violated_order(m.orders);
+        }
+      }
+    }
+    while (hi && Rational((*hi - lo) / lo) > Rational(bracket)) {
+      Rational mid = round_dyadic(Rational((lo + *hi) / 2), 24, Rounding::Nearest);
+      if (!(lo < mid && mid < *hi)) break;
+      Judged m = judge(cert, mid, req);
+      ++res.steps;
+      if (m.status == TightStatus::Certified) {
+        lo = mid;
+        res.orders = std::move(m.orders);
+      } else {  // UNDECIDED moves the bisection on but refutes nothing
+        hi = mid;
+        if (m.status == TightStatus::Violated) {
+          res.refuted = mid;
+          res.refuting = *violated_order(m.orders);
+        }
+      }
+    }
+    res.gain = lo;
+    res.bracket_reached = res.refuted && Rational((*res.refuted - lo) / lo) <= Rational(bracket);
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;

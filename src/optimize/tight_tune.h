@@ -13,12 +13,12 @@
 
 namespace pbound {
 
-struct ChainTuneResult {
-  TightStatus status = TightStatus::Undecided;  // CERTIFIED: a certified lambda was found
-  Rational lambda;                   // certified at every order
+struct TightTuneResult {
+  TightStatus status = TightStatus::Undecided;  // CERTIFIED: a certified gain was found
+  Rational gain;                     // lambda or beta, certified at every order
   std::vector<TightOrder> orders;    // the verdicts at lambda
   bool at_floor = false;             // lambda = 1: nothing more aggressive is allowed
-  std::optional<Rational> refuted;   // a more aggressive lambda with a violated order
+  std::optional<Rational> refuted;   // a more aggressive gain with a violated order
   std::optional<TightOrder> refuting;  // that order, its witness and exact value
   bool bracket_reached = false;
   int steps = 0;                     // gains judged
@@ -26,6 +26,11 @@ struct ChainTuneResult {
 };
 
 // bracket: relative width (refuted >= lambda (1 - bracket)).
-ChainTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& req, double bracket);
+TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& req, double bracket);
+
+// Skew-symmetric systems: the largest beta with every order 0..p CERTIFIED, bracketed by a
+// refuted beta at most a relative `bracket` above it. The certified end starts at the hemisphere
+// certificate's beta_max; the refuted end is found by doubling.
+TightTuneResult tune_skew_tight(const SkewCertificate& cert, const TightRequest& req, double bracket);
 
 }  // namespace pbound
