@@ -11,6 +11,9 @@
 #include "optimize/shard.h"
 #include "optimize/tight_certify.h"
 #include "optimize/tight_chain.h"
+#include "optimize/tight_skew.h"
+#include "optimize/tight_tune.h"
+#include "certify/skew_certificate.h"
 #include "spec/examples.h"
 #include "test_support.h"
 
@@ -202,6 +205,81 @@ TEST(TightCli, BadTightOptionsExitTwoWithOneLine) {
   }
   RunResult r = run_pbound("certify " + spec + " --gap 0.1", 30);  // --gap without --tight
   EXPECT_EQ(r.exit_code, 2) << r.out;
+}
+
+}  // namespace
+}  // namespace pbound
+
+namespace pbound {
+namespace {
+
+const SkewCertificate& oscillator_certificate() {
+  static const SkewCertificate cert = skew_certificate([] { SkewProblem p = paper_harmonic_oscillator(); p.beta.reset(); return p; }());
+  return cert;
+}
+
+TEST(TightSkew, HemispherePointsAreExactlyOnTheSphereAndEnclosuresContainTheirValues) {
+  const SkewCertificate& cert = oscillator_certificate();
+  const Rational beta(7, 20);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1), t(0, 1), wd(0.001, 0.3);
+  for (int order = 0; order <= cert.problem.p; ++order) {
+    SkewTightObjective obj(cert, beta, order);
+    auto ev = obj.evaluator();
+    for (int k = 0; k < 60; ++k) {
+      std::vector<double> v = {u(rng), u(rng), t(rng)};
+      std::vector<Rational> h = obj.hemisphere_point(v);
+      EXPECT_EQ(h[0] * h[0] + h[1] * h[1] + h[2] * h[2], 1);
+      EXPECT_GE(h[2], 0);
+      // A box around the exact point contains its exact value.
+      std::vector<double> lo(3), hi(3);
+      for (int i = 0; i < 3; ++i) {
+        double c = h[i].get_d(), w = wd(rng);
+        lo[i] = std::max(i == 2 ? 0.0 : -1.0, c - w);
+        hi[i] = std::min(1.0, c + w);
+      }
+      bool inside = true;
+      for (int i = 0; i < 3; ++i) inside = inside && Rational(lo[i]) <= h[i] && h[i] <= Rational(hi[i]);
+      if (inside) EXPECT_TRUE(ev->enclose(lo, hi).contains(obj.exact(v)));
+    }
+  }
+}
+
+TEST(TightSkew, TheExactWitnessIsTheFeedbackDerivativeAtItsState) {
+  const SkewCertificate& cert = oscillator_certificate();
+  const Rational beta(7, 20);
+  SkewTightObjective obj(cert, beta, 1);
+  BnbOptions o;
+  o.gap = 0.01;
+  BnbResult r = maximize_abs(obj, o);
+  EXPECT_TRUE(r.gap_reached);
+  // sup |U'| = 5 beta, approached at infinity (docs/where-the-sup-lives.md).
+  EXPECT_LE(r.lower, 5 * beta);
+  EXPECT_GE(r.upper, 5 * beta);
+  std::vector<Rational> x = obj.state(r.witness);
+  ASSERT_FALSE(x.empty());
+  // At that state, the jets agree with the hemisphere polynomial exactly when 1 + |x|^2 is a
+  // square (always for a rational point of the sphere: 1 + |x|^2 = 1 / tau^2).
+  JetEvaluator<Rational> jet(skew_closed_loop(cert.problem, beta), 1);
+  EXPECT_EQ(jet.derivatives(x)[1], r.witness_value);
+}
+
+TEST(TightTune, TheTunedBetaIsCertifiedAndAMoreAggressiveOneIsRefutedExactly) {
+  const SkewCertificate& cert = oscillator_certificate();
+  TightRequest req;
+  TightTuneResult r = tune_skew_tight(cert, req, 0.01);
+  ASSERT_EQ(r.status, TightStatus::Certified);
+  EXPECT_TRUE(r.bracket_reached);
+  EXPECT_GE(r.gain, cert.beta_max.lower);  // at least the hemisphere certificate's beta
+  for (const auto& t : r.orders) EXPECT_EQ(t.status, TightStatus::Certified);
+  ASSERT_TRUE(r.refuted && r.refuting);
+  EXPECT_LE(Rational((*r.refuted - r.gain) / r.gain), Rational(1, 100));
+  const TightOrder& v = *r.refuting;
+  ASSERT_FALSE(v.witness_state.empty());
+  JetEvaluator<Rational> jet(skew_closed_loop(cert.problem, *r.refuted), v.order);
+  EXPECT_GT(abs_q(jet.derivatives(v.witness_state)[v.order]), v.R);
+  // sup |U'| -> 5 beta at infinity, so the largest beta is at most R_1 / 5 = 2/5.
+  EXPECT_LE(r.gain, Rational(2, 5));
 }
 
 }  // namespace
