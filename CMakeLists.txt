@@ -77,7 +77,7 @@ gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 file(GLOB PBOUND_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cpp)
 if(PBOUND_BENCH_SOURCES)
   add_executable(pbound_bench ${PBOUND_BENCH_SOURCES})
-  target_link_libraries(pbound_bench PRIVATE pbound_core benchmark::benchmark)
+  target_link_libraries(pbound_bench PRIVATE pbound_core pbound_check benchmark::benchmark)
   target_compile_definitions(pbound_bench PRIVATE
     PBOUND_BINARY="$<TARGET_FILE:pbound>"
     PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -5,9 +5,11 @@
 #include <cstring>
 
 int certify_table();  // bench_certify.cpp
+int tight_check_time(int argc, char** argv);  // bench_tight_check.cpp
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--certify-table") == 0) return certify_table();
+  if (argc > 2 && std::strcmp(argv[1], "--tight-check") == 0) return tight_check_time(argc, argv);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -111,6 +111,20 @@ Rational konst<Rational>(const Rational& q) {
   return q;
 }
 
+// A constant given exactly and as a dyadic enclosure (the scalar picks what it uses).
+template <class S>
+S konst(const Rational& q, const DInterval& d);
+template <>
+DG konst<DG>(const Rational&, const DInterval& d) {
+  DG r;
+  r.v = d;
+  return r;
+}
+template <>
+Rational konst<Rational>(const Rational& q, const DInterval&) {
+  return q;
+}
+
 template <class S>
 std::vector<S> series_mul(const std::vector<S>& a, const std::vector<S>& b, int len) {
   std::vector<S> out(len);
@@ -147,15 +161,13 @@ std::vector<DG> compose(const std::vector<CheckPiece>& pieces, const std::vector
   std::optional<std::vector<DG>> out;
   for (const auto& pc : pieces) {
     DInterval dom = f[0].v, part;
-    if (pc.from_inf) dom.lo = f[0].v.lo;
-    else dom.lo = Dyadic::from(pc.from, Dir::Down);
-    dom.hi = pc.to_inf ? f[0].v.hi : Dyadic::from(pc.to, Dir::Up);
+    if (!pc.from_inf) dom.lo = pc.from_d;
+    if (!pc.to_inf) dom.hi = pc.to_d;
     if (!intersect(f[0].v, dom, part)) continue;
     Dyadic mid = add(part.lo, part.hi, Dir::Down);
     if (mid.m != 0) mid.e -= 1;  // exact halving
     DInterval m = DInterval::point(mid);
-    std::vector<DInterval> cs;
-    for (const auto& q : pc.c) cs.push_back(DInterval::from(q));
+    std::vector<DInterval> cs = pc.cd;
     const int deg = static_cast<int>(cs.size()) - 1;
     for (int i = 0; i < deg; ++i)
       for (int k = deg - 1; k >= i; --k) cs[k] = cs[k] + m * cs[k + 1];
@@ -179,7 +191,7 @@ S jet(const CheckChain& c, int j, const std::vector<S>& w, std::vector<S>& r) {
   r.assign(n, konst<S>(0));
   for (int i = 0; i < n; ++i) {
     r[i] = w[i];
-    if (i > 0) r[i] = r[i] - konst<S>(c.a[i - 1]) * compose(c.sigma[i - 1], std::vector<S>{w[i - 1]}, 1)[0];
+    if (i > 0) r[i] = r[i] - konst<S>(c.a[i - 1], c.a_d[i - 1]) * compose(c.sigma[i - 1], std::vector<S>{w[i - 1]}, 1)[0];
   }
   std::vector<std::vector<S>> X(j + 1, std::vector<S>(n, konst<S>(0)));
   X[0] = r;
@@ -190,15 +202,15 @@ S jet(const CheckChain& c, int j, const std::vector<S>& w, std::vector<S>& r) {
     for (int i = 0; i < n; ++i) {
       for (int t = 0; t < len; ++t) arg[t] = X[t][i] + inner[t];
       std::vector<S> s = compose(c.sigma[i], arg, len);
-      for (int t = 0; t < len; ++t) inner[t] = konst<S>(c.a[i]) * s[t];
+      for (int t = 0; t < len; ++t) inner[t] = konst<S>(c.a[i], c.a_d[i]) * s[t];
     }
     U = -inner[k];
     if (k == j) break;
     S inv = konst<S>(Rational(1, k + 1));
     for (int i = 0; i < n; ++i) {
-      S acc = konst<S>(c.br[i]) * U;
+      S acc = konst<S>(c.br[i], c.br_d[i]) * U;
       for (int col = 0; col < n; ++col)
-        if (c.Ar[i][col] != 0) acc = acc + konst<S>(c.Ar[i][col]) * X[k][col];
+        if (c.Ar[i][col] != 0) acc = acc + konst<S>(c.Ar[i][col], c.Ar_d[i][col]) * X[k][col];
       X[k + 1][i] = acc * inv;
     }
   }
@@ -227,6 +239,12 @@ CheckChain chain_from_spec(const json& d) {
     for (int col = 0; col < c.n; ++col)
       for (int m = 1; m < c.n; ++m) c.Ar[i][col] += c.k[i][m - 1] * c.Kinv[m][col];
   for (int i = 0; i < c.n; ++i) c.br.push_back(c.k[i][c.n - 1]);
+  for (int i = 0; i < c.n; ++i) {
+    c.a_d.push_back(DInterval::from(c.a[i]));
+    c.br_d.push_back(DInterval::from(c.br[i]));
+    c.Ar_d.emplace_back();
+    for (const auto& q : c.Ar[i]) c.Ar_d.back().push_back(DInterval::from(q));
+  }
   const json& sig = d.at("sigma");
   if (!sig.is_array() || sig.size() != static_cast<std::size_t>(c.n)) throw Mismatch("tight.spec: sigma must have n entries");
   for (int i = 0; i < c.n; ++i) {
@@ -268,6 +286,11 @@ CheckChain chain_from_spec(const json& d) {
       line.push_back(m);
     }
     for (const auto& pc : pos) line.push_back(pc);
+    for (auto& pc : line) {
+      for (const auto& q : pc.c) pc.cd.push_back(DInterval::from(q));
+      if (!pc.from_inf) pc.from_d = Dyadic::from(pc.from, Dir::Down);
+      if (!pc.to_inf) pc.to_d = Dyadic::from(pc.to, Dir::Up);
+    }
     c.sigma.push_back(line);
     c.sigma_pos.push_back(pos);
   }

@@ -22,12 +22,17 @@ struct CheckPiece {
   bool to_inf = false;
   Rational to;
   std::vector<Rational> c;  // coefficients, constant first
+  // The same as dyadic enclosures (converted once: conversions divide big integers).
+  std::vector<DInterval> cd;
+  Dyadic from_d, to_d;  // from rounded down, to rounded up
 };
 
 struct CheckChain {
   int n = 0, p = 0;
   std::vector<std::vector<Rational>> k, Kinv, Ar;  // K, K^{-1}, K A K^{-1}
   std::vector<Rational> a, br;                     // a_i, K b
+  std::vector<DInterval> a_d, br_d;                // their dyadic enclosures
+  std::vector<std::vector<DInterval>> Ar_d;
   std::vector<std::vector<CheckPiece>> sigma;      // on the whole line (r < 0 by oddness), ascending
   std::vector<std::vector<CheckPiece>> sigma_pos;  // as given, r >= 0
 };

@@ -9,12 +9,8 @@ using I128 = __int128;
 
 int bit_length(I128 v) {  // of |v|, v != 0
   unsigned __int128 u = v < 0 ? static_cast<unsigned __int128>(-v) : static_cast<unsigned __int128>(v);
-  int n = 0;
-  while (u) {
-    u >>= 1;
-    ++n;
-  }
-  return n;
+  auto hi = static_cast<unsigned long long>(u >> 64), lo = static_cast<unsigned long long>(u);
+  return hi ? 128 - __builtin_clzll(hi) : 64 - __builtin_clzll(lo);
 }
 
 // floor (Down) or ceiling (Up) of v / 2^s, s >= 1; arithmetic shift is the floor.

@@ -38,7 +38,20 @@ int order_of(const Fact& f, const CheckChain& c) {
     throw Mismatch(f.id + ": the order must be in 0..p (the domain reduction holds for j <= p only)");
   return o;
 }
-CheckChain spec_of(const Fact& f, const Earlier& e) { return chain_from_spec(e.cited(f, "tight.spec").data); }
+// The parsed spec of the cited tight.spec fact; the last one is kept (a log has one spec and
+// thousands of leaves), and reused only when its data are equal.
+const CheckChain& parsed(const json& data) {
+  thread_local json last_data;
+  thread_local CheckChain last;
+  thread_local bool have = false;
+  if (!have || data != last_data) {
+    last = chain_from_spec(data);
+    last_data = data;
+    have = true;
+  }
+  return last;
+}
+const CheckChain& spec_of(const Fact& f, const Earlier& e) { return parsed(e.cited(f, "tight.spec").data); }
 Rational abs_max(const Rational& a, const Rational& b) { return std::max(abs_q(a), abs_q(b)); }
 
 void check_spec(const Fact& f, const Earlier&) {
@@ -51,7 +64,7 @@ void check_spec(const Fact& f, const Earlier&) {
 // every argument w_i clamped to |w_i| <= S_i, where sigma_i is constant on |r| >= S_i. So the
 // sup over all states is the max over any box containing [-S_i, S_i] in each w_i.
 void check_domain(const Fact& f, const Earlier& e) {
-  CheckChain c = spec_of(f, e);
+  const CheckChain& c = spec_of(f, e);
   if (field(f, "reduction") != "chain.clamp") throw Mismatch(f.id + ": unknown domain reduction");
   std::vector<Rational> S = rats(field(f, "S"), c.n, f.id + " S");
   std::vector<Rational> dlo = rats(field(f, "domain_lo"), c.n, f.id), dhi = rats(field(f, "domain_hi"), c.n, f.id);
@@ -67,7 +80,7 @@ void check_domain(const Fact& f, const Earlier& e) {
 }
 
 void check_leaf(const Fact& f, const Earlier& e) {
-  CheckChain c = spec_of(f, e);
+  const CheckChain& c = spec_of(f, e);
   int j = order_of(f, c);
   std::vector<Rational> lo = rats(field(f, "lo"), c.n, f.id), hi = rats(field(f, "hi"), c.n, f.id);
   for (int i = 0; i < c.n; ++i)
@@ -80,7 +93,7 @@ void check_leaf(const Fact& f, const Earlier& e) {
 }
 
 void check_witness(const Fact& f, const Earlier& e) {
-  CheckChain c = spec_of(f, e);
+  const CheckChain& c = spec_of(f, e);
   int j = order_of(f, c);
   std::vector<Rational> w = rats(field(f, "w"), c.n, f.id + " w"), x;
   Rational v = exact_chain(c, j, w, x);
@@ -89,7 +102,7 @@ void check_witness(const Fact& f, const Earlier& e) {
 }
 
 void check_bound(const Fact& f, const Earlier& e) {
-  CheckChain c = chain_from_spec(e.get("tight.spec").data);
+  const CheckChain& c = parsed(e.get("tight.spec").data);
   int j = order_of(f, c);
   const Fact& dom = e.cited(f, "tight.domain");
   std::vector<Rational> lo = rats(dom.data.at("lo"), c.n, dom.id), hi = rats(dom.data.at("hi"), c.n, dom.id);
