@@ -4,6 +4,7 @@
 // verdict do not depend on the thread count, and the CLI rejects bad options with exit 2.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "certify/chain_certificate.h"
@@ -280,6 +281,35 @@ TEST(TightTune, TheTunedBetaIsCertifiedAndAMoreAggressiveOneIsRefutedExactly) {
   EXPECT_GT(abs_q(jet.derivatives(v.witness_state)[v.order]), v.R);
   // sup |U'| -> 5 beta at infinity, so the largest beta is at most R_1 / 5 = 2/5.
   EXPECT_LE(r.gain, Rational(2, 5));
+}
+
+}  // namespace
+}  // namespace pbound
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+
+TEST(TightCli, JsonBoundsCarryStatusUpperLowerWitnessAndGap) {
+  std::string spec = write_spec_file("tight_double", R"({"system": {"type": "integrator_chain", "n": 2}, "p": 1,
+    "R": ["1", "1"], "saturation": {"type": "hermite", "p": 2, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})");
+  RunResult r = run_pbound("certify " + spec + " --tight --json --time-limit 30", 60);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto& b = j["bounds"][0];
+  EXPECT_TRUE(b.contains("coefficients"));  // the recursion's fields stay
+  EXPECT_EQ(b["status"], "CERTIFIED");
+  Rational upper = parse_rational(b["upper_exact"]), lower = parse_rational(b["lower_exact"]);
+  EXPECT_LE(lower, upper);
+  EXPECT_LE(upper, Rational(1));
+  EXPECT_EQ(b["witness"].size(), 2u);
+  EXPECT_LE(std::stod(b["gap"].get<std::string>()), 0.01);
+  EXPECT_EQ(j["tight"]["status"], "CERTIFIED");
+  RunResult t = run_pbound("tune " + spec + " --tight --json --time-limit 30", 120);
+  ASSERT_EQ(t.exit_code, 0) << t.out;
+  nlohmann::json k = nlohmann::json::parse(t.out);
+  EXPECT_EQ(k["status"], "CERTIFIED");
+  EXPECT_TRUE(k.contains("lambda") && k.contains("refuted") && k.contains("orders"));
 }
 
 }  // namespace

@@ -21,8 +21,9 @@ void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard) {
   cmd->add_option("--gap", o.gap, "--tight: relative gap target between proven upper and witnessed lower (default 0.01)")
       ->needs(tight);
   cmd->add_option("--max-boxes", o.max_boxes, "--tight: boxes evaluated per order at most (default 4e6)")->needs(tight);
-  cmd->add_option("--time-limit", o.time_limit, "--tight: seconds per order at most (verdict then machine-dependent)")
-      ->needs(tight);
+  o.time_limit_option =
+      cmd->add_option("--time-limit", o.time_limit, "--tight: seconds per order at most (verdict then machine-dependent)")
+          ->needs(tight);
   cmd->add_option("--threads", o.threads, "--tight: worker threads (default: all cores; the verdict does not depend on it)")
       ->needs(tight);
   if (with_shard)
@@ -32,13 +33,14 @@ void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard) {
 TightRequest tight_request(const TightCliOptions& o) {
   if (!(o.gap > 0 && o.gap < 1)) throw InputError("--gap", "must be in (0, 1), got " + fmt::format("{}", o.gap));
   if (o.max_boxes <= 0) throw InputError("--max-boxes", "must be positive, got " + std::to_string(o.max_boxes));
-  if (o.time_limit && !(*o.time_limit > 0 && std::isfinite(*o.time_limit)))
+  const bool timed = o.time_limit_option && o.time_limit_option->count() > 0;
+  if (timed && !(o.time_limit > 0 && std::isfinite(o.time_limit)))
     throw InputError("--time-limit", "must be a positive finite number of seconds");
   if (o.threads < 0 || o.threads > 256) throw InputError("--threads", "must be in [0, 256] (0: all cores)");
   TightRequest r;
   r.bnb.gap = o.gap;
   r.bnb.max_boxes = o.max_boxes;
-  r.bnb.time_limit = o.time_limit.value_or(0);
+  r.bnb.time_limit = timed ? o.time_limit : 0;
   r.bnb.threads = o.threads;
   if (!o.shard.empty()) r.shard = parse_shard(o.shard);
   return r;
@@ -102,7 +104,8 @@ int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions&
     nlohmann::json j = chain_report_json(cert);
     for (const auto& t : orders) {
       nlohmann::json& b = j["bounds"][t.order - 1];
-      for (auto& [k, v] : tight_order_json(t).items()) b[k] = v;
+      nlohmann::json tj = tight_order_json(t);
+      for (auto& [k, v] : tj.items()) b[k] = v;
     }
     j["tight"] = {{"status", status_name(all)},
                   {"lambda", exact_string(cert.lambda_used)},
@@ -143,7 +146,8 @@ int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, 
         continue;
       }
       nlohmann::json& b = j["bounds"][t.order - 1];
-      for (auto& [k, v] : tight_order_json(t).items()) b[k] = v;
+      nlohmann::json tj = tight_order_json(t);
+      for (auto& [k, v] : tj.items()) b[k] = v;
     }
     j["tight"] = {{"status", status_name(all)},
                   {"beta", exact_string(cert.beta_used)},

@@ -11,6 +11,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace pbound {
@@ -19,7 +20,8 @@ struct TightCliOptions {
   bool tight = false;
   double gap = 0.01;
   long max_boxes = 4000000;
-  std::optional<double> time_limit;
+  double time_limit = 0;
+  const CLI::Option* time_limit_option = nullptr;  // set by add_tight_options: was --time-limit given?
   int threads = 0;
   std::string shard;  // "K/N"
 };
