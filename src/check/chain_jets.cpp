@@ -5,26 +5,15 @@
 #include <optional>
 
 #include "check/checker.h"
+#include "check/exact_data.h"
 
 namespace pbound::check {
 
 namespace {
 using nlohmann::json;
 
-Rational rat(const json& v, const std::string& what) {
-  if (!v.is_string()) throw Mismatch(what + ": not a rational string");
-  try {
-    return parse_rational(v.get<std::string>());
-  } catch (const std::exception&) {
-    throw Mismatch(what + ": '" + v.get<std::string>() + "' is not a rational");
-  }
-}
-std::vector<Rational> rats(const json& v, std::size_t size, const std::string& what) {
-  if (!v.is_array() || v.size() != size) throw Mismatch(what + ": expected a list of " + std::to_string(size));
-  std::vector<Rational> out;
-  for (const auto& x : v) out.push_back(rat(x, what));
-  return out;
-}
+Rational rat(const json& v, const std::string& what) { return rational_of(v, what); }
+std::vector<Rational> rats(const json& v, std::size_t n, const std::string& what) { return rationals_of(v, n, what); }
 
 Rational eval_derivative(const std::vector<Rational>& c, int order, const Rational& x) {
   Rational s = 0;

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "check/checker.h"
+#include "check/exact_data.h"
 
 namespace pbound::check {
 
@@ -14,10 +15,7 @@ const Fact& find(const std::vector<Fact>& log, const std::string& id) {
     if (f.id == id) return f;
   throw Mismatch("shards: a log has no fact '" + id + "'");
 }
-Rational rat(const json& v) {
-  if (!v.is_string()) throw Mismatch("shards: not a rational");
-  return parse_rational(v.get<std::string>());
-}
+Rational rat(const json& v) { return rational_of(v, "shards"); }
 }  // namespace
 
 std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fact>>& logs) {

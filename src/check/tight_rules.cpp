@@ -7,6 +7,7 @@
 
 #include "check/chain_jets.h"
 #include "check/checker.h"
+#include "check/exact_data.h"
 #include "check/tight_cover.h"
 
 namespace pbound::check {
@@ -14,20 +15,8 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-Rational rat(const json& v, const std::string& what) {
-  if (!v.is_string()) throw Mismatch(what + ": not a rational string");
-  try {
-    return parse_rational(v.get<std::string>());
-  } catch (const std::exception&) {
-    throw Mismatch(what + ": not a rational");
-  }
-}
-std::vector<Rational> rats(const json& v, std::size_t n, const std::string& what) {
-  if (!v.is_array() || v.size() != n) throw Mismatch(what + ": expected " + std::to_string(n) + " entries");
-  std::vector<Rational> out;
-  for (const auto& x : v) out.push_back(rat(x, what));
-  return out;
-}
+Rational rat(const json& v, const std::string& what) { return rational_of(v, what); }
+std::vector<Rational> rats(const json& v, std::size_t n, const std::string& what) { return rationals_of(v, n, what); }
 const json& field(const Fact& f, const char* key) {
   if (!f.data.is_object() || !f.data.contains(key)) throw Mismatch(f.id + ": missing data '" + key + "'");
   return f.data[key];
