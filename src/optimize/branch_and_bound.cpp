@@ -90,8 +90,11 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
   res.root_hi = o.root_hi.empty() ? obj.upper() : o.root_hi;
   res.domain_lo = obj.lower();
   res.domain_hi = obj.upper();
+  // Widths are compared relative to the whole domain's (not a shard's), so that a shard is cut
+  // into boxes of the same shapes as a single run would use.
   std::vector<double> scale(n);
-  for (int i = 0; i < n; ++i) scale[i] = res.root_hi[i] > res.root_lo[i] ? res.root_hi[i] - res.root_lo[i] : 1.0;
+  for (int i = 0; i < n; ++i) scale[i] = res.domain_hi[i] > res.domain_lo[i] ? res.domain_hi[i] - res.domain_lo[i] : 1.0;
+
 
   int T = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::unique_ptr<TightEvaluator>> ev;
