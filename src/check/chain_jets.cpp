@@ -303,7 +303,7 @@ DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>&
   DInterval mv = Fc.v;
   for (int i = 0; i < n; ++i) mv = mv + F.g[i] * (w[i].v - DInterval::point(mid[i]));
   DInterval out;
-  if (!intersect(mv, F.v, out)) out = mv;
+  if (!intersect(mv, F.v, out)) out = hull(mv, F.v);  // disjoint would be a bug: stay safe
   return out;
 }
 

@@ -75,7 +75,7 @@ class ChainTightEvaluator : public TightEvaluator {
     if (at_mid) *at_mid = mv;
     for (int i = 0; i < n_ && i < F.dim; ++i) mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(c[i]));
     Interval out;
-    if (!intersect(mv, F.v, out)) out = mv;  // both contain the range: they cannot be disjoint
+    if (!intersect(mv, F.v, out)) out = hull(mv, F.v);  // both contain the range; disjoint would be a bug: stay safe
     return out;
   }
 

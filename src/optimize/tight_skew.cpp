@@ -58,7 +58,7 @@ class SkewTightEvaluator : public TightEvaluator {
     Interval mv = eval(p_, C);
     for (int i = 0; i <= n_; ++i) mv += eval(g_[i], B) * (B[i] - C[i]);
     Interval out;
-    if (!intersect(mv, eval(p_, B), out)) out = mv;
+    if (!intersect(mv, eval(p_, B), out)) out = hull(mv, eval(p_, B));  // disjoint would be a bug: stay safe
     return out;
   }
 
