@@ -314,3 +314,24 @@ TEST(TightCli, JsonBoundsCarryStatusUpperLowerWitnessAndGap) {
 
 }  // namespace
 }  // namespace pbound
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+
+TEST(TightTune, FreeMuMaxIsNeverWorseThanTheSpecsAndStaysCertified) {
+  std::string spec = write_spec_file("tight_mu", R"({"system": {"type": "integrator_chain", "n": 2}, "p": 1,
+    "R": ["1", "0.5"], "saturation": {"type": "hermite", "p": 2, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})");
+  RunResult r = run_pbound("tune " + spec + " --tight --free mu_max --candidates 4 --json", 120);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["status"], "CERTIFIED");
+  EXPECT_LE(parse_rational(j["lambda_exact"]), parse_rational(j["spec_lambda"]) + Rational(1, 1000000000));
+  Rational mu = parse_rational(j["mu_max"][0]);
+  EXPECT_GT(mu, 0);
+  EXPECT_LT(mu, Rational(1, 2));  // the paper's constraint mu_{n-1}^max < 1/2
+  for (const auto& o : j["orders"]) EXPECT_EQ(o["status"], "CERTIFIED");
+}
+
+}  // namespace
+}  // namespace pbound

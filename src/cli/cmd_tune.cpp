@@ -10,6 +10,7 @@
 #include "certify/skew_certificate.h"
 #include "cli/commands.h"
 #include "cli/tight_report.h"
+#include "optimize/tight_mu_tune.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -20,6 +21,7 @@ struct TuneOptions {
   bool json = false;
   double bracket = 0.01;
   std::string free;
+  int candidates = 12;
   TightCliOptions tight;
 };
 
@@ -74,6 +76,42 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
   return 0;
 }
 
+std::string mu_text(const std::vector<Rational>& mu) {
+  std::string s;
+  for (std::size_t i = 0; i < mu.size(); ++i) s += (i ? ", " : "") + exact_string(mu[i]);
+  return "(" + s + ")";
+}
+
+int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o) {
+  auto lam = [](const TightTuneResult& t) {
+    return t.status == TightStatus::Certified ? decimal_string(t.gain, 12, Rounding::Up) : std::string("none");
+  };
+  if (o.json) {
+    std::vector<std::string> spec_mu, mu;
+    for (const auto& q : r.spec_mu) spec_mu.push_back(exact_string(q));
+    for (const auto& q : r.mu) mu.push_back(exact_string(q));
+    nlohmann::json j = {{"status", status_name(r.best.status)},
+                        {"lambda", lam(r.best)},
+                        {"lambda_exact", exact_string(r.best.gain)},
+                        {"mu_max", mu},
+                        {"spec_mu_max", spec_mu},
+                        {"spec_lambda", lam(r.at_spec)},
+                        {"candidates", r.candidates},
+                        {"refuted", refuted_json(r.best, "lambda")}};
+    j["orders"] = nlohmann::json::array();
+    for (const auto& t : r.best.orders) j["orders"].push_back(tight_order_json(t));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "Tuning mu^max and lambda on tight certificates (" << r.candidates << " designs judged)\n";
+  std::cout << "  spec's mu^max " << mu_text(r.spec_mu) << ": lambda = " << lam(r.at_spec) << "\n";
+  std::cout << "  best mu^max   " << mu_text(r.mu) << ": lambda = " << lam(r.best) << "\n";
+  if (r.best.refuted)
+    std::cout << "  refuted at that mu^max: lambda = " << decimal_string(*r.best.refuted, 12) << "\n";
+  for (const auto& t : r.best.orders) print_tight_order(std::cout, t);
+  return 0;
+}
+
 int tune_chain(const json& spec, const TuneOptions& o) {
   ChainProblem pr = parse_chain_problem(spec);
   pr.lambda.reset();  // tuning chooses lambda
@@ -89,10 +127,12 @@ int tune_chain(const json& spec, const TuneOptions& o) {
     return 0;
   }
   TightRequest req = tight_request(o.tight);
+  if (o.free == "mu_max") return print_mu_tuned(tune_mu_tight(pr, req, o.bracket, o.candidates), o);
   return print_tuned(tune_chain_tight(cert, req, o.bracket), o, "lambda", recursion, "recursion_lambda");
 }
 
 int tune_skew(const json& spec, const TuneOptions& o) {
+  if (!o.free.empty()) throw InputError("--free", "mu_max applies to integrator_chain systems");
   SkewProblem pr = parse_skew_problem(spec);
   pr.beta.reset();
   SkewCertificate cert = skew_certificate(pr);
@@ -114,15 +154,17 @@ void register_tune(CLI::App& app, CommandRunner& run) {
   cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--bracket", o->bracket, "--tight: relative width of [refuted, certified] (default 0.01)");
-  cmd->add_option("--free", o->free, "also choose these parameters (mu_max)");
+  cmd->add_option("--free", o->free, "also choose these parameters (mu_max), with --tight");
+  cmd->add_option("--candidates", o->candidates, "--free: designs judged at most (default 12)");
   add_tight_options(cmd, o->tight, false);
   cmd->callback([o, &run]() {
     run = [o]() {
       if (!(o->bracket > 0 && o->bracket < 1)) throw InputError("--bracket", fmt::format("must be in (0, 1), got {}", o->bracket));
       if (!o->free.empty()) {
         if (o->free != "mu_max") throw InputError("--free", "unknown parameter '" + o->free + "' (mu_max)");
-        throw InputError("--free", "mu_max tuning is not implemented on this build");
+        if (!o->tight.tight) throw InputError("--free", "needs --tight (each design is judged by tight certificates)");
       }
+      if (o->candidates < 1 || o->candidates > 1000) throw InputError("--candidates", "must be in [1, 1000]");
       if (o->tight.tight) (void)tight_request(o->tight);  // bad options fail before any work
       json spec = load_spec_file(o->spec_path);
       std::string type = system_type(spec);
