@@ -45,6 +45,7 @@ CheckResult check_log(const std::vector<Fact>& facts) {
   FinalClaims final_claims;
   if (facts[spec_at].rule == "chain.spec") final_claims = chain_final_claims;
   else if (facts[spec_at].rule == "skew.spec") final_claims = skew_final_claims;
+  else if (!lti && facts[spec_at].rule == "tight.spec") final_claims = tight_final_claims;
   else return fail(spec_at + 1, &facts[spec_at], "must state the problem (chain.spec or skew.spec)");
 
   for (std::size_t i = 0; i < facts.size(); ++i) {
@@ -52,7 +53,8 @@ CheckResult check_log(const std::vector<Fact>& facts) {
     if (!seen.insert(f.id).second) return fail(i + 1, &f, "duplicate fact id");
     for (const auto& c : f.cites)
       if (!earlier.has(c)) return fail(i + 1, &f, "cites " + c + ", which is not an earlier fact");
-    if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec")) return fail(i + 1, &f, "a second problem statement");
+    if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec" || f.rule == "tight.spec"))
+      return fail(i + 1, &f, "a second problem statement");
     if (i > 0 && f.rule == "lti.spec") return fail(i + 1, &f, "a second LTI system");
     auto it = all_checkers().find(f.rule);
     if (it == all_checkers().end()) return fail(i + 1, &f, "unknown rule");

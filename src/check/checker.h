@@ -53,6 +53,7 @@ RuleCheckers lti_rule_checkers();
 using FinalClaims = std::function<nlohmann::json(const std::vector<Fact>&, const Earlier&)>;
 nlohmann::json chain_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
 nlohmann::json skew_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
+nlohmann::json tight_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
 
 struct Failure {
   std::size_t index = 0;  // 1-based position of the fact in the log

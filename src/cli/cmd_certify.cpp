@@ -11,6 +11,7 @@
 #include "cli/option_checks.h"
 #include "cli/skew_report.h"
 #include "spec/gains.h"
+#include "cli/tight_report.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -23,12 +24,14 @@ struct CertifyOptions {
   std::string proof_log;
   bool json = false;
   bool paper_min_R = false;
+  TightCliOptions tight;
 };
 
 int run_chain(const json& spec, const CertifyOptions& o) {
   ChainProblem pr = parse_chain_problem(spec);
   apply_gain(pr, {o.lambda, o.beta});
   if (o.paper_min_R) pr.against_min_R = true;
+  if (o.tight.tight) return run_chain_tight_certify(chain_certificate(pr), o.tight, o.json, o.proof_log);
   return emit_certificate(chain_certificate(pr), o.proof_log, o.json, chain_proof_log, chain_report_json, print_chain_report);
 }
 }  // namespace
@@ -45,6 +48,7 @@ void register_certify(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--proof-log", o->proof_log, "write every fact of the certificate to FILE (JSON lines) and FILE.md")
       ->check(non_empty_value());
   cmd->add_flag("--paper-min-R", o->paper_min_R, "integrator chains: compare every order with min(R_1..R_p), as the paper does");
+  add_tight_options(cmd, o->tight, true);
   cmd->callback([o, &run]() {
     run = [o]() {
       if (!o->proof_log.empty())  // a bad output path is refused before the work, not after
@@ -55,6 +59,7 @@ void register_certify(CLI::App& app, CommandRunner& run) {
       if (type == "integrator_chain") return run_chain(spec, *o);
       if (type == "skew_symmetric") {
         if (o->paper_min_R) throw InputError("--paper-min-R", "applies to integrator_chain systems only");
+        if (o->tight.tight) return run_skew_tight_certify(spec, o->beta, o->tight, o->json, o->proof_log);
         return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
       }
       if (type == "lti") return run_lti_certify(spec, {o->lambda, o->beta, o->proof_log, o->json, o->paper_min_R});

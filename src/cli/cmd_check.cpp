@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "check/checker.h"
+#include "check/tight_cover.h"
 #include "cli/commands.h"
 #include "exact/input_error.h"
 #include "proof/format/proof_log.h"
@@ -37,9 +38,17 @@ nlohmann::json result_json(const std::string& path, const check::CheckResult& r)
 
 std::string claims_text(const nlohmann::json& c) {
   std::string s;
+  if (c.contains("orders")) {  // a tight log
+    std::string t;
+    for (const auto& o : c["orders"])
+      t += (t.empty() ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
+           ", sup <= " + decimal_string(parse_rational(o["upper"].get<std::string>()), 8, Rounding::Up);
+    return t;
+  }
   if (c.contains("lambda_min_upper"))
-    s = "lambda_min <= " + c["lambda_min_upper"].get<std::string>() + ", ";
-  if (c.contains("beta_max_lower")) s = "beta_max >= " + c["beta_max_lower"].get<std::string>() + ", ";
+    s = "lambda_min <= " + decimal_string(parse_rational(c["lambda_min_upper"].get<std::string>()), 15, Rounding::Up) + ", ";
+  if (c.contains("beta_max_lower"))
+    s = "beta_max >= " + decimal_string(parse_rational(c["beta_max_lower"].get<std::string>()), 15, Rounding::Down) + ", ";
   int holds = 0, total = 0;
   for (const auto& v : c["verdicts"]) {
     ++total;
@@ -66,7 +75,29 @@ int run_check(const CheckOptions& o) {
                 << "): " << f.what << "\n";
     }
   }
-  if (o.json) std::cout << (all.size() == 1 ? all[0] : nlohmann::json{{"status", code == 0 ? "OK" : "FAILED"}, {"logs", all}}).dump(2) << "\n";
+  // Several tight logs of one problem: the shards must tile the domain; the bound is their max.
+  nlohmann::json combined;
+  bool tight = logs.size() > 1 && code == 0;
+  for (const auto& l : logs) tight = tight && !l.empty() && l.front().rule == "tight.spec";
+  if (tight) {
+    try {
+      for (const auto& b : check::combine_tight_shards(logs)) {
+        combined.push_back({{"order", b.order}, {"upper", exact_string(b.upper)}, {"lower", exact_string(b.lower)}, {"status", b.status}});
+        if (!o.json)
+          std::cout << "combined: order " << b.order << ": " << b.status << ", " << decimal_string(b.lower, 10, Rounding::Down)
+                    << " <= sup |U^(" << b.order << ")| <= " << decimal_string(b.upper, 10, Rounding::Up) << "\n";
+      }
+    } catch (const check::Mismatch& m) {
+      code = 1;
+      combined = {{"error", m.what()}};
+      if (!o.json) std::cout << "FAILED: the shards do not combine: " << m.what() << "\n";
+    }
+  }
+  if (o.json) {
+    nlohmann::json out = all.size() == 1 ? all[0] : nlohmann::json{{"status", code == 0 ? "OK" : "FAILED"}, {"logs", all}};
+    if (!combined.is_null()) out["combined"] = combined;
+    std::cout << out.dump(2) << "\n";
+  }
   return code;
 }
 }  // namespace

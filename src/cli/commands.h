@@ -17,5 +17,6 @@ void register_check(CLI::App& app, CommandRunner& run);
 void register_simulate(CLI::App& app, CommandRunner& run);
 void register_report(CLI::App& app, CommandRunner& run);
 void register_export(CLI::App& app, CommandRunner& run);
+void register_tune(CLI::App& app, CommandRunner& run);
 
 }  // namespace pbound

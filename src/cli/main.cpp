@@ -19,12 +19,13 @@ int main(int argc, char** argv) {
   pbound::register_simulate(app, run);
   pbound::register_report(app, run);
   pbound::register_export(app, run);
+  pbound::register_tune(app, run);
   auto known = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands({})) if (sub->check_name(name)) return true;
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::cerr << "pbound: error: unknown command '" << pbound::echo_input(argv[1]) << "' (certify, check, measure, reproduce, simulate, report, export; see pbound --help)\n";
+    std::cerr << "pbound: error: unknown command '" << pbound::echo_input(argv[1]) << "' (certify, check, tune, measure, reproduce, simulate, report, export; see pbound --help)\n";
     return 2;
   }
   try {

@@ -56,6 +56,16 @@ const std::vector<RuleInfo>& rule_table() {
        "binding_order, polynomial, isolating_interval, lower"},
       {"skew.verdict", "Theorem 2 at a given beta", "M_j(beta) <= R_j (or (c0 beta)^(2q) <= R_0^(2q)) holds or fails, exactly",
        "order, beta, value, R, holds"},
+      // Tight certificates (docs/tight-bounds.md): interval branch-and-bound over the ChainBox.
+      {"tight.spec", "Theorem 1 feedback, input", "the chain's feedback (saturations, gains k_i, a_i), p and R to bound tightly",
+       "n, p, R, saturations, k, a, (shard)"},
+      {"tight.domain", "docs/where-the-sup-lives.md (clamping)", "the sup of |U^(j)| over all states is its max over the box of saturation arguments",
+       "reduction, S, domain_lo, domain_hi, lo, hi (the shard's slab)"},
+      {"tight.leaf", "docs/tight-bounds.md", "|U^(j)| over the leaf box lies in the enclosure", "order, lo, hi, enclosure"},
+      {"tight.witness", "docs/tight-bounds.md", "U^(j) at an exact state (a lower bound on the sup)", "order, w, x, value"},
+      {"tight.bound", "docs/tight-bounds.md",
+       "the leaves of the bisection tree cover the domain; the bound is the max of their enclosures; the status follows",
+       "order, tree, upper, lower, R, status"},
       // General LTI systems (docs/lti.md): the reduction to a certified chain or skew system.
       {"lti.spec", "Section 2.1, input", "the system x' = A x + b u", "A, b"},
       {"lti.reduction", "Section 2.1 and docs/lti.md",

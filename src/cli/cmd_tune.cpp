@@ -1,0 +1,178 @@
+// pbound tune SPEC [--tight [--gap G] [--bracket B] [--max-boxes N] [--time-limit S]] [--json]
+// Chains: the smallest certified lambda; skew-symmetric systems: the largest certified beta.
+// Without --tight, the recursion's (Assertion 2) or the hemisphere certificate's value, as
+// `certify` gives it; with --tight, a bracket [refuted, certified] from tight certificates.
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+#include <memory>
+
+#include "certify/skew_certificate.h"
+#include "cli/commands.h"
+#include "cli/tight_report.h"
+#include "optimize/tight_mu_tune.h"
+#include "spec/spec.h"
+
+namespace pbound {
+
+namespace {
+struct TuneOptions {
+  std::string spec_path;
+  bool json = false;
+  double bracket = 0.01;
+  std::string free;
+  int candidates = 12;
+  TightCliOptions tight;
+};
+
+nlohmann::json refuted_json(const TightTuneResult& r, const std::string& gain) {
+  if (!r.refuted) return nullptr;
+  nlohmann::json j = tight_order_json(*r.refuting);
+  j[gain] = decimal_string(*r.refuted, 12);
+  j[gain + "_exact"] = exact_string(*r.refuted);
+  return j;
+}
+
+// The bracket as text and JSON, for lambda (chains: smaller is more aggressive) or beta.
+int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::string& gain, const std::string& certificate_gain,
+                const std::string& certificate_name) {
+  if (o.json) {
+    nlohmann::json j = {{"status", status_name(r.status)},
+                        {"method", "tight"},
+                        {gain, decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)},
+                        {gain + "_exact", exact_string(r.gain)},
+                        {"at_floor", r.at_floor},
+                        {"bracket", o.bracket},
+                        {"bracket_reached", r.bracket_reached},
+                        {"refuted", refuted_json(r, gain)},
+                        {certificate_name, certificate_gain},
+                        {"steps", r.steps},
+                        {"seconds", r.seconds}};
+    j["orders"] = nlohmann::json::array();
+    for (const auto& t : r.orders) j["orders"].push_back(tight_order_json(t));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "Tuning " << gain << " on tight certificates (" << r.steps << " gains judged, "
+            << fmt::format("{:.1f}", r.seconds) << " s)\n";
+  std::cout << "  " << certificate_name << ": " << certificate_gain << "\n";
+  if (r.status != TightStatus::Certified) {
+    std::cout << "  status: " << status_name(r.status) << " at " << gain << " = " << decimal_string(r.gain, 12)
+              << " (raise --max-boxes or --time-limit)\n";
+    for (const auto& t : r.orders) print_tight_order(std::cout, t);
+    return 0;
+  }
+  std::cout << "  certified " << gain << ": " << decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)
+            << " = " << exact_string(r.gain) << (r.at_floor ? "  (the floor lambda = 1 of Theorem 1's construction)" : "")
+            << "\n";
+  for (const auto& t : r.orders) print_tight_order(std::cout, t);
+  if (r.refuted) {
+    std::cout << "  refuted " << gain << ":   " << decimal_string(*r.refuted, 12) << "  ("
+              << fmt::format("{:.3g}", std::fabs(Rational((r.gain - *r.refuted) / r.gain).get_d()) * 100) << "% more aggressive)\n";
+    print_tight_order(std::cout, *r.refuting);
+  } else if (!r.at_floor) {
+    std::cout << "  no more aggressive " << gain << " was refuted within the budget (bracket open)\n";
+  }
+  return 0;
+}
+
+std::string mu_text(const std::vector<Rational>& mu) {
+  std::string s;
+  for (std::size_t i = 0; i < mu.size(); ++i) s += (i ? ", " : "") + exact_string(mu[i]);
+  return "(" + s + ")";
+}
+
+int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o) {
+  auto lam = [](const TightTuneResult& t) {
+    return t.status == TightStatus::Certified ? decimal_string(t.gain, 12, Rounding::Up) : std::string("none");
+  };
+  if (o.json) {
+    std::vector<std::string> spec_mu, mu;
+    for (const auto& q : r.spec_mu) spec_mu.push_back(exact_string(q));
+    for (const auto& q : r.mu) mu.push_back(exact_string(q));
+    nlohmann::json j = {{"status", status_name(r.best.status)},
+                        {"lambda", lam(r.best)},
+                        {"lambda_exact", exact_string(r.best.gain)},
+                        {"mu_max", mu},
+                        {"spec_mu_max", spec_mu},
+                        {"spec_lambda", lam(r.at_spec)},
+                        {"candidates", r.candidates},
+                        {"refuted", refuted_json(r.best, "lambda")}};
+    j["orders"] = nlohmann::json::array();
+    for (const auto& t : r.best.orders) j["orders"].push_back(tight_order_json(t));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "Tuning mu^max and lambda on tight certificates (" << r.candidates << " designs judged)\n";
+  std::cout << "  spec's mu^max " << mu_text(r.spec_mu) << ": lambda = " << lam(r.at_spec) << "\n";
+  std::cout << "  best mu^max   " << mu_text(r.mu) << ": lambda = " << lam(r.best) << "\n";
+  if (r.best.refuted)
+    std::cout << "  refuted at that mu^max: lambda = " << decimal_string(*r.best.refuted, 12) << "\n";
+  for (const auto& t : r.best.orders) print_tight_order(std::cout, t);
+  return 0;
+}
+
+int tune_chain(const json& spec, const TuneOptions& o) {
+  ChainProblem pr = parse_chain_problem(spec);
+  pr.lambda.reset();  // tuning chooses lambda
+  ChainCertificate cert = chain_certificate(pr);
+  const std::string recursion = decimal_string(cert.lambda_min.upper, 12, Rounding::Up);
+  if (!o.tight.tight) {
+    if (o.json)
+      std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "recursion"}, {"lambda", recursion},
+                                  {"lambda_exact", exact_string(cert.lambda_min.upper)}}.dump(2)
+                << "\n";
+    else
+      std::cout << "smallest lambda certified by the recursion (Assertion 2): " << recursion << "\n";
+    return 0;
+  }
+  TightRequest req = tight_request(o.tight);
+  if (o.free == "mu_max") return print_mu_tuned(tune_mu_tight(pr, req, o.bracket, o.candidates), o);
+  return print_tuned(tune_chain_tight(cert, req, o.bracket), o, "lambda", recursion, "recursion_lambda");
+}
+
+int tune_skew(const json& spec, const TuneOptions& o) {
+  if (!o.free.empty()) throw InputError("--free", "mu_max applies to integrator_chain systems");
+  SkewProblem pr = parse_skew_problem(spec);
+  pr.beta.reset();
+  SkewCertificate cert = skew_certificate(pr);
+  std::string beta = decimal_string(cert.beta_max.lower, 12, Rounding::Down);
+  if (o.tight.tight) return print_tuned(tune_skew_tight(cert, tight_request(o.tight), o.bracket), o, "beta", beta, "hemisphere_beta");
+  if (o.json)
+    std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "hemisphere"}, {"beta", beta},
+                                {"beta_exact", exact_string(cert.beta_max.lower)}}.dump(2)
+              << "\n";
+  else
+    std::cout << "largest beta certified by the hemisphere certificate (Theorem 2): " << beta << "\n";
+  return 0;
+}
+}  // namespace
+
+void register_tune(CLI::App& app, CommandRunner& run) {
+  auto o = std::make_shared<TuneOptions>();
+  auto* cmd = app.add_subcommand("tune", "The most aggressive certified gain (smallest lambda, largest beta)");
+  cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->add_option("--bracket", o->bracket, "--tight: relative width of [refuted, certified] (default 0.01)");
+  cmd->add_option("--free", o->free, "also choose these parameters (mu_max), with --tight");
+  cmd->add_option("--candidates", o->candidates, "--free: designs judged at most (default 12)");
+  add_tight_options(cmd, o->tight, false);
+  cmd->callback([o, &run]() {
+    run = [o]() {
+      if (!(o->bracket > 0 && o->bracket < 1)) throw InputError("--bracket", fmt::format("must be in (0, 1), got {}", o->bracket));
+      if (!o->free.empty()) {
+        if (o->free != "mu_max") throw InputError("--free", "unknown parameter '" + o->free + "' (mu_max)");
+        if (!o->tight.tight) throw InputError("--free", "needs --tight (each design is judged by tight certificates)");
+      }
+      if (o->candidates < 1 || o->candidates > 1000) throw InputError("--candidates", "must be in [1, 1000]");
+      if (o->tight.tight) (void)tight_request(o->tight);  // bad options fail before any work
+      json spec = load_spec_file(o->spec_path);
+      std::string type = system_type(spec);
+      if (type == "integrator_chain") return tune_chain(spec, *o);
+      if (type == "skew_symmetric") return tune_skew(spec, *o);
+      throw InputError("system.type", "'" + type + "' has no certificate to tune (integrator_chain, skew_symmetric)");
+    };
+  });
+}
+
+}  // namespace pbound

@@ -1,0 +1,167 @@
+#include "cli/tight_report.h"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "cli/chain_report.h"
+#include "cli/skew_report.h"
+#include "spec/spec.h"
+#include "cli/output_files.h"
+#include "exact/input_error.h"
+#include "optimize/shard.h"
+#include "proof/build/tight_facts.h"
+
+namespace pbound {
+
+void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard) {
+  CLI::Option* tight =
+      cmd->add_flag("--tight", o.tight, "tight bounds by interval branch-and-bound (proven upper, witnessed lower)");
+  cmd->add_option("--gap", o.gap, "--tight: relative gap target between proven upper and witnessed lower (default 0.01)")
+      ->needs(tight);
+  cmd->add_option("--max-boxes", o.max_boxes, "--tight: boxes evaluated per order at most (default 4e6)")->needs(tight);
+  o.time_limit_option =
+      cmd->add_option("--time-limit", o.time_limit, "--tight: seconds per order at most (verdict then machine-dependent)")
+          ->needs(tight);
+  cmd->add_option("--threads", o.threads, "--tight: worker threads (default: all cores; the verdict does not depend on it)")
+      ->needs(tight);
+  if (with_shard)
+    cmd->add_option("--shard", o.shard, "--tight: K/N, certify the K-th of N disjoint slabs of the domain")->needs(tight);
+}
+
+TightRequest tight_request(const TightCliOptions& o) {
+  if (!(o.gap > 0 && o.gap < 1)) throw InputError("--gap", "must be in (0, 1), got " + fmt::format("{}", o.gap));
+  if (o.max_boxes <= 0) throw InputError("--max-boxes", "must be positive, got " + std::to_string(o.max_boxes));
+  const bool timed = o.time_limit_option && o.time_limit_option->count() > 0;
+  if (timed && !(o.time_limit > 0 && std::isfinite(o.time_limit)))
+    throw InputError("--time-limit", "must be a positive finite number of seconds");
+  if (o.threads < 0 || o.threads > 256) throw InputError("--threads", "must be in [0, 256] (0: all cores)");
+  TightRequest r;
+  r.bnb.gap = o.gap;
+  r.bnb.max_boxes = o.max_boxes;
+  r.bnb.time_limit = timed ? o.time_limit : 0;
+  r.bnb.threads = o.threads;
+  if (!o.shard.empty()) r.shard = parse_shard(o.shard);
+  return r;
+}
+
+namespace {
+std::string exact_list(const std::vector<Rational>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + decimal_string(v[i], 8);
+  return "(" + s + ")";
+}
+}  // namespace
+
+nlohmann::json tight_order_json(const TightOrder& t) {
+  nlohmann::json j;
+  j["order"] = t.order;
+  j["status"] = status_name(t.status);
+  j["upper"] = decimal_string(t.bnb.upper, 10, Rounding::Up);
+  j["lower"] = decimal_string(t.bnb.lower, 10, Rounding::Down);
+  j["upper_exact"] = exact_string(t.bnb.upper);
+  j["lower_exact"] = exact_string(t.bnb.lower);
+  std::vector<std::string> w;
+  for (const auto& q : t.witness_state) w.push_back(exact_string(q));
+  j["witness"] = w;
+  if (t.witness_state.empty()) j["witness_at_infinity"] = true;
+  if (!t.witness_point.empty()) {
+    std::vector<std::string> h;
+    for (const auto& q : t.witness_point) h.push_back(exact_string(q));
+    j["witness_hemisphere"] = h;
+  }
+  j["gap"] = fmt::format("{:.4g}", relative_gap(t.bnb.upper, t.bnb.lower));
+  j["boxes"] = t.bnb.boxes;
+  j["seconds"] = t.bnb.seconds;
+  j["gap_reached"] = t.bnb.gap_reached;
+  j["budget_hit"] = t.bnb.budget_hit;
+  j["time_limit_hit"] = t.bnb.time_hit;
+  return j;
+}
+
+void print_tight_order(std::ostream& out, const TightOrder& t) {
+  out << fmt::format("  U^({}): {:<10} max |U^({})| in [{}, {}]  (R_{} = {}, gap {:.3g}, {} boxes, {:.2f} s{})\n", t.order,
+                     status_name(t.status), t.order, decimal_string(t.bnb.lower, 8, Rounding::Down),
+                     decimal_string(t.bnb.upper, 8, Rounding::Up), t.order, decimal_string(t.R, 8),
+                     relative_gap(t.bnb.upper, t.bnb.lower), t.bnb.boxes, t.bnb.seconds,
+                     t.bnb.budget_hit ? ", box budget reached" : t.bnb.time_hit ? ", time limit reached" : "");
+  if (t.witness_state.empty())
+    out << "          witness at infinity, hemisphere point (w, tau) = " << exact_list(t.witness_point)
+        << ": U^(" << t.order << ") tends to " << decimal_string(t.bnb.witness_value, 10) << " along that direction\n";
+  else
+    out << "          witness x = " << exact_list(t.witness_state) << ", exact U^(" << t.order
+        << ") = " << decimal_string(t.bnb.witness_value, 10) << "\n";
+}
+
+int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json, const std::string& proof_log) {
+  TightRequest req = tight_request(o);
+  req.bnb.keep_cover = !proof_log.empty();
+  std::vector<TightOrder> orders = tight_chain_orders(cert, cert.feedback, req);
+  TightStatus all = overall(orders);
+  if (!proof_log.empty()) write_files_atomically({{proof_log, tight_chain_log(cert, cert.feedback, req, orders), "--proof-log"}});
+  if (as_json) {
+    nlohmann::json j = chain_report_json(cert);
+    for (const auto& t : orders) {
+      nlohmann::json& b = j["bounds"][t.order - 1];
+      nlohmann::json tj = tight_order_json(t);
+      for (auto& [k, v] : tj.items()) b[k] = v;
+    }
+    j["tight"] = {{"status", status_name(all)},
+                  {"lambda", exact_string(cert.lambda_used)},
+                  {"gap_target", o.gap},
+                  {"domain", req.shard ? shard_text(*req.shard) : "ChainBox (docs/where-the-sup-lives.md)"}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("Tight bounds (interval branch-and-bound over the ChainBox{}), lambda = {}:\n",
+                             req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.lambda_used, 12));
+    for (const auto& t : orders) print_tight_order(std::cout, t);
+    std::cout << "  status: " << status_name(all) << "\n";
+    const Rational s = Rational(1) / cert.lambda_used;
+    std::cout << "  (the recursion's bounds P_j(1/lambda):";
+    for (int j = 1; j <= cert.problem.p; ++j) std::cout << " " << decimal_string(cert.bounds.P[j - 1](s), 8, Rounding::Up);
+    std::cout << ")\n";
+  }
+  return 0;
+}
+
+int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
+                           const std::string& proof_log) {
+  if (!proof_log.empty()) throw InputError("--proof-log", "tight proof logs are written for integrator chains only");
+  SkewProblem pr = parse_skew_problem(spec);
+  if (!beta.empty()) {
+    pr.beta = parse_exact(nlohmann::json(beta), "--beta");
+    if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + beta);
+  }
+  TightRequest req = tight_request(o);
+  SkewCertificate cert = skew_certificate(pr);
+  std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
+  TightStatus all = overall(orders);
+  if (as_json) {
+    nlohmann::json j = skew_report_json(cert);
+    nlohmann::json amplitude;
+    for (const auto& t : orders) {
+      if (t.order == 0) {
+        amplitude = tight_order_json(t);
+        continue;
+      }
+      nlohmann::json& b = j["bounds"][t.order - 1];
+      nlohmann::json tj = tight_order_json(t);
+      for (auto& [k, v] : tj.items()) b[k] = v;
+    }
+    j["tight"] = {{"status", status_name(all)},
+                  {"beta", exact_string(cert.beta_used)},
+                  {"gap_target", o.gap},
+                  {"amplitude", amplitude},
+                  {"domain", req.shard ? shard_text(*req.shard) : "closed hemisphere (docs/tight-bounds.md)"}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << fmt::format("Tight bounds (interval branch-and-bound over the closed hemisphere{}), beta = {}:\n",
+                             req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.beta_used, 12));
+    for (const auto& t : orders) print_tight_order(std::cout, t);
+    std::cout << "  status: " << status_name(all) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace pbound

@@ -1,0 +1,10 @@
+#pragma once
+// The proof log of a skew-symmetric certificate (Theorem 2, docs/skew-certificate.md).
+#include "certify/skew_certificate.h"
+#include "proof/format/proof_log.h"
+
+namespace pbound {
+
+ProofLog skew_proof_log(const SkewCertificate& cert);
+
+}  // namespace pbound
