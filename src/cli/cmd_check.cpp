@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "exact/input_error.h"
 #include "proof/format/proof_log.h"
+#include "proof/format/rules.h"
 
 namespace pbound {
 
@@ -16,7 +17,20 @@ namespace {
 struct CheckOptions {
   std::vector<std::string> paths;
   bool json = false;
+  bool rules = false;
 };
+
+// The rule table (proof/format/rules.h) as Markdown, for the README and for readers of a log.
+int print_rules() {
+  auto cell = [](std::string t) {  // a literal | would end the table cell
+    for (std::size_t k = t.find('|'); k != std::string::npos; k = t.find('|', k + 2)) t.replace(k, 1, "\\|");
+    return t;
+  };
+  std::cout << "| rule id | paper / docs | what a fact claims | the data it carries |\n|---|---|---|---|\n";
+  for (const auto& r : rule_table())
+    std::cout << "| `" << r.id << "` | " << cell(r.reference) << " | " << cell(r.claim) << " | " << cell(r.data) << " |\n";
+  return 0;
+}
 
 std::vector<Fact> read_log_file(const std::string& path) {
   std::ifstream in(path);
@@ -58,6 +72,8 @@ std::string claims_text(const nlohmann::json& c) {
 }
 
 int run_check(const CheckOptions& o) {
+  if (o.rules) return print_rules();
+  if (o.paths.empty()) throw InputError("logs", "give one or more proof logs (or --rules)");
   std::vector<std::vector<Fact>> logs;
   for (const auto& p : o.paths) logs.push_back(read_log_file(p));  // every file readable, or exit 2 before any verdict
   nlohmann::json all = nlohmann::json::array();
@@ -105,8 +121,9 @@ int run_check(const CheckOptions& o) {
 void register_check(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<CheckOptions>();
   auto* cmd = app.add_subcommand("check", "Re-derive every fact of proof logs with the independent checker");
-  cmd->add_option("logs", o->paths, "proof logs (JSON lines) written by certify --proof-log")->required();
+  cmd->add_option("logs", o->paths, "proof logs (JSON lines) written by certify --proof-log");
   cmd->add_flag("--json", o->json, "print the result as JSON");
+  cmd->add_flag("--rules", o->rules, "print the rule table (Markdown) and exit");
   cmd->callback([&run, o] { run = [o] { return run_check(*o); }; });
 }
 
