@@ -3,6 +3,7 @@
 // Without --tight, the recursion's (Assertion 2) or the hemisphere certificate's value, as
 // `certify` gives it; with --tight, a bracket [refuted, certified] from tight certificates.
 #include <cmath>
+#include <functional>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "certify/skew_certificate.h"
 #include "cli/commands.h"
 #include "cli/tight_report.h"
+#include "optimize/decay_rate.h"
 #include "optimize/tight_mu_tune.h"
 #include "spec/spec.h"
 
@@ -35,7 +37,8 @@ nlohmann::json refuted_json(const TightTuneResult& r, const std::string& gain) {
 
 // The bracket as text and JSON, for lambda (chains: smaller is more aggressive) or beta.
 int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::string& gain, const std::string& certificate_gain,
-                const std::string& certificate_name) {
+                const std::string& certificate_name, const std::function<double(const Rational&)>& decay_at,
+                const Rational& certificate_value) {
   if (o.json) {
     nlohmann::json j = {{"status", status_name(r.status)},
                         {"method", "tight"},
@@ -47,7 +50,9 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
                         {"refuted", refuted_json(r, gain)},
                         {certificate_name, certificate_gain},
                         {"steps", r.steps},
-                        {"seconds", r.seconds}};
+                        {"seconds", r.seconds},
+                        {"decay_rate", decay_at(r.gain)},
+                        {certificate_name + "_decay_rate", decay_at(certificate_value)}};
     j["orders"] = nlohmann::json::array();
     for (const auto& t : r.orders) j["orders"].push_back(tight_order_json(t));
     std::cout << j.dump(2) << "\n";
@@ -55,7 +60,8 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
   }
   std::cout << "Tuning " << gain << " on tight certificates (" << r.steps << " gains judged, "
             << fmt::format("{:.1f}", r.seconds) << " s)\n";
-  std::cout << "  " << certificate_name << ": " << certificate_gain << "\n";
+  std::cout << "  " << certificate_name << ": " << certificate_gain
+            << fmt::format("  (local decay rate {:.4g}: slowest eigenvalue of the linearization at 0)", decay_at(certificate_value)) << "\n";
   if (r.status != TightStatus::Certified) {
     std::cout << "  status: " << status_name(r.status) << " at " << gain << " = " << decimal_string(r.gain, 12)
               << " (raise --max-boxes or --time-limit)\n";
@@ -64,7 +70,7 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
   }
   std::cout << "  certified " << gain << ": " << decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)
             << " = " << exact_string(r.gain) << (r.at_floor ? "  (the floor lambda = 1 of Theorem 1's construction)" : "")
-            << "\n";
+            << fmt::format("  (local decay rate {:.4g})", decay_at(r.gain)) << "\n";
   for (const auto& t : r.orders) print_tight_order(std::cout, t);
   if (r.refuted) {
     std::cout << "  refuted " << gain << ":   " << decimal_string(*r.refuted, 12) << "  ("
@@ -82,7 +88,7 @@ std::string mu_text(const std::vector<Rational>& mu) {
   return "(" + s + ")";
 }
 
-int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o) {
+int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o, const std::function<double(const std::vector<Rational>&, const Rational&)>& decay_at) {
   auto lam = [](const TightTuneResult& t) {
     return t.status == TightStatus::Certified ? decimal_string(t.gain, 12, Rounding::Up) : std::string("none");
   };
@@ -97,15 +103,19 @@ int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o) {
                         {"spec_mu_max", spec_mu},
                         {"spec_lambda", lam(r.at_spec)},
                         {"candidates", r.candidates},
-                        {"refuted", refuted_json(r.best, "lambda")}};
+                        {"refuted", refuted_json(r.best, "lambda")},
+                        {"decay_rate", decay_at(r.mu, r.best.gain)},
+                        {"spec_decay_rate", decay_at(r.spec_mu, r.at_spec.gain)}};
     j["orders"] = nlohmann::json::array();
     for (const auto& t : r.best.orders) j["orders"].push_back(tight_order_json(t));
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::cout << "Tuning mu^max and lambda on tight certificates (" << r.candidates << " designs judged)\n";
-  std::cout << "  spec's mu^max " << mu_text(r.spec_mu) << ": lambda = " << lam(r.at_spec) << "\n";
-  std::cout << "  best mu^max   " << mu_text(r.mu) << ": lambda = " << lam(r.best) << "\n";
+  std::cout << "  spec's mu^max " << mu_text(r.spec_mu) << ": lambda = " << lam(r.at_spec)
+            << fmt::format("  (local decay rate {:.4g})", decay_at(r.spec_mu, r.at_spec.gain)) << "\n";
+  std::cout << "  best mu^max   " << mu_text(r.mu) << ": lambda = " << lam(r.best)
+            << fmt::format("  (local decay rate {:.4g})", decay_at(r.mu, r.best.gain)) << "\n";
   if (r.best.refuted)
     std::cout << "  refuted at that mu^max: lambda = " << decimal_string(*r.best.refuted, 12) << "\n";
   for (const auto& t : r.best.orders) print_tight_order(std::cout, t);
@@ -127,8 +137,12 @@ int tune_chain(const json& spec, const TuneOptions& o) {
     return 0;
   }
   TightRequest req = tight_request(o.tight);
-  if (o.free == "mu_max") return print_mu_tuned(tune_mu_tight(pr, req, o.bracket, o.candidates), o);
-  return print_tuned(tune_chain_tight(cert, req, o.bracket), o, "lambda", recursion, "recursion_lambda");
+  auto decay_mu = [&](const std::vector<Rational>& mu, const Rational& lambda) {
+    return chain_decay_rate(chain_feedback(pr.sigma, cert.constants.sigma, mu, pr.R[0], lambda));
+  };
+  if (o.free == "mu_max") return print_mu_tuned(tune_mu_tight(pr, req, o.bracket, o.candidates), o, decay_mu);
+  auto decay = [&](const Rational& lambda) { return decay_mu(pr.mu_max, lambda); };
+  return print_tuned(tune_chain_tight(cert, req, o.bracket), o, "lambda", recursion, "recursion_lambda", decay, cert.lambda_min.upper);
 }
 
 int tune_skew(const json& spec, const TuneOptions& o) {
@@ -137,7 +151,9 @@ int tune_skew(const json& spec, const TuneOptions& o) {
   pr.beta.reset();
   SkewCertificate cert = skew_certificate(pr);
   std::string beta = decimal_string(cert.beta_max.lower, 12, Rounding::Down);
-  if (o.tight.tight) return print_tuned(tune_skew_tight(cert, tight_request(o.tight), o.bracket), o, "beta", beta, "hemisphere_beta");
+  auto decay = [&](const Rational& b) { return skew_decay_rate(pr, b); };
+  if (o.tight.tight)
+    return print_tuned(tune_skew_tight(cert, tight_request(o.tight), o.bracket), o, "beta", beta, "hemisphere_beta", decay, cert.beta_max.lower);
   if (o.json)
     std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "hemisphere"}, {"beta", beta},
                                 {"beta_exact", exact_string(cert.beta_max.lower)}}.dump(2)
