@@ -16,7 +16,7 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build
-	$(BUILD)/pbound reproduce
+	$(BUILD)/pbound reproduce --tight
 	$(BUILD)/pbound report examples/triple_integrator.json examples/harmonic_oscillator.json -o $(BUILD)/report
 
 test: build

@@ -202,3 +202,28 @@ TEST(CheckCommand, ExitCodesSayOkFailedOrUnreadable) {
 }
 
 }  // namespace
+
+namespace {
+TEST(CheckCommand, TightShardsThatTileTheDomainCombineAndARepeatedShardIsRefused) {
+  using pbound::testing::run_pbound;
+  const std::string dir = ::testing::TempDir(), spec = pbound::testing::source_path("examples/triple_integrator.json");
+  std::string parts[2];
+  for (int k = 1; k <= 2; ++k) {
+    parts[k - 1] = dir + "/pbound_shard" + std::to_string(k) + ".jsonl";
+    auto c = run_pbound("certify " + spec + " --lambda 3 --tight --gap 0.05 --shard " + std::to_string(k) + "/2 --proof-log " +
+                            parts[k - 1],
+                        120);
+    ASSERT_EQ(c.exit_code, 0) << c.out;
+  }
+  auto both = run_pbound("check " + parts[0] + " " + parts[1] + " --json", 120);
+  ASSERT_EQ(both.exit_code, 0) << both.out;
+  json j = json::parse(both.out);
+  ASSERT_EQ(j["combined"].size(), 2u) << both.out;
+  for (const auto& b : j["combined"]) {
+    EXPECT_EQ(b["status"], "CERTIFIED") << both.out;
+    EXPECT_LE(parse_rational(b["lower"]), parse_rational(b["upper"]));
+  }
+  auto twice = run_pbound("check " + parts[0] + " " + parts[0], 120);
+  EXPECT_EQ(twice.exit_code, 1) << twice.out;
+}
+}  // namespace

@@ -11,5 +11,7 @@ void reproduce_triple_integrator(std::ostream& out);
 void reproduce_harmonic_oscillator(std::ostream& out);
 // Certified vs measured sups (triple integrator, oscillator) and the failing feedbacks' growth.
 void reproduce_conservativeness(std::ostream& out);
+// The paper's two examples tuned on tight certificates (about 1.5 minutes on this machine).
+void reproduce_tight(std::ostream& out);
 
 }  // namespace pbound
