@@ -158,13 +158,14 @@ void check_extremum(const std::vector<Piece>& f, int e, Kind kind, const json& d
     // The extremum at an irrational point is not attained at a rational one, but points close
     // enough reach any strictly smaller lower end: bisect towards the root and test exactly.
     bool ok = false;
+    const QPoly sf = square_free_part(x.poly);
     for (int k = 0; k < 400 && !ok; ++k) {
       Rational mid = (x.lo + x.hi) / 2;
       try {
         ok = reaches(value_at(f, e, mid));
       } catch (const Mismatch&) {
       }
-      if (!ok && x.lo < x.hi) bisect(x);
+      if (!ok && x.lo < x.hi) bisect(x, sf);
     }
     expect(ok, "no point near the algebraic witness reaches the enclosure");
   } else if (kindw == "infinity") {

@@ -168,15 +168,24 @@ bool isolates_one_root(const Algebraic& x) {
   return n == 1;
 }
 
-void bisect(Algebraic& x) {
+QPoly square_free_part(const QPoly& p) { return square_free(p); }
+
+void bisect(Algebraic& x) { bisect(x, square_free(x.poly)); }
+
+void bisect(Algebraic& x, const QPoly& q) {
+  // The square-free part has the same single root in [lo, hi], and it is simple, so its sign
+  // changes there: one evaluation per step instead of a Sturm count.
   Rational mid = (x.lo + x.hi) / 2;
-  if (x.poly(mid) == 0) {
+  int s_lo = sign(q(x.lo)), s_mid = sign(q(mid));
+  if (s_lo == 0) {
+    x.hi = x.lo;
+  } else if (s_mid == 0) {
     x.lo = x.hi = mid;
-    return;
+  } else if (s_lo != s_mid) {
+    x.hi = mid;
+  } else {
+    x.lo = mid;
   }
-  Algebraic left{x.poly, x.lo, mid};
-  if (isolates_one_root(left)) x.hi = mid;
-  else x.lo = mid;
 }
 
 int compare(Algebraic x, Algebraic y) {
@@ -188,11 +197,14 @@ int compare(Algebraic x, Algebraic y) {
       return 0;
     }
   }
+  if (x.hi < y.lo) return -1;  // separated already: no square-free parts needed
+  if (y.hi < x.lo) return 1;
+  const QPoly qx = square_free(x.poly), qy = square_free(y.poly);
   for (int k = 0; k < 100000; ++k) {
     if (x.hi < y.lo) return -1;
     if (y.hi < x.lo) return 1;
-    if (x.lo < x.hi) bisect(x);
-    if (y.lo < y.hi) bisect(y);
+    if (x.lo < x.hi) bisect(x, qx);
+    if (y.lo < y.hi) bisect(y, qy);
   }
   throw std::runtime_error("compare: the roots did not separate");
 }

@@ -34,6 +34,10 @@ bool isolates_one_root(const Algebraic& x);
 
 // Halves x's interval, keeping the root. Precondition: isolates_one_root(x), lo < hi.
 void bisect(Algebraic& x);
+// The same with the square-free part of x.poly given (computed once for many steps).
+void bisect(Algebraic& x, const QPoly& square_free_of_poly);
+// p / gcd(p, p'): the same distinct roots, each simple.
+QPoly square_free_part(const QPoly& p);
 
 // -1, 0, 1 as x < y, x = y, x > y (exactly: equality by a common root of gcd in the overlap).
 // Preconditions: both isolate one root.
