@@ -185,13 +185,25 @@ TEST_F(ReportFiles, ChromiumRendersThePageWithEveryImageLoaded) {
 TEST(ReportCli, BadOptionsExitWithCode2AndOneLine) {
   std::string spec = source_path("examples/triple_integrator.json");
   std::string dir = ::testing::TempDir() + "/pbound_report_bad";
-  for (std::string args : {spec, spec + " -o " + dir + " --tight", spec + " -o /proc/nope/x",
+  for (std::string args : {spec, spec + " -o /proc/nope/x",
                            spec + " " + source_path("examples/harmonic_oscillator.json") + " -o " + dir + " --lambda 7",
                            source_path("examples/missing.json") + " -o " + dir}) {
     auto r = run_pbound("report " + args, 60);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
     EXPECT_EQ(testing::line_count(r.out), 1) << args << ": " << r.out;
   }
+}
+
+TEST(ReportCli, TightSectionShowsProvenBoundsAndATunedBracket) {
+  // The oscillator: its tight bounds and tuning take about a second.
+  std::string dir = ::testing::TempDir() + "/pbound_report_tight";
+  auto r = run_pbound("report " + source_path("examples/harmonic_oscillator.json") + " -o " + dir + " --tight", 300);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(dir + "/index.html");
+  std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("Tight bounds"), std::string::npos);
+  EXPECT_NE(html.find("CERTIFIED"), std::string::npos);
+  EXPECT_NE(html.find("refuted by an exact witness"), std::string::npos);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/output_files.h"
 #include "cli/report_html.h"
+#include "optimize/tight_tune.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -42,6 +43,23 @@ ReportSection build_section(const std::string& path, const ReportOptions& o, con
   req.record_points = kFigurePoints;
   s.simulation = simulate_spec(spec, s.certified, req);
   s.figures = write_figures(o.dir, stem, s.certified, s.simulation);
+  if (o.tight) {
+    TightRequest req;  // 1% gap, the default budgets
+    const CertifiedLoop& c = s.certified;
+    try {
+      if (c.chain) {
+        s.tight = tight_chain_orders(*c.chain, c.chain->feedback, req);
+        s.tuned = tune_chain_tight(*c.chain, req, 0.01);
+      } else if (c.skew) {
+        s.tight = tight_skew_orders(*c.skew, c.skew->beta_used, req);
+        s.tuned = tune_skew_tight(*c.skew, req, 0.01);
+      } else {
+        s.tight_note = "No certificate, so no tight bounds.";
+      }
+    } catch (const InputError& e) {  // e.g. a skew system with 2 alpha - 1 not an integer
+      s.tight_note = std::string("Not available for this system: ") + e.what();
+    }
+  }
   return s;
 }
 
@@ -73,8 +91,6 @@ void register_report(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--seed", o->measure.search.seed, "seed of the search's random polish starts (default 1)");
   cmd->callback([o, &run]() {
     run = [o]() {
-      if (o->tight)
-        throw InputError("--tight", "tight certificates are not part of this build; run the report without --tight");
       if (o->specs.size() > 1 && (!o->lambda.empty() || !o->beta.empty()))
         throw InputError(o->lambda.empty() ? "--beta" : "--lambda", "applies to a report of one spec only");
       if (o->measure.search.max_evals < 100 || o->measure.search.max_evals > 100000000)

@@ -125,6 +125,33 @@ std::string runs_table(const ReportSection& s) {
   return h + "</table>\n";
 }
 
+// The tight bounds (interval branch-and-bound) at the gain used, and the tuned gain's bracket.
+std::string tight_html(const ReportSection& s) {
+  std::string h = "<h3>Tight bounds (branch-and-bound, docs/tight-bounds.md)</h3>\n";
+  if (s.tight.empty()) return h + "<p>" + html_escape(s.tight_note) + "</p>\n";
+  h += "<table><tr><th>order</th><th>status</th><th>witnessed &ge;</th><th>proven &le;</th><th>R<sub>j</sub></th><th>boxes</th></tr>\n";
+  for (const auto& t : s.tight)
+    h += fmt::format("<tr><td>U<sup>({})</sup></td><td class=l>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", t.order,
+                     status_name(t.status), decimal_string(t.bnb.lower, 8, Rounding::Down), decimal_string(t.bnb.upper, 8, Rounding::Up),
+                     t.order == 0 && t.R == 0 ? std::string("-") : exact_string(t.R), t.bnb.boxes);
+  h += "</table>\n";
+  if (s.tuned) {
+    const TightTuneResult& r = *s.tuned;
+    const bool lambda = s.certified.chain.has_value();
+    const std::string name = lambda ? "lambda" : "beta";
+    if (r.status == TightStatus::Certified) {
+      h += "<p>Tuned on tight certificates: " + name + " = " + decimal_string(r.gain, 10, lambda ? Rounding::Up : Rounding::Down) +
+           " is certified at every order";
+      if (r.refuted) h += ", and " + decimal_string(*r.refuted, 10) + " is refuted by an exact witness";
+      else if (r.at_floor) h += " (the floor lambda = 1 of Theorem 1's construction)";
+      h += ".</p>\n";
+    } else {
+      h += "<p>Tuning found no certified " + name + " within the budget.</p>\n";
+    }
+  }
+  return h;
+}
+
 std::string section_html(const ReportSection& s, std::size_t index) {
   const CertifiedLoop& c = s.certified;
   std::string h = fmt::format("<h2 id=s{}>{}</h2>\n", index, html_escape(s.name));
@@ -138,7 +165,7 @@ std::string section_html(const ReportSection& s, std::size_t index) {
   else
     h += "<p>None: the paper shows this feedback is not p-bounded for p &ge; 1 (Remark 1, Section 2.3); the "
          "measured values below grow with the searched radius.</p>\n";
-  // Tight bounds (--tight) would be a section here; this build has no tight certificate.
+  if (!s.tight.empty() || !s.tight_note.empty()) h += tight_html(s);
   h += "<h3>Conservativeness: certified against measured</h3>\n" + conservativeness_table(s);
   h += fmt::format("<h3>Simulation</h3>\n<p>{} runs on [0, {:g}], Dormand-Prince 5(4) with tolerances 1e-10, "
                    "U<sup>(j)</sup> from the jets at the recorded states. ",

@@ -2,6 +2,7 @@
 // The report page: one section per spec with the spec, the feedback law, the certificate, the
 // conservativeness table (certified against measured) and the figures. Self-contained HTML
 // (inline CSS, images next to it, no script, no network).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "optimize/certified_loop.h"
 #include "optimize/measure_run.h"
 #include "optimize/simulate_spec.h"
+#include "optimize/tight_tune.h"
 
 namespace pbound {
 
@@ -20,6 +22,10 @@ struct ReportSection {
   Measurement measured;
   SimulationResult simulation;
   FigureFiles figures;
+  // --tight: branch-and-bound bounds at the gain used, and the gain tuned on them.
+  std::vector<TightOrder> tight;
+  std::optional<TightTuneResult> tuned;
+  std::string tight_note;  // why there is no tight section (e.g. a skew system with q > 1)
 };
 
 std::string html_escape(const std::string& s);
