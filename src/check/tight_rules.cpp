@@ -162,7 +162,10 @@ json tight_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
     expect(j >= 0 && j <= p, "a bound of an order outside 0..p");
     orders.push_back({{"order", j}, {"status", f->data.at("status")}, {"upper", f->data.at("upper")}, {"lower", f->data.at("lower")}});
   }
-  return {{"system", "tight_chain"}, {"orders", orders}};
+  json claims = {{"system", "tight_chain"}, {"orders", orders}};
+  // A shard's bounds hold on its slab only: the whole domain needs all N logs (tight_cover.h).
+  if (e.has("tight.domain") && e.get("tight.domain").data.contains("shard")) claims["shard"] = e.get("tight.domain").data["shard"];
+  return claims;
 }
 
 RuleCheckers tight_rule_checkers() {

@@ -57,6 +57,9 @@ std::string claims_text(const nlohmann::json& c) {
     for (const auto& o : c["orders"])
       t += (t.empty() ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
            ", sup <= " + decimal_string(parse_rational(o["upper"].get<std::string>()), 8, Rounding::Up);
+    if (c.contains("shard"))
+      t += "; shard " + std::to_string(c["shard"].value("k", 0)) + " of " + std::to_string(c["shard"].value("n", 0)) +
+           ": these bounds hold on its slab only, give all the shards' logs for the whole domain";
     return t;
   }
   if (c.contains("lambda_min_upper"))
