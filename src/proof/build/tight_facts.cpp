@@ -1,5 +1,7 @@
 #include "proof/build/tight_facts.h"
 
+#include "proof/format/proof_log.h"
+
 #include <fmt/format.h>
 #include <functional>
 #include <stdexcept>
@@ -111,10 +113,9 @@ using nlohmann::json;
 
 std::string tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req,
                             const std::vector<TightOrder>& orders) {
-  std::string s;
-  for (const Fact& x : tight_chain_facts(cert, f, req, orders))
-    s += json{{"id", x.id}, {"rule", x.rule}, {"statement", x.statement}, {"cites", x.cites}, {"data", x.data}}.dump() + "\n";
-  return s;
+  ProofLog log;  // checks ids, citations and rules as the facts are added
+  for (Fact& x : tight_chain_facts(cert, f, req, orders)) log.add(std::move(x));
+  return log.jsonl();
 }
 
 }  // namespace pbound

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "optimize/tight_certify.h"
-#include "proof/format/proof_log.h"  // Fact (proof/format/fact.h has the same fields)
+#include "proof/format/fact.h"
 
 namespace pbound {
 
