@@ -11,6 +11,7 @@
 #include "certify/chain_certificate.h"
 #include "certify/skew_certificate.h"
 #include "check/checker.h"
+#include "check/sturm.h"
 #include "proof/build/chain_facts.h"
 #include "proof/build/skew_facts.h"
 #include "spec/examples.h"
@@ -225,5 +226,24 @@ TEST(CheckCommand, TightShardsThatTileTheDomainCombineAndARepeatedShardIsRefused
   }
   auto twice = run_pbound("check " + parts[0] + " " + parts[0], 120);
   EXPECT_EQ(twice.exit_code, 1) << twice.out;
+}
+}  // namespace
+
+namespace {
+TEST(CheckerSturm, MultiplicitiesAndSignsAgreeWithKnownFactorizations) {
+  using pbound::testing::q;
+  const QPoly x = QPoly::monomial(q(1), 1);
+  auto lin = [&](Rational r) { return x - QPoly::constant(r); };
+  // (x - 1)^2 (x + 2)^3 (x - 3): roots 1 (twice), -2 (three times), 3.
+  QPoly p = lin(q(1)) * lin(q(1)) * lin(q(-2)) * lin(q(-2)) * lin(q(-2)) * lin(q(3));
+  EXPECT_EQ(check::roots_with_multiplicity(p, std::nullopt, std::nullopt), 6);
+  EXPECT_EQ(check::roots_with_multiplicity(p, q(0), q(2)), 2);
+  EXPECT_EQ(check::roots_with_multiplicity(p, std::nullopt, q(-2)), 3);
+  // (x - 1)^2 touches 0 without crossing; (x - 1)^3 crosses.
+  QPoly touch = lin(q(1)) * lin(q(1)), cross = touch * lin(q(1));
+  EXPECT_TRUE(check::nonnegative_on(touch, q(0), q(2)));
+  EXPECT_FALSE(check::nonnegative_on(cross, q(0), q(2)));
+  EXPECT_TRUE(check::nonnegative_on(cross, q(1), std::nullopt));
+  EXPECT_FALSE(check::positive_on_half_open(touch, q(0), q(2)));
 }
 }  // namespace

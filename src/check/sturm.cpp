@@ -85,20 +85,28 @@ int roots_in_half_open(const QPoly& q, const Bound& a, const Bound& b) {
   return variations(chain, a, false) - variations(chain, b, true);
 }
 
-// Yun's algorithm: the product of the square-free factors of odd multiplicity of p.
-QPoly odd_multiplicity_part(const QPoly& p) {
+// Yun's algorithm: f[i-1] is the (monic) product of the roots of p of multiplicity exactly i.
+std::vector<QPoly> yun_factors(const QPoly& p) {
   QPoly a0 = monic_gcd(p, p.derivative());
   QPoly b = quo(p, a0), c = quo(p.derivative(), a0);
   QPoly d = c - b.derivative();
-  QPoly odd = QPoly::constant(Rational(1));
-  for (int i = 1; b.degree() > 0; ++i) {
+  std::vector<QPoly> f;
+  while (b.degree() > 0) {
     QPoly a = monic_gcd(b, d);
-    if (i % 2 == 1) odd = odd * a;
+    f.push_back(a);
     QPoly nb = quo(b, a);
     c = quo(d, a);
     b = nb;
     d = c - b.derivative();
   }
+  return f;
+}
+
+// The product of the square-free factors of odd multiplicity of p.
+QPoly odd_multiplicity_part(const QPoly& p) {
+  QPoly odd = QPoly::constant(Rational(1));
+  std::vector<QPoly> f = yun_factors(p);
+  for (std::size_t i = 0; i < f.size(); i += 2) odd = odd * f[i];
   return odd;
 }
 
@@ -125,22 +133,14 @@ int roots_in_open(const QPoly& p, const Bound& a, const Bound& b) {
 
 int roots_with_multiplicity(const QPoly& p, const Bound& a, const Bound& b) {
   // Yun's factors f_i (roots of multiplicity exactly i): sum over i of i times the roots of f_i.
-  QPoly a0 = monic_gcd(p, p.derivative());
-  QPoly bb = quo(p, a0), c = quo(p.derivative(), a0);
-  QPoly d = c - bb.derivative();
+  std::vector<QPoly> f = yun_factors(p);
   int total = 0;
-  for (int i = 1; bb.degree() > 0; ++i) {
-    QPoly f = monic_gcd(bb, d);
-    if (f.degree() > 0) {
-      int n = roots_in_open(f, a, b);
-      if (a && f(*a) == 0) ++n;
-      if (b && f(*b) == 0) ++n;
-      total += i * n;
-    }
-    QPoly nb = quo(bb, f);
-    c = quo(d, f);
-    bb = nb;
-    d = c - bb.derivative();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f[i].degree() <= 0) continue;
+    int n = roots_in_open(f[i], a, b);
+    if (a && f[i](*a) == 0) ++n;
+    if (b && f[i](*b) == 0) ++n;
+    total += static_cast<int>(i + 1) * n;
   }
   return total;
 }
