@@ -136,10 +136,11 @@ void expect_skew_controller_matches(const std::string& example) {
     Interval exact = jet.feedback(x.data());
     double mid = exact.mid();
     double err = std::max(std::fabs(u[k] - exact.lo()), std::fabs(u[k] - exact.hi()));
-    // b'x cancels when its terms have opposite signs: floor 1e-13 beta sum|b_i x_i| / G^alpha,
-    // bounded here by 1e-13 times the interval's own magnitude scale (|u| <= c0 beta < 1).
-    EXPECT_LE(err, 1e-12 * std::fabs(mid) + 1e-16) << example << " state " << k;
-    if (err > 1e-12 * std::fabs(mid) + 1e-16) break;
+    // b'x cancels when its terms have opposite signs: an absolute floor of 1e-16 (|u| < 1), plus
+    // the enclosure's own width (a few ulps of the terms, since every operation rounds outward).
+    double tol = 1e-12 * std::fabs(mid) + 1e-16 + (exact.hi() - exact.lo());
+    EXPECT_LE(err, tol) << example << " state " << k;
+    if (err > tol) break;
   }
 }
 

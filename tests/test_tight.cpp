@@ -241,7 +241,9 @@ TEST(TightSkew, HemispherePointsAreExactlyOnTheSphereAndEnclosuresContainTheirVa
       }
       bool inside = true;
       for (int i = 0; i < 3; ++i) inside = inside && Rational(lo[i]) <= h[i] && h[i] <= Rational(hi[i]);
-      if (inside) EXPECT_TRUE(ev->enclose(lo, hi).contains(obj.exact(v)));
+      if (inside) {
+        EXPECT_TRUE(ev->enclose(lo, hi).contains(obj.exact(v)));
+      }
     }
   }
 }

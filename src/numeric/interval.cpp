@@ -2,7 +2,8 @@
 
 #include <mpfr.h>
 
-#include <boost/numeric/interval.hpp>
+#include <boost/numeric/interval/utility.hpp>
+#include <boost/numeric/interval/arith2.hpp>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -11,19 +12,10 @@
 namespace pbound {
 
 namespace {
-namespace bi = boost::numeric::interval_lib;
-// Upward rounding for both ends (rounded_arith_opp), the caller's mode restored afterwards.
-using Rigorous = boost::numeric::interval<
-    double, bi::policies<bi::save_state<bi::rounded_arith_opp<double>>, bi::checking_base<double>>>;
-
-Rigorous raw(const Interval& a) { return Rigorous(a.lo(), a.hi()); }
-Interval wrap(const Rigorous& r) { return Interval(r.lower(), r.upper()); }
+using interval_detail::raw;
+using interval_detail::wrap;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
-
-Interval::Interval(double lo, double hi) : lo_(lo), hi_(hi) {
-  if (!(lo <= hi)) throw std::logic_error("Interval: lower end above upper end (or NaN)");
-}
 
 Interval Interval::whole() { return Interval(-kInf, kInf); }
 
@@ -45,14 +37,6 @@ bool Interval::contains(const Rational& q) const {
   return above && below;
 }
 
-Interval operator+(const Interval& a, const Interval& b) { return wrap(raw(a) + raw(b)); }
-Interval operator-(const Interval& a, const Interval& b) { return wrap(raw(a) - raw(b)); }
-Interval operator-(const Interval& a) { return Interval(-a.hi(), -a.lo()); }
-Interval operator*(const Interval& a, const Interval& b) { return wrap(raw(a) * raw(b)); }
-Interval operator/(const Interval& a, const Interval& b) {
-  if (b.contains_zero()) return Interval::whole();
-  return wrap(raw(a) / raw(b));
-}
 
 Interval hull(const Interval& a, const Interval& b) {
   return Interval(std::min(a.lo(), b.lo()), std::max(a.hi(), b.hi()));

@@ -2,14 +2,21 @@
 // A rigorous interval of doubles: every operation returns an interval that contains the exact
 // real result for every choice of reals in the operands (outward rounding).
 //
-// It wraps boost::numeric::interval with the rounded_arith_opp policy (upward rounding mode
-// set by fesetround, the lower bound obtained as -((-a) op b)) and save_state, so the caller's
-// rounding mode is restored after each operation. All operations are defined out of line in
-// interval.cpp, which is compiled with -frounding-math: a translation unit compiled without
-// that flag (tests, benchmarks) cannot constant-fold or reorder them across the mode switch.
+// It wraps boost::numeric::interval with the WidenedRounding policy (numeric/widened_rounding.h):
+// each end is computed in round-to-nearest and moved one double outward, so no operation
+// switches the FPU's rounding mode and the operations can be inlined (a compiler folding them
+// at compile time rounds to nearest too, as the policy assumes).
+#include <stdexcept>
 #include <string>
 
+#include <boost/numeric/interval/checking.hpp>
+#include <boost/numeric/interval/interval.hpp>
+#include <boost/numeric/interval/policies.hpp>
+#include <boost/numeric/interval/utility.hpp>
+#include <boost/numeric/interval/arith.hpp>
+
 #include "exact/rational.h"
+#include "numeric/widened_rounding.h"
 
 namespace pbound {
 
@@ -17,7 +24,9 @@ class Interval {
  public:
   Interval() : lo_(0), hi_(0) {}
   Interval(double x) : lo_(x), hi_(x) {}  // NOLINT: doubles are exact points
-  Interval(double lo, double hi);         // precondition lo <= hi (checked)
+  Interval(double lo, double hi) : lo_(lo), hi_(hi) {  // precondition lo <= hi (checked)
+    if (!(lo <= hi)) throw std::logic_error("Interval: lower end above upper end (or NaN)");
+  }
   // The smallest double interval containing q (both ends exact when q is a double).
   static Interval enclose(const Rational& q);
   static Interval whole();
@@ -28,15 +37,11 @@ class Interval {
   bool contains(const Rational& q) const;  // exact comparison
   bool contains_zero() const { return lo_ <= 0 && 0 <= hi_; }
 
-  friend Interval operator+(const Interval& a, const Interval& b);
-  friend Interval operator-(const Interval& a, const Interval& b);
-  friend Interval operator-(const Interval& a);
-  friend Interval operator*(const Interval& a, const Interval& b);
-  friend Interval operator/(const Interval& a, const Interval& b);  // whole line if 0 in b
-  Interval& operator+=(const Interval& b) { return *this = *this + b; }
-  Interval& operator-=(const Interval& b) { return *this = *this - b; }
-  Interval& operator*=(const Interval& b) { return *this = *this * b; }
-  Interval& operator/=(const Interval& b) { return *this = *this / b; }
+  // + - * / are defined below (inline); a / b is the whole line when 0 is in b.
+  Interval& operator+=(const Interval& b);
+  Interval& operator-=(const Interval& b);
+  Interval& operator*=(const Interval& b);
+  Interval& operator/=(const Interval& b);
 
  private:
   double lo_, hi_;
@@ -51,5 +56,35 @@ Interval abs(const Interval& a);
 // reciprocal in MPFR, each step rounded in the direction that keeps the end a bound.
 Interval pow_neg_rational(const Interval& g, const Rational& alpha);
 std::string to_string(const Interval& a);
+
+namespace interval_detail {
+namespace bi = boost::numeric::interval_lib;
+using Rigorous = boost::numeric::interval<double, bi::policies<WidenedRounding, bi::checking_base<double>>>;
+inline Rigorous raw(const Interval& a) { return Rigorous(a.lo(), a.hi()); }
+inline Interval wrap(const Rigorous& r) { return Interval(r.lower(), r.upper()); }
+}  // namespace interval_detail
+
+inline Interval operator+(const Interval& a, const Interval& b) {
+  using namespace interval_detail;
+  return wrap(raw(a) + raw(b));
+}
+inline Interval operator-(const Interval& a, const Interval& b) {
+  using namespace interval_detail;
+  return wrap(raw(a) - raw(b));
+}
+inline Interval operator-(const Interval& a) { return Interval(-a.hi(), -a.lo()); }
+inline Interval operator*(const Interval& a, const Interval& b) {
+  using namespace interval_detail;
+  return wrap(raw(a) * raw(b));
+}
+inline Interval operator/(const Interval& a, const Interval& b) {
+  using namespace interval_detail;
+  if (b.contains_zero()) return Interval::whole();
+  return wrap(raw(a) / raw(b));
+}
+inline Interval& Interval::operator+=(const Interval& b) { return *this = *this + b; }
+inline Interval& Interval::operator-=(const Interval& b) { return *this = *this - b; }
+inline Interval& Interval::operator*=(const Interval& b) { return *this = *this * b; }
+inline Interval& Interval::operator/=(const Interval& b) { return *this = *this / b; }
 
 }  // namespace pbound

@@ -11,7 +11,9 @@
 // continuous and piecewise C^1 in the arguments (sigma is C^p and j <= p), so the hull of the
 // pieces' gradients contains every gradient met along a segment, which is what the mean-value
 // inequality needs.
+#include <algorithm>
 #include <array>
+#include <stdexcept>
 
 #include "numeric/interval.h"
 
@@ -28,6 +30,7 @@ struct IntervalGrad {
   IntervalGrad(const Interval& x) : v(x) {}  // NOLINT
   // The variable number `index` of `n` with range `range` (gradient e_index).
   static IntervalGrad variable(const Interval& range, int index, int n) {
+    if (n > kMaxDim || index < 0 || index >= n) throw std::invalid_argument("IntervalGrad: variable index out of range");
     IntervalGrad t(range);
     t.dim = n;
     t.g[index] = Interval(1.0);
@@ -37,17 +40,17 @@ struct IntervalGrad {
   IntervalGrad& operator+=(const IntervalGrad& o) {
     v += o.v;
     widen(o.dim);
-    for (int i = 0; i < o.dim; ++i) g[i] += o.g[i];
+    for (int i = 0; i < dim && i < o.dim; ++i) g[i] += o.g[i];
     return *this;
   }
   IntervalGrad& operator-=(const IntervalGrad& o) {
     v -= o.v;
     widen(o.dim);
-    for (int i = 0; i < o.dim; ++i) g[i] -= o.g[i];
+    for (int i = 0; i < dim && i < o.dim; ++i) g[i] -= o.g[i];
     return *this;
   }
   IntervalGrad& operator*=(const IntervalGrad& o) {
-    int d = dim > o.dim ? dim : o.dim;
+    int d = joint(dim, o.dim);
     for (int i = 0; i < d; ++i) {
       Interval gi(0.0);
       if (i < dim) gi = g[i] * o.v;
@@ -61,7 +64,7 @@ struct IntervalGrad {
   // (a/b)' = (a' - (a/b) b') / b.
   IntervalGrad& operator/=(const IntervalGrad& o) {
     Interval q = v / o.v;
-    int d = dim > o.dim ? dim : o.dim;
+    int d = joint(dim, o.dim);
     for (int i = 0; i < d; ++i) {
       Interval gi = i < dim ? g[i] : Interval(0.0);
       if (i < o.dim) gi -= q * o.g[i];
@@ -72,9 +75,14 @@ struct IntervalGrad {
     return *this;
   }
 
+  // The number of components of a result of operands with a and b (never above kMaxDim:
+  // variable() refuses more, and saying so here lets the compiler see the loops' bounds).
+  static int joint(int a, int b) { return std::min(std::max(a, b), kMaxDim); }
+
  private:
   void widen(int d) {
-    for (int i = dim; i < d; ++i) g[i] = Interval(0.0);
+    d = std::min(d, kMaxDim);
+    for (int i = std::max(dim, 0); i < d; ++i) g[i] = Interval(0.0);
     if (d > dim) dim = d;
   }
 };
@@ -86,14 +94,14 @@ inline IntervalGrad operator/(IntervalGrad a, const IntervalGrad& b) { return a 
 inline IntervalGrad operator-(const IntervalGrad& a) {
   IntervalGrad r = a;
   r.v = -a.v;
-  for (int i = 0; i < a.dim; ++i) r.g[i] = -a.g[i];
+  for (int i = 0; i < IntervalGrad::joint(a.dim, 0); ++i) r.g[i] = -a.g[i];
   return r;
 }
 // Joins value and gradient ranges (pieces of a piecewise function).
 inline IntervalGrad hull(const IntervalGrad& a, const IntervalGrad& b) {
   IntervalGrad r = a;
   r.v = hull(a.v, b.v);
-  int d = a.dim > b.dim ? a.dim : b.dim;
+  int d = IntervalGrad::joint(a.dim, b.dim);
   for (int i = 0; i < d; ++i)
     r.g[i] = hull(i < a.dim ? a.g[i] : Interval(0.0), i < b.dim ? b.g[i] : Interval(0.0));
   r.dim = d;
