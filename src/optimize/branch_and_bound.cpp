@@ -32,6 +32,7 @@ struct Open {
   long node;
   std::vector<double> lo, hi;
   Interval enc;
+  std::vector<double> smear;  // empty: bisect the widest scaled coordinate
 };
 struct Later {  // max-heap on the upper bound, ties by node id (deterministic)
   bool operator()(const Open& a, const Open& b) const { return a.up != b.up ? a.up < b.up : a.node > b.node; }
@@ -40,6 +41,7 @@ struct Later {  // max-heap on the upper bound, ties by node id (deterministic)
 struct Child {
   std::vector<double> lo, hi, mid;
   Interval enc, at_mid;
+  std::vector<double> smear;
 };
 
 std::vector<double> midpoint(const std::vector<double>& lo, const std::vector<double>& hi) {
@@ -55,6 +57,35 @@ double down(const Rational& q) {
   return d;
 }
 
+// The widest coordinate relative to the domain (ties: the lowest index).
+int widest(const Open& b, const std::vector<double>& scale) {
+  int d = 0;
+  for (int i = 1; i < static_cast<int>(b.lo.size()); ++i)
+    if ((b.hi[i] - b.lo[i]) / scale[i] > (b.hi[d] - b.lo[d]) / scale[d]) d = i;
+  return d;
+}
+
+// The coordinate to bisect: the largest smear (the largest share of the mean-value form's
+// width, Ibex's "smear" heuristic), unless the widest coordinate is more than kWidthRatio times
+// wider (relative to the domain): the smear ignores the natural extension's width, and a
+// coordinate never cut would keep the boxes long. Without a smear, or when it is all zero, the
+// widest. Ties go to the lowest index, so the choice is deterministic. kWidthRatio = 4 was
+// chosen on the paper's triple integrator and hermite chains n = 3, 4 (README, "Tight bounds"):
+// pure smear needs 1.5x the boxes on the paper's U'', pure width 4x on its U'.
+constexpr double kWidthRatio = 4;
+int bisection_coordinate(const Open& b, const std::vector<double>& scale) {
+  const int n = static_cast<int>(b.lo.size());
+  int d = 0;
+  if (static_cast<int>(b.smear.size()) == n) {
+    for (int i = 1; i < n; ++i)
+      if (b.smear[i] > b.smear[d]) d = i;
+    int w = widest(b, scale);
+    if ((b.hi[w] - b.lo[w]) / scale[w] > kWidthRatio * (b.hi[d] - b.lo[d]) / scale[d]) return w;
+    if (b.smear[d] > 0 && b.lo[d] < b.hi[d]) return d;
+  }
+  return widest(b, scale);
+}
+
 // Evaluates every child with one evaluator per thread; child i goes to thread i % threads.
 void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluator>>& ev) {
   int T = static_cast<int>(ev.size());
@@ -63,6 +94,7 @@ void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluat
     try {
       for (std::size_t i = t; i < kids.size(); i += T) {
         kids[i].enc = ev[t]->enclose(kids[i].lo, kids[i].hi, &kids[i].at_mid);
+        if (!ev[t]->last_smear(kids[i].smear)) kids[i].smear.clear();
       }
     } catch (...) {
       errors[t] = std::current_exception();
@@ -137,7 +169,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
     root[0].enc = with_slack(root[0].enc);
     res.boxes = 1;
     offer(root[0].at_mid, root[0].mid);
-    open.push({abs_upper(root[0].enc), 0, root[0].lo, root[0].hi, root[0].enc});
+    open.push({abs_upper(root[0].enc), 0, root[0].lo, root[0].hi, root[0].enc, root[0].smear});
   }
 
   while (!open.empty()) {
@@ -167,9 +199,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
     while (!open.empty() && static_cast<int>(parents.size()) < kBatch) {
       Open b = open.top();
       open.pop();
-      int d = 0;
-      for (int i = 1; i < n; ++i)
-        if ((b.hi[i] - b.lo[i]) / scale[i] > (b.hi[d] - b.lo[d]) / scale[d]) d = i;
+      int d = bisection_coordinate(b, scale);
       double m = b.lo[d] + 0.5 * (b.hi[d] - b.lo[d]);
       if (!(b.lo[d] < m && m < b.hi[d])) {  // too thin to split: it stays a leaf
         close(std::move(b));
@@ -179,7 +209,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       res.tree[b.node] = {d, m, left};
       res.tree.push_back({});
       res.tree.push_back({});
-      Child lo{b.lo, b.hi, {}, {}, {}}, hi{b.lo, b.hi, {}, {}, {}};
+      Child lo{b.lo, b.hi, {}, {}, {}, {}}, hi{b.lo, b.hi, {}, {}, {}, {}};
       lo.hi[d] = m;
       hi.lo[d] = m;
       lo.mid = midpoint(lo.lo, lo.hi);
@@ -194,7 +224,8 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
     for (const Child& c : kids) offer(c.at_mid, c.mid);
     for (std::size_t i = 0; i < kids.size(); ++i) {
       long node = res.tree[parents[i / 2].node].left + static_cast<long>(i % 2);
-      Open b{abs_upper(kids[i].enc), node, std::move(kids[i].lo), std::move(kids[i].hi), kids[i].enc};
+      Open b{abs_upper(kids[i].enc), node, std::move(kids[i].lo), std::move(kids[i].hi), kids[i].enc,
+             std::move(kids[i].smear)};
       if (b.up <= best || (decide && b.up <= R))
         close(std::move(b));
       else

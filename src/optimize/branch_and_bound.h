@@ -7,8 +7,10 @@
 // * Lower bound: |F| at points (box midpoints, and seeds from the sup search), enclosed
 //   rigorously; the final witness is re-evaluated exactly (rational jets).
 // * Branching: the open leaf with the largest upper bound first; it is bisected at the midpoint
-//   of its widest coordinate, widths scaled by the domain's. A leaf whose upper bound does not
-//   exceed the lower bound is closed (pruned).
+//   of the coordinate with the largest smear (|dF/dv_i| over the box times its width, from the
+//   objective's gradient), or of its widest coordinate (widths scaled by the domain's) when that
+//   is over 4 times wider or there is no gradient. A leaf whose upper bound does not exceed the
+//   lower bound is closed (pruned).
 // * Decision mode (threshold R): leaves with upper <= R are closed too, and the search stops as
 //   soon as the upper bound is <= R or a point with |F| > R is found (not at the gap).
 // * Threads evaluate the children of a fixed-size batch of leaves; the batch, the order in which

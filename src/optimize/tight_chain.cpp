@@ -1,5 +1,7 @@
 #include "optimize/tight_chain.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "exact/linear_algebra.h"
@@ -73,10 +75,19 @@ class ChainTightEvaluator : public TightEvaluator {
     const IntervalGrad& F = D[order_];
     Interval mv = at_point(c);
     if (at_mid) *at_mid = mv;
-    for (int i = 0; i < n_ && i < F.dim; ++i) mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(c[i]));
+    smear_.assign(n_, 0.0);
+    for (int i = 0; i < n_ && i < F.dim; ++i) {
+      mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(c[i]));
+      smear_[i] = std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
+    }
     Interval out;
     if (!intersect(mv, F.v, out)) out = hull(mv, F.v);  // both contain the range; disjoint would be a bug: stay safe
     return out;
+  }
+
+  bool last_smear(std::vector<double>& smear) const override {
+    smear = smear_;
+    return !smear_.empty();
   }
 
   Interval at_point(const std::vector<double>& v) override {
@@ -94,6 +105,7 @@ class ChainTightEvaluator : public TightEvaluator {
   int n_;
   std::vector<SaturationJet<IntervalGrad>> sat_grad_;
   std::vector<SaturationJet<Interval>> sat_;
+  std::vector<double> smear_;
 };
 }  // namespace
 

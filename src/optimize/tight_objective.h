@@ -21,6 +21,13 @@ class TightEvaluator {
   virtual Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid = nullptr) = 0;
   // Contains F(v) at the point v (rigorous).
   virtual Interval at_point(const std::vector<double>& v) = 0;
+  // The smear of the box last passed to enclose(): per coordinate, the magnitude of dF/dv_i
+  // over the box times the box's width in v_i, i.e. that coordinate's share of the mean-value
+  // form's width (the branch-and-bound bisects the largest). False: no gradient at hand.
+  virtual bool last_smear(std::vector<double>& smear) const {
+    (void)smear;
+    return false;
+  }
 };
 
 class TightObjective {
