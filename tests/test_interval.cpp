@@ -44,14 +44,18 @@ TEST(IntervalContract, EveryOperationContainsTheExactResultAtTheOperandsEnds) {
         EXPECT_TRUE(holds(sum, X + Y)) << x << " + " << y << " in " << to_string(sum);
         EXPECT_TRUE(holds(diff, X - Y)) << x << " - " << y << " in " << to_string(diff);
         EXPECT_TRUE(holds(prod, X * Y)) << x << " * " << y << " in " << to_string(prod);
-        if (y != 0) EXPECT_TRUE(holds(quot, X / Y)) << x << " / " << y << " in " << to_string(quot);
+        if (y != 0) {
+          EXPECT_TRUE(holds(quot, X / Y)) << x << " / " << y << " in " << to_string(quot);
+        }
       }
     if (a.lo() >= 0) {
       Interval r = sqrt(a);
       for (double x : {a.lo(), a.hi()}) {
         Rational lo(r.lo()), hi(r.hi());
         EXPECT_LE(lo * lo, Rational(x)) << "sqrt " << x;
-        if (!std::isinf(r.hi())) EXPECT_GE(hi * hi, Rational(x)) << "sqrt " << x;
+        if (!std::isinf(r.hi())) {
+          EXPECT_GE(hi * hi, Rational(x)) << "sqrt " << x;
+        }
       }
     }
   }

@@ -6,6 +6,8 @@
 // each end is computed in round-to-nearest and moved one double outward, so no operation
 // switches the FPU's rounding mode and the operations can be inlined (a compiler folding them
 // at compile time rounds to nearest too, as the policy assumes).
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -75,6 +77,14 @@ inline Interval operator-(const Interval& a, const Interval& b) {
 inline Interval operator-(const Interval& a) { return Interval(-a.hi(), -a.lo()); }
 inline Interval operator*(const Interval& a, const Interval& b) {
   using namespace interval_detail;
+  // Finite ends (the common case): the exact products of the ends bound the product set, and
+  // pred/succ are monotone, so pred(min of the rounded products) and succ(max) enclose it.
+  // Infinite ends (0 times infinity) take Boost's case analysis.
+  if (std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) && std::isfinite(b.hi())) {
+    double p1 = a.lo() * b.lo(), p2 = a.lo() * b.hi(), p3 = a.hi() * b.lo(), p4 = a.hi() * b.hi();
+    double lo = std::min(std::min(p1, p2), std::min(p3, p4)), hi = std::max(std::max(p1, p2), std::max(p3, p4));
+    return Interval(WidenedRounding::pred(lo), WidenedRounding::succ(hi));
+  }
   return wrap(raw(a) * raw(b));
 }
 inline Interval operator/(const Interval& a, const Interval& b) {
