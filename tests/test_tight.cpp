@@ -103,7 +103,7 @@ TEST(TightBranchAndBound, BracketsTheSupWithAnExactWitnessWithinTheGap) {
   EXPECT_LE(relative_gap(r.upper, r.lower), 0.05);
   // The witness value is exact: recompute it on the original loop from the exact state.
   JetEvaluator<Rational> jet(obj.loop(), 1);
-  EXPECT_EQ(jet.derivatives(obj.state(r.witness))[1], r.witness_value);
+  EXPECT_EQ(jet.derivatives(obj.state(r.witness))[1], r.witness_value.rational());
   // measure's sup (0.5313808 at lambda = 6.5) lies in the bracket.
   EXPECT_LE(r.lower, Rational(5313809, 10000000));
   EXPECT_GE(r.upper, Rational(5313808, 10000000));
@@ -262,7 +262,7 @@ TEST(TightSkew, TheExactWitnessIsTheFeedbackDerivativeAtItsState) {
   // At that state, the jets agree with the hemisphere polynomial exactly when 1 + |x|^2 is a
   // square (always for a rational point of the sphere: 1 + |x|^2 = 1 / tau^2).
   JetEvaluator<Rational> jet(skew_closed_loop(cert.problem, beta), 1);
-  EXPECT_EQ(jet.derivatives(x)[1], r.witness_value);
+  EXPECT_EQ(jet.derivatives(x)[1], r.witness_value.rational());
 }
 
 TEST(TightTune, TheTunedBetaIsCertifiedAndAMoreAggressiveOneIsRefutedExactly) {

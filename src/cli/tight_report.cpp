@@ -52,6 +52,14 @@ std::string exact_list(const std::vector<Rational>& v) {
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + decimal_string(v[i], 8);
   return "(" + s + ")";
 }
+
+// The exact value in decimals: a rational to 10 digits; an algebraic number (skew systems with
+// q > 1) as a rational enclosure rounded outward.
+std::string value_text(const ExactValue& v) {
+  if (v.is_rational()) return decimal_string(v.rational(), 10);
+  QInterval e = v.enclosure(64);
+  return "in [" + decimal_string(e.lo, 12, Rounding::Down) + ", " + decimal_string(e.hi, 12, Rounding::Up) + "]";
+}
 }  // namespace
 
 nlohmann::json tight_order_json(const TightOrder& t) {
@@ -71,6 +79,13 @@ nlohmann::json tight_order_json(const TightOrder& t) {
     for (const auto& q : t.witness_point) h.push_back(exact_string(q));
     j["witness_hemisphere"] = h;
   }
+  if (!t.bnb.witness_value.is_rational()) {  // q > 1: U^(j) at the witness is Q(tau), tau algebraic
+    const ExactValue& v = t.bnb.witness_value;
+    QInterval e = v.enclosure(64);
+    j["witness_value_enclosure"] = {exact_string(e.lo), exact_string(e.hi)};
+    j["witness_tau"] = {{"root_of", v.root().poly.to_string("t")},
+                        {"isolating_interval", {exact_string(v.root().lo), exact_string(v.root().hi)}}};
+  }
   j["gap"] = fmt::format("{:.4g}", relative_gap(t.bnb.upper, t.bnb.lower));
   j["boxes"] = t.bnb.boxes;
   j["seconds"] = t.bnb.seconds;
@@ -88,10 +103,10 @@ void print_tight_order(std::ostream& out, const TightOrder& t) {
                      t.bnb.budget_hit ? ", box budget reached" : t.bnb.time_hit ? ", time limit reached" : "");
   if (t.witness_state.empty())
     out << "          witness at infinity, hemisphere point (w, tau) = " << exact_list(t.witness_point)
-        << ": U^(" << t.order << ") tends to " << decimal_string(t.bnb.witness_value, 10) << " along that direction\n";
+        << ": U^(" << t.order << ") tends to " << value_text(t.bnb.witness_value) << " along that direction\n";
   else
     out << "          witness x = " << exact_list(t.witness_state) << ", exact U^(" << t.order
-        << ") = " << decimal_string(t.bnb.witness_value, 10) << "\n";
+        << (t.bnb.witness_value.is_rational() ? ") = " : ") ") << value_text(t.bnb.witness_value) << "\n";
 }
 
 int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json, const std::string& proof_log) {

@@ -213,7 +213,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
   res.upper = Rational(U);
   res.witness = best_at;
   res.witness_value = obj.exact(best_at);
-  res.lower = abs_q(res.witness_value);
+  res.lower = res.witness_value.abs_lower();  // |F(witness)| itself when rational
   if (res.lower > res.upper) throw std::logic_error("branch-and-bound: exact witness value above the proven bound");
   res.seconds = elapsed();
   return res;

@@ -50,9 +50,9 @@ struct BnbLeaf {
 
 struct BnbResult {
   Rational upper;                // proven: max |F| over the domain <= upper
-  Rational lower;                // exact |F(witness)|
+  Rational lower;                // proven: lower <= |F(witness)|; equal to it when F(witness) is rational
   std::vector<double> witness;   // search variables (exact doubles)
-  Rational witness_value;        // F(witness), exact (signed)
+  ExactValue witness_value;      // F(witness), exact (signed): a rational, or an algebraic number (skew, q > 1)
   long boxes = 0;                // enclosures computed
   double seconds = 0;
   bool gap_reached = false, budget_hit = false, time_hit = false;

@@ -29,9 +29,15 @@ std::vector<Rational> saturation_ends(const ChainCertificate& cert) {
 }
 
 namespace {
-TightStatus verdict(const BnbResult& r, const Rational& R) {
+// Decided exactly: upper and R are rationals, and an algebraic witness value is compared with
+// R exactly; when it is above R, lower is raised to a rational in (R, |value|] to show it.
+TightStatus verdict(BnbResult& r, const Rational& R) {
   if (r.upper <= R) return TightStatus::Certified;
   if (r.lower > R) return TightStatus::Violated;
+  if (!r.witness_value.is_rational() && r.witness_value.compare_abs(R) > 0) {
+    r.lower = r.witness_value.abs_lower_above(R);
+    return TightStatus::Violated;
+  }
   return TightStatus::Undecided;
 }
 

@@ -123,7 +123,7 @@ std::vector<Rational> ChainTightObjective::state(const std::vector<double>& w) c
   return x;
 }
 
-Rational ChainTightObjective::exact(const std::vector<double>& w) const {
+ExactValue ChainTightObjective::exact(const std::vector<double>& w) const {
   JetEvaluator<Rational> jet(loop_, order_);
   return jet.derivatives(state(w))[order_];
 }

@@ -31,7 +31,7 @@ class ChainTightObjective : public TightObjective {
   std::vector<double> lower() const override;
   std::vector<double> upper() const override;
   std::unique_ptr<TightEvaluator> evaluator() const override;
-  Rational exact(const std::vector<double>& w) const override;
+  ExactValue exact(const std::vector<double>& w) const override;  // always a rational
   std::vector<Rational> state(const std::vector<double>& w) const override;
 
   const ChainBox& box() const { return box_; }

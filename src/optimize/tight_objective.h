@@ -2,11 +2,14 @@
 // What the branch-and-bound (optimize/branch_and_bound.h) maximizes: |F(v)| over a box of
 // search variables v, where F(v) = U^(j) at the state that v stands for. An objective
 // provides, per thread, a rigorous enclosure of F over a box, a rigorous enclosure of F at a
-// point, and the exact value of F at a point with exact (double = dyadic) coordinates.
+// point, and the exact value of F at a point with exact (double = dyadic) coordinates: a
+// rational, or (skew systems with 2 alpha - 1 not an integer) an algebraic number Q(tau) whose
+// sign and comparisons are decided exactly (exact/exact_value.h).
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "exact/exact_value.h"
 #include "exact/rational.h"
 #include "numeric/interval.h"
 
@@ -31,8 +34,8 @@ class TightObjective {
   virtual std::vector<double> lower() const = 0;
   virtual std::vector<double> upper() const = 0;
   virtual std::unique_ptr<TightEvaluator> evaluator() const = 0;
-  // F(v) exactly (v's doubles are exact rationals).
-  virtual Rational exact(const std::vector<double>& v) const = 0;
+  // F at the exact point that v stands for (v's doubles are exact rationals), exactly.
+  virtual ExactValue exact(const std::vector<double>& v) const = 0;
   // The state (original coordinates) that v stands for, exactly.
   virtual std::vector<Rational> state(const std::vector<double>& v) const = 0;
 };

@@ -1,8 +1,10 @@
 #include "optimize/tight_skew.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "exact/input_error.h"
+#include "numeric/interval_root.h"
 
 namespace pbound {
 
@@ -41,7 +43,7 @@ Interval eval(const Poly& P, const std::vector<Interval>& v) {
 
 class SkewTightEvaluator : public TightEvaluator {
  public:
-  SkewTightEvaluator(const Poly& p, const std::vector<Poly>& g, int n) : p_(p), g_(g), n_(n) {}
+  SkewTightEvaluator(const Poly& p, const std::vector<Poly>& g, int n, int q) : p_(p), g_(g), n_(n), q_(q) {}
 
   Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid) override {
     std::vector<Interval> B(n_ + 1);
@@ -51,8 +53,8 @@ class SkewTightEvaluator : public TightEvaluator {
       c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
     }
     if (at_mid) *at_mid = at_point(c);
-    Interval g(0.0);
-    for (int i = 0; i <= n_; ++i) g += ipow(B[i], 2);
+    Interval g = ipow(B[n_], 2 * q_);  // |w|^2 + tau^(2q) over the box
+    for (int i = 0; i < n_; ++i) g += ipow(B[i], 2);
     if (g.hi() < 1.0 || g.lo() > 1.0) return Interval(0.0);  // no point of the hemisphere here
     std::vector<Interval> C(c.begin(), c.end());
     Interval mv = eval(p_, C);
@@ -62,7 +64,7 @@ class SkewTightEvaluator : public TightEvaluator {
     return out;
   }
 
-  // P at the projection (w, sqrt(1 - |w|^2)) of v onto the hemisphere (rigorous).
+  // P at the projection (w, (1 - |w|^2)^(1/(2q))) of v onto the hemisphere (rigorous).
   Interval at_point(const std::vector<double>& v) override {
     std::vector<Interval> P(n_ + 1);
     Interval r2(0.0);
@@ -72,21 +74,63 @@ class SkewTightEvaluator : public TightEvaluator {
     }
     if (r2.hi() > 1.0) return Interval(0.0);  // not above a point of the hemisphere: no information
     Interval t = Interval(1.0) - r2;
-    P[n_] = sqrt(Interval(std::max(0.0, t.lo()), t.hi()));
+    P[n_] = root_interval(Interval(std::max(0.0, t.lo()), t.hi()), static_cast<unsigned long>(2 * q_));
     return eval(p_, P);
   }
 
  private:
   const Poly& p_;
   const std::vector<Poly>& g_;
-  int n_;
+  int n_, q_;
 };
+
+// A rational point of the unit sphere of R^k near the unit vector d (d[axis] >= 0): the
+// stereographic coordinates u_i = d_i / (1 + d_axis) (i != axis) rounded to dyadics, and back,
+// p_i = 2 u_i / (1 + |u|^2), p_axis = (1 - |u|^2) / (1 + |u|^2), so |p| = 1 exactly and p_axis >= 0.
+std::vector<Rational> rational_sphere_point(const std::vector<double>& d, std::size_t axis) {
+  std::vector<Rational> u(d.size());
+  Rational U = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (i == axis) continue;
+    u[i] = round_dyadic(Rational(d[i] / (1 + d[axis])), 40, Rounding::Nearest);
+    U += u[i] * u[i];
+  }
+  while (U > 1) {  // rounding left the closed half-sphere p_axis >= 0: shrink u exactly until it is back
+    U = 0;
+    for (auto& x : u) {
+      x *= Rational((1L << 40) - 1, 1L << 40);
+      U += x * x;
+    }
+  }
+  std::vector<Rational> p(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) p[i] = 2 * u[i] / (1 + U);
+  p[axis] = (1 - U) / (1 + U);
+  return p;
+}
+
+// P(x t^q, t) as a polynomial in t: the term c w^e tau^k becomes c x^e t^(q |e| + k).
+QPoly along_state(const MPoly& P, const Rational& beta, const std::vector<Rational>& x, int q) {
+  std::vector<Rational> coef;
+  const std::size_t n = x.size();
+  for (const auto& [e, c] : P.terms()) {
+    Rational m = c(beta);
+    int deg = e[n];
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < e[i]; ++k) m *= x[i];
+      deg += q * e[i];
+    }
+    if (static_cast<int>(coef.size()) <= deg) coef.resize(static_cast<std::size_t>(deg) + 1);
+    coef[static_cast<std::size_t>(deg)] += m;
+  }
+  return QPoly(coef);
+}
 }  // namespace
 
 SkewTightObjective::SkewTightObjective(const SkewCertificate& cert, const Rational& beta, int order)
-    : n_(cert.field.n), order_(order), beta_(beta) {
-  if (cert.field.q != 1)
-    throw InputError("alpha", "tight bounds for skew-symmetric systems need 2 alpha - 1 to be an integer");
+    : n_(cert.field.n), q_(cert.field.q), order_(order), beta_(beta) {
+  // The domain and the exact points below are those of the Euclidean hemisphere.
+  if (!cert.field.metric.empty())
+    throw InputError("system", "tight bounds for skew-symmetric systems take the Euclidean metric only");
   const MPoly& U = cert.U.at(order);
   poly_ = interval_poly(U, beta);
   for (int i = 0; i <= n_; ++i) grad_.push_back(interval_poly(U.partial(i), beta));
@@ -101,43 +145,72 @@ std::vector<double> SkewTightObjective::lower() const {
 std::vector<double> SkewTightObjective::upper() const { return std::vector<double>(n_ + 1, 1.0); }
 
 std::unique_ptr<TightEvaluator> SkewTightObjective::evaluator() const {
-  return std::make_unique<SkewTightEvaluator>(poly_, grad_, n_);
+  return std::make_unique<SkewTightEvaluator>(poly_, grad_, n_, q_);
 }
 
-std::vector<Rational> SkewTightObjective::hemisphere_point(const std::vector<double>& v) const {
-  // The projection of v onto H, then stereographic coordinates u = w / (1 + tau) rounded to
-  // dyadics, and back: w = 2u/(1 + |u|^2), tau = (1 - |u|^2)/(1 + |u|^2), exactly on the sphere.
+SkewPoint SkewTightObjective::point(const std::vector<double>& v) const {
   double r2 = 0;
   for (int i = 0; i < n_; ++i) r2 += v[i] * v[i];
-  double scale = r2 > 1 ? 1 / std::sqrt(r2) : 1.0;
-  double tau = r2 >= 1 ? 0.0 : std::sqrt(1 - r2);
-  std::vector<Rational> u(n_);
-  Rational U = 0;
-  for (int i = 0; i < n_; ++i) {
-    u[i] = round_dyadic(Rational(v[i] * scale / (1 + tau)), 40, Rounding::Nearest);
-    U += u[i] * u[i];
+  SkewPoint out;
+  if (q_ == 1) {
+    // The projection of v onto H, then a rational point of the sphere |w|^2 + tau^2 = 1 near it.
+    double scale = r2 > 1 ? 1 / std::sqrt(r2) : 1.0;
+    std::vector<double> d(v.begin(), v.begin() + n_);
+    for (double& di : d) di *= scale;
+    d.push_back(r2 >= 1 ? 0.0 : std::sqrt(1 - r2));
+    out.w_tau = rational_sphere_point(d, static_cast<std::size_t>(n_));
+    const Rational& tau = out.w_tau[n_];
+    if (tau != 0)
+      for (int i = 0; i < n_; ++i) out.x.push_back(out.w_tau[i] / tau);  // s = tau (q = 1), x = w / s
+    return out;
   }
-  while (U > 1) {  // rounding left the closed hemisphere: shrink u exactly until it is back
-    U = 0;
-    for (auto& x : u) {
-      x *= Rational((1L << 40) - 1, 1L << 40);
-      U += x * x;
+  if (r2 >= 1) {
+    // At infinity: a rational point of |w| = 1 near w / |w|, stereographic from the pole
+    // opposite the largest coordinate (kept away from it), and tau = 0.
+    std::vector<double> d(v.begin(), v.begin() + n_);
+    std::size_t axis = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      d[i] /= std::sqrt(r2);
+      if (std::fabs(d[i]) > std::fabs(d[axis])) axis = i;
     }
+    const bool flip = d[axis] < 0;
+    if (flip) d[axis] = -d[axis];
+    out.w_tau = rational_sphere_point(d, axis);
+    if (flip) out.w_tau[axis] = -out.w_tau[axis];
+    out.w_tau.push_back(Rational(0));
+    return out;
   }
-  std::vector<Rational> p(n_ + 1);
-  for (int i = 0; i < n_; ++i) p[i] = 2 * u[i] / (1 + U);
-  p[n_] = (1 - U) / (1 + U);
-  return p;
+  // A dyadic state near w / tau^q (tau^q = sqrt(1 - |w|^2) on the projection), and its exact
+  // hemisphere point: tau = G^(-1/(2q)), the only root of G t^(2q) - 1 in [0, 1] (G >= 1).
+  const double s = std::sqrt(1 - r2);
+  Rational G = 1;
+  for (int i = 0; i < n_; ++i) {
+    out.x.push_back(round_dyadic(Rational(v[i] / s), 40, Rounding::Nearest));
+    G += out.x.back() * out.x.back();
+  }
+  std::vector<Rational> f(static_cast<std::size_t>(2 * q_) + 1);
+  f[0] = -1;
+  f.back() = G;
+  std::vector<RealRoot> roots = isolate_roots(QPoly(f), Rational(0), Rational(1));
+  if (roots.size() != 1) throw std::logic_error("skew tight: G t^(2q) - 1 must have one root in [0, 1]");
+  out.tau = roots.front();
+  if (out.tau->lo == out.tau->hi) {  // G^(1/(2q)) rational: the point is rational too
+    Rational t = out.tau->lo, sq = 1;
+    for (int k = 0; k < q_; ++k) sq *= t;
+    for (const auto& xi : out.x) out.w_tau.push_back(xi * sq);
+    out.w_tau.push_back(t);
+  }
+  return out;
 }
 
-Rational SkewTightObjective::exact(const std::vector<double>& v) const { return P_(hemisphere_point(v), beta_); }
+std::vector<Rational> SkewTightObjective::hemisphere_point(const std::vector<double>& v) const { return point(v).w_tau; }
 
-std::vector<Rational> SkewTightObjective::state(const std::vector<double>& v) const {
-  std::vector<Rational> p = hemisphere_point(v);
-  if (p[n_] == 0) return {};
-  std::vector<Rational> x(n_);
-  for (int i = 0; i < n_; ++i) x[i] = p[i] / p[n_];  // s = tau (q = 1), x = w / s
-  return x;
+ExactValue SkewTightObjective::exact(const std::vector<double>& v) const {
+  SkewPoint p = point(v);
+  if (!p.w_tau.empty()) return P_(p.w_tau, beta_);
+  return ExactValue(along_state(P_, beta_, p.x, q_), *p.tau);
 }
+
+std::vector<Rational> SkewTightObjective::state(const std::vector<double>& v) const { return point(v).x; }
 
 }  // namespace pbound

@@ -1,36 +1,52 @@
 #pragma once
 // The tight-bound objective for skew-symmetric systems (Theorem 2): U^(j) as the exact
 // polynomial P_j(w, tau) of the hemisphere field (certify/hemisphere_field.h) at a given beta,
-// maximized over the closed hemisphere H = {|w|^2 + tau^2 = 1, tau in [0, 1]} (2 alpha - 1 an
-// integer, i.e. q = 1). Every state is a point of H with tau > 0 and U^(j)(x) = P_j(w, tau);
-// the boundary tau = 0 is |x| = infinity, where P_j is the limit of U^(j) along rays, so
-// sup over states = max over H (P_j is continuous and the states are dense in H). See
-// docs/tight-bounds.md.
+// maximized over the closed hemisphere H = {|w|^2 + tau^(2q) = 1, tau in [0, 1]}, where
+// 2 alpha - 1 = m/q in lowest terms. Every state is a point of H with tau > 0 and
+// U^(j)(x) = P_j(w, tau); the boundary tau = 0 is |x| = infinity, where P_j is the limit of
+// U^(j) along rays, so sup over states = max over H (P_j is continuous and the states are
+// dense in H). See docs/tight-bounds.md.
 //
 // Search variables: v = (w_1..w_n, tau) in the box [-1, 1]^n x [0, 1]. A box whose interval of
-// |w|^2 + tau^2 misses 1 holds no point of H: its enclosure is reported as [0, 0] (a bound over
-// the empty set), so it is closed at once. Otherwise the enclosure is the mean-value form of
-// P_j over the box with the exact partial derivatives enclosed by interval evaluation. Points:
-// v is projected onto H (tau = sqrt(1 - |w|^2), rigorous), and the exact value is taken at a
-// rational point of H near it (inverse stereographic projection of a rational point), which
-// is a state unless tau = 0 (then a limit at infinity).
+// |w|^2 + tau^(2q) misses 1 holds no point of H: its enclosure is reported as [0, 0] (a bound
+// over the empty set), so it is closed at once. Otherwise the enclosure is the mean-value form
+// of P_j over the box with the exact partial derivatives enclosed by interval evaluation.
+// Points: v is projected onto H along tau (tau = (1 - |w|^2)^(1/(2q)), rigorous), and the exact
+// value is taken at an exact point of H near it (point()):
+//   q = 1: a rational point of H (inverse stereographic projection of a dyadic point), a state
+//          unless tau = 0 (then a limit at infinity); the value is rational;
+//   q > 1: the dyadic state x nearest w / tau^q, with tau = (1 + |x|^2)^(-1/(2q)) the root of
+//          G t^(2q) - 1 (G = 1 + |x|^2) and w = x tau^q, so the value P_j(x t^q, t) at t = tau
+//          is a rational polynomial at an algebraic number (exact/exact_value.h); at infinity
+//          (|w| >= 1) a rational point (w, 0) of H (stereographic projection on |w| = 1).
+#include <optional>
+
 #include "certify/skew_certificate.h"
+#include "exact/real_roots.h"
 #include "optimize/tight_objective.h"
 
 namespace pbound {
 
+// The exact point of the closed hemisphere that a search point stands for.
+struct SkewPoint {
+  std::vector<Rational> x;        // its state, exactly (empty: a point at infinity, tau = 0)
+  std::vector<Rational> w_tau;    // (w, tau), when rational (always for q = 1 and at infinity)
+  std::optional<RealRoot> tau;    // q > 1 with a finite state: tau, the root of G t^(2q) - 1 in (0, 1]
+};
+
 class SkewTightObjective : public TightObjective {
  public:
-  // Throws InputError("alpha", ...) unless 2 alpha - 1 is an integer.
+  // Throws InputError when the problem has a metric other than I (not implemented here).
   SkewTightObjective(const SkewCertificate& cert, const Rational& beta, int order);
   int dim() const override { return n_ + 1; }
   std::vector<double> lower() const override;
   std::vector<double> upper() const override;
   std::unique_ptr<TightEvaluator> evaluator() const override;
-  Rational exact(const std::vector<double>& v) const override;
-  // The state x = w / tau at the rational hemisphere point near v; empty when tau = 0.
+  ExactValue exact(const std::vector<double>& v) const override;
+  // The state of point(v); empty at infinity.
   std::vector<Rational> state(const std::vector<double>& v) const override;
-  // The rational point of H used for v.
+  SkewPoint point(const std::vector<double>& v) const;
+  // point(v).w_tau: the rational point of H used for v (empty when tau is irrational).
   std::vector<Rational> hemisphere_point(const std::vector<double>& v) const;
 
   struct Term {
@@ -40,7 +56,7 @@ class SkewTightObjective : public TightObjective {
   using Poly = std::vector<Term>;
 
  private:
-  int n_, order_;
+  int n_, q_, order_;
   MPoly P_;               // at beta, coefficients constant
   Rational beta_;
   Poly poly_;             // P_j with interval coefficients
