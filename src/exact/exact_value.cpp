@@ -60,8 +60,12 @@ QInterval ExactValue::enclosure(int bits) const {
   if (sign() == 0) return QInterval::point(Rational(0));  // a range around 0 never narrows relatively
   RealRoot t = theta_;
   for (int b = bits + 8;; b *= 2) {
-    QInterval v = range_enclosure(Q_, t.lo, t.hi);
-    if ((v.lo > 0 || v.hi < 0) && relatively_narrow(v, bits)) return v;
+    QInterval r = range_enclosure(Q_, t.lo, t.hi);
+    if (r.lo > 0 || r.hi < 0) {
+      // Ends rounded outward to dyadics (the exact range's ends have huge denominators).
+      QInterval v{round_dyadic(r.lo, bits + 4, Rounding::Down), round_dyadic(r.hi, bits + 4, Rounding::Up)};
+      if (relatively_narrow(v, bits)) return v;
+    }
     if (b > (1 << 20)) throw std::logic_error("ExactValue: enclosure did not narrow");
     refine_root(t, b);
   }

@@ -28,8 +28,8 @@ class ExactValue {
   int compare(const Rational& c) const;      // sign of value - c, exactly
   int compare_abs(const Rational& c) const;  // sign of |value| - c, exactly
 
-  // A rational interval containing the value with hi - lo <= 2^-bits max(|lo|, |hi|); a point
-  // when the value is rational.
+  // A rational interval containing the value with hi - lo <= 2^-bits max(|lo|, |hi|), its ends
+  // dyadic; a point when the value is rational.
   QInterval enclosure(int bits = 64) const;
   // A rational l with 0 <= l <= |value| and |value| - l <= 2^-bits |value|; |value| itself when
   // rational.
