@@ -56,7 +56,7 @@ ReportSection build_section(const std::string& path, const ReportOptions& o, con
       } else {
         s.tight_note = "No certificate, so no tight bounds.";
       }
-    } catch (const InputError& e) {  // e.g. a skew system with 2 alpha - 1 not an integer
+    } catch (const InputError& e) {  // e.g. a skew system with a non-Euclidean metric
       s.tight_note = std::string("Not available for this system: ") + e.what();
     }
   }

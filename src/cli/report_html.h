@@ -25,7 +25,7 @@ struct ReportSection {
   // --tight: branch-and-bound bounds at the gain used, and the gain tuned on them.
   std::vector<TightOrder> tight;
   std::optional<TightTuneResult> tuned;
-  std::string tight_note;  // why there is no tight section (e.g. a skew system with q > 1)
+  std::string tight_note;  // why there is no tight section (e.g. no certificate)
 };
 
 std::string html_escape(const std::string& s);
