@@ -159,6 +159,35 @@ const SkewCertificate& three_quarters() {
   return cert;
 }
 
+// At infinity (|w| >= 1) the witness is a rational point (w, 0) of H with |w| = 1 exactly and no
+// state; its value is the limit 0, because for q > 1 every P_j has the factor tau^m (m >= 1).
+TEST(TightSkewQ, PointsAtInfinityAreRationalPointsOfTheBoundaryWhereEveryOrderVanishes) {
+  const SkewCertificate& cert = oscillator_with_alpha(Rational(2, 3));
+  const int n = cert.field.n, m = cert.field.m;
+  ASSERT_GE(m, 1);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int order = 0; order <= 1; ++order) {
+    for (const auto& [e, c] : cert.U.at(order).terms()) EXPECT_GE(e[static_cast<std::size_t>(n)], m) << "order " << order;
+    SkewTightObjective obj(cert, Rational(7, 20), order);
+    for (int k = 0; k < 50; ++k) {
+      std::vector<double> v = {u(rng), u(rng), 0.5};
+      double r2 = v[0] * v[0] + v[1] * v[1];
+      if (r2 < 1) {  // push the point out to |w| >= 1
+        v[0] /= std::sqrt(r2) * 0.999;
+        v[1] /= std::sqrt(r2) * 0.999;
+      }
+      SkewPoint p = obj.point(v);
+      EXPECT_TRUE(p.x.empty());
+      ASSERT_EQ(p.w_tau.size(), 3u);
+      EXPECT_EQ(p.w_tau[0] * p.w_tau[0] + p.w_tau[1] * p.w_tau[1], 1);
+      EXPECT_EQ(p.w_tau[2], 0);
+      EXPECT_LT(std::fabs(p.w_tau[0].get_d() - v[0] / std::sqrt(v[0] * v[0] + v[1] * v[1])), 1e-9);
+      EXPECT_EQ(obj.exact(v).rational(), 0);
+    }
+  }
+}
+
 // The amplitude's sup is known in closed form (Theorem 2's c0: sup |U| = c0 beta with
 // c0^4 = 4/27 for alpha = 3/4): the tight enclosure must contain it, decided on 4th powers.
 TEST(TightSkewQ, TheAmplitudeEnclosureContainsTheClosedFormSup) {
