@@ -55,13 +55,24 @@ class SkewTightEvaluator : public TightEvaluator {
     if (at_mid) *at_mid = at_point(c);
     Interval g = ipow(B[n_], 2 * q_);  // |w|^2 + tau^(2q) over the box
     for (int i = 0; i < n_; ++i) g += ipow(B[i], 2);
+    smear_.clear();
     if (g.hi() < 1.0 || g.lo() > 1.0) return Interval(0.0);  // no point of the hemisphere here
     std::vector<Interval> C(c.begin(), c.end());
     Interval mv = eval(p_, C);
-    for (int i = 0; i <= n_; ++i) mv += eval(g_[i], B) * (B[i] - C[i]);
+    smear_.assign(n_ + 1, 0.0);
+    for (int i = 0; i <= n_; ++i) {
+      Interval gi = eval(g_[i], B);
+      mv += gi * (B[i] - C[i]);
+      smear_[i] = std::max(std::fabs(gi.lo()), std::fabs(gi.hi())) * (hi[i] - lo[i]);
+    }
     Interval out;
     if (!intersect(mv, eval(p_, B), out)) out = hull(mv, eval(p_, B));  // disjoint would be a bug: stay safe
     return out;
+  }
+
+  bool last_smear(std::vector<double>& smear) const override {
+    smear = smear_;
+    return !smear_.empty();
   }
 
   // P at the projection (w, (1 - |w|^2)^(1/(2q))) of v onto the hemisphere (rigorous).
@@ -82,6 +93,7 @@ class SkewTightEvaluator : public TightEvaluator {
   const Poly& p_;
   const std::vector<Poly>& g_;
   int n_, q_;
+  std::vector<double> smear_;  // of the last box enclosed (empty: it held no point of H)
 };
 
 // A rational point of the unit sphere of R^k near the unit vector d (d[axis] >= 0): the
