@@ -21,7 +21,8 @@ namespace {
 const RuleCheckers& all_checkers() {
   static const RuleCheckers all = [] {
     RuleCheckers r;
-    for (const auto& family : {chain_rule_checkers(), skew_rule_checkers(), lti_rule_checkers(), tight_rule_checkers()})
+    for (const auto& family : {chain_rule_checkers(), skew_rule_checkers(), lti_rule_checkers(), tight_rule_checkers(),
+                          tight_skew_rule_checkers()})
       r.insert(family.begin(), family.end());
     return r;
   }();
@@ -46,6 +47,7 @@ CheckResult check_log(const std::vector<Fact>& facts) {
   if (facts[spec_at].rule == "chain.spec") final_claims = chain_final_claims;
   else if (facts[spec_at].rule == "skew.spec") final_claims = skew_final_claims;
   else if (!lti && facts[spec_at].rule == "tight.spec") final_claims = tight_final_claims;
+  else if (!lti && facts[spec_at].rule == "tight.skew.spec") final_claims = tight_skew_final_claims;
   else return fail(spec_at + 1, &facts[spec_at], "must state the problem (chain.spec or skew.spec)");
 
   for (std::size_t i = 0; i < facts.size(); ++i) {
@@ -53,7 +55,7 @@ CheckResult check_log(const std::vector<Fact>& facts) {
     if (!seen.insert(f.id).second) return fail(i + 1, &f, "duplicate fact id");
     for (const auto& c : f.cites)
       if (!earlier.has(c)) return fail(i + 1, &f, "cites " + c + ", which is not an earlier fact");
-    if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec" || f.rule == "tight.spec"))
+    if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec" || f.rule == "tight.spec" || f.rule == "tight.skew.spec"))
       return fail(i + 1, &f, "a second problem statement");
     if (i > 0 && f.rule == "lti.spec") return fail(i + 1, &f, "a second LTI system");
     auto it = all_checkers().find(f.rule);

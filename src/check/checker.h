@@ -46,6 +46,7 @@ using RuleCheckers = std::map<std::string, RuleChecker>;
 RuleCheckers chain_rule_checkers();
 RuleCheckers skew_rule_checkers();
 RuleCheckers tight_rule_checkers();
+RuleCheckers tight_skew_rule_checkers();
 RuleCheckers lti_rule_checkers();
 
 // After every fact passed: the final claims a log of that family must make (each order's
@@ -54,6 +55,7 @@ using FinalClaims = std::function<nlohmann::json(const std::vector<Fact>&, const
 nlohmann::json chain_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
 nlohmann::json skew_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
 nlohmann::json tight_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
+nlohmann::json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
 
 struct Failure {
   std::size_t index = 0;  // 1-based position of the fact in the log

@@ -5,6 +5,7 @@
 
 #include "check/checker.h"
 #include "check/read_exact.h"
+#include "check/skew_field.h"
 #include "exact/linear_algebra.h"
 
 namespace pbound::check {
@@ -12,58 +13,7 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-struct SkewSpec {
-  int n = 0, p = 0;
-  RationalMatrix A;
-  std::vector<Rational> b, R;
-  Rational alpha;
-  std::optional<Rational> beta;
-  std::vector<Rational> metric;  // D (empty: the Euclidean norm); docs/lti.md
-  Rational weight(int i) const { return metric.empty() ? Rational(1) : metric[static_cast<std::size_t>(i)]; }
-};
-
-SkewSpec read_spec(const Fact& f) {
-  const json& d = f.data;
-  SkewSpec s;
-  s.n = integer(d, "n");
-  s.p = integer(d, "p");
-  expect(s.n >= 1 && s.p >= 0, "n must be >= 1 and p >= 0");
-  const json& A = field(d, "A");
-  expect(A.is_array() && static_cast<int>(A.size()) == s.n, "A must have n rows");
-  for (std::size_t i = 0; i < A.size(); ++i) {
-    json row = {{"row", A[i]}};
-    s.A.push_back(rationals(row, "row"));
-    expect(static_cast<int>(s.A.back().size()) == s.n, "A must be square");
-  }
-  s.b = rationals(d, "b");
-  expect(static_cast<int>(s.b.size()) == s.n, "b must have n entries");
-  s.R = rationals(d, "R");
-  s.alpha = rational(d, "alpha");
-  if (d.contains("beta")) s.beta = rational(d, "beta");
-  if (d.contains("metric")) {
-    s.metric = rationals(d, "metric");
-    expect(static_cast<int>(s.metric.size()) == s.n, "the metric must have n entries");
-    for (const auto& w : s.metric) expect(w > 0, "the metric must be positive definite");
-  }
-  return s;
-}
-
-SkewSpec spec_of(const Earlier& E) { return read_spec(E.get("spec")); }
-
-Rational pow_q(const Rational& x, int k) {
-  Rational r(1);
-  for (int i = 0; i < k; ++i) r *= x;
-  return r;
-}
-
-// 2 alpha - 1 = m / q in lowest terms.
-void exponents_of(const SkewSpec& s, int& m, int& q) {
-  Rational g = 2 * s.alpha - 1;
-  g.canonicalize();
-  expect(g >= 0 && g.get_den().fits_sint_p() && g.get_num().fits_sint_p() && g <= 64, "2 alpha - 1 is out of range");
-  m = static_cast<int>(g.get_num().get_si());
-  q = static_cast<int>(g.get_den().get_si());
-}
+SkewSpec spec_of(const Earlier& E) { return read_skew_spec(E.get("spec").data); }
 
 int order_in(const Fact& f, int lo, int hi) {
   int j = integer(f.data, "order");
@@ -75,40 +25,6 @@ const Fact& cited_of(const Fact& f, const Earlier& E, const std::string& id, con
   const Fact& c = E.cited(f, id);
   expect(c.rule == rule, "cites " + id + " as a " + rule + " fact, but its rule is " + c.rule);
   return c;
-}
-
-// The field of docs/skew-certificate.md, built again from the spec:
-//   u = -beta (b'w) tau^m,  w' = A w + tau^q u (b - w (b'w)),  tau' = (beta/q) (b'w)^2 tau^(q+1+m).
-struct Field {
-  int q = 1, m = 0;
-  MPoly u;
-  std::vector<MPoly> f;
-};
-
-Field derive_field(const SkewSpec& s) {
-  Field F;
-  exponents_of(s, F.m, F.q);
-  const int nv = s.n + 1;
-  const QPoly beta = QPoly::monomial(Rational(1), 1);
-  auto tau = [&](int k) {
-    Exponents e(static_cast<std::size_t>(nv), 0);
-    e[static_cast<std::size_t>(s.n)] = k;
-    return MPoly::term(nv, e, QPoly::constant(Rational(1)));
-  };
-  MPoly bw(nv);
-  for (int i = 0; i < s.n; ++i)
-    if (s.b[i] != 0) bw += MPoly::variable(nv, i) * QPoly::constant(s.b[i] * s.weight(i));  // b'D w
-  F.u = bw * tau(F.m) * (beta * Rational(-1));
-  for (int i = 0; i < s.n; ++i) {
-    MPoly wi(nv);
-    for (int k = 0; k < s.n; ++k)
-      if (s.A[i][k] != 0) wi += MPoly::variable(nv, k) * QPoly::constant(s.A[i][k]);
-    MPoly direction = MPoly::constant(nv, QPoly::constant(s.b[i])) - MPoly::variable(nv, i) * bw;
-    wi += tau(F.q) * F.u * direction;
-    F.f.push_back(wi);
-  }
-  F.f.push_back(bw * bw * tau(F.q + 1 + F.m) * (beta * Rational(1, F.q)));
-  return F;
 }
 
 void expect_same(const MPoly& claimed, const MPoly& derived, const std::string& what) {
@@ -182,7 +98,7 @@ Rational monomial_sup_power(const Exponents& e, int q, const SkewSpec& s) {
 }
 
 void spec_rule(const Fact& f, const Earlier&) {
-  SkewSpec s = read_spec(f);
+  SkewSpec s = read_skew_spec(f.data);
   expect(static_cast<int>(s.R.size()) == s.p + 1, "R must have p + 1 entries");
   for (const auto& r : s.R) expect(r > 0, "every R_j must be positive");
   expect(s.alpha >= Rational(1, 2), "alpha must be >= 1/2");
@@ -192,8 +108,7 @@ void spec_rule(const Fact& f, const Earlier&) {
 void skew_symmetry_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   SkewSpec s = spec_of(E);
-  for (int i = 0; i < s.n; ++i)
-    for (int k = 0; k < s.n; ++k) expect(s.weight(i) * s.A[i][k] == -s.weight(k) * s.A[k][i], "A is not skew-symmetric (in the metric D)");
+  expect_skew_symmetric(s);
 }
 
 void controllability_rule(const Fact& f, const Earlier& E) {
@@ -235,8 +150,7 @@ void lie_rule(const Fact& f, const Earlier& E) {
   if (j == 0) {
     derived = F.u;
   } else {
-    MPoly prev = U_of(f, E, j - 1, nv);
-    for (int i = 0; i < nv; ++i) derived += prev.partial(i) * F.f[static_cast<std::size_t>(i)];
+    derived = lie_derivative(U_of(f, E, j - 1, nv), F);
   }
   expect_same(mpoly(f.data, "terms", nv), derived, "U^(" + std::to_string(j) + ")");
 }

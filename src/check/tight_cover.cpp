@@ -4,6 +4,7 @@
 
 #include "check/checker.h"
 #include "check/exact_data.h"
+#include "check/tight_tree.h"
 
 namespace pbound::check {
 
@@ -20,13 +21,17 @@ Rational rat(const json& v) { return rational_of(v, "shards"); }
 
 std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fact>>& logs) {
   if (logs.empty()) throw Mismatch("shards: no logs");
-  const json spec = find(logs[0], "tight.spec").data;
-  const json& dom0 = find(logs[0], "tight.domain").data;
+  const TightRules* rules = logs[0].empty() ? nullptr : tight_rules_for_spec(logs[0].front().rule);
+  if (!rules) throw Mismatch("shards: not a tight log");
+  for (const auto& log : logs)
+    if (log.empty() || log.front().rule != rules->spec) throw Mismatch("shards: the logs are of different kinds of system");
+  const json spec = find(logs[0], rules->spec).data;
+  const json& dom0 = find(logs[0], rules->domain).data;
   std::map<int, const json*> slabs;  // k -> domain data
   int N = 0;
   for (const auto& log : logs) {
-    if (find(log, "tight.spec").data != spec) throw Mismatch("shards: the logs certify different closed loops");
-    const json& d = find(log, "tight.domain").data;
+    if (find(log, rules->spec).data != spec) throw Mismatch("shards: the logs certify different closed loops");
+    const json& d = find(log, rules->domain).data;
     if (d.at("domain_lo") != dom0.at("domain_lo") || d.at("domain_hi") != dom0.at("domain_hi"))
       throw Mismatch("shards: the logs have different domains");
     int k = 1, n = 1;
@@ -56,7 +61,7 @@ std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fa
   std::map<int, int> count;
   for (const auto& log : logs)
     for (const auto& f : log)
-      if (f.rule == "tight.bound") {
+      if (f.rule == rules->bound) {
         int j = f.data.at("order");
         CombinedBound& b = by_order[j];
         b.order = j;

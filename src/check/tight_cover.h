@@ -16,8 +16,9 @@ struct CombinedBound {
   std::string status;  // CERTIFIED (upper <= R_j), VIOLATED (lower > R_j), UNDECIDED
 };
 
-// Precondition: each log passed check_log(). Throws Mismatch unless the logs have the same
-// tight.spec and domain, name shards 1..N of the same N exactly once (a single log without a
+// Precondition: each log passed check_log(). Throws Mismatch unless the logs are of one family
+// (integrator chains: tight.spec; skew-symmetric systems: tight.skew.spec), have the same spec
+// and domain, name shards 1..N of the same N exactly once (a single log without a
 // shard is its own whole domain), their slabs tile the domain (consecutive along the first
 // coordinate, the whole domain in the others), and every order is bounded in every log.
 std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fact>>& checked_logs);

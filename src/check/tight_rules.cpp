@@ -2,15 +2,13 @@
 // cover is re-enclosed with the checker's own arithmetic (check/chain_jets.h on
 // check/dyadic_interval.h: 62-bit integer mantissas rounded outward by integer shifts), the
 // witness is re-evaluated in exact rationals, and the cover is replayed as a bisection tree
-// from the domain's box, so the claimed bound is the max over boxes that tile the domain.
-#include <functional>
-
+// from the domain's box (check/tight_tree.h), so the claimed bound is the max over boxes that
+// tile the domain.
 #include "check/chain_jets.h"
 #include "check/checker.h"
 #include "check/exact_data.h"
 #include "check/read_exact.h"
-#include "check/tight_cover.h"
-#include <map>
+#include "check/tight_tree.h"
 
 namespace pbound::check {
 
@@ -29,21 +27,8 @@ int order_of(const Fact& f, const CheckChain& c) {
     throw Mismatch(f.id + ": the order must be in 0..p (the domain reduction holds for j <= p only)");
   return o;
 }
-// The parsed spec of the cited tight.spec fact; the last one is kept (a log has one spec and
-// thousands of leaves), and reused only when its data are equal.
-const CheckChain& parsed(const json& data) {
-  thread_local json last_data;
-  thread_local CheckChain last;
-  thread_local bool have = false;
-  if (!have || data != last_data) {
-    last = chain_from_spec(data);
-    last_data = data;
-    have = true;
-  }
-  return last;
-}
+const CheckChain& parsed(const json& data) { return parsed_once<CheckChain>(data, chain_from_spec); }
 const CheckChain& spec_of(const Fact& f, const Earlier& e) { return parsed(e.cited(f, "tight.spec").data); }
-Rational abs_max(const Rational& a, const Rational& b) { return std::max(abs_q(a), abs_q(b)); }
 
 void check_spec(const Fact& f, const Earlier&) {
   CheckChain c = chain_from_spec(f.data);
@@ -59,15 +44,12 @@ void check_domain(const Fact& f, const Earlier& e) {
   if (field(f, "reduction") != "chain.clamp") throw Mismatch(f.id + ": unknown domain reduction");
   std::vector<Rational> S = rats(field(f, "S"), c.n, f.id + " S");
   std::vector<Rational> dlo = rats(field(f, "domain_lo"), c.n, f.id), dhi = rats(field(f, "domain_hi"), c.n, f.id);
-  std::vector<Rational> lo = rats(field(f, "lo"), c.n, f.id), hi = rats(field(f, "hi"), c.n, f.id);
   for (int i = 0; i < c.n; ++i) {
     const auto& last = c.sigma_pos[i].back();
     if (S[i] < last.from) throw Mismatch(f.id + ": sigma_" + std::to_string(i + 1) + " is not constant beyond S");
     if (!(dlo[i] <= -S[i] && S[i] <= dhi[i])) throw Mismatch(f.id + ": the domain does not contain [-S, S]");
-    if (!(dlo[i] <= lo[i] && lo[i] < hi[i] && hi[i] <= dhi[i])) throw Mismatch(f.id + ": the box is not in the domain");
   }
-  bool whole = lo == dlo && hi == dhi;
-  if (!f.data.contains("shard") && !whole) throw Mismatch(f.id + ": the box is not the whole domain and no shard is named");
+  check_slab(f, c.n);
 }
 
 void check_leaf(const Fact& f, const Earlier& e) {
@@ -93,80 +75,15 @@ void check_witness(const Fact& f, const Earlier& e) {
 }
 
 void check_bound(const Fact& f, const Earlier& e) {
-  const CheckChain& c = parsed(e.get("tight.spec").data);
+  const CheckChain& c = parsed(named_fact(e, "tight.spec").data);
   int j = order_of(f, c);
-  const Fact& dom = e.cited(f, "tight.domain");
-  std::vector<Rational> lo = rats(dom.data.at("lo"), c.n, dom.id), hi = rats(dom.data.at("hi"), c.n, dom.id);
-  // Replay the tree: the cited leaves, in order, must be its leaves' boxes exactly.
-  const json& tree = field(f, "tree");
-  if (!tree.is_array()) throw Mismatch(f.id + ": the tree is not a list");
-  std::vector<const Fact*> leaves;
-  const Fact* witness = nullptr;
-  for (const auto& id : f.cites) {
-    const Fact& g = e.cited(f, id);
-    if (g.rule == "tight.leaf") leaves.push_back(&g);
-    if (g.rule == "tight.witness") witness = &g;
-  }
-  if (!witness) throw Mismatch(f.id + ": no witness cited");
-  std::size_t pos = 0, next_leaf = 0;
-  Rational upper = 0;
-  std::function<void(std::vector<Rational>, std::vector<Rational>, int)> replay = [&](std::vector<Rational> a,
-                                                                                    std::vector<Rational> b, int depth) {
-    if (depth > 4000 || pos >= tree.size()) throw Mismatch(f.id + ": the tree ends early");
-    const json& node = tree[pos++];
-    if (node == "L") {
-      if (next_leaf >= leaves.size()) throw Mismatch(f.id + ": more tree leaves than cited leaves");
-      const Fact& L = *leaves[next_leaf++];
-      if (L.data.value("order", -1) != j) throw Mismatch(L.id + ": a leaf of another order");
-      if (rats(L.data.at("lo"), c.n, L.id) != a || rats(L.data.at("hi"), c.n, L.id) != b)
-        throw Mismatch(L.id + ": its box is not the tree's leaf box");
-      std::vector<Rational> en = rats(L.data.at("enclosure"), 2, L.id);
-      upper = std::max(upper, abs_max(en[0], en[1]));
-      return;
-    }
-    if (!node.is_array() || node.size() != 2 || !node[0].is_number_integer()) throw Mismatch(f.id + ": malformed tree node");
-    int d = node[0];
-    if (d < 0 || d >= c.n) throw Mismatch(f.id + ": split along a missing coordinate");
-    Rational at = rat(node[1], f.id + " split");
-    if (!(a[d] < at && at < b[d])) throw Mismatch(f.id + ": a split point outside its box");
-    std::vector<Rational> b1 = b, a2 = a;
-    b1[d] = at;
-    a2[d] = at;
-    replay(a, b1, depth + 1);
-    replay(a2, b, depth + 1);
-  };
-  replay(lo, hi, 0);
-  if (pos != tree.size() || next_leaf != leaves.size()) throw Mismatch(f.id + ": the tree and the cited leaves differ");
-  if (upper != rat(field(f, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
-  if (witness->data.value("order", -1) != j) throw Mismatch(f.id + ": the witness is of another order");
-  Rational lower = abs_q(rat(witness->data.at("value"), witness->id));
-  if (lower != rat(field(f, "lower"), f.id)) throw Mismatch(f.id + ": lower is not |U^(j)| at the witness");
-  std::vector<Rational> R = rats(e.get("tight.spec").data.at("R"), c.p, "R");
-  Rational Rj = j >= 1 ? R[j - 1] : Rational(0);
-  if (j >= 1 && rat(field(f, "R"), f.id) != Rj) throw Mismatch(f.id + ": R_j differs from the spec");
-  std::string status = field(f, "status");
-  // (a shard's verdict covers its slab only; combine_tight_shards gives the whole domain's)
-  std::string expect = upper <= Rj ? "CERTIFIED" : lower > Rj ? "VIOLATED" : "UNDECIDED";
-  if (status != expect) throw Mismatch(f.id + ": the status should be " + expect);
+  std::optional<Rational> Rj;  // order 0 (not bounded for chains) is compared with 0
+  if (j >= 1) Rj = rats(e.get("tight.spec").data.at("R"), c.p, "R")[j - 1];
+  check_tight_bound(f, e, chain_tight_rules(), j, c.n, Rj);
 }
 }  // namespace
 
-json tight_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
-  const int p = integer(e.get("tight.spec").data, "p");
-  std::map<int, const Fact*> bounds;
-  for (const auto& f : facts)
-    if (f.rule == "tight.bound") bounds[f.data.value("order", -1)] = &f;
-  expect(!bounds.empty(), "the log bounds no order");
-  json orders = json::array();
-  for (const auto& [j, f] : bounds) {
-    expect(j >= 0 && j <= p, "a bound of an order outside 0..p");
-    orders.push_back({{"order", j}, {"status", f->data.at("status")}, {"upper", f->data.at("upper")}, {"lower", f->data.at("lower")}});
-  }
-  json claims = {{"system", "tight_chain"}, {"orders", orders}};
-  // A shard's bounds hold on its slab only: the whole domain needs all N logs (tight_cover.h).
-  if (e.has("tight.domain") && e.get("tight.domain").data.contains("shard")) claims["shard"] = e.get("tight.domain").data["shard"];
-  return claims;
-}
+json tight_final_claims(const std::vector<Fact>& facts, const Earlier& e) { return tight_claims(facts, e, chain_tight_rules()); }
 
 RuleCheckers tight_rule_checkers() {
   return {{"tight.spec", check_spec},

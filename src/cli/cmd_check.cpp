@@ -97,7 +97,7 @@ int run_check(const CheckOptions& o) {
   // Several tight logs of one problem: the shards must tile the domain; the bound is their max.
   nlohmann::json combined;
   bool tight = logs.size() > 1 && code == 0;
-  for (const auto& l : logs) tight = tight && !l.empty() && l.front().rule == "tight.spec";
+  for (const auto& l : logs) tight = tight && !l.empty() && (l.front().rule == "tight.spec" || l.front().rule == "tight.skew.spec");
   if (tight) {
     try {
       for (const auto& b : check::combine_tight_shards(logs)) {

@@ -127,16 +127,17 @@ int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions&
 
 int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
                            const std::string& proof_log) {
-  if (!proof_log.empty()) throw InputError("--proof-log", "tight proof logs are written for integrator chains only");
   SkewProblem pr = parse_skew_problem(spec);
   if (!beta.empty()) {
     pr.beta = parse_exact(nlohmann::json(beta), "--beta");
     if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + beta);
   }
   TightRequest req = tight_request(o);
+  req.bnb.keep_cover = !proof_log.empty();
   SkewCertificate cert = skew_certificate(pr);
   std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
   TightStatus all = overall(orders);
+  if (!proof_log.empty()) write_files_atomically({{proof_log, tight_skew_log(cert, cert.beta_used, req, orders), "--proof-log"}});
   if (as_json) {
     nlohmann::json j = skew_report_json(cert);
     nlohmann::json amplitude;

@@ -35,6 +35,8 @@ json saturation_json(const Saturation& s) {
   return pieces;
 }
 
+json shard_json(const TightRequest& req) { return {{"k", req.shard->k}, {"n", req.shard->n}}; }
+
 Fact spec_fact(const ChainCertificate& cert, const ChainFeedback& f) {
   json k = json::array(), sig = json::array();
   for (const auto& row : f.k) k.push_back(rationals(row));
@@ -57,10 +59,89 @@ Fact domain_fact(const ChainCertificate& cert, const TightRequest& req, const Bn
             {"domain_hi", doubles(r.domain_hi)},
             {"lo", doubles(r.root_lo)},
             {"hi", doubles(r.root_hi)}};
-  if (req.shard) d["shard"] = {{"k", req.shard->k}, {"n", req.shard->n}};
+  if (req.shard) d["shard"] = shard_json(req);
   return {"tight.domain", "tight.domain",
           "sup over all states of |U^(j)| (j <= p) = max over the box |w_i| <= S_{sigma_i} of the saturation arguments",
           {"tight.spec"}, d};
+}
+
+// One order's cover as facts, for either family (prefix "tight" or "tight.skew"): a leaf fact
+// per leaf of the bisection tree (leaf_data adds the family's fields), the witness, and the
+// bound citing them, the tree in preorder as a list of "L" and [dim, at] entries.
+void cover_facts(std::vector<Fact>& out, const std::string& prefix, const TightOrder& t, const json& witness_data,
+                 const std::function<void(const BnbLeaf&, json&)>& leaf_data) {
+  const BnbResult& r = t.bnb;
+  if (r.tree.empty() || r.leaves.empty()) throw std::logic_error("tight facts: the cover was not recorded");
+  std::vector<long> leaf_of(r.tree.size(), -1);
+  for (std::size_t i = 0; i < r.leaves.size(); ++i) leaf_of[r.leaves[i].node] = static_cast<long>(i);
+  json tree = json::array();
+  std::vector<std::string> cites = {prefix + ".domain"};
+  std::function<void(long)> walk = [&](long node) {
+    const BnbNode& nd = r.tree[node];
+    if (nd.dim < 0) {
+      const BnbLeaf& L = r.leaves.at(leaf_of.at(node));
+      std::string id = fmt::format("{}.leaf[{},{}]", prefix, t.order, node);
+      json d = {{"order", t.order}, {"lo", doubles(L.lo)}, {"hi", doubles(L.hi)},
+                {"enclosure", json::array({q(L.enclosure.lo()), q(L.enclosure.hi())})}};
+      leaf_data(L, d);
+      out.push_back({id, prefix + ".leaf", fmt::format("U^({}) over the box lies in the enclosure", t.order), {prefix + ".spec"}, d});
+      cites.push_back(id);
+      tree.push_back("L");
+      return;
+    }
+    tree.push_back(json::array({nd.dim, q(nd.at)}));
+    walk(nd.left);
+    walk(nd.left + 1);
+  };
+  walk(0);
+  std::string wid = fmt::format("{}.witness[{}]", prefix, t.order);
+  json w = witness_data;
+  w["order"] = t.order;
+  w["value"] = q(r.witness_value);
+  out.push_back({wid, prefix + ".witness", fmt::format("U^({}) at the witness, exactly", t.order), {prefix + ".spec"}, w});
+  cites.push_back(wid);
+  out.push_back({fmt::format("{}.bound[{}]", prefix, t.order), prefix + ".bound",
+                 fmt::format("max |U^({})| over the domain is in [lower, upper]; verdict against R_{}", t.order, t.order), cites,
+                 {{"order", t.order}, {"tree", tree}, {"upper", q(r.upper)}, {"lower", q(r.lower)}, {"R", q(t.R)},
+                  {"status", status_name(t.status)}}});
+}
+
+// No point of the box [lo, hi] of (w, tau) has |w|^2 + tau^(2q) = 1: the exact range of that
+// sum over the box misses 1 (the box ends are doubles, so exact rationals).
+bool misses_hemisphere(const std::vector<double>& lo, const std::vector<double>& hi, int qh) {
+  Rational least = 0, most = 0;
+  for (std::size_t i = 0; i < lo.size(); ++i) {
+    const int k = i + 1 == lo.size() ? 2 * qh : 2;
+    Rational a = 1, b = 1;
+    for (int t = 0; t < k; ++t) a *= Rational(lo[i]), b *= Rational(hi[i]);
+    if (!(lo[i] <= 0 && hi[i] >= 0)) least += std::min(a, b);
+    most += std::max(a, b);
+  }
+  return least > 1 || most < 1;
+}
+
+// Skew-symmetric systems: the spec, and the hemisphere's box.
+Fact skew_spec_fact(const SkewCertificate& cert, const Rational& beta) {
+  const SkewProblem& pr = cert.problem;
+  json A = json::array();
+  for (const auto& row : pr.A) A.push_back(rationals(row));
+  json d = {{"system", "skew_symmetric"}, {"n", pr.n}, {"p", pr.p}, {"A", A}, {"b", rationals(pr.b)}, {"R", rationals(pr.R)},
+            {"alpha", q(pr.alpha)}, {"beta", q(beta)}, {"q", cert.field.q}, {"m", cert.field.m}};
+  return {"tight.skew.spec", "tight.skew.spec",
+          "the closed loop x' = A x + b nu(x), nu(x) = -beta b'x / (1 + |x|^2)^alpha of Theorem 2 at beta = " + decimal_string(beta, 12),
+          {}, d};
+}
+
+Fact skew_domain_fact(const SkewCertificate& cert, const TightRequest& req, const BnbResult& r) {
+  json d = {{"reduction", "skew.hemisphere"}, {"doc", "docs/tight-bounds.md#skew-symmetric-systems"},
+            {"q", cert.field.q},              {"domain_lo", doubles(r.domain_lo)},
+            {"domain_hi", doubles(r.domain_hi)}, {"lo", doubles(r.root_lo)},
+            {"hi", doubles(r.root_hi)}};
+  if (req.shard) d["shard"] = shard_json(req);
+  return {"tight.skew.domain", "tight.skew.domain",
+          "sup over all states of |U^(j)| (j <= p) = max over the closed hemisphere |w|^2 + tau^(2q) = 1, tau >= 0, of |P_j(w, tau)|, "
+          "inside the box [-1, 1]^n x [0, 1]",
+          {"tight.skew.spec"}, d};
 }
 }  // namespace
 
@@ -70,52 +151,44 @@ std::vector<Fact> tight_chain_facts(const ChainCertificate& cert, const ChainFee
   out.push_back(spec_fact(cert, f));
   if (orders.empty()) return out;
   out.push_back(domain_fact(cert, req, orders[0].bnb));
+  for (const auto& t : orders)
+    cover_facts(out, "tight", t, {{"w", doubles(t.bnb.witness)}, {"x", rationals(t.witness_state)}}, [](const BnbLeaf&, json&) {});
+  return out;
+}
+
+std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
+                                   const std::vector<TightOrder>& orders) {
+  if (!cert.problem.metric.empty()) throw std::logic_error("tight skew facts: the hemisphere box is for the Euclidean norm");
+  std::vector<Fact> out;
+  out.push_back(skew_spec_fact(cert, beta));
+  if (orders.empty()) return out;
+  out.push_back(skew_domain_fact(cert, req, orders[0].bnb));
   for (const auto& t : orders) {
-    const BnbResult& r = t.bnb;
-    if (r.tree.empty() || r.leaves.empty()) throw std::logic_error("tight facts: the cover was not recorded");
-    std::vector<long> leaf_of(r.tree.size(), -1);
-    for (std::size_t i = 0; i < r.leaves.size(); ++i) leaf_of[r.leaves[i].node] = static_cast<long>(i);
-    // Preorder walk: the tree as a list of "L" and [dim, at] entries, the leaves in that order.
-    json tree = json::array();
-    std::vector<std::string> cites = {"tight.domain"};
-    std::function<void(long)> walk = [&](long node) {
-      const BnbNode& nd = r.tree[node];
-      if (nd.dim < 0) {
-        const BnbLeaf& L = r.leaves.at(leaf_of.at(node));
-        std::string id = fmt::format("tight.leaf[{},{}]", t.order, node);
-        out.push_back({id, "tight.leaf", fmt::format("U^({}) over the box lies in the enclosure", t.order), {"tight.spec"},
-                       {{"order", t.order}, {"lo", doubles(L.lo)}, {"hi", doubles(L.hi)},
-                        {"enclosure", json::array({q(L.enclosure.lo()), q(L.enclosure.hi())})}}});
-        cites.push_back(id);
-        tree.push_back("L");
-        return;
-      }
-      tree.push_back(json::array({nd.dim, q(nd.at)}));
-      walk(nd.left);
-      walk(nd.left + 1);
-    };
-    walk(0);
-    std::string wid = fmt::format("tight.witness[{}]", t.order);
-    std::vector<double> w = r.witness;
-    out.push_back({wid, "tight.witness", fmt::format("U^({}) at the witness state, exactly", t.order), {"tight.spec"},
-                   {{"order", t.order}, {"w", doubles(w)}, {"x", rationals(t.witness_state)}, {"value", q(r.witness_value)}}});
-    cites.push_back(wid);
-    out.push_back({fmt::format("tight.bound[{}]", t.order), "tight.bound",
-                   fmt::format("max |U^({})| over the domain is in [lower, upper]; verdict against R_{}", t.order, t.order),
-                   cites,
-                   {{"order", t.order}, {"tree", tree}, {"upper", q(r.upper)}, {"lower", q(r.lower)}, {"R", q(t.R)},
-                    {"status", status_name(t.status)}}});
+    json x = t.witness_state.empty() ? json(nullptr) : rationals(t.witness_state);  // empty: tau = 0, a limit at infinity
+    const int qh = cert.field.q;
+    cover_facts(out, "tight.skew", t, {{"point", rationals(t.witness_point)}, {"x", x}}, [qh](const BnbLeaf& L, json& d) {
+      if (misses_hemisphere(L.lo, L.hi, qh)) d["empty"] = true;  // its enclosure bounds nothing
+    });
   }
   return out;
 }
 
-using nlohmann::json;
+namespace {
+std::string as_jsonl(std::vector<Fact> facts) {
+  ProofLog log;  // checks ids, citations and rules as the facts are added
+  for (Fact& x : facts) log.add(std::move(x));
+  return log.jsonl();
+}
+}  // namespace
 
 std::string tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req,
                             const std::vector<TightOrder>& orders) {
-  ProofLog log;  // checks ids, citations and rules as the facts are added
-  for (Fact& x : tight_chain_facts(cert, f, req, orders)) log.add(std::move(x));
-  return log.jsonl();
+  return as_jsonl(tight_chain_facts(cert, f, req, orders));
+}
+
+std::string tight_skew_log(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
+                           const std::vector<TightOrder>& orders) {
+  return as_jsonl(tight_skew_facts(cert, beta, req, orders));
 }
 
 }  // namespace pbound

@@ -1,0 +1,92 @@
+#include "check/hemisphere_enclosure.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pbound::check {
+
+namespace {
+bool contains_zero(const DInterval& x) { return x.lo.m <= 0 && x.hi.m >= 0; }
+Dyadic zero() { return {}; }
+
+// The terms of P at beta with nonzero value, coefficients enclosed.
+std::vector<std::pair<DInterval, Exponents>> at_beta(const MPoly& P, const Rational& beta) {
+  std::vector<std::pair<DInterval, Exponents>> out;
+  for (const auto& [e, c] : P.terms()) {
+    Rational v = c(beta);
+    if (v != 0) out.push_back({DInterval::from(v), e});
+  }
+  return out;
+}
+}  // namespace
+
+BoxPolynomial::BoxPolynomial(const MPoly& P, const Rational& beta) : nv_(P.nvars()) {
+  auto terms = [&](const MPoly& Q) {
+    Terms t;
+    for (auto& [c, e] : at_beta(Q, beta)) {
+      for (int k : e) degree_ = std::max(degree_, k);
+      t.push_back({c, e});
+    }
+    return t;
+  };
+  p_ = terms(P);
+  for (int i = 0; i < nv_; ++i) grad_.push_back(terms(P.partial(i)));
+}
+
+std::vector<std::vector<DInterval>> BoxPolynomial::powers(const std::vector<DInterval>& v) const {
+  std::vector<std::vector<DInterval>> pw(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    DInterval raw = DInterval::from(Rational(1));
+    pw[i].push_back(raw);
+    for (int k = 1; k <= degree_; ++k) {
+      raw = k == 1 ? v[i] : raw * v[i];
+      DInterval r = raw;
+      if (k % 2 == 0 && contains_zero(v[i])) r.lo = zero();  // an even power is >= 0
+      pw[i].push_back(r);
+    }
+  }
+  return pw;
+}
+
+DInterval BoxPolynomial::eval(const Terms& P, const std::vector<std::vector<DInterval>>& pw) {
+  DInterval s = DInterval::point(zero());
+  for (const auto& t : P) {
+    DInterval m = t.c;
+    for (std::size_t i = 0; i < t.e.size(); ++i)
+      if (t.e[i]) m = m * pw[i][static_cast<std::size_t>(t.e[i])];
+    s = s + m;
+  }
+  return s;
+}
+
+DInterval BoxPolynomial::enclose(const std::vector<Rational>& lo, const std::vector<Rational>& hi) const {
+  const auto n = static_cast<std::size_t>(nv_);
+  std::vector<DInterval> B(n), C(n), D(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    B[i] = {Dyadic::from(lo[i], Dir::Down), Dyadic::from(hi[i], Dir::Up)};
+    C[i] = DInterval::from((lo[i] + hi[i]) / 2);  // the midpoint, in the box
+    D[i] = B[i] - C[i];
+  }
+  auto box_powers = powers(B);
+  DInterval natural = eval(p_, box_powers);
+  // P(v) = P(c) + grad P(xi) . (v - c) with xi on the segment [c, v], inside the box.
+  DInterval mv = eval(p_, powers(C));
+  for (std::size_t i = 0; i < n; ++i) mv = mv + eval(grad_[i], box_powers) * D[i];
+  DInterval out;
+  if (!intersect(mv, natural, out)) throw std::logic_error("checker: two enclosures of one range are disjoint");
+  return out;
+}
+
+bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int q) {
+  Rational smallest = 0, largest = 0;
+  for (std::size_t i = 0; i < lo.size(); ++i) {
+    const int k = i + 1 == lo.size() ? 2 * q : 2;  // tau^(2q), w_i^2
+    Rational a = 1, b = 1;
+    for (int t = 0; t < k; ++t) a *= lo[i], b *= hi[i];
+    smallest += lo[i] <= 0 && hi[i] >= 0 ? Rational(0) : std::min(a, b);
+    largest += std::max(a, b);
+  }
+  return smallest > 1 || largest < 1;
+}
+
+}  // namespace pbound::check

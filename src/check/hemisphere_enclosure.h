@@ -1,0 +1,42 @@
+#pragma once
+// The checker's own enclosures of a polynomial P(w, tau) of the hemisphere field (the exact
+// U^(j) at a given beta, check/skew_field.h) over a box of (w, tau), on its outward-rounded
+// dyadic intervals (check/dyadic_interval.h): the mean-value form P(c) + grad P(box) . (box - c)
+// at the box's midpoint c, intersected with the natural interval extension. Even powers of an
+// interval containing 0 start at 0, as in the producer (optimize/tight_skew.h), so that, term by
+// term, the checker's enclosure lies inside the producer's double-precision one.
+// And the exact test that a box holds no point of the hemisphere |w|^2 + tau^(2q) = 1.
+#include <vector>
+
+#include "check/dyadic_interval.h"
+#include "exact/mpoly.h"
+
+namespace pbound::check {
+
+class BoxPolynomial {
+ public:
+  BoxPolynomial() = default;
+  // P with its coefficients evaluated at beta; its partial derivatives in every variable.
+  BoxPolynomial(const MPoly& P, const Rational& beta);
+  // Contains P(v) for every v in [lo, hi]. Precondition: lo <= hi, one entry per variable.
+  DInterval enclose(const std::vector<Rational>& lo, const std::vector<Rational>& hi) const;
+
+ private:
+  struct Term {
+    DInterval c;
+    Exponents e;
+  };
+  using Terms = std::vector<Term>;
+  // sum c v^e, with pw[i][k] an enclosure of v_i^k.
+  static DInterval eval(const Terms& P, const std::vector<std::vector<DInterval>>& pw);
+  std::vector<std::vector<DInterval>> powers(const std::vector<DInterval>& v) const;
+  Terms p_;
+  std::vector<Terms> grad_;
+  int nv_ = 0, degree_ = 0;
+};
+
+// True when no v in [lo, hi] (variables w_1..w_n, tau) has |w|^2 + tau^(2q) = 1: the exact
+// range of that sum over the box misses 1. Decided in exact rationals.
+bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int q);
+
+}  // namespace pbound::check

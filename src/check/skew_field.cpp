@@ -1,0 +1,86 @@
+#include "check/skew_field.h"
+
+#include "check/read_exact.h"
+
+namespace pbound::check {
+
+using nlohmann::json;
+
+SkewSpec read_skew_spec(const json& d) {
+  SkewSpec s;
+  s.n = integer(d, "n");
+  s.p = integer(d, "p");
+  expect(s.n >= 1 && s.p >= 0, "n must be >= 1 and p >= 0");
+  const json& A = field(d, "A");
+  expect(A.is_array() && static_cast<int>(A.size()) == s.n, "A must have n rows");
+  for (std::size_t i = 0; i < A.size(); ++i) {
+    json row = {{"row", A[i]}};
+    s.A.push_back(rationals(row, "row"));
+    expect(static_cast<int>(s.A.back().size()) == s.n, "A must be square");
+  }
+  s.b = rationals(d, "b");
+  expect(static_cast<int>(s.b.size()) == s.n, "b must have n entries");
+  s.R = rationals(d, "R");
+  s.alpha = rational(d, "alpha");
+  if (d.contains("beta")) s.beta = rational(d, "beta");
+  if (d.contains("metric")) {
+    s.metric = rationals(d, "metric");
+    expect(static_cast<int>(s.metric.size()) == s.n, "the metric must have n entries");
+    for (const auto& w : s.metric) expect(w > 0, "the metric must be positive definite");
+  }
+  return s;
+}
+
+Rational pow_q(const Rational& x, int k) {
+  Rational r(1);
+  for (int i = 0; i < k; ++i) r *= x;
+  return r;
+}
+
+void expect_skew_symmetric(const SkewSpec& s) {
+  for (int i = 0; i < s.n; ++i)
+    for (int k = 0; k < s.n; ++k) expect(s.weight(i) * s.A[i][k] == -s.weight(k) * s.A[k][i], "A is not skew-symmetric (in the metric D)");
+}
+
+void exponents_of(const SkewSpec& s, int& m, int& q) {
+  Rational g = 2 * s.alpha - 1;
+  g.canonicalize();
+  expect(g >= 0 && g.get_den().fits_sint_p() && g.get_num().fits_sint_p() && g <= 64, "2 alpha - 1 is out of range");
+  m = static_cast<int>(g.get_num().get_si());
+  q = static_cast<int>(g.get_den().get_si());
+}
+
+Field derive_field(const SkewSpec& s) {
+  Field F;
+  exponents_of(s, F.m, F.q);
+  const int nv = s.n + 1;
+  const QPoly beta = QPoly::monomial(Rational(1), 1);
+  auto tau = [&](int k) {
+    Exponents e(static_cast<std::size_t>(nv), 0);
+    e[static_cast<std::size_t>(s.n)] = k;
+    return MPoly::term(nv, e, QPoly::constant(Rational(1)));
+  };
+  MPoly bw(nv);
+  for (int i = 0; i < s.n; ++i)
+    if (s.b[i] != 0) bw += MPoly::variable(nv, i) * QPoly::constant(s.b[i] * s.weight(i));  // b'D w
+  F.u = bw * tau(F.m) * (beta * Rational(-1));
+  for (int i = 0; i < s.n; ++i) {
+    MPoly wi(nv);
+    for (int k = 0; k < s.n; ++k)
+      if (s.A[i][k] != 0) wi += MPoly::variable(nv, k) * QPoly::constant(s.A[i][k]);
+    MPoly direction = MPoly::constant(nv, QPoly::constant(s.b[i])) - MPoly::variable(nv, i) * bw;
+    wi += tau(F.q) * F.u * direction;
+    F.f.push_back(wi);
+  }
+  F.f.push_back(bw * bw * tau(F.q + 1 + F.m) * (beta * Rational(1, F.q)));
+  return F;
+}
+
+MPoly lie_derivative(const MPoly& P, const Field& F) {
+  const int nv = static_cast<int>(F.f.size());
+  MPoly out(nv);
+  for (int i = 0; i < nv; ++i) out += P.partial(i) * F.f[static_cast<std::size_t>(i)];
+  return out;
+}
+
+}  // namespace pbound::check

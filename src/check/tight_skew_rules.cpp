@@ -1,0 +1,146 @@
+// Checkers of the "tight.skew.*" rules (proof/build/tight_facts.h): tight bounds of a
+// skew-symmetric system (Theorem 2) over the closed hemisphere (docs/tight-bounds.md). The
+// checker derives the hemisphere field and U^(0..p) = P_j(w, tau) again from the spec's A, b,
+// alpha, beta (check/skew_field.h, the code that checks the recursion's skew logs), re-encloses
+// P_j over every leaf with its own outward-rounded arithmetic (check/hemisphere_enclosure.h),
+// proves every leaf claimed empty to miss the hemisphere exactly, re-evaluates the witness in
+// exact rationals on the hemisphere, and replays the cover's tree (check/tight_tree.h).
+#include "check/checker.h"
+#include "check/exact_data.h"
+#include "check/hemisphere_enclosure.h"
+#include "check/read_exact.h"
+#include "check/skew_field.h"
+#include "check/tight_tree.h"
+
+namespace pbound::check {
+
+namespace {
+using nlohmann::json;
+
+// U^(j) grows quickly with j; a log asking for more terms than this is refused, not run.
+constexpr std::size_t kMaxTerms = 200000;
+
+struct SkewTight {
+  SkewSpec s;
+  int q = 1, m = 0;
+  Rational beta;
+  std::vector<MPoly> U;          // U^(0..p) over Q[beta], variables w_1..w_n, tau
+  std::vector<BoxPolynomial> P;  // U^(j) at beta, for boxes
+};
+
+// Validates a tight.skew.spec fact's data and derives the polynomials from it.
+SkewTight derive(const json& data) {
+  SkewTight t;
+  t.s = read_skew_spec(data);
+  const SkewSpec& s = t.s;
+  expect(static_cast<int>(s.R.size()) == s.p + 1, "R must have p + 1 entries (orders 0..p)");
+  for (const auto& r : s.R) expect(r > 0, "every R_j must be positive");
+  expect(s.alpha >= Rational(1, 2), "alpha must be >= 1/2");
+  expect(s.beta && *s.beta > 0, "beta must be given and positive");
+  // The domain box [-1, 1]^n x [0, 1] and the emptiness test are for the Euclidean hemisphere.
+  expect(s.metric.empty(), "tight bounds are checked for the Euclidean norm only (no metric)");
+  expect_skew_symmetric(s);  // x'Ax = 0: what makes the loop the polynomial field
+  t.beta = *s.beta;
+  exponents_of(s, t.m, t.q);
+  expect(integer(data, "q") == t.q && integer(data, "m") == t.m, "q or m differs from 2 alpha - 1 = m/q");
+  Field F = derive_field(s);
+  t.U.push_back(F.u);
+  for (int j = 1; j <= s.p; ++j) {
+    t.U.push_back(lie_derivative(t.U.back(), F));
+    expect(t.U.back().size() <= kMaxTerms, "U^(" + std::to_string(j) + ") has too many terms to check");
+  }
+  for (const auto& U : t.U) t.P.emplace_back(U, t.beta);
+  return t;
+}
+
+const SkewTight& parsed(const json& data) {
+  return parsed_once<SkewTight>(data, derive);
+}
+const SkewTight& spec_of(const Fact& f, const Earlier& e) {
+  e.cited(f, "tight.skew.spec");
+  return parsed(named_fact(e, "tight.skew.spec").data);
+}
+int order_of(const Fact& f, const SkewTight& t) {
+  int j = integer(f.data, "order");
+  expect(j >= 0 && j <= t.s.p, "the order must be in 0..p");
+  return j;
+}
+std::vector<Rational> point_of(const Fact& f, const char* key, const SkewTight& t) {
+  return rationals_of(field(f.data, key), static_cast<std::size_t>(t.s.n + 1), f.id + " " + key);
+}
+
+void check_spec(const Fact& f, const Earlier&) { parsed(f.data); }
+
+// docs/tight-bounds.md: every state x is the point w = x s, tau = s^(1/q), s = (1 + |x|^2)^(-1/2),
+// of the hemisphere H: |w|^2 + tau^(2q) = 1, tau in (0, 1]; U^(j)(x) = P_j(w, tau) (the field
+// is derived from the spec, so P_j is the checker's own); tau = 0 is the limit |x| -> infinity.
+// P_j is continuous and the states are dense in the closed H, so sup over states of |U^(j)| is
+// max over H of |P_j|, and H lies in the box [-1, 1]^n x [0, 1].
+void check_domain(const Fact& f, const Earlier& e) {
+  const SkewTight& t = spec_of(f, e);
+  expect(field(f.data, "reduction") == "skew.hemisphere", "unknown domain reduction");
+  expect(integer(f.data, "q") == t.q, "the hemisphere's q differs from the spec's");
+  const auto N = static_cast<std::size_t>(t.s.n + 1);
+  std::vector<Rational> dlo(N, Rational(-1)), dhi(N, Rational(1));
+  dlo[N - 1] = 0;
+  expect(rationals_of(field(f.data, "domain_lo"), N, f.id) == dlo && rationals_of(field(f.data, "domain_hi"), N, f.id) == dhi,
+         "the domain is not the box [-1, 1]^n x [0, 1]");
+  check_slab(f, t.s.n + 1);
+}
+
+void check_leaf(const Fact& f, const Earlier& e) {
+  const SkewTight& t = spec_of(f, e);
+  const int j = order_of(f, t);
+  std::vector<Rational> lo = point_of(f, "lo", t), hi = point_of(f, "hi", t);
+  for (std::size_t i = 0; i < lo.size(); ++i) expect(lo[i] <= hi[i], "empty box");
+  std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
+  // A box without points of H bounds nothing: any enclosure holds there, once that is proven.
+  if (f.data.value("empty", false) && misses_hemisphere(lo, hi, t.q)) return;
+  DInterval mine = t.P[static_cast<std::size_t>(j)].enclose(lo, hi);
+  if (!(claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1]))
+    throw Mismatch(std::string(f.data.value("empty", false) ? "claimed empty, but the box meets the hemisphere, and " : "") +
+                   "the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
+                   exact_string(mine.hi.exact()) + "]");
+}
+
+void check_witness(const Fact& f, const Earlier& e) {
+  const SkewTight& t = spec_of(f, e);
+  const int j = order_of(f, t);
+  std::vector<Rational> v = point_of(f, "point", t);
+  const Rational& tau = v.back();
+  expect(tau >= 0 && tau <= 1, "the witness's tau is not in [0, 1]");
+  Rational g = pow_q(tau, 2 * t.q);
+  for (int i = 0; i < t.s.n; ++i) g += v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
+  expect(g == 1, "the witness is not on the hemisphere: |w|^2 + tau^(2q) = " + exact_string(g));
+  Rational value = t.U[static_cast<std::size_t>(j)](v, t.beta);
+  expect(rational(f.data, "value") == value, "U^(j) at the witness is " + exact_string(value));
+  // The state x = w / tau^q (1 + |x|^2 = tau^(-2q) on H); tau = 0 is a direction at infinity.
+  const json& x = field(f.data, "x");
+  if (tau == 0) {
+    expect(x.is_null(), "a witness at tau = 0 is a limit at infinity, not a state");
+    return;
+  }
+  std::vector<Rational> state(static_cast<std::size_t>(t.s.n));
+  Rational s = pow_q(tau, t.q);
+  for (int i = 0; i < t.s.n; ++i) state[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(i)] / s;
+  expect(rationals_of(x, state.size(), f.id + " x") == state, "the state x = w / tau^q differs");
+}
+
+void check_bound(const Fact& f, const Earlier& e) {
+  const SkewTight& t = parsed(named_fact(e, "tight.skew.spec").data);  // through the cited domain
+  const int j = order_of(f, t);
+  check_tight_bound(f, e, skew_tight_rules(), j, t.s.n + 1, t.s.R[static_cast<std::size_t>(j)]);
+}
+}  // namespace
+
+json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& e) { return tight_claims(facts, e, skew_tight_rules()); }
+
+RuleCheckers tight_skew_rule_checkers() {
+  return {{"tight.skew.spec", check_spec},
+          {"tight.skew.domain", check_domain},
+          {"tight.skew.leaf", check_leaf},
+          {"tight.skew.witness", check_witness},
+          {"tight.skew.bound", check_bound}};
+}
+
+}  // namespace pbound::check

@@ -1,0 +1,128 @@
+#include "check/tight_tree.h"
+
+#include <functional>
+#include <map>
+
+#include "check/exact_data.h"
+#include "check/read_exact.h"
+
+namespace pbound::check {
+
+namespace {
+using nlohmann::json;
+
+const json& data_of(const Fact& f, const char* key) {
+  if (!f.data.is_object() || !f.data.contains(key)) throw Mismatch(f.id + ": missing data '" + key + "'");
+  return f.data[key];
+}
+Rational abs_max(const Rational& a, const Rational& b) { return std::max(abs_q(a), abs_q(b)); }
+}  // namespace
+
+const TightRules& chain_tight_rules() {
+  static const TightRules r{"tight_chain", "tight.spec", "tight.domain", "tight.leaf", "tight.witness", "tight.bound"};
+  return r;
+}
+const TightRules& skew_tight_rules() {
+  static const TightRules r{"tight_skew", "tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
+                            "tight.skew.bound"};
+  return r;
+}
+const TightRules* tight_rules_for_spec(const std::string& spec_rule) {
+  for (const TightRules* r : {&chain_tight_rules(), &skew_tight_rules()})
+    if (r->spec == spec_rule) return r;
+  return nullptr;
+}
+
+const Fact& named_fact(const Earlier& e, const std::string& id) {
+  const Fact& f = e.get(id);
+  if (f.rule != id) throw Mismatch("the fact " + id + " is of rule " + f.rule);
+  return f;
+}
+
+std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f, int n) {
+  const auto N = static_cast<std::size_t>(n);
+  std::vector<Rational> dlo = rationals_of(data_of(f, "domain_lo"), N, f.id), dhi = rationals_of(data_of(f, "domain_hi"), N, f.id);
+  std::vector<Rational> lo = rationals_of(data_of(f, "lo"), N, f.id), hi = rationals_of(data_of(f, "hi"), N, f.id);
+  for (std::size_t i = 0; i < N; ++i)
+    if (!(dlo[i] <= lo[i] && lo[i] < hi[i] && hi[i] <= dhi[i])) throw Mismatch(f.id + ": the box is not in the domain");
+  bool whole = lo == dlo && hi == dhi;
+  if (!f.data.contains("shard") && !whole) throw Mismatch(f.id + ": the box is not the whole domain and no shard is named");
+  return {lo, hi};
+}
+
+void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int j, int n, const std::optional<Rational>& Rj) {
+  e.cited(f, r.domain);
+  const Fact& dom = named_fact(e, r.domain);
+  const auto N = static_cast<std::size_t>(n);
+  std::vector<Rational> lo = rationals_of(dom.data.at("lo"), N, dom.id), hi = rationals_of(dom.data.at("hi"), N, dom.id);
+  // Replay the tree: the cited leaves, in order, must be its leaves' boxes exactly.
+  const json& tree = data_of(f, "tree");
+  if (!tree.is_array()) throw Mismatch(f.id + ": the tree is not a list");
+  std::vector<const Fact*> leaves;
+  const Fact* witness = nullptr;
+  for (const auto& id : f.cites) {
+    const Fact& g = e.cited(f, id);
+    if (g.rule == r.leaf) leaves.push_back(&g);
+    if (g.rule == r.witness) witness = &g;
+  }
+  if (!witness) throw Mismatch(f.id + ": no witness cited");
+  std::size_t pos = 0, next_leaf = 0;
+  Rational upper = 0;
+  std::function<void(std::vector<Rational>, std::vector<Rational>, int)> replay = [&](std::vector<Rational> a,
+                                                                                    std::vector<Rational> b, int depth) {
+    if (depth > 4000 || pos >= tree.size()) throw Mismatch(f.id + ": the tree ends early");
+    const json& node = tree[pos++];
+    if (node == "L") {
+      if (next_leaf >= leaves.size()) throw Mismatch(f.id + ": more tree leaves than cited leaves");
+      const Fact& L = *leaves[next_leaf++];
+      if (L.data.value("order", -1) != j) throw Mismatch(L.id + ": a leaf of another order");
+      if (rationals_of(L.data.at("lo"), N, L.id) != a || rationals_of(L.data.at("hi"), N, L.id) != b)
+        throw Mismatch(L.id + ": its box is not the tree's leaf box");
+      std::vector<Rational> en = rationals_of(L.data.at("enclosure"), 2, L.id);
+      upper = std::max(upper, abs_max(en[0], en[1]));
+      return;
+    }
+    if (!node.is_array() || node.size() != 2 || !node[0].is_number_integer()) throw Mismatch(f.id + ": malformed tree node");
+    int d = node[0];
+    if (d < 0 || d >= n) throw Mismatch(f.id + ": split along a missing coordinate");
+    Rational at = rational_of(node[1], f.id + " split");
+    const auto D = static_cast<std::size_t>(d);
+    if (!(a[D] < at && at < b[D])) throw Mismatch(f.id + ": a split point outside its box");
+    std::vector<Rational> b1 = b, a2 = a;
+    b1[D] = at;
+    a2[D] = at;
+    replay(a, b1, depth + 1);
+    replay(a2, b, depth + 1);
+  };
+  replay(lo, hi, 0);
+  if (pos != tree.size() || next_leaf != leaves.size()) throw Mismatch(f.id + ": the tree and the cited leaves differ");
+  if (upper != rational_of(data_of(f, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
+  if (witness->data.value("order", -1) != j) throw Mismatch(f.id + ": the witness is of another order");
+  Rational lower = abs_q(rational_of(witness->data.at("value"), witness->id));
+  if (lower != rational_of(data_of(f, "lower"), f.id)) throw Mismatch(f.id + ": lower is not |U^(j)| at the witness");
+  const Rational R = Rj ? *Rj : Rational(0);
+  if (Rj && rational_of(data_of(f, "R"), f.id) != R) throw Mismatch(f.id + ": R_j differs from the spec");
+  const json& status = data_of(f, "status");
+  // (a shard's verdict covers its slab only; combine_tight_shards gives the whole domain's)
+  std::string expect = upper <= R ? "CERTIFIED" : lower > R ? "VIOLATED" : "UNDECIDED";
+  if (status != expect) throw Mismatch(f.id + ": the status should be " + expect);
+}
+
+json tight_claims(const std::vector<Fact>& facts, const Earlier& e, const TightRules& r) {
+  const int p = integer(named_fact(e, r.spec).data, "p");
+  std::map<int, const Fact*> bounds;
+  for (const auto& f : facts)
+    if (f.rule == r.bound) bounds[f.data.value("order", -1)] = &f;
+  expect(!bounds.empty(), "the log bounds no order");
+  json orders = json::array();
+  for (const auto& [j, f] : bounds) {
+    expect(j >= 0 && j <= p, "a bound of an order outside 0..p");
+    orders.push_back({{"order", j}, {"status", f->data.at("status")}, {"upper", f->data.at("upper")}, {"lower", f->data.at("lower")}});
+  }
+  json claims = {{"system", r.system}, {"orders", orders}};
+  // A shard's bounds hold on its slab only: the whole domain needs all N logs (tight_cover.h).
+  if (e.has(r.domain) && e.get(r.domain).data.contains("shard")) claims["shard"] = e.get(r.domain).data["shard"];
+  return claims;
+}
+
+}  // namespace pbound::check

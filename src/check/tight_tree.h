@@ -1,0 +1,61 @@
+#pragma once
+// The part of a tight proof log that does not depend on the system (integrator chains:
+// check/tight_rules.cpp; skew-symmetric systems: check/tight_skew_rules.cpp): the slab a
+// domain fact names, the bisection tree of a bound fact replayed against its cited leaves, the
+// bound as the max of the leaves' |enclosure|, the witnessed lower bound, the verdict, and the
+// final claims of the log. Each family names its own rules (TightRules).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "check/checker.h"
+#include "exact/rational.h"
+
+namespace pbound::check {
+
+struct TightRules {
+  std::string system;   // the claims' "system": "tight_chain", "tight_skew"
+  std::string spec;     // the id (and rule) of the spec fact: "tight.spec"
+  std::string domain;   // the id (and rule) of the domain fact: "tight.domain"
+  std::string leaf, witness, bound;  // rule ids
+};
+const TightRules& chain_tight_rules();
+const TightRules& skew_tight_rules();
+// The family whose spec rule this is, or nullptr.
+const TightRules* tight_rules_for_spec(const std::string& spec_rule);
+
+// parse(data), kept for the next call with equal data: a log has one spec and thousands of
+// leaves that need it parsed (per thread and per T).
+template <class T, class Parse>
+const T& parsed_once(const nlohmann::json& data, Parse parse) {
+  thread_local nlohmann::json last_data;
+  thread_local T last;
+  thread_local bool have = false;
+  if (!have || data != last_data) {
+    have = false;  // a parse that throws leaves nothing cached
+    last = parse(data);
+    last_data = data;
+    have = true;
+  }
+  return last;
+}
+
+// The earlier fact `id` (a spec or domain id), whose rule must be `id` too: an id alone
+// could name a fact of another rule that was checked for something else. Throws Mismatch.
+const Fact& named_fact(const Earlier& e, const std::string& id);
+
+// A domain fact's box: domain_lo <= lo < hi <= domain_hi in each of the n coordinates, and
+// [lo, hi] the whole domain unless the fact names a shard. Returns {lo, hi}.
+std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f, int n);
+
+// A bound fact of order j over the cited domain's box [lo, hi] (n coordinates): the tree,
+// replayed from [lo, hi], has the cited leaf facts (rule r.leaf, order j) as its leaves in
+// preorder with exactly its leaf boxes; upper = max of their |enclosure|; lower = |value| of
+// the cited witness (rule r.witness, order j); the status against R_j (R_j absent: chains'
+// order 0, compared with 0 and no "R" field checked). Throws Mismatch.
+void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int j, int n, const std::optional<Rational>& Rj);
+
+// The final claims: every order's status and bounds, and the shard when the domain names one.
+nlohmann::json tight_claims(const std::vector<Fact>& facts, const Earlier& e, const TightRules& r);
+
+}  // namespace pbound::check
