@@ -47,6 +47,11 @@ TightRequest tight_request(const TightCliOptions& o) {
 }
 
 namespace {
+// FILE (JSON lines, for `pbound check`) and FILE.md (for a reader), as the other certificates.
+void write_proof_log(const std::string& path, const ProofLog& log) {
+  write_files_atomically({{path, log.jsonl(), "--proof-log"}, {markdown_path_for(path), log.markdown(), "--proof-log"}});
+}
+
 std::string exact_list(const std::vector<Rational>& v) {
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + decimal_string(v[i], 8);
@@ -99,7 +104,7 @@ int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions&
   req.bnb.keep_cover = !proof_log.empty();
   std::vector<TightOrder> orders = tight_chain_orders(cert, cert.feedback, req);
   TightStatus all = overall(orders);
-  if (!proof_log.empty()) write_files_atomically({{proof_log, tight_chain_log(cert, cert.feedback, req, orders), "--proof-log"}});
+  if (!proof_log.empty()) write_proof_log(proof_log, tight_chain_log(cert, cert.feedback, req, orders));
   if (as_json) {
     nlohmann::json j = chain_report_json(cert);
     for (const auto& t : orders) {
@@ -137,7 +142,7 @@ int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, 
   SkewCertificate cert = skew_certificate(pr);
   std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
   TightStatus all = overall(orders);
-  if (!proof_log.empty()) write_files_atomically({{proof_log, tight_skew_log(cert, cert.beta_used, req, orders), "--proof-log"}});
+  if (!proof_log.empty()) write_proof_log(proof_log, tight_skew_log(cert, cert.beta_used, req, orders));
   if (as_json) {
     nlohmann::json j = skew_report_json(cert);
     nlohmann::json amplitude;

@@ -174,21 +174,21 @@ std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& 
 }
 
 namespace {
-std::string as_jsonl(std::vector<Fact> facts) {
+ProofLog as_log(std::vector<Fact> facts) {
   ProofLog log;  // checks ids, citations and rules as the facts are added
   for (Fact& x : facts) log.add(std::move(x));
-  return log.jsonl();
+  return log;
 }
 }  // namespace
 
-std::string tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req,
+ProofLog tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req,
                             const std::vector<TightOrder>& orders) {
-  return as_jsonl(tight_chain_facts(cert, f, req, orders));
+  return as_log(tight_chain_facts(cert, f, req, orders));
 }
 
-std::string tight_skew_log(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
+ProofLog tight_skew_log(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
                            const std::vector<TightOrder>& orders) {
-  return as_jsonl(tight_skew_facts(cert, beta, req, orders));
+  return as_log(tight_skew_facts(cert, beta, req, orders));
 }
 
 }  // namespace pbound

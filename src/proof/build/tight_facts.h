@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "optimize/tight_certify.h"
-#include "proof/format/fact.h"
+#include "proof/format/proof_log.h"
 
 namespace pbound {
 
 // Precondition: every order was run with keep_cover.
 std::vector<Fact> tight_chain_facts(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req,
                                     const std::vector<TightOrder>& orders);
-// The same as JSON lines.
-std::string tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req,
+// The same as a proof log (its jsonl() and markdown() are what --proof-log writes).
+ProofLog tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, const TightRequest& req,
                             const std::vector<TightOrder>& orders);
 
 // Skew-symmetric systems (optimize/tight_skew.h), rules "tight.skew.*", checked by
@@ -37,7 +37,7 @@ std::string tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f
 // Precondition: every order of tight_skew_orders(cert, beta, req) run with keep_cover, and no metric.
 std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
                                    const std::vector<TightOrder>& orders);
-std::string tight_skew_log(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
+ProofLog tight_skew_log(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
                            const std::vector<TightOrder>& orders);
 
 }  // namespace pbound

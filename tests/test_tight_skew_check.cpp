@@ -1,0 +1,287 @@
+// Tight proof logs of skew-symmetric systems (rules tight.skew.*, check/tight_skew_rules.cpp):
+// the oscillator's log written by `pbound certify --tight --proof-log` passes `pbound check`;
+// each tampering (a dropped leaf, a shrunk enclosure, a moved box edge, a witness off the
+// hemisphere or with another value, another beta, a leaf falsely claimed empty, a lowered
+// bound) is rejected at the fact that carries it; shards combine to the one-run bound.
+// The checker's pieces for q > 1 (2 alpha - 1 not an integer) are tested directly against the
+// producer's polynomials, since the producer's tight search is for q = 1 here.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "certify/skew_certificate.h"
+#include "check/checker.h"
+#include "check/hemisphere_enclosure.h"
+#include "optimize/tight_certify.h"
+#include "proof/build/tight_facts.h"
+#include "proof/format/proof_log.h"
+#include "spec/examples.h"
+#include "spec/spec.h"
+#include "test_support.h"
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+using nlohmann::json;
+
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "/pbound_skewlog_" + std::to_string(::getpid()) + "_" + name + ".jsonl";
+}
+
+std::vector<Fact> read_log(const std::string& path) {
+  std::ifstream in(path);
+  return read_proof_log(in);
+}
+
+void write_log(const std::string& path, const std::vector<Fact>& facts) {
+  std::ofstream out(path);
+  for (const auto& f : facts) out << fact_to_json(f).dump() << "\n";
+}
+
+const std::string& oscillator() {
+  static const std::string s = source_path("examples/harmonic_oscillator.json");
+  return s;
+}
+
+// The oscillator's tight log at a loose gap (fast), written by the CLI.
+const std::string& honest_path() {
+  static const std::string path = [] {
+    std::string p = temp_path("honest");
+    RunResult r = run_pbound("certify " + oscillator() + " --tight --gap 0.2 --proof-log " + p, 120);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return p;
+  }();
+  return path;
+}
+const std::vector<Fact>& honest_log() {
+  static const std::vector<Fact> log = read_log(honest_path());
+  return log;
+}
+
+// The nth fact of a rule satisfying `pick`.
+std::size_t index_of(const std::vector<Fact>& log, const std::string& rule, int nth = 0,
+                     const std::function<bool(const Fact&)>& pick = [](const Fact&) { return true; }) {
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i].rule == rule && pick(log[i]) && nth-- == 0) return i;
+  ADD_FAILURE() << "no such fact: " << rule;
+  return 0;
+}
+bool claimed_empty(const Fact& f) { return f.data.value("empty", false); }
+
+// The id of the first failing fact and what the checker says, or "" when the log passes.
+std::pair<std::string, std::string> failure(const std::vector<Fact>& log) {
+  check::CheckResult r = check::check_log(log);
+  if (r.ok) return {"", ""};
+  return {r.failure->id, r.failure->what};
+}
+
+TEST(SkewTightLog, TheOscillatorsLogPassesTheCheckerWithBothOrdersCertified) {
+  RunResult r = run_pbound("check " + honest_path() + " --json", 120);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  json j = json::parse(r.out);
+  EXPECT_EQ(j["claims"]["system"], "tight_skew");
+  ASSERT_EQ(j["claims"]["orders"].size(), 2u);
+  for (const auto& o : j["claims"]["orders"]) {
+    EXPECT_EQ(o["status"], "CERTIFIED");
+    EXPECT_LE(parse_rational(o["lower"]), parse_rational(o["upper"]));
+  }
+  // The log's empty leaves are there, and each was proven empty (the log passed).
+  EXPECT_GT(std::count_if(honest_log().begin(), honest_log().end(), claimed_empty), 0);
+  std::ifstream md(markdown_path_for(honest_path()));
+  EXPECT_TRUE(md.good()) << "FILE.md is written beside FILE";
+}
+
+TEST(SkewTightLog, ADroppedLeafIsRejectedAtItsBound) {
+  std::vector<Fact> log = honest_log();
+  std::size_t i = index_of(log, "tight.skew.leaf", 4);
+  std::string id = log[i].id;
+  int order = log[i].data["order"];
+  log.erase(log.begin() + static_cast<long>(i));
+  for (auto& f : log) f.cites.erase(std::remove(f.cites.begin(), f.cites.end(), id), f.cites.end());
+  EXPECT_EQ(failure(log).first, "tight.skew.bound[" + std::to_string(order) + "]");
+}
+
+TEST(SkewTightLog, AShrunkEnclosureIsRejectedAtItsLeaf) {
+  std::vector<Fact> log = honest_log();
+  Fact& leaf = log[index_of(log, "tight.skew.leaf", 2, [](const Fact& f) { return !claimed_empty(f); })];
+  Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
+  leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
+  auto [id, what] = failure(log);
+  EXPECT_EQ(id, leaf.id);
+  EXPECT_NE(what.find("does not contain"), std::string::npos) << what;
+}
+
+TEST(SkewTightLog, AMovedBoxEdgeIsRejected) {
+  std::vector<Fact> log = honest_log();
+  Fact& leaf = log[index_of(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];
+  Rational lo = parse_rational(leaf.data["lo"][1]), hi = parse_rational(leaf.data["hi"][1]);
+  leaf.data["hi"][1] = exact_string(Rational((lo + hi) / 2));  // the leaf now covers less
+  auto [id, what] = failure(log);
+  EXPECT_EQ(id, "tight.skew.bound[" + std::to_string(leaf.data["order"].get<int>()) + "]");
+  EXPECT_NE(what.find(leaf.id), std::string::npos) << what;
+}
+
+TEST(SkewTightLog, AWitnessOffTheHemisphereOrWithAnotherValueIsRejectedAtTheWitness) {
+  std::vector<Fact> log = honest_log();
+  Fact& w = log[index_of(log, "tight.skew.witness")];
+  w.data["point"][0] = exact_string(Rational(parse_rational(w.data["point"][0]) + Rational(1, 1024)));
+  auto [id, what] = failure(log);
+  EXPECT_EQ(id, w.id);
+  EXPECT_NE(what.find("not on the hemisphere"), std::string::npos) << what;
+
+  std::vector<Fact> log2 = honest_log();
+  Fact& w2 = log2[index_of(log2, "tight.skew.witness", 1)];
+  w2.data["value"] = exact_string(Rational(parse_rational(w2.data["value"]) * Rational(11, 10)));
+  EXPECT_EQ(failure(log2).first, w2.id);
+
+  std::vector<Fact> log3 = honest_log();  // the point is right, the state it names is not
+  Fact& w3 = log3[index_of(log3, "tight.skew.witness")];
+  ASSERT_TRUE(w3.data["x"].is_array());
+  w3.data["x"][0] = exact_string(Rational(parse_rational(w3.data["x"][0]) * 2));
+  EXPECT_EQ(failure(log3).first, w3.id);
+}
+
+TEST(SkewTightLog, AnotherBetaInTheSpecIsRejectedAtTheFirstFactItBreaks) {
+  std::vector<Fact> log = honest_log();
+  log[0].data["beta"] = "1/2";  // a valid spec, but not the loop the leaves bound
+  auto [id, what] = failure(log);
+  EXPECT_NE(id, "");
+  EXPECT_NE(id, "tight.skew.spec");
+  EXPECT_EQ(id.rfind("tight.skew.leaf", 0), 0u) << id << ": " << what;
+}
+
+TEST(SkewTightLog, ALeafFalselyClaimedEmptyIsRejectedAtTheLeaf) {
+  std::vector<Fact> log = honest_log();
+  Fact& leaf = log[index_of(log, "tight.skew.leaf", 1, [](const Fact& f) { return !claimed_empty(f); })];
+  leaf.data["empty"] = true;
+  leaf.data["enclosure"] = json::array({"0", "0"});
+  auto [id, what] = failure(log);
+  EXPECT_EQ(id, leaf.id);
+  EXPECT_NE(what.find("claimed empty"), std::string::npos) << what;
+}
+
+TEST(SkewTightLog, ALoweredBoundOrAFlippedStatusIsRejectedAtTheBound) {
+  std::vector<Fact> log = honest_log();
+  Fact& b = log[index_of(log, "tight.skew.bound")];
+  b.data["upper"] = exact_string(Rational(parse_rational(b.data["upper"]) / 2));
+  EXPECT_EQ(failure(log).first, b.id);
+  std::vector<Fact> log2 = honest_log();
+  Fact& b2 = log2[index_of(log2, "tight.skew.bound", 1)];
+  b2.data["status"] = "VIOLATED";
+  EXPECT_EQ(failure(log2).first, b2.id);
+}
+
+TEST(SkewTightLog, TheCommandExitsOneAndNamesTheTamperedFact) {
+  std::vector<Fact> log = honest_log();
+  Fact& leaf = log[index_of(log, "tight.skew.leaf", 0, [](const Fact& f) { return !claimed_empty(f); })];
+  leaf.data["enclosure"] = json::array({"0", "0"});
+  std::string bad = temp_path("tampered");
+  write_log(bad, log);
+  RunResult r = run_pbound("check " + bad + " --json", 120);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_EQ(json::parse(r.out)["failure"]["id"], leaf.id);
+}
+
+TEST(SkewTightLog, TwoShardsCombineToTheOneRunBoundWithinTheGapAndOneAloneCoversItsSlab) {
+  const double gap = 0.05;
+  std::string parts[2];
+  for (int k = 1; k <= 2; ++k) {
+    parts[k - 1] = temp_path("shard" + std::to_string(k));
+    RunResult c = run_pbound("certify " + oscillator() + " --tight --gap 0.05 --shard " + std::to_string(k) + "/2 --proof-log " + parts[k - 1], 120);
+    ASSERT_EQ(c.exit_code, 0) << c.out;
+  }
+  std::string whole = temp_path("whole");
+  ASSERT_EQ(run_pbound("certify " + oscillator() + " --tight --gap 0.05 --proof-log " + whole, 120).exit_code, 0);
+  RunResult one = run_pbound("check " + whole + " --json", 120);
+  ASSERT_EQ(one.exit_code, 0) << one.out;
+  json single = json::parse(one.out)["claims"]["orders"];
+  RunResult both = run_pbound("check " + parts[0] + " " + parts[1] + " --json", 120);
+  ASSERT_EQ(both.exit_code, 0) << both.out;
+  json combined = json::parse(both.out)["combined"];
+  ASSERT_EQ(combined.size(), single.size()) << both.out;
+  for (std::size_t i = 0; i < combined.size(); ++i) {
+    Rational cu = parse_rational(combined[i]["upper"]), cl = parse_rational(combined[i]["lower"]);
+    Rational su = parse_rational(single[i]["upper"]), sl = parse_rational(single[i]["lower"]);
+    EXPECT_EQ(combined[i]["status"], single[i]["status"]);
+    // Both bracket the same sup: each lower bound is below each upper bound, within the gap.
+    EXPECT_LE(cl, su);
+    EXPECT_LE(sl, cu);
+    EXPECT_LE(abs_q(Rational(cu - su)), Rational(gap) * su);
+  }
+  RunResult alone = run_pbound("check " + parts[0], 120);
+  EXPECT_EQ(alone.exit_code, 0) << alone.out;
+  EXPECT_NE(alone.out.find("its slab only"), std::string::npos) << alone.out;
+  RunResult twice = run_pbound("check " + parts[1] + " " + parts[1], 120);
+  EXPECT_EQ(twice.exit_code, 1) << twice.out;
+}
+
+// --- the checker's pieces for q > 1 -------------------------------------------------------
+
+// alpha = 3/4: 2 alpha - 1 = 1/2, so q = 2 and m = 1 (the hemisphere |w|^2 + tau^4 = 1).
+SkewCertificate quartic_hemisphere_oscillator() {
+  json spec = load_example("harmonic_oscillator");
+  spec["alpha"] = "3/4";
+  return skew_certificate(parse_skew_problem(spec));
+}
+
+TEST(SkewTightCheckerQ2, TheWitnessCheckUsesTauToThe2qAndTheProducersPolynomialAgrees) {
+  SkewCertificate cert = quartic_hemisphere_oscillator();
+  ASSERT_EQ(cert.field.q, 2);
+  const Rational beta = cert.beta_used;
+  std::vector<Fact> spec = tight_skew_facts(cert, beta, TightRequest{}, {});
+  ASSERT_EQ(spec.size(), 1u);
+  auto rules = check::tight_skew_rule_checkers();
+  check::Earlier earlier;
+  rules.at("tight.skew.spec")(spec[0], earlier);  // derives U^(0..p) with the checker's own code
+  earlier.add(spec[0]);
+  // (1/9)^2 + (8/9)^2 + (2/3)^4 = 1: a rational point of the quartic hemisphere.
+  std::vector<Rational> point = {q(1, 9), q(8, 9), q(2, 3)};
+  for (int j = 0; j <= cert.problem.p; ++j) {
+    Rational s = point[2] * point[2];  // tau^q
+    Fact w{"tight.skew.witness[" + std::to_string(j) + "]", "tight.skew.witness", "", {"tight.skew.spec"},
+           {{"order", j},
+            {"point", {exact_string(point[0]), exact_string(point[1]), exact_string(point[2])}},
+            {"x", {exact_string(Rational(point[0] / s)), exact_string(Rational(point[1] / s))}},
+            {"value", exact_string(cert.U[j](point, beta))}}};
+    EXPECT_NO_THROW(rules.at("tight.skew.witness")(w, earlier)) << "order " << j;
+    Fact off = w;  // on the round hemisphere |w|^2 + tau^2 = 1, not on the quartic one
+    off.data["point"] = {"3/5", "0", "4/5"};
+    EXPECT_THROW(rules.at("tight.skew.witness")(off, earlier), check::Mismatch);
+  }
+}
+
+TEST(SkewTightCheckerQ2, TheEmptinessTestIsExactForTauToThe2q) {
+  // The point (1/9, 8/9, 2/3) is on |w|^2 + tau^4 = 1, so no box around it misses; with q = 1
+  // |w|^2 + tau^2 = 65/81 + 4/9 > 1 there, and a small box around it misses the round hemisphere.
+  std::vector<Rational> lo = {q(1, 9) - q(1, 1000), q(8, 9) - q(1, 1000), q(2, 3) - q(1, 1000)};
+  std::vector<Rational> hi = {q(1, 9) + q(1, 1000), q(8, 9) + q(1, 1000), q(2, 3) + q(1, 1000)};
+  EXPECT_FALSE(check::misses_hemisphere(lo, hi, 2));
+  EXPECT_TRUE(check::misses_hemisphere(lo, hi, 1));
+  // A box touching the hemisphere at a single corner does not miss it.
+  EXPECT_FALSE(check::misses_hemisphere({q(1), q(0), q(0)}, {q(2), q(1, 2), q(1, 2)}, 2));
+  EXPECT_TRUE(check::misses_hemisphere({q(1, 10), q(1, 10), q(0)}, {q(1, 5), q(1, 5), q(1, 2)}, 2));
+}
+
+TEST(SkewTightCheckerQ2, BoxEnclosuresContainTheExactValuesAtPointsOfTheBox) {
+  SkewCertificate cert = quartic_hemisphere_oscillator();
+  std::mt19937 rng(11);
+  for (int j = 0; j <= cert.problem.p; ++j) {
+    check::BoxPolynomial P(cert.U[j], cert.beta_used);
+    for (int t = 0; t < 200; ++t) {
+      std::vector<Rational> lo(3), hi(3), v(3);
+      for (int i = 0; i < 3; ++i) {
+        Rational a = random_rational(rng, 1000, 1000) / 1000, w = Rational(std::uniform_int_distribution<int>(1, 64)(rng), 256);
+        if (i == 2) a = abs_q(a);
+        lo[i] = a, hi[i] = a + w;
+        v[i] = a + w * Rational(std::uniform_int_distribution<int>(0, 16)(rng), 16);
+      }
+      check::DInterval e = P.enclose(lo, hi);
+      Rational exact = cert.U[j](v, cert.beta_used);
+      EXPECT_LE(e.lo.exact(), exact);
+      EXPECT_GE(e.hi.exact(), exact);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pbound
