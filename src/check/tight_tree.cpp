@@ -61,7 +61,7 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   std::vector<const Fact*> leaves;
   const Fact* witness = nullptr;
   for (const auto& id : f.cites) {
-    const Fact& g = e.cited(f, id);
+    const Fact& g = e.get(id);  // (each is a cite: Earlier::cited would search them all again)
     if (g.rule == r.leaf) leaves.push_back(&g);
     if (g.rule == r.witness) witness = &g;
   }
