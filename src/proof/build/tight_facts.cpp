@@ -133,7 +133,7 @@ Fact skew_spec_fact(const SkewCertificate& cert, const Rational& beta) {
 }
 
 Fact skew_domain_fact(const SkewCertificate& cert, const TightRequest& req, const BnbResult& r) {
-  json d = {{"reduction", "skew.hemisphere"}, {"doc", "docs/tight-bounds.md#skew-symmetric-systems"},
+  json d = {{"reduction", "skew.hemisphere"}, {"doc", "docs/tight-bounds.md#domains-rule-tightdomain"},
             {"q", cert.field.q},              {"domain_lo", doubles(r.domain_lo)},
             {"domain_hi", doubles(r.domain_hi)}, {"lo", doubles(r.root_lo)},
             {"hi", doubles(r.root_hi)}};
