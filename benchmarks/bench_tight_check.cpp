@@ -19,6 +19,7 @@ int tight_check_time(int argc, char** argv) {
       if (!line.empty()) log.push_back(fact_from_json(nlohmann::json::parse(line)));
     auto start = std::chrono::steady_clock::now();
     auto rules = check::tight_rule_checkers();
+    for (auto& kv : check::tight_skew_rule_checkers()) rules.insert(kv);  // skew-symmetric logs too
     check::Earlier earlier;
     std::size_t leaves = 0;
     for (const Fact& f : log) {
@@ -29,7 +30,7 @@ int tight_check_time(int argc, char** argv) {
         return 1;
       }
       earlier.add(f);
-      leaves += f.rule == "tight.leaf";
+      leaves += f.rule == "tight.leaf" || f.rule == "tight.skew.leaf";
     }
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s: %zu facts, %zu leaves checked in %.2f s (%.0f leaves/s)\n", argv[a], log.size(), leaves, s, leaves / s);

@@ -215,6 +215,18 @@ TEST(SkewTightLog, TwoShardsCombineToTheOneRunBoundWithinTheGapAndOneAloneCovers
   EXPECT_EQ(twice.exit_code, 1) << twice.out;
 }
 
+TEST(SkewTightLog, AFourDimensionalLogWithUndecidedOrdersPassesAndAnUndecidedOrderCannotBeClaimedCertified) {
+  std::string path = temp_path("two_frequencies");
+  RunResult c = run_pbound("certify " + source_path("examples/skew_two_frequencies.json") +
+                               " --tight --gap 0.5 --max-boxes 400 --proof-log " + path, 120);
+  ASSERT_EQ(c.exit_code, 0) << c.out;
+  std::vector<Fact> log = read_log(path);
+  EXPECT_EQ(failure(log).first, "");
+  Fact& b = log[index_of(log, "tight.skew.bound", 0, [](const Fact& f) { return f.data["status"] == "UNDECIDED"; })];
+  b.data["status"] = "CERTIFIED";
+  EXPECT_EQ(failure(log).first, b.id);
+}
+
 // --- the checker's pieces for q > 1 -------------------------------------------------------
 
 // alpha = 3/4: 2 alpha - 1 = 1/2, so q = 2 and m = 1 (the hemisphere |w|^2 + tau^4 = 1).
