@@ -84,6 +84,8 @@ TEST(SkewTightLog, TheOscillatorsLogPassesTheCheckerWithBothOrdersCertified) {
   for (const auto& o : j["claims"]["orders"]) {
     EXPECT_EQ(o["status"], "CERTIFIED");
     EXPECT_LE(parse_rational(o["lower"]), parse_rational(o["upper"]));
+    ASSERT_EQ(o["witness_point"].size(), 3u);  // (w1, w2, tau), and its state when tau > 0
+    EXPECT_TRUE(o.contains("witness_state") || o.contains("witness_at_infinity"));
   }
   // The log's empty leaves are there, and each was proven empty (the log passed).
   EXPECT_GT(std::count_if(honest_log().begin(), honest_log().end(), claimed_empty), 0);

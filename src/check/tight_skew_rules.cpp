@@ -5,6 +5,8 @@
 // P_j over every leaf with its own outward-rounded arithmetic (check/hemisphere_enclosure.h),
 // proves every leaf claimed empty to miss the hemisphere exactly, re-evaluates the witness in
 // exact rationals on the hemisphere, and replays the cover's tree (check/tight_tree.h).
+#include <map>
+
 #include "check/checker.h"
 #include "check/exact_data.h"
 #include "check/hemisphere_enclosure.h"
@@ -133,7 +135,23 @@ void check_bound(const Fact& f, const Earlier& e) {
 }
 }  // namespace
 
-json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& e) { return tight_claims(facts, e, skew_tight_rules()); }
+// With each order, its witness as the checker confirmed it: the hemisphere point, and the state
+// x = w / tau^q, or "at infinity" when tau = 0 (the witness cited by that order's bound).
+json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
+  json claims = tight_claims(facts, e, skew_tight_rules());
+  std::map<int, const Fact*> witness;
+  for (const auto& f : facts)
+    if (f.rule == "tight.skew.bound")
+      for (const auto& id : f.cites)
+        if (e.get(id).rule == "tight.skew.witness") witness[f.data.value("order", -1)] = &e.get(id);
+  for (auto& o : claims["orders"]) {
+    const Fact* w = witness.at(o["order"].get<int>());
+    o["witness_point"] = w->data.at("point");
+    if (w->data.at("x").is_null()) o["witness_at_infinity"] = true;
+    else o["witness_state"] = w->data.at("x");
+  }
+  return claims;
+}
 
 RuleCheckers tight_skew_rule_checkers() {
   return {{"tight.skew.spec", check_spec},
