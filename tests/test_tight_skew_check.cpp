@@ -43,11 +43,12 @@ const std::string& oscillator() {
   return s;
 }
 
-// The oscillator's tight log at a loose gap (fast), written by the CLI.
+// The oscillator's tight log at a 5% gap (fast, and deep enough that some leaves miss the
+// hemisphere and are claimed empty), written by the CLI.
 const std::string& honest_path() {
   static const std::string path = [] {
     std::string p = temp_path("honest");
-    RunResult r = run_pbound("certify " + oscillator() + " --tight --gap 0.2 --proof-log " + p, 120);
+    RunResult r = run_pbound("certify " + oscillator() + " --tight --gap 0.05 --proof-log " + p, 120);
     EXPECT_EQ(r.exit_code, 0) << r.out;
     return p;
   }();
@@ -139,7 +140,7 @@ TEST(SkewTightLog, AWitnessOffTheHemisphereOrWithAnotherValueIsRejectedAtTheWitn
   std::vector<Fact> log3 = honest_log();  // the point is right, the state it names is not
   Fact& w3 = log3[index_of(log3, "tight.skew.witness")];
   ASSERT_TRUE(w3.data["x"].is_array());
-  w3.data["x"][0] = exact_string(Rational(parse_rational(w3.data["x"][0]) * 2));
+  w3.data["x"][0] = exact_string(Rational(parse_rational(w3.data["x"][0]) + 1));
   EXPECT_EQ(failure(log3).first, w3.id);
 }
 
