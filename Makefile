@@ -16,7 +16,7 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build
-	$(BUILD)/pbound reproduce --tight
+	$(BUILD)/pbound reproduce --tight --max-seconds 900
 	$(BUILD)/pbound report examples/triple_integrator.json examples/harmonic_oscillator.json -o $(BUILD)/report
 
 test: build

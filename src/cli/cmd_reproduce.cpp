@@ -10,7 +10,7 @@ namespace pbound {
 void register_reproduce(CLI::App& app, CommandRunner& run) {
   auto* cmd = app.add_subcommand("reproduce", "The paper's examples (Section 4) side by side with the engine");
   auto tight = std::make_shared<bool>(false);
-  cmd->add_flag("--tight", *tight, "also tune both examples on tight certificates (about 1.5 minutes)");
+  cmd->add_flag("--tight", *tight, "also tune both examples on tight certificates, and the triple integrator's mu^max (about a minute)");
   cmd->callback([&run, tight]() {
     run = [tight]() {
       reproduce_triple_integrator(std::cout);

@@ -1,5 +1,6 @@
 // `pbound reproduce --tight`: the paper's two examples tuned on tight certificates, beside the
-// paper's gain and the recursion's (the mu-tuned design takes minutes: README, Tight certificates).
+// paper's gain and the recursion's, and for the triple integrator the mu^max-tuned design
+// (tune --tight --free mu_max with kMuDesigns designs, the spec's included).
 #include <cmath>
 #include <fmt/format.h>
 
@@ -8,18 +9,28 @@
 #include "cli/reproduce.h"
 #include "exact/nth_root.h"
 #include "optimize/decay_rate.h"
+#include "optimize/tight_mu_tune.h"
 #include "optimize/tight_tune.h"
 #include "spec/examples.h"
 
 namespace pbound {
 
 namespace {
-void bracket_line(std::ostream& out, const char* name, const TightTuneResult& r, bool smaller_is_aggressive, double decay) {
+constexpr int kMuDesigns = 8;  // COBYLA's first steps: most of the improvement (README)
+
+std::string mu_text(const std::vector<Rational>& mu) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < mu.size(); ++i) s += (i ? ", " : "") + decimal_string(mu[i], 7);
+  return s + ")";
+}
+
+void bracket_line(std::ostream& out, const std::string& label, const TightTuneResult& r, bool smaller_is_aggressive,
+                  double decay) {
   if (r.status != TightStatus::Certified) {
-    out << "    tight tuned " << name << ": not certified within the budget\n";
+    out << "    " << label << ": not certified within the budget\n";
     return;
   }
-  out << fmt::format("    {:<23}", std::string("tight tuned ") + name + ":") << decimal_string(r.gain, 10, smaller_is_aggressive ? Rounding::Up : Rounding::Down)
+  out << fmt::format("    {:<23}", label + ":") << decimal_string(r.gain, 10, smaller_is_aggressive ? Rounding::Up : Rounding::Down)
       << " certified" << fmt::format(" (local decay rate {:.4g})", decay);
   if (r.refuted)
     out << ", " << decimal_string(*r.refuted, 10) << " refuted by an exact witness ("
@@ -45,7 +56,11 @@ void reproduce_tight(std::ostream& out) {
     out << "    recursion's lambda:    " << decimal_string(c.lambda_min.upper, 10, Rounding::Up)
         << fmt::format(" (local decay rate {:.4g})\n", decay(c.lambda_min.upper));
     TightTuneResult r = tune_chain_tight(c, req, 0.01);
-    bracket_line(out, "lambda", r, true, decay(r.gain));
+    bracket_line(out, "tight tuned lambda", r, true, decay(r.gain));
+    MuTuneResult m = tune_mu_tight(pr, req, 0.01, kMuDesigns);
+    out << fmt::format("    mu^max tuned too ({} designs, NLopt COBYLA): mu^max = ", m.candidates) << mu_text(m.mu) << ",\n";
+    auto decay_mu = [&](const Rational& l) { return chain_decay_rate(chain_feedback(pr.sigma, c.constants.sigma, m.mu, pr.R[0], l)); };
+    bracket_line(out, "  and its lambda", m.best, true, decay_mu(m.best.gain));
   }
   {
     SkewProblem pr = paper_harmonic_oscillator();
@@ -56,7 +71,7 @@ void reproduce_tight(std::ostream& out) {
     out << "    hemisphere beta_max:   " << decimal_string(c.beta_max.lower, 10, Rounding::Down)
         << fmt::format(" (local decay rate {:.4g})\n", skew_decay_rate(pr, c.beta_max.lower));
     TightTuneResult r = tune_skew_tight(c, req, 0.01);
-    bracket_line(out, "beta", r, false, skew_decay_rate(pr, r.gain));
+    bracket_line(out, "tight tuned beta", r, false, skew_decay_rate(pr, r.gain));
   }
 }
 
