@@ -16,7 +16,7 @@ for n in 2 3 4 5; do
 {"system": {"type": "integrator_chain", "n": $n}, "p": $p, "R": [$R],
  "saturation": {"type": "hermite", "p": $((p + 1)), "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}}
 SPEC
-    /usr/bin/time -f "%e %M" -o "$DIR/time" "$PBOUND" certify "$DIR/spec.json" --tight --json --time-limit "$LIMIT" > "$DIR/out.json" 2>"$DIR/err"
+    /usr/bin/time -f "%e %M" -o "$DIR/time" "$PBOUND" certify "$DIR/spec.json" --tight --json --time-limit "$LIMIT" --max-seconds $((LIMIT * (p + 1) + 120)) > "$DIR/out.json" 2>"$DIR/err"
     [ -s "$DIR/out.json" ] || { echo "| $n | $p | - | - | - | $(cat "$DIR/err") | - |"; continue; }
     python3 - "$DIR" $n $p <<'PY'
 import json, sys
