@@ -62,7 +62,10 @@ void register_certify(CLI::App& app, CommandRunner& run) {
         if (o->tight.tight) return run_skew_tight_certify(spec, o->beta, o->tight, o->json, o->proof_log);
         return run_skew_certify(spec, {o->beta, o->lambda, o->proof_log, o->json});
       }
-      if (type == "lti") return run_lti_certify(spec, {o->lambda, o->beta, o->proof_log, o->json, o->paper_min_R});
+      if (type == "lti") {
+        LtiCertifyOptions lo{o->lambda, o->beta, o->proof_log, o->json, o->paper_min_R};
+        return o->tight.tight ? run_lti_tight_certify(spec, lo, o->tight) : run_lti_certify(spec, lo);
+      }
       if (type == "ssy_double_integrator" || type == "oscillator_saturated")
         throw InputError("system.type", "'" + echo_input(type) + "' has no certificate: the paper shows this feedback is not " +
                                             "p-bounded for p >= 1 (Remark 1, Section 2.3); see pbound measure --radius");

@@ -2,6 +2,7 @@
 // Chains: the smallest certified lambda; skew-symmetric systems: the largest certified beta.
 // Without --tight, the recursion's (Assertion 2) or the hemisphere certificate's value, as
 // `certify` gives it; with --tight, a bracket [refuted, certified] from tight certificates.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/tight_report.h"
 #include "optimize/decay_rate.h"
+#include "optimize/lti_tight.h"
 #include "optimize/tight_mu_tune.h"
 #include "spec/spec.h"
 
@@ -122,8 +124,25 @@ int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o, const std::funct
   return 0;
 }
 
-int tune_chain(const json& spec, const TuneOptions& o) {
-  ChainProblem pr = parse_chain_problem(spec);
+// An LTI spec's reduction (docs/lti.md), when the problem came from one: tuned witnesses are
+// mapped to original states, and the decay rate is capped by the stable factor's (a cascade).
+struct Reduced {
+  const LtiReduction* reduction = nullptr;
+  double cap(double rate) const { return reduction ? std::min(rate, polynomial_decay_rate(reduction->stable)) : rate; }
+  TightTuneResult lift(TightTuneResult r) const {
+    if (reduction) lift_witnesses(*reduction, r);
+    return r;
+  }
+  MuTuneResult lift(MuTuneResult r) const {
+    if (reduction) {
+      lift_witnesses(*reduction, r.best);
+      lift_witnesses(*reduction, r.at_spec);
+    }
+    return r;
+  }
+};
+
+int tune_chain(ChainProblem pr, const TuneOptions& o, const Reduced& red) {
   pr.lambda.reset();  // tuning chooses lambda
   ChainCertificate cert = chain_certificate(pr);
   const std::string recursion = decimal_string(cert.lambda_min.upper, 12, Rounding::Up);
@@ -138,22 +157,23 @@ int tune_chain(const json& spec, const TuneOptions& o) {
   }
   TightRequest req = tight_request(o.tight);
   auto decay_mu = [&](const std::vector<Rational>& mu, const Rational& lambda) {
-    return chain_decay_rate(chain_feedback(pr.sigma, cert.constants.sigma, mu, pr.R[0], lambda));
+    return red.cap(chain_decay_rate(chain_feedback(pr.sigma, cert.constants.sigma, mu, pr.R[0], lambda)));
   };
-  if (o.free == "mu_max") return print_mu_tuned(tune_mu_tight(pr, req, o.bracket, o.candidates), o, decay_mu);
+  if (o.free == "mu_max") return print_mu_tuned(red.lift(tune_mu_tight(pr, req, o.bracket, o.candidates)), o, decay_mu);
   auto decay = [&](const Rational& lambda) { return decay_mu(pr.mu_max, lambda); };
-  return print_tuned(tune_chain_tight(cert, req, o.bracket), o, "lambda", recursion, "recursion_lambda", decay, cert.lambda_min.upper);
+  return print_tuned(red.lift(tune_chain_tight(cert, req, o.bracket)), o, "lambda", recursion, "recursion_lambda", decay,
+                     cert.lambda_min.upper);
 }
 
-int tune_skew(const json& spec, const TuneOptions& o) {
+int tune_skew(SkewProblem pr, const TuneOptions& o, const Reduced& red) {
   if (!o.free.empty()) throw InputError("--free", "mu_max applies to integrator_chain systems");
-  SkewProblem pr = parse_skew_problem(spec);
   pr.beta.reset();
   SkewCertificate cert = skew_certificate(pr);
   std::string beta = decimal_string(cert.beta_max.lower, 12, Rounding::Down);
-  auto decay = [&](const Rational& b) { return skew_decay_rate(pr, b); };
+  auto decay = [&](const Rational& b) { return red.cap(skew_decay_rate(pr, b)); };
   if (o.tight.tight)
-    return print_tuned(tune_skew_tight(cert, tight_request(o.tight), o.bracket), o, "beta", beta, "hemisphere_beta", decay, cert.beta_max.lower);
+    return print_tuned(red.lift(tune_skew_tight(cert, tight_request(o.tight), o.bracket)), o, "beta", beta, "hemisphere_beta",
+                       decay, cert.beta_max.lower);
   if (o.json)
     std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "hemisphere"}, {"beta", beta},
                                 {"beta_exact", exact_string(cert.beta_max.lower)}}.dump(2)
@@ -161,6 +181,13 @@ int tune_skew(const json& spec, const TuneOptions& o) {
   else
     std::cout << "largest beta certified by the hemisphere certificate (Theorem 2): " << beta << "\n";
   return 0;
+}
+// An lti spec tunes its reduced system: the gain and the bounds are the original system's
+// (docs/lti.md), the witnesses are mapped back to original states.
+int tune_lti(const json& spec, const TuneOptions& o) {
+  LtiProblem pr = parse_lti_problem(spec);
+  const Reduced red{&pr.reduction};
+  return pr.chain ? tune_chain(*pr.chain, o, red) : tune_skew(*pr.skew, o, red);
 }
 }  // namespace
 
@@ -184,9 +211,10 @@ void register_tune(CLI::App& app, CommandRunner& run) {
       if (o->tight.tight) (void)tight_request(o->tight);  // bad options fail before any work
       json spec = load_spec_file(o->spec_path);
       std::string type = system_type(spec);
-      if (type == "integrator_chain") return tune_chain(spec, *o);
-      if (type == "skew_symmetric") return tune_skew(spec, *o);
-      throw InputError("system.type", "'" + type + "' has no certificate to tune (integrator_chain, skew_symmetric)");
+      if (type == "integrator_chain") return tune_chain(parse_chain_problem(spec), *o, {});
+      if (type == "skew_symmetric") return tune_skew(parse_skew_problem(spec), *o, {});
+      if (type == "lti") return tune_lti(spec, *o);
+      throw InputError("system.type", "'" + type + "' has no certificate to tune (integrator_chain, skew_symmetric, lti)");
     };
   });
 }

@@ -20,4 +20,9 @@ struct LtiCertifyOptions {
 // Parses, reduces, certifies and prints; returns the exit code. Throws InputError.
 int run_lti_certify(const nlohmann::json& spec, const LtiCertifyOptions& options);
 
+// The same with --tight (cli/lti_tight_report.cpp): the reduced system's tight certificate.
+// --proof-log is refused (exit 2): the checker does not verify the reduction.
+struct TightCliOptions;
+int run_lti_tight_certify(const nlohmann::json& spec, const LtiCertifyOptions& options, const TightCliOptions& tight);
+
 }  // namespace pbound

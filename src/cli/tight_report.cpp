@@ -114,14 +114,11 @@ void print_tight_order(std::ostream& out, const TightOrder& t) {
         << (t.bnb.witness_value.is_rational() ? ") = " : ") ") << value_text(t.bnb.witness_value) << "\n";
 }
 
-int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json, const std::string& proof_log) {
-  TightRequest req = tight_request(o);
-  req.bnb.keep_cover = !proof_log.empty();
-  std::vector<TightOrder> orders = tight_chain_orders(cert, cert.feedback, req);
+void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                       const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note) {
   TightStatus all = overall(orders);
-  if (!proof_log.empty()) write_proof_log(proof_log, tight_chain_log(cert, cert.feedback, req, orders));
   if (as_json) {
-    nlohmann::json j = chain_report_json(cert);
+    nlohmann::json& j = base;
     for (const auto& t : orders) {
       nlohmann::json& b = j["bounds"][t.order - 1];
       nlohmann::json tj = tight_order_json(t);
@@ -131,18 +128,59 @@ int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions&
                   {"lambda", exact_string(cert.lambda_used)},
                   {"gap_target", o.gap},
                   {"domain", req.shard ? shard_text(*req.shard) : "ChainBox (docs/where-the-sup-lives.md)"}};
+    if (!note.empty()) j["tight"]["note"] = note;
     std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << fmt::format("Tight bounds (interval branch-and-bound over the ChainBox{}), lambda = {}:\n",
-                             req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.lambda_used, 12));
-    for (const auto& t : orders) print_tight_order(std::cout, t);
-    std::cout << "  status: " << status_name(all) << "\n";
-    const Rational s = Rational(1) / cert.lambda_used;
-    std::cout << "  (the recursion's bounds P_j(1/lambda):";
-    for (int j = 1; j <= cert.problem.p; ++j) std::cout << " " << decimal_string(cert.bounds.P[j - 1](s), 8, Rounding::Up);
-    std::cout << ")\n";
+    return;
   }
+  std::cout << fmt::format("Tight bounds (interval branch-and-bound over the ChainBox{}), lambda = {}:\n",
+                           req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.lambda_used, 12));
+  for (const auto& t : orders) print_tight_order(std::cout, t);
+  std::cout << "  status: " << status_name(all) << "\n";
+  const Rational s = Rational(1) / cert.lambda_used;
+  std::cout << "  (the recursion's bounds P_j(1/lambda):";
+  for (int j = 1; j <= cert.problem.p; ++j) std::cout << " " << decimal_string(cert.bounds.P[j - 1](s), 8, Rounding::Up);
+  std::cout << ")\n";
+  if (!note.empty()) std::cout << "  " << note << "\n";
+}
+
+int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json, const std::string& proof_log) {
+  TightRequest req = tight_request(o);
+  req.bnb.keep_cover = !proof_log.empty();
+  std::vector<TightOrder> orders = tight_chain_orders(cert, cert.feedback, req);
+  if (!proof_log.empty()) write_proof_log(proof_log, tight_chain_log(cert, cert.feedback, req, orders));
+  print_chain_tight(cert, orders, req, o, as_json, chain_report_json(cert), "");
   return 0;
+}
+
+void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                      const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note) {
+  TightStatus all = overall(orders);
+  if (as_json) {
+    nlohmann::json& j = base;
+    nlohmann::json amplitude;
+    for (const auto& t : orders) {
+      if (t.order == 0) {
+        amplitude = tight_order_json(t);
+        continue;
+      }
+      nlohmann::json& b = j["bounds"][t.order - 1];
+      nlohmann::json tj = tight_order_json(t);
+      for (auto& [k, v] : tj.items()) b[k] = v;
+    }
+    j["tight"] = {{"status", status_name(all)},
+                  {"beta", exact_string(cert.beta_used)},
+                  {"gap_target", o.gap},
+                  {"amplitude", amplitude},
+                  {"domain", req.shard ? shard_text(*req.shard) : "closed hemisphere (docs/tight-bounds.md)"}};
+    if (!note.empty()) j["tight"]["note"] = note;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << fmt::format("Tight bounds (interval branch-and-bound over the closed hemisphere{}), beta = {}:\n",
+                           req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.beta_used, 12));
+  for (const auto& t : orders) print_tight_order(std::cout, t);
+  std::cout << "  status: " << status_name(all) << "\n";
+  if (!note.empty()) std::cout << "  " << note << "\n";
 }
 
 int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
@@ -159,32 +197,8 @@ int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, 
     throw InputError("--proof-log", "tight proof logs of skew systems need 2 alpha - 1 to be an integer (here q = " +
                                         std::to_string(cert.field.q) + "): the witness value would be algebraic");
   std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
-  TightStatus all = overall(orders);
   if (!proof_log.empty()) write_proof_log(proof_log, tight_skew_log(cert, cert.beta_used, req, orders));
-  if (as_json) {
-    nlohmann::json j = skew_report_json(cert);
-    nlohmann::json amplitude;
-    for (const auto& t : orders) {
-      if (t.order == 0) {
-        amplitude = tight_order_json(t);
-        continue;
-      }
-      nlohmann::json& b = j["bounds"][t.order - 1];
-      nlohmann::json tj = tight_order_json(t);
-      for (auto& [k, v] : tj.items()) b[k] = v;
-    }
-    j["tight"] = {{"status", status_name(all)},
-                  {"beta", exact_string(cert.beta_used)},
-                  {"gap_target", o.gap},
-                  {"amplitude", amplitude},
-                  {"domain", req.shard ? shard_text(*req.shard) : "closed hemisphere (docs/tight-bounds.md)"}};
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << fmt::format("Tight bounds (interval branch-and-bound over the closed hemisphere{}), beta = {}:\n",
-                             req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.beta_used, 12));
-    for (const auto& t : orders) print_tight_order(std::cout, t);
-    std::cout << "  status: " << status_name(all) << "\n";
-  }
+  print_skew_tight(cert, orders, req, o, as_json, skew_report_json(cert), "");
   return 0;
 }
 

@@ -36,6 +36,16 @@ TightRequest tight_request(const TightCliOptions& o);
 int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json,
                             const std::string& proof_log);
 
+// The rendering of run_chain_tight_certify, for callers that computed the orders themselves
+// (lti specs, Case 1): JSON is `base` with each order merged into base["bounds"] and a "tight"
+// key (with "note" when not empty); text is the verdicts, the recursion's bounds and the note.
+void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                       const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note);
+
+// Likewise for skew-symmetric certificates (order 0 goes to base["tight"]["amplitude"]).
+void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                      const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note);
+
 // `certify --tight` for a skew-symmetric spec (at the given beta, else the certificate's).
 int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
                            const std::string& proof_log);

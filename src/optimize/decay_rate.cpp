@@ -45,4 +45,14 @@ double skew_decay_rate(const SkewProblem& pr, const Rational& beta) {
   return decay(M);
 }
 
+double polynomial_decay_rate(const QPoly& p) {
+  const int d = p.degree();
+  if (d < 1) return std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(d, d);  // companion matrix of p / lead
+  const Rational lead = p.coefficient(d);
+  for (int i = 0; i + 1 < d; ++i) C(i + 1, i) = 1;
+  for (int i = 0; i < d; ++i) C(i, d - 1) = Rational(-p.coefficient(i) / lead).get_d();
+  return decay(C);
+}
+
 }  // namespace pbound

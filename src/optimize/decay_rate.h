@@ -4,6 +4,7 @@
 // beside a tuned design only: it is not part of any certificate.
 #include "certify/chain_feedback.h"
 #include "certify/skew_problem.h"
+#include "exact/poly.h"
 
 namespace pbound {
 
@@ -11,5 +12,9 @@ namespace pbound {
 double chain_decay_rate(const ChainFeedback& f);
 // Skew systems: x' = (A - beta b (D b)') x, D the metric (identity when empty).
 double skew_decay_rate(const SkewProblem& problem, const Rational& beta);
+// -max Re of the roots of p (degree >= 1; +inf for a constant): the stable factor of an LTI
+// system, whose eigenvalues the closed loop keeps (a cascade: docs/lti.md), so an LTI loop's
+// rate is the min of this and the reduced system's.
+double polynomial_decay_rate(const QPoly& p);
 
 }  // namespace pbound

@@ -43,7 +43,8 @@ Interval eval(const Poly& P, const std::vector<Interval>& v) {
 
 class SkewTightEvaluator : public TightEvaluator {
  public:
-  SkewTightEvaluator(const Poly& p, const std::vector<Poly>& g, int n, int q) : p_(p), g_(g), n_(n), q_(q) {}
+  SkewTightEvaluator(const Poly& p, const std::vector<Poly>& g, const std::vector<Interval>& D, int n, int q)
+      : p_(p), g_(g), D_(D), n_(n), q_(q) {}
 
   Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid) override {
     std::vector<Interval> B(n_ + 1);
@@ -53,8 +54,8 @@ class SkewTightEvaluator : public TightEvaluator {
       c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
     }
     if (at_mid) *at_mid = at_point(c);
-    Interval g = ipow(B[n_], 2 * q_);  // |w|^2 + tau^(2q) over the box
-    for (int i = 0; i < n_; ++i) g += ipow(B[i], 2);
+    Interval g = ipow(B[n_], 2 * q_);  // |w|_D^2 + tau^(2q) over the box
+    for (int i = 0; i < n_; ++i) g += D_[i] * ipow(B[i], 2);
     smear_.clear();
     if (g.hi() < 1.0 || g.lo() > 1.0) return Interval(0.0);  // no point of the hemisphere here
     std::vector<Interval> C(c.begin(), c.end());
@@ -75,13 +76,13 @@ class SkewTightEvaluator : public TightEvaluator {
     return !smear_.empty();
   }
 
-  // P at the projection (w, (1 - |w|^2)^(1/(2q))) of v onto the hemisphere (rigorous).
+  // P at the projection (w, (1 - |w|_D^2)^(1/(2q))) of v onto the hemisphere (rigorous).
   Interval at_point(const std::vector<double>& v) override {
     std::vector<Interval> P(n_ + 1);
     Interval r2(0.0);
     for (int i = 0; i < n_; ++i) {
       P[i] = Interval(v[i]);
-      r2 += P[i] * P[i];
+      r2 += D_[i] * (P[i] * P[i]);
     }
     if (r2.hi() > 1.0) return Interval(0.0);  // not above a point of the hemisphere: no information
     Interval t = Interval(1.0) - r2;
@@ -92,6 +93,7 @@ class SkewTightEvaluator : public TightEvaluator {
  private:
   const Poly& p_;
   const std::vector<Poly>& g_;
+  const std::vector<Interval>& D_;  // the metric's weights, enclosed
   int n_, q_;
   std::vector<double> smear_;  // of the last box enclosed (empty: it held no point of H)
 };
@@ -99,19 +101,22 @@ class SkewTightEvaluator : public TightEvaluator {
 // A rational point of the unit sphere of R^k near the unit vector d (d[axis] >= 0): the
 // stereographic coordinates u_i = d_i / (1 + d_axis) (i != axis) rounded to dyadics, and back,
 // p_i = 2 u_i / (1 + |u|^2), p_axis = (1 - |u|^2) / (1 + |u|^2), so |p| = 1 exactly and p_axis >= 0.
-std::vector<Rational> rational_sphere_point(const std::vector<double>& d, std::size_t axis) {
+// With weights W (W[axis] = 1; empty: all 1) the same on the ellipsoid sum_i W_i p_i^2 = 1, with
+// |u|^2 = sum_i W_i u_i^2: 4 |u|^2 + (1 - |u|^2)^2 = (1 + |u|^2)^2 still.
+std::vector<Rational> rational_sphere_point(const std::vector<double>& d, std::size_t axis, const std::vector<Rational>& W = {}) {
+  auto weight = [&](std::size_t i) { return W.empty() ? Rational(1) : W[i]; };
   std::vector<Rational> u(d.size());
   Rational U = 0;
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (i == axis) continue;
     u[i] = round_dyadic(Rational(d[i] / (1 + d[axis])), 40, Rounding::Nearest);
-    U += u[i] * u[i];
+    U += weight(i) * u[i] * u[i];
   }
   while (U > 1) {  // rounding left the closed half-sphere p_axis >= 0: shrink u exactly until it is back
     U = 0;
-    for (auto& x : u) {
-      x *= Rational((1L << 40) - 1, 1L << 40);
-      U += x * x;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      u[i] *= Rational((1L << 40) - 1, 1L << 40);
+      U += weight(i) * u[i] * u[i];
     }
   }
   std::vector<Rational> p(d.size());
@@ -140,9 +145,14 @@ QPoly along_state(const MPoly& P, const Rational& beta, const std::vector<Ration
 
 SkewTightObjective::SkewTightObjective(const SkewCertificate& cert, const Rational& beta, int order)
     : n_(cert.field.n), q_(cert.field.q), order_(order), beta_(beta) {
-  // The domain and the exact points below are those of the Euclidean hemisphere.
-  if (!cert.field.metric.empty())
-    throw InputError("system", "tight bounds for skew-symmetric systems take the Euclidean metric only");
+  for (int i = 0; i < n_; ++i) {
+    D_.push_back(metric_weight(cert.field.metric, i));
+    Dbox_.push_back(Interval::enclose(D_.back()));
+    // |w_i| <= 1/sqrt(D_i) on H: a double at least that (checked exactly), the box's half-width.
+    double c = std::sqrt(1 / D_.back().get_d());
+    while (Rational(c) * Rational(c) * D_.back() < 1) c = std::nextafter(c, HUGE_VAL);
+    half_width_.push_back(c);
+  }
   const MPoly& U = cert.U.at(order);
   poly_ = interval_poly(U, beta);
   for (int i = 0; i <= n_; ++i) grad_.push_back(interval_poly(U.partial(i), beta));
@@ -150,19 +160,25 @@ SkewTightObjective::SkewTightObjective(const SkewCertificate& cert, const Ration
 }
 
 std::vector<double> SkewTightObjective::lower() const {
-  std::vector<double> lo(n_ + 1, -1.0);
-  lo[n_] = 0;
+  std::vector<double> lo(n_ + 1, 0.0);
+  for (int i = 0; i < n_; ++i) lo[i] = -half_width_[i];
   return lo;
 }
-std::vector<double> SkewTightObjective::upper() const { return std::vector<double>(n_ + 1, 1.0); }
+std::vector<double> SkewTightObjective::upper() const {
+  std::vector<double> hi = half_width_;
+  hi.push_back(1.0);
+  return hi;
+}
 
 std::unique_ptr<TightEvaluator> SkewTightObjective::evaluator() const {
-  return std::make_unique<SkewTightEvaluator>(poly_, grad_, n_, q_);
+  return std::make_unique<SkewTightEvaluator>(poly_, grad_, Dbox_, n_, q_);
 }
 
 SkewPoint SkewTightObjective::point(const std::vector<double>& v) const {
-  double r2 = 0;
-  for (int i = 0; i < n_; ++i) r2 += v[i] * v[i];
+  double r2 = 0;  // |w|_D^2
+  for (int i = 0; i < n_; ++i) r2 += D_[i].get_d() * v[i] * v[i];
+  bool euclidean = true;
+  for (const auto& d : D_) euclidean = euclidean && d == 1;
   SkewPoint out;
   if (q_ == 1) {
     // The projection of v onto H, then a rational point of the sphere |w|^2 + tau^2 = 1 near it.
@@ -170,13 +186,15 @@ SkewPoint SkewTightObjective::point(const std::vector<double>& v) const {
     std::vector<double> d(v.begin(), v.begin() + n_);
     for (double& di : d) di *= scale;
     d.push_back(r2 >= 1 ? 0.0 : std::sqrt(1 - r2));
-    out.w_tau = rational_sphere_point(d, static_cast<std::size_t>(n_));
+    std::vector<Rational> W = D_;
+    W.push_back(Rational(1));
+    out.w_tau = rational_sphere_point(d, static_cast<std::size_t>(n_), W);
     const Rational& tau = out.w_tau[n_];
     if (tau != 0)
       for (int i = 0; i < n_; ++i) out.x.push_back(out.w_tau[i] / tau);  // s = tau (q = 1), x = w / s
     return out;
   }
-  if (r2 >= 1) {
+  if (r2 >= 1 && euclidean) {
     // At infinity: a rational point of |w| = 1 near w / |w|, stereographic from the pole
     // opposite the largest coordinate (kept away from it), and tau = 0.
     std::vector<double> d(v.begin(), v.begin() + n_);
@@ -194,11 +212,15 @@ SkewPoint SkewTightObjective::point(const std::vector<double>& v) const {
   }
   // A dyadic state near w / tau^q (tau^q = sqrt(1 - |w|^2) on the projection), and its exact
   // hemisphere point: tau = G^(-1/(2q)), the only root of G t^(2q) - 1 in [0, 1] (G >= 1).
-  const double s = std::sqrt(1 - r2);
+  // In a metric D != I the ellipsoid |w|_D = 1 may have no rational point (3 w1^2 + 3 w2^2 = 1
+  // has none), so a point at infinity is replaced by a finite state far out along it (tau^q =
+  // 2^-20): its value is the exact value at a state, a valid lower bound.
+  const double s = r2 >= 1 ? std::ldexp(1.0, -20) : std::sqrt(1 - r2);
+  const double shrink = r2 >= 1 ? std::sqrt(1 - s * s) / std::sqrt(r2) : 1.0;
   Rational G = 1;
   for (int i = 0; i < n_; ++i) {
-    out.x.push_back(round_dyadic(Rational(v[i] / s), 40, Rounding::Nearest));
-    G += out.x.back() * out.x.back();
+    out.x.push_back(round_dyadic(Rational(v[i] * shrink / s), 40, Rounding::Nearest));
+    G += D_[i] * out.x.back() * out.x.back();
   }
   std::vector<Rational> f(static_cast<std::size_t>(2 * q_) + 1);
   f[0] = -1;

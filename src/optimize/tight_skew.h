@@ -36,7 +36,10 @@ struct SkewPoint {
 
 class SkewTightObjective : public TightObjective {
  public:
-  // Throws InputError when the problem has a metric other than I (not implemented here).
+  // With a diagonal metric D (skew_problem.h; from lti specs, Case 2) the hemisphere is
+  // |w|_D^2 + tau^(2q) = 1, the box of w_i is [-c_i, c_i] with c_i >= 1/sqrt(D_i) (exactly
+  // checked), the emptiness test weighs w_i^2 by D_i, the rational points (q = 1) are those of
+  // the stereographic projection in the metric, G = 1 + |x|_D^2 (q > 1).
   SkewTightObjective(const SkewCertificate& cert, const Rational& beta, int order);
   int dim() const override { return n_ + 1; }
   std::vector<double> lower() const override;
@@ -61,6 +64,9 @@ class SkewTightObjective : public TightObjective {
   Rational beta_;
   Poly poly_;             // P_j with interval coefficients
   std::vector<Poly> grad_;  // its partial derivatives
+  std::vector<Rational> D_;        // the metric's weights (1 for the Euclidean metric)
+  std::vector<Interval> Dbox_;     // enclosed
+  std::vector<double> half_width_;  // of the box of each w_i: >= 1/sqrt(D_i)
 };
 
 }  // namespace pbound

@@ -46,7 +46,10 @@ LtiProblem parse_lti_problem(const json& spec) {
     s.n = R.r;
     s.A = R.F;
     s.b = R.g;
-    s.metric = R.D;
+    // D = I is the Euclidean problem itself (empty metric), so the Euclidean-only code applies.
+    bool identity = true;
+    for (const auto& d : R.D) identity = identity && d == 1;
+    if (!identity) s.metric = R.D;
     parse_skew_gains(spec, s);
     pr.skew = s;
   }

@@ -1,0 +1,194 @@
+// --tight for lti specs (optimize/lti_tight.h, docs/lti.md "Tight bounds"): the reduced
+// system's tight certificate is the original system's. Checked by an exact identity with the
+// plain chain the hidden system came from, by exact jets of the ORIGINAL closed loop at the
+// mapped-back witnesses (an independent computation), by the metric hemisphere agreeing with
+// the Euclidean one where both apply, and by every shipped example either honouring --tight or
+// refusing it with exit 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "numeric/closed_loop.h"
+#include "numeric/jets.h"
+#include "optimize/lti_tight.h"
+#include "optimize/tight_certify.h"
+#include "spec/examples.h"
+#include "test_support.h"
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+
+LtiCertificate lti_from(const json& spec) { return lti_certificate(parse_lti_problem(spec)); }
+
+TightRequest request(double gap) {
+  TightRequest req;
+  req.bnb.gap = gap;
+  req.bnb.max_boxes = 400000;
+  return req;
+}
+
+// U^(j) at each finite witness x, by exact jets of x' = A x + b nu(x) in the original coordinates.
+void expect_witnesses_are_values_of_the_original_loop(const LtiCertificate& c, const std::vector<TightOrder>& orders) {
+  const int p = c.chain ? c.chain->problem.p : c.skew->problem.p;
+  JetEvaluator<Rational> exact(lti_closed_loop(c), p);
+  JetEvaluator<Interval> enclosed(lti_closed_loop(c), p);
+  for (const auto& t : orders) {
+    if (t.witness_state.empty()) continue;
+    ASSERT_EQ(static_cast<int>(t.witness_state.size()), c.problem.reduction.n);
+    if (t.bnb.witness_value.is_rational()) {
+      EXPECT_EQ(exact.derivatives(t.witness_state)[t.order], t.bnb.witness_value.rational()) << "order " << t.order;
+    } else {  // q > 1: an algebraic value; the interval jets at the state must meet its enclosure
+      std::vector<Interval> x;
+      for (const auto& xi : t.witness_state) x.push_back(Interval::enclose(xi));
+      QInterval e = t.bnb.witness_value.enclosure(64);
+      Interval v = enclosed.derivatives(x)[t.order];
+      EXPECT_LE(Rational(v.lo()), e.hi) << "order " << t.order;
+      EXPECT_GE(Rational(v.hi()), e.lo) << "order " << t.order;
+    }
+  }
+}
+
+TEST(LtiTight, HiddenTripleIntegratorHasExactlyTheChainsTightBoundsAndBoxes) {
+  LtiCertificate lti = lti_from(load_example("lti_double_integrator_rotated"));
+  ASSERT_TRUE(lti.chain);
+  ChainProblem pr = paper_triple_integrator();
+  pr.lambda = Rational(13, 2);
+  ChainCertificate chain = chain_certificate(pr);
+  const TightRequest req = request(0.05);
+  std::vector<TightOrder> a = lti_tight_orders(lti, req), b = tight_chain_orders(chain, chain.feedback, req);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].bnb.upper, b[i].bnb.upper);
+    EXPECT_EQ(a[i].bnb.lower, b[i].bnb.lower);
+    EXPECT_EQ(a[i].bnb.boxes, b[i].bnb.boxes);
+    EXPECT_EQ(a[i].status, b[i].status);
+    // The witness is the chain's, lifted: M x = z.
+    EXPECT_EQ(multiply(lti.problem.reduction.M, a[i].witness_state), b[i].witness_state);
+  }
+  expect_witnesses_are_values_of_the_original_loop(lti, a);
+}
+
+// An already skew-symmetric system given as lti: M = I, D = I, and the tight certificate is the
+// skew system's own, box for box.
+TEST(LtiTight, SkewSystemGivenAsLtiHasExactlyTheSkewTightBounds) {
+  json spec = load_example("harmonic_oscillator");
+  spec["system"]["type"] = "lti";
+  spec.erase("simulation");
+  LtiCertificate lti = lti_from(spec);
+  ASSERT_TRUE(lti.skew);
+  EXPECT_TRUE(lti.skew->problem.metric.empty());
+  SkewProblem pr = paper_harmonic_oscillator();
+  pr.beta = parse_exact(spec["beta"], "beta");
+  SkewCertificate skew = skew_certificate(pr);
+  const TightRequest req = request(0.02);
+  std::vector<TightOrder> a = lti_tight_orders(lti, req), b = tight_skew_orders(skew, skew.beta_used, req);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].bnb.upper, b[i].bnb.upper);
+    EXPECT_EQ(a[i].bnb.lower, b[i].bnb.lower);
+    EXPECT_EQ(a[i].bnb.boxes, b[i].bnb.boxes);
+  }
+  expect_witnesses_are_values_of_the_original_loop(lti, a);
+}
+
+// Metric D = 4 I (metric_scale 4 on a skew system): in v = 2 y it is the Euclidean system with
+// b -> 2 b and the same U(t), so both tight enclosures contain the same sup and must meet.
+TEST(LtiTight, ScalarMetricAgreesWithTheEuclideanSystemItStandsFor) {
+  for (const char* alpha : {"1/2", "3/4"}) {
+    json spec = json::parse(R"({"system": {"type": "lti", "A": [["0", "5"], ["-5", "0"]], "b": ["0", "1"]},
+                                "p": 2, "R": ["2", "2", "3"], "beta": "1/5", "metric_scale": "4"})");
+    spec["alpha"] = alpha;
+    LtiCertificate lti = lti_from(spec);
+    ASSERT_TRUE(lti.skew);
+    ASSERT_EQ(lti.skew->problem.metric, (std::vector<Rational>{4, 4}));
+    SkewProblem e;
+    e.n = 2;
+    e.p = 2;
+    e.A = lti.skew->problem.A;
+    e.b = {0, 2};
+    e.R = lti.skew->problem.R;
+    e.alpha = lti.skew->problem.alpha;
+    e.beta = Rational(1, 5);
+    SkewCertificate euclid = skew_certificate(e);
+    const TightRequest req = request(0.02);
+    std::vector<TightOrder> a = lti_tight_orders(lti, req), b = tight_skew_orders(euclid, euclid.beta_used, req);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_LE(a[i].bnb.lower, b[i].bnb.upper) << alpha << " order " << i;
+      EXPECT_LE(b[i].bnb.lower, a[i].bnb.upper) << alpha << " order " << i;
+      EXPECT_TRUE(a[i].bnb.gap_reached) << alpha << " order " << i;
+    }
+    expect_witnesses_are_values_of_the_original_loop(lti, a);
+  }
+}
+
+// The shipped hidden oscillator (a non-scalar rational metric): every witness is the exact U^(j)
+// of the original loop, and the bounds bracket the values `measure` finds (docs/lti.md: 1.4556
+// for U' at beta_max) from above.
+TEST(LtiTight, HiddenOscillatorWitnessesAreExactValuesOfTheOriginalLoop) {
+  for (const char* alpha : {"1/2", "3/4"}) {
+    json spec = load_example("lti_oscillator_rotated");
+    spec["alpha"] = alpha;
+    LtiCertificate lti = lti_from(spec);
+    ASSERT_TRUE(lti.skew);
+    ASSERT_FALSE(lti.skew->problem.metric.empty());
+    std::vector<TightOrder> a = lti_tight_orders(lti, request(0.02));
+    for (const auto& t : a) {
+      EXPECT_TRUE(t.bnb.gap_reached) << alpha << " order " << t.order;
+      EXPECT_LE(t.bnb.lower, t.bnb.upper);
+    }
+    expect_witnesses_are_values_of_the_original_loop(lti, a);
+  }
+}
+
+TEST(LtiTight, ProofLogWithTightOnLtiExitsTwoWithOneLine) {
+  RunResult r = run_pbound("certify " + source_path("examples/lti_double_integrator_rotated.json") + " --tight --proof-log " +
+                               write_spec_file("lti_tight_log_unused", "{}") + ".log",
+                           30);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_EQ(line_count(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("--proof-log"), std::string::npos) << r.out;
+}
+
+// No system type silently ignores --tight: every shipped example either prints a tight section
+// (text) / a "tight" key (JSON), or exits 2 with one line.
+TEST(LtiTight, EveryShippedExampleHonoursOrRefusesTight) {
+  int seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(examples_dir())) {
+    if (entry.path().extension() != ".json") continue;
+    ++seen;
+    const std::string path = entry.path().string();
+    RunResult j = run_pbound("certify " + path + " --tight --json --gap 0.3 --max-boxes 1000", 120);
+    if (j.exit_code == 2) {
+      EXPECT_EQ(line_count(j.out), 1) << path << ": " << j.out;
+      continue;
+    }
+    ASSERT_EQ(j.exit_code, 0) << path << ": " << j.out;
+    EXPECT_TRUE(nlohmann::json::parse(j.out).contains("tight")) << path;
+    RunResult t = run_pbound("certify " + path + " --tight --gap 0.3 --max-boxes 1000", 120);
+    ASSERT_EQ(t.exit_code, 0) << path << ": " << t.out;
+    EXPECT_NE(t.out.find("Tight bounds"), std::string::npos) << path << ": " << t.out;
+  }
+  EXPECT_GE(seen, 10);
+}
+
+// tune --tight on the hidden triple integrator: the chain's own certified lambda, exactly.
+TEST(LtiTight, TuneOnHiddenChainGivesTheChainsTunedLambda) {
+  const std::string args = " --tight --json --bracket 0.1 --gap 0.1";
+  RunResult a = run_pbound("tune " + source_path("examples/lti_double_integrator_rotated.json") + args, 300);
+  RunResult b = run_pbound("tune " + source_path("examples/triple_integrator.json") + args, 300);
+  ASSERT_EQ(a.exit_code, 0) << a.out;
+  ASSERT_EQ(b.exit_code, 0) << b.out;
+  nlohmann::json ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["status"], jb["status"]);
+  EXPECT_EQ(ja["lambda_exact"], jb["lambda_exact"]);
+  EXPECT_EQ(ja["refuted"].is_null(), jb["refuted"].is_null());
+  // The stable block (eigenvalues -1 +- 2i) caps the original loop's decay rate at 1.
+  EXPECT_LE(ja["decay_rate"].get<double>(), 1.0 + 1e-9);
+  EXPECT_LE(ja["decay_rate"].get<double>(), jb["decay_rate"].get<double>() + 1e-12);
+}
+
+}  // namespace
+}  // namespace pbound
