@@ -8,11 +8,13 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "numeric/closed_loop.h"
 #include "numeric/jets.h"
 #include "optimize/lti_tight.h"
 #include "optimize/tight_certify.h"
+#include "optimize/tight_skew.h"
 #include "spec/examples.h"
 #include "test_support.h"
 
@@ -140,6 +142,67 @@ TEST(LtiTight, HiddenOscillatorWitnessesAreExactValuesOfTheOriginalLoop) {
       EXPECT_LE(t.bnb.lower, t.bnb.upper);
     }
     expect_witnesses_are_values_of_the_original_loop(lti, a);
+  }
+}
+
+// The metric hemisphere's pieces: the box covers |w_i| <= 1/sqrt(D_i); for q = 1 the exact points
+// lie on |w|_D^2 + tau^2 = 1 and a box around one contains its exact value; for q = 2 every
+// search point (also beyond |w|_D = 1, where a finite far state stands in for infinity) has a
+// state, at which interval jets of the reduced loop meet the exact (algebraic) value.
+TEST(LtiTight, MetricHemispherePointsAreExactAndEnclosuresContainTheirValues) {
+  std::mt19937 rng(5);
+  for (const char* alpha : {"1/2", "3/4"}) {
+    json spec = load_example("lti_oscillator_rotated");
+    spec["alpha"] = alpha;
+    LtiCertificate lti = lti_from(spec);
+    const SkewCertificate& cert = *lti.skew;
+    const std::vector<Rational>& D = cert.problem.metric;
+    ASSERT_EQ(D.size(), 2u);
+    const Rational beta = cert.beta_used;
+    SkewTightObjective obj(cert, beta, 1);
+    auto ev = obj.evaluator();
+    const std::vector<double> lo = obj.lower(), hi = obj.upper();
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_GE(Rational(hi[i]) * Rational(hi[i]) * D[i], 1);
+      EXPECT_EQ(lo[i], -hi[i]);
+    }
+    JetEvaluator<Interval> jet(skew_closed_loop(cert.problem, beta), 1);
+    std::uniform_real_distribution<double> w0(lo[0], hi[0]), w1(lo[1], hi[1]), t(0, 1), wd(0.001, 0.1);
+    int inside_checked = 0;
+    for (int k = 0; k < 80; ++k) {
+      std::vector<double> v = {w0(rng), w1(rng), t(rng)};
+      ExactValue val = obj.exact(v);
+      if (cert.field.q == 1) {
+        std::vector<Rational> h = obj.hemisphere_point(v);
+        ASSERT_EQ(h.size(), 3u);
+        EXPECT_EQ(D[0] * h[0] * h[0] + D[1] * h[1] * h[1] + h[2] * h[2], 1);
+        EXPECT_GE(h[2], 0);
+        std::vector<double> blo(3), bhi(3);
+        for (int i = 0; i < 3; ++i) {
+          double c = h[i].get_d(), w = wd(rng);
+          blo[i] = std::max(lo[i], c - w);
+          bhi[i] = std::min(hi[i], c + w);
+        }
+        bool inside = true;
+        for (int i = 0; i < 3; ++i) inside = inside && Rational(blo[i]) <= h[i] && h[i] <= Rational(bhi[i]);
+        if (inside) {
+          ++inside_checked;
+          EXPECT_TRUE(ev->enclose(blo, bhi).contains(val.rational()));
+        }
+      } else {
+        std::vector<Rational> x = obj.state(v);
+        ASSERT_EQ(x.size(), 2u);
+        std::vector<Interval> xi;
+        for (const auto& c : x) xi.push_back(Interval::enclose(c));
+        Interval j = jet.derivatives(xi)[1];
+        QInterval e = val.enclosure(64);
+        EXPECT_LE(Rational(j.lo()), e.hi);
+        EXPECT_GE(Rational(j.hi()), e.lo);
+      }
+    }
+    if (cert.field.q == 1) {
+      EXPECT_GT(inside_checked, 20);
+    }
   }
 }
 
