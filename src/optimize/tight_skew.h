@@ -5,7 +5,8 @@
 // 2 alpha - 1 = m/q in lowest terms. Every state is a point of H with tau > 0 and
 // U^(j)(x) = P_j(w, tau); the boundary tau = 0 is |x| = infinity, where P_j is the limit of
 // U^(j) along rays, so sup over states = max over H (P_j is continuous and the states are
-// dense in H). See docs/tight-bounds.md.
+// dense in H). See docs/tight-bounds.md. With a diagonal metric D (lti specs, Case 2) every
+// |.|^2 below is |.|_D^2 and the box of w_i is [-c_i, c_i], c_i >= 1/sqrt(D_i) (docs/lti.md, 6).
 //
 // Search variables: v = (w_1..w_n, tau) in the box [-1, 1]^n x [0, 1]. A box whose interval of
 // |w|^2 + tau^(2q) misses 1 holds no point of H: its enclosure is reported as [0, 0] (a bound
