@@ -52,6 +52,16 @@ void expect_witnesses_are_values_of_the_original_loop(const LtiCertificate& c, c
   }
 }
 
+void expect_same_bounds_and_boxes(const std::vector<TightOrder>& a, const std::vector<TightOrder>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].bnb.upper, b[i].bnb.upper) << "order " << a[i].order;
+    EXPECT_EQ(a[i].bnb.lower, b[i].bnb.lower) << "order " << a[i].order;
+    EXPECT_EQ(a[i].bnb.boxes, b[i].bnb.boxes) << "order " << a[i].order;
+    EXPECT_EQ(a[i].status, b[i].status) << "order " << a[i].order;
+  }
+}
+
 TEST(LtiTight, HiddenTripleIntegratorHasExactlyTheChainsTightBoundsAndBoxes) {
   LtiCertificate lti = lti_from(load_example("lti_double_integrator_rotated"));
   ASSERT_TRUE(lti.chain);
@@ -60,15 +70,9 @@ TEST(LtiTight, HiddenTripleIntegratorHasExactlyTheChainsTightBoundsAndBoxes) {
   ChainCertificate chain = chain_certificate(pr);
   const TightRequest req = request(0.05);
   std::vector<TightOrder> a = lti_tight_orders(lti, req), b = tight_chain_orders(chain, chain.feedback, req);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].bnb.upper, b[i].bnb.upper);
-    EXPECT_EQ(a[i].bnb.lower, b[i].bnb.lower);
-    EXPECT_EQ(a[i].bnb.boxes, b[i].bnb.boxes);
-    EXPECT_EQ(a[i].status, b[i].status);
-    // The witness is the chain's, lifted: M x = z.
+  expect_same_bounds_and_boxes(a, b);
+  for (std::size_t i = 0; i < a.size(); ++i)  // the witness is the chain's, lifted: M x = z
     EXPECT_EQ(multiply(lti.problem.reduction.M, a[i].witness_state), b[i].witness_state);
-  }
   expect_witnesses_are_values_of_the_original_loop(lti, a);
 }
 
@@ -86,12 +90,7 @@ TEST(LtiTight, SkewSystemGivenAsLtiHasExactlyTheSkewTightBounds) {
   SkewCertificate skew = skew_certificate(pr);
   const TightRequest req = request(0.02);
   std::vector<TightOrder> a = lti_tight_orders(lti, req), b = tight_skew_orders(skew, skew.beta_used, req);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].bnb.upper, b[i].bnb.upper);
-    EXPECT_EQ(a[i].bnb.lower, b[i].bnb.lower);
-    EXPECT_EQ(a[i].bnb.boxes, b[i].bnb.boxes);
-  }
+  expect_same_bounds_and_boxes(a, b);
   expect_witnesses_are_values_of_the_original_loop(lti, a);
 }
 
