@@ -6,12 +6,14 @@
 // refusing it with exit 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "numeric/closed_loop.h"
 #include "numeric/jets.h"
+#include "optimize/decay_rate.h"
 #include "optimize/lti_tight.h"
 #include "optimize/tight_certify.h"
 #include "optimize/tight_skew.h"
@@ -234,6 +236,14 @@ TEST(LtiTight, EveryShippedExampleHonoursOrRefusesTight) {
     EXPECT_NE(t.out.find("Tight bounds"), std::string::npos) << path << ": " << t.out;
   }
   EXPECT_GE(seen, 10);
+}
+
+// The stable factor's rate caps an lti loop's decay rate: -max Re of the roots.
+TEST(LtiTight, StableFactorDecayRateIsMinusTheLargestRealPartOfItsRoots) {
+  EXPECT_NEAR(polynomial_decay_rate(QPoly({Rational(5), Rational(2), Rational(1)})), 1.0, 1e-12);  // -1 +- 2i
+  EXPECT_NEAR(polynomial_decay_rate(QPoly({Rational(6), Rational(5), Rational(1)})), 2.0, 1e-12);  // -2, -3
+  EXPECT_NEAR(polynomial_decay_rate(QPoly({Rational(3), Rational(7), Rational(2)})), 0.5, 1e-12);  // -1/2, -3 (lead 2)
+  EXPECT_TRUE(std::isinf(polynomial_decay_rate(QPoly({Rational(1)}))));  // no stable part
 }
 
 // tune --tight on the hidden triple integrator: the chain's own certified lambda, exactly.
