@@ -127,23 +127,25 @@ TEST(LtiTight, ScalarMetricAgreesWithTheEuclideanSystemItStandsFor) {
   }
 }
 
-// The shipped hidden oscillator (a non-scalar rational metric): every witness is the exact U^(j)
-// of the original loop, and the bounds bracket the values `measure` finds (docs/lti.md: 1.4556
-// for U' at beta_max) from above.
+// Hidden oscillators (the shipped one has a non-scalar rational metric): every witness is the exact U^(j) of the
+// original loop, stable block included.
 TEST(LtiTight, HiddenOscillatorWitnessesAreExactValuesOfTheOriginalLoop) {
-  for (const char* alpha : {"1/2", "3/4"}) {
-    json spec = load_example("lti_oscillator_rotated");
-    spec["alpha"] = alpha;
-    LtiCertificate lti = lti_from(spec);
-    ASSERT_TRUE(lti.skew);
-    ASSERT_FALSE(lti.skew->problem.metric.empty());
-    std::vector<TightOrder> a = lti_tight_orders(lti, request(0.02));
-    for (const auto& t : a) {
-      EXPECT_TRUE(t.bnb.gap_reached) << alpha << " order " << t.order;
-      EXPECT_LE(t.bnb.lower, t.bnb.upper);
+  // The shipped example, and an oscillator driving a Hurwitz block (n = 3, r = 2).
+  const json with_stable_block = json::parse(R"({"system": {"type": "lti", "A": [["0","5","0"],["-5","0","0"],["1","2","-1"]],
+                                                "b": ["1","1","1"]}, "p": 2, "R": ["2","2","3"]})");
+  for (const json& base : {load_example("lti_oscillator_rotated"), with_stable_block})
+    for (const char* alpha : {"1/2", "3/4"}) {
+      json spec = base;
+      spec["alpha"] = alpha;
+      LtiCertificate lti = lti_from(spec);
+      ASSERT_TRUE(lti.skew);
+      std::vector<TightOrder> a = lti_tight_orders(lti, request(0.02));
+      for (const auto& t : a) {
+        EXPECT_TRUE(t.bnb.gap_reached) << alpha << " order " << t.order;
+        EXPECT_LE(t.bnb.lower, t.bnb.upper);
+      }
+      expect_witnesses_are_values_of_the_original_loop(lti, a);
     }
-    expect_witnesses_are_values_of_the_original_loop(lti, a);
-  }
 }
 
 // The metric hemisphere's pieces: the box covers |w_i| <= 1/sqrt(D_i); for q = 1 the exact points
