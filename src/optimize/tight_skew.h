@@ -5,7 +5,8 @@
 // 2 alpha - 1 = m/q in lowest terms. Every state is a point of H with tau > 0 and
 // U^(j)(x) = P_j(w, tau); the boundary tau = 0 is |x| = infinity, where P_j is the limit of
 // U^(j) along rays, so sup over states = max over H (P_j is continuous and the states are
-// dense in H). See docs/tight-bounds.md.
+// dense in H). See docs/tight-bounds.md. With a diagonal metric D (lti specs, Case 2) every
+// |.|^2 below is |.|_D^2 and the box of w_i is [-c_i, c_i], c_i >= 1/sqrt(D_i) (docs/lti.md, 6).
 //
 // Search variables: v = (w_1..w_n, tau) in the box [-1, 1]^n x [0, 1]. A box whose interval of
 // |w|^2 + tau^(2q) misses 1 holds no point of H: its enclosure is reported as [0, 0] (a bound
@@ -36,7 +37,10 @@ struct SkewPoint {
 
 class SkewTightObjective : public TightObjective {
  public:
-  // Throws InputError when the problem has a metric other than I (not implemented here).
+  // With a diagonal metric D (skew_problem.h; from lti specs, Case 2) the hemisphere is
+  // |w|_D^2 + tau^(2q) = 1, the box of w_i is [-c_i, c_i] with c_i >= 1/sqrt(D_i) (exactly
+  // checked), the emptiness test weighs w_i^2 by D_i, the rational points (q = 1) are those of
+  // the stereographic projection in the metric, G = 1 + |x|_D^2 (q > 1).
   SkewTightObjective(const SkewCertificate& cert, const Rational& beta, int order);
   int dim() const override { return n_ + 1; }
   std::vector<double> lower() const override;
@@ -61,6 +65,9 @@ class SkewTightObjective : public TightObjective {
   Rational beta_;
   Poly poly_;             // P_j with interval coefficients
   std::vector<Poly> grad_;  // its partial derivatives
+  std::vector<Rational> D_;        // the metric's weights (1 for the Euclidean metric)
+  std::vector<Interval> Dbox_;     // enclosed
+  std::vector<double> half_width_;  // of the box of each w_i: >= 1/sqrt(D_i)
 };
 
 }  // namespace pbound
