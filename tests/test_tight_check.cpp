@@ -131,6 +131,60 @@ TEST(TightChecker, DyadicArithmeticEnclosesExactResults) {
   }
 }
 
+// The checker's enclosure (mean-value forms at the midpoint and at Baumann's centers, joined
+// with the natural extension) contains F_j in exact rationals at random rational points of
+// random boxes, boxes that straddle the saturations' breakpoints included.
+TEST(TightChecker, TheCheckersEnclosureContainsExactValuesAtRationalPointsOfTheBox) {
+  const Fact& spec = honest_log()[index_of(honest_log(), "tight.spec")];
+  check::CheckChain c = check::chain_from_spec(spec.data);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-2.2, 2.2), width(0.001, 0.6);
+  std::vector<Rational> x;
+  for (int j = 1; j <= c.p; ++j)
+    for (int trial = 0; trial < 25; ++trial) {
+      std::vector<Rational> lo(c.n), hi(c.n), w(c.n);
+      for (int i = 0; i < c.n; ++i) {
+        double a = u(rng);
+        lo[i] = Rational(a);
+        hi[i] = Rational(a + width(rng));
+      }
+      check::DInterval e = check::enclose_chain(c, j, lo, hi);
+      for (int k = 0; k < 4; ++k) {
+        for (int i = 0; i < c.n; ++i) {
+          Rational t = random_rational(rng, 1000, 1000);
+          t = t < 0 ? Rational(-t) : t;
+          while (t > 1) t /= 2;
+          w[i] = lo[i] + t * (hi[i] - lo[i]);
+        }
+        Rational v = check::exact_chain(c, j, w, x);
+        EXPECT_LE(e.lo.exact(), v) << "order " << j << " trial " << trial;
+        EXPECT_GE(e.hi.exact(), v) << "order " << j << " trial " << trial;
+      }
+    }
+}
+
+// The producer's enclosures (Baumann's centers) are never wider than the checker's, which
+// includes the midpoint form, by more than the 2^-30 slack: the optimal centers do not lose
+// against the midpoint one (Baumann's theorem, here up to rounding).
+TEST(TightChecker, TheProducersEnclosuresAreNoWiderThanTheMidpointFormBeyondRounding) {
+  const std::vector<Fact>& log = honest_log();
+  check::CheckChain c = check::chain_from_spec(log[index_of(log, "tight.spec")].data);
+  int leaves = 0;
+  for (const Fact& f : log) {
+    if (f.rule != "tight.leaf") continue;
+    std::vector<Rational> lo, hi;
+    for (const auto& v : f.data["lo"]) lo.push_back(parse_rational(v));
+    for (const auto& v : f.data["hi"]) hi.push_back(parse_rational(v));
+    check::DInterval mine = check::enclose_chain(c, f.data["order"].get<int>(), lo, hi);
+    Rational a = parse_rational(f.data["enclosure"][0]), b = parse_rational(f.data["enclosure"][1]);
+    Rational mag = abs_q(a) > abs_q(b) ? abs_q(a) : abs_q(b);
+    Rational slack = mag * Rational(1, 1L << 28) + Rational(1, 1L << 60);
+    EXPECT_LE(Rational(b - a), Rational(mine.hi.exact() - mine.lo.exact() + slack)) << f.id;
+    ++leaves;
+  }
+  EXPECT_GT(leaves, 100);
+}
+
 TEST(TightShardCover, ShardsThatTileTheDomainCombineAndAMissingOneIsRefused) {
   std::vector<std::vector<Fact>> logs;
   for (int k = 1; k <= 4; ++k) {

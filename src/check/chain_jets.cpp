@@ -286,9 +286,36 @@ CheckChain chain_from_spec(const json& d) {
   return c;
 }
 
+namespace {
+// Baumann's optimal center of the mean-value form's lower end in one coordinate (box [a, b],
+// gradient range [gl, gu]; pass the box mirrored, [b, a], for the upper end): a where the
+// gradient is >= 0, b where it is <= 0, else (gu a - gl b) / (gu - gl), which equalizes the
+// term's two candidate ends. Computed here in exact rationals from the checker's own gradient
+// and rounded to a dyadic of the box; soundness needs only that the center lies in the box.
+Dyadic baumann_center(const Dyadic& a, const Dyadic& b, const DInterval& g) {
+  const Dyadic zero{};
+  if (compare(g.lo, zero) >= 0) return a;
+  if (compare(g.hi, zero) <= 0) return b;
+  Rational gl = g.lo.exact(), gu = g.hi.exact();
+  Dyadic c = Dyadic::from(Rational((gu * a.exact() - gl * b.exact()) / (gu - gl)), Dir::Down);
+  const bool mirrored = compare(b, a) < 0;
+  const Dyadic& lo = mirrored ? b : a;
+  const Dyadic& hi = mirrored ? a : b;
+  if (compare(c, lo) < 0) return lo;
+  if (compare(c, hi) > 0) return hi;
+  return c;
+}
+}  // namespace
+
+// Every enclosure below contains F_j over the box: for any point c of the box, the mean-value
+// theorem along the segment from c puts F(w) in F(c) + sum_i G_i (w_i - c_i), G the gradient's
+// range over the box (F_j is continuous and piecewise C^1, the pieces' gradients are joined).
+// The result intersects three of them (the midpoint, and Baumann's centers for the lower and
+// the upper end) with the natural extension F(box): never wider than any one of them, and
+// containing the producer's form (optimize/tight_chain.cpp) up to rounding.
 DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>& lo, const std::vector<Rational>& hi) {
   const int n = c.n;
-  std::vector<DG> w(n), r, wc(n), rc;
+  std::vector<DG> w(n), r;
   std::vector<Dyadic> mid(n);
   for (int i = 0; i < n; ++i) {
     w[i].v = {Dyadic::from(lo[i], Dir::Down), Dyadic::from(hi[i], Dir::Up)};
@@ -296,14 +323,26 @@ DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>&
     for (int t = 0; t < n; ++t) w[i].g[t] = DInterval::point(Dyadic::from(Rational(t == i ? 1 : 0), Dir::Down));
     mid[i] = Dyadic::from(Rational((lo[i] + hi[i]) / 2), Dir::Down);  // any point of the box serves
     if (compare(mid[i], w[i].v.lo) < 0) mid[i] = w[i].v.lo;
-    wc[i].v = DInterval::point(mid[i]);
   }
   DG F = jet(c, j, w, r);
-  DG Fc = jet(c, j, wc, rc);
-  DInterval mv = Fc.v;
-  for (int i = 0; i < n; ++i) mv = mv + F.g[i] * (w[i].v - DInterval::point(mid[i]));
-  DInterval out;
-  if (!intersect(mv, F.v, out)) out = hull(mv, F.v);  // disjoint would be a bug: stay safe
+  auto mean_value = [&](const std::vector<Dyadic>& center) {
+    std::vector<DG> wc(n), rc;
+    for (int i = 0; i < n; ++i) wc[i].v = DInterval::point(center[i]);
+    DInterval mv = jet(c, j, wc, rc).v;
+    for (int i = 0; i < n; ++i) mv = mv + F.g[i] * (w[i].v - DInterval::point(center[i]));
+    return mv;
+  };
+  std::vector<Dyadic> c_lo(n), c_hi(n);
+  for (int i = 0; i < n; ++i) {
+    c_lo[i] = baumann_center(w[i].v.lo, w[i].v.hi, F.g[i]);
+    c_hi[i] = baumann_center(w[i].v.hi, w[i].v.lo, F.g[i]);
+  }
+  DInterval out = F.v;
+  for (const DInterval& form : {mean_value(mid), mean_value(c_lo), mean_value(c_hi)}) {
+    DInterval both;
+    if (!intersect(out, form, both)) both = hull(out, form);  // all contain the range; disjoint would be a bug: stay safe
+    out = both;
+  }
   return out;
 }
 

@@ -56,6 +56,24 @@ std::vector<SaturationJet<T>> saturation_jets(const ChainFeedback& f) {
   return out;
 }
 
+// Baumann's optimal center for the lower bound of the mean-value form in one coordinate
+// (Baumann 1988, "Optimal centered forms"): the box [a, b] (for the upper bound pass it
+// mirrored, [b, a]) and the gradient's range [gl, gu] there. The coordinate's term
+// G (W - c) has lower end min(gu (a - c), gl (b - c)); the two are equal at
+// c = (gu a - gl b) / (gu - gl) (mirrored: the upper end of the term is max(gu (b - c), gl (a - c)),
+// the same formula with a and b swapped), and where G excludes 0 the center is the face on which F is
+// smallest (a when G >= 0): there the term's lower end is 0, the monotonicity of F in that
+// coordinate used without naming it. The center is continuous in (gl, gu), so a checker that
+// recomputes it from its own gradient with other rounding lands next to it. Any point of the
+// box is sound (rounding only moves the center; it is clamped into the box).
+double baumann_center(double a, double b, double gl, double gu) {
+  if (gl >= 0) return a;
+  if (gu <= 0) return b;
+  double c = (gu * a - gl * b) / (gu - gl);  // gu - gl > 0 here
+  double lo = std::min(a, b), hi = std::max(a, b);
+  return std::isfinite(c) ? std::min(std::max(c, lo), hi) : lo + 0.5 * (hi - lo);
+}
+
 class ChainTightEvaluator : public TightEvaluator {
  public:
   ChainTightEvaluator(const ChainFeedback& f, const ClosedLoop& argument_loop, int order)
@@ -73,16 +91,28 @@ class ChainTightEvaluator : public TightEvaluator {
     std::vector<IntervalGrad> D(order_ + 1);
     grad_.derivatives(x.data(), D.data());
     const IntervalGrad& F = D[order_];
-    Interval mv = at_point(c);
-    if (at_mid) *at_mid = mv;
+    if (at_mid) *at_mid = at_point(c);
     smear_.assign(n_, 0.0);
-    for (int i = 0; i < n_ && i < F.dim; ++i) {
-      mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(c[i]));
-      smear_[i] = std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
+    std::vector<double> c_lo(n_), c_hi(n_);
+    for (int i = 0; i < n_; ++i) {
+      Interval g = i < F.dim ? F.g[i] : Interval(0.0);
+      c_lo[i] = baumann_center(lo[i], hi[i], g.lo(), g.hi());
+      c_hi[i] = baumann_center(hi[i], lo[i], g.lo(), g.hi());  // the upper bound's: the mirrored box
+      smear_[i] = std::max(std::fabs(g.lo()), std::fabs(g.hi())) * (hi[i] - lo[i]);
     }
-    Interval out;
-    if (!intersect(mv, F.v, out)) out = hull(mv, F.v);  // both contain the range; disjoint would be a bug: stay safe
+    Interval below = mean_value(F, lo, hi, c_lo), above = mean_value(F, lo, hi, c_hi);
+    Interval both, out;
+    if (!intersect(below, above, both)) both = hull(below, above);  // all contain the range; disjoint would be a bug: stay safe
+    if (!intersect(both, F.v, out)) out = hull(both, F.v);
     return out;
+  }
+
+  // F(center) + sum_i G_i (W_i - center_i): contains F over the box for every center in it.
+  Interval mean_value(const IntervalGrad& F, const std::vector<double>& lo, const std::vector<double>& hi,
+                      const std::vector<double>& center) {
+    Interval mv = at_point(center);
+    for (int i = 0; i < n_ && i < F.dim; ++i) mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(center[i]));
+    return mv;
   }
 
   bool last_smear(std::vector<double>& smear) const override {

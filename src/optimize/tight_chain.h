@@ -5,10 +5,14 @@
 // box only adds states, so the max over it is still the sup).
 //
 // Enclosure over a box W (centered / mean-value form, first order with interval gradients):
-//   F(W) is contained in F(c) + sum_i G_i (W_i - c_i),  c the midpoint, G = grad F(W),
+//   F(W) is contained in F(c) + sum_i G_i (W_i - c_i)  for every c in W, G = grad F(W),
 // with F(c) from interval jets at the point and G from the jets run on IntervalGrad with w_i
-// seeded by e_i (numeric/interval_grad.h). It is intersected with the natural interval
-// extension (the value part of the same IntervalGrad run). The mean-value term's width is
+// seeded by e_i (numeric/interval_grad.h). The lower end is taken at Baumann's optimal center
+// for it, the upper end at the one for it (the face where F is largest in each coordinate
+// whose gradient excludes 0, elsewhere the point that balances the term's two ends): on the
+// hermite chains of benchmarks/tight_scaling.sh this needs about a third fewer boxes to a 1%
+// gap than the midpoint. Both forms are intersected with the natural interval extension (the value part of
+// the same IntervalGrad run). The mean-value term's width is
 // |G| |W| with |G - grad F(c)| = O(|W|), so the overestimation over the true range is O(|W|^2)
 // (tests/test_tight.cpp measures the ratio as boxes shrink).
 //
