@@ -57,15 +57,15 @@ std::vector<SaturationJet<T>> saturation_jets(const ChainFeedback& f) {
 }
 
 // Baumann's optimal center for the lower bound of the mean-value form in one coordinate
-// (Baumann 1988, "Optimal centered forms"): the box [a, b] (for the upper bound pass it
-// mirrored, [b, a]) and the gradient's range [gl, gu] there. The coordinate's term
-// G (W - c) has lower end min(gu (a - c), gl (b - c)); the two are equal at
-// c = (gu a - gl b) / (gu - gl) (mirrored: the upper end of the term is max(gu (b - c), gl (a - c)),
-// the same formula with a and b swapped), and where G excludes 0 the center is the face on which F is
-// smallest (a when G >= 0): there the term's lower end is 0, the monotonicity of F in that
-// coordinate used without naming it. The center is continuous in (gl, gu), so a checker that
-// recomputes it from its own gradient with other rounding lands next to it. Any point of the
-// box is sound (rounding only moves the center; it is clamped into the box).
+// (Baumann 1988, "Optimal centered forms"), given the box [a, b] and the gradient's range
+// [gl, gu] over it. The coordinate's term G (W - c) has lower end min(gu (a - c), gl (b - c));
+// the two are equal at c = (gu a - gl b) / (gu - gl). Where G excludes 0 the center is the
+// face on which F is smallest (a when G >= 0), where the term's lower end is 0: F's
+// monotonicity in that coordinate, used without naming it. The upper end of the term is
+// max(gu (b - c), gl (a - c)): the same formula with a and b swapped, so the upper bound's
+// center is this function of the mirrored box [b, a]. The center is continuous in (gl, gu),
+// so a checker that recomputes it from its own gradient with other rounding lands next to it;
+// any point of the box is sound (rounding only moves the center, which is clamped into the box).
 double baumann_center(double a, double b, double gl, double gu) {
   if (gl >= 0) return a;
   if (gu <= 0) return b;
