@@ -87,9 +87,11 @@ TEST(TightEnclosure, OverestimationShrinksLikeTheSquareOfTheWidth) {
     auto ev = obj.evaluator();
     std::vector<double> c = {1.3, 1.2, -1.4};  // every level in the nonlinear part of sigma
     double e1 = excess(*ev, obj, c, 0.02, order), e8 = excess(*ev, obj, c, 0.0025, order);
-    ASSERT_GT(e1, 0);
+    ASSERT_GE(e1, 0);
     // Quadratic: 1/64 over three halvings; linear (plain interval evaluation) would be 1/8.
-    EXPECT_LT(e8 / e1, 1.0 / 24) << "order " << order << ": " << e1 << " -> " << e8;
+    // Where F is monotone in every coordinate over the box (here at order 1), the forms on
+    // the faces leave only rounding (about 1e-14): the floor of 1e-12.
+    EXPECT_LT(e8, std::max(e1 / 24, 1e-12)) << "order " << order << ": " << e1 << " -> " << e8;
   }
 }
 

@@ -307,38 +307,78 @@ Dyadic baumann_center(const Dyadic& a, const Dyadic& b, const DInterval& g) {
 }
 }  // namespace
 
-// Every enclosure below contains F_j over the box: for any point c of the box, the mean-value
+// Every enclosure below contains F_j over the box: for any point c of a box, the mean-value
 // theorem along the segment from c puts F(w) in F(c) + sum_i G_i (w_i - c_i), G the gradient's
 // range over the box (F_j is continuous and piecewise C^1, the pieces' gradients are joined).
-// The result intersects three of them (the midpoint, and Baumann's centers for the lower and
-// the upper end) with the natural extension F(box): never wider than any one of them, and
-// containing the producer's form (optimize/tight_chain.cpp) up to rounding.
-DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>& lo, const std::vector<Rational>& hi) {
-  const int n = c.n;
-  std::vector<DG> w(n), r;
-  std::vector<Dyadic> mid(n);
+// And where G_i excludes 0 over the box, F is monotone in w_i there: its max over the box is on
+// the face w_i = hi_i (G_i > 0) or lo_i (G_i < 0), its min on the opposite face; pinning every
+// such coordinate at once is valid (move them one by one). So the upper end is the upper end
+// of the form over the upper face (its gradient recomputed over the face, Baumann's center for
+// the upper end), the lower end likewise over the lower face. The checker decides the
+// monotone coordinates from its own gradient (strictly away from 0); the producer pins one
+// only with a relative margin, so whatever it pins the checker pins too, and pinning more only
+// tightens. The result is intersected with the midpoint form over the box and the natural
+// extension F(box).
+namespace {
+std::vector<DG> variables(const std::vector<DInterval>& box) {
+  const int n = static_cast<int>(box.size());
+  std::vector<DG> w(n);
   for (int i = 0; i < n; ++i) {
-    w[i].v = {Dyadic::from(lo[i], Dir::Down), Dyadic::from(hi[i], Dir::Up)};
+    w[i].v = box[i];
     w[i].dim = n;
     for (int t = 0; t < n; ++t) w[i].g[t] = DInterval::point(Dyadic::from(Rational(t == i ? 1 : 0), Dir::Down));
-    mid[i] = Dyadic::from(Rational((lo[i] + hi[i]) / 2), Dir::Down);  // any point of the box serves
-    if (compare(mid[i], w[i].v.lo) < 0) mid[i] = w[i].v.lo;
   }
-  DG F = jet(c, j, w, r);
-  auto mean_value = [&](const std::vector<Dyadic>& center) {
-    std::vector<DG> wc(n), rc;
-    for (int i = 0; i < n; ++i) wc[i].v = DInterval::point(center[i]);
-    DInterval mv = jet(c, j, wc, rc).v;
-    for (int i = 0; i < n; ++i) mv = mv + F.g[i] * (w[i].v - DInterval::point(center[i]));
-    return mv;
-  };
-  std::vector<Dyadic> c_lo(n), c_hi(n);
+  return w;
+}
+
+// F(center) + sum_i G_i (box_i - center_i), G = grad F over the box.
+DInterval mean_value(const CheckChain& c, int j, const DG& F, const std::vector<DInterval>& box, const std::vector<Dyadic>& center) {
+  const int n = c.n;
+  std::vector<DG> wc(n), rc;
+  for (int i = 0; i < n; ++i) wc[i].v = DInterval::point(center[i]);
+  DInterval mv = jet(c, j, wc, rc).v;
+  for (int i = 0; i < n; ++i) mv = mv + F.g[i] * (box[i] - DInterval::point(center[i]));
+  return mv;
+}
+
+// The form over the face where F is largest (upper) or smallest: contains F over that face,
+// so its upper (lower) end bounds F over the whole box. F: the jet over the whole box.
+DInterval face_form(const CheckChain& c, int j, const DG& F, const std::vector<DInterval>& box, bool upper) {
+  const int n = c.n;
+  const Dyadic zero{};
+  std::vector<DInterval> face = box;
+  bool pinned = false;
   for (int i = 0; i < n; ++i) {
-    c_lo[i] = baumann_center(w[i].v.lo, w[i].v.hi, F.g[i]);
-    c_hi[i] = baumann_center(w[i].v.hi, w[i].v.lo, F.g[i]);
+    const bool rising = compare(F.g[i].lo, zero) > 0, falling = compare(F.g[i].hi, zero) < 0;
+    if (!rising && !falling) continue;
+    face[i] = DInterval::point(rising == upper ? box[i].hi : box[i].lo);
+    pinned = true;
   }
+  std::vector<DG> r;
+  DG G = pinned ? jet(c, j, variables(face), r) : F;
+  std::vector<Dyadic> center(n);
+  for (int i = 0; i < n; ++i)
+    center[i] = upper ? baumann_center(face[i].hi, face[i].lo, G.g[i]) : baumann_center(face[i].lo, face[i].hi, G.g[i]);
+  DInterval mv = mean_value(c, j, G, face, center), out;
+  if (!intersect(mv, G.v, out)) out = hull(mv, G.v);  // both contain F over the face
+  return out;
+}
+}  // namespace
+
+DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>& lo, const std::vector<Rational>& hi) {
+  const int n = c.n;
+  std::vector<DInterval> box(n);
+  std::vector<Dyadic> mid(n);
+  for (int i = 0; i < n; ++i) {
+    box[i] = {Dyadic::from(lo[i], Dir::Down), Dyadic::from(hi[i], Dir::Up)};
+    mid[i] = Dyadic::from(Rational((lo[i] + hi[i]) / 2), Dir::Down);  // any point of the box serves
+    if (compare(mid[i], box[i].lo) < 0) mid[i] = box[i].lo;
+  }
+  std::vector<DG> r;
+  DG F = jet(c, j, variables(box), r);
+  DInterval ends{face_form(c, j, F, box, false).lo, face_form(c, j, F, box, true).hi};
   DInterval out = F.v;
-  for (const DInterval& form : {mean_value(mid), mean_value(c_lo), mean_value(c_hi)}) {
+  for (const DInterval& form : {mean_value(c, j, F, box, mid), ends}) {
     DInterval both;
     if (!intersect(out, form, both)) both = hull(out, form);  // all contain the range; disjoint would be a bug: stay safe
     out = both;

@@ -81,29 +81,61 @@ class ChainTightEvaluator : public TightEvaluator {
         sat_grad_(saturation_jets<IntervalGrad>(f)), sat_(saturation_jets<Interval>(f)) {}
 
   Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid) override {
-    std::vector<IntervalGrad> w(n_), x(n_);
-    std::vector<double> c(n_);
-    for (int i = 0; i < n_; ++i) {
-      w[i] = IntervalGrad::variable(Interval(lo[i], hi[i]), i, n_);
-      c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
+    const IntervalGrad F = gradient_over(lo, hi);
+    if (at_mid) {
+      std::vector<double> c(n_);
+      for (int i = 0; i < n_; ++i) c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
+      *at_mid = at_point(c);
     }
+    smear_.assign(n_, 0.0);
+    for (int i = 0; i < n_ && i < F.dim; ++i)
+      smear_[i] = std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
+    Interval ends(face_form(F, lo, hi, false).lo(), face_form(F, lo, hi, true).hi()), out;
+    if (!intersect(ends, F.v, out)) out = hull(ends, F.v);  // both contain the range; disjoint would be a bug: stay safe
+    return out;
+  }
+
+  // F_j and its gradient over the box (the jets on IntervalGrad, w_i seeded by e_i).
+  IntervalGrad gradient_over(const std::vector<double>& lo, const std::vector<double>& hi) {
+    std::vector<IntervalGrad> w(n_), x(n_);
+    for (int i = 0; i < n_; ++i) w[i] = IntervalGrad::variable(Interval(lo[i], hi[i]), i, n_);
     arguments_to_r(f_, sat_grad_, w.data(), x.data());
     std::vector<IntervalGrad> D(order_ + 1);
     grad_.derivatives(x.data(), D.data());
-    const IntervalGrad& F = D[order_];
-    if (at_mid) *at_mid = at_point(c);
-    smear_.assign(n_, 0.0);
-    std::vector<double> c_lo(n_), c_hi(n_);
-    for (int i = 0; i < n_; ++i) {
-      Interval g = i < F.dim ? F.g[i] : Interval(0.0);
-      c_lo[i] = baumann_center(lo[i], hi[i], g.lo(), g.hi());
-      c_hi[i] = baumann_center(hi[i], lo[i], g.lo(), g.hi());  // the upper bound's: the mirrored box
-      smear_[i] = std::max(std::fabs(g.lo()), std::fabs(g.hi())) * (hi[i] - lo[i]);
+    return D[order_];
+  }
+
+  // The mean-value form over the face of the box where F is largest (upper) or smallest, F
+  // the jet over the whole box: where F.g[i] excludes 0, F is monotone in w_i over the box,
+  // so its max is on the face w_i = hi_i (rising) or lo_i (falling), its min on the opposite
+  // one (all such coordinates at once: move them one by one). The form's upper (lower) end
+  // then bounds F over the whole box; the gradient recomputed over the face is narrower, and
+  // the center is Baumann's for that end.
+  Interval face_form(const IntervalGrad& F, const std::vector<double>& lo, const std::vector<double>& hi, bool upper) {
+    std::vector<double> flo = lo, fhi = hi;
+    // A coordinate is pinned only when the gradient's distance from 0 times the width is more
+    // than 2^-20 of F's scale over the box, so that the checker's gradient (other rounding)
+    // excludes 0 too (check/chain_jets.cpp pins wherever its own excludes 0; pinning more
+    // only tightens).
+    double scale = std::max(std::fabs(F.v.lo()), std::fabs(F.v.hi()));
+    for (int i = 0; i < n_ && i < F.dim; ++i) scale += std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
+    const double margin = std::ldexp(scale, -20);
+    bool pinned = false;
+    for (int i = 0; i < n_ && i < F.dim; ++i) {
+      const double w = hi[i] - lo[i];
+      const bool rising = F.g[i].lo() * w > margin, falling = -F.g[i].hi() * w > margin;
+      if (!rising && !falling) continue;
+      flo[i] = fhi[i] = rising == upper ? hi[i] : lo[i];
+      pinned = true;
     }
-    Interval below = mean_value(F, lo, hi, c_lo), above = mean_value(F, lo, hi, c_hi);
-    Interval both, out;
-    if (!intersect(below, above, both)) both = hull(below, above);  // all contain the range; disjoint would be a bug: stay safe
-    if (!intersect(both, F.v, out)) out = hull(both, F.v);
+    const IntervalGrad G = pinned ? gradient_over(flo, fhi) : F;
+    std::vector<double> c(n_);
+    for (int i = 0; i < n_; ++i) {
+      Interval g = i < G.dim ? G.g[i] : Interval(0.0);
+      c[i] = upper ? baumann_center(fhi[i], flo[i], g.lo(), g.hi()) : baumann_center(flo[i], fhi[i], g.lo(), g.hi());
+    }
+    Interval mv = mean_value(G, flo, fhi, c), out;
+    if (!intersect(mv, G.v, out)) out = hull(mv, G.v);  // both contain F over the face
     return out;
   }
 
