@@ -4,9 +4,9 @@
 // producer's code. Two evaluations:
 //   enclose  an enclosure of F_j over a box of saturation arguments w, by the mean-value form
 //            F(c) + grad F(box) . (box - c) on dyadic intervals with gradients
-//            (check/dyadic_interval.h) at three centers c (the midpoint, and Baumann's
-//            optimal centers for the lower and the upper end, chosen from the checker's own
-//            gradient), intersected with each other and the natural extension;
+//            (check/dyadic_interval.h): at the midpoint over the box, and for each end over
+//            the face where F is extreme in the coordinates its own gradient shows monotone,
+//            at Baumann's optimal center for that end; intersected with the natural extension;
 //   exact    F_j at a rational point w, and the state x(w), in exact rationals.
 // Both run the loop in the coordinates r = K x (r' = K A K^{-1} r + K b u), where the
 // saturation arguments are w_i = r_i + a_{i-1} sigma_{i-1}(w_{i-1}).

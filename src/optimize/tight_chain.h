@@ -7,13 +7,17 @@
 // Enclosure over a box W (centered / mean-value form, first order with interval gradients):
 //   F(W) is contained in F(c) + sum_i G_i (W_i - c_i)  for every c in W, G = grad F(W),
 // with F(c) from interval jets at the point and G from the jets run on IntervalGrad with w_i
-// seeded by e_i (numeric/interval_grad.h). The lower end is taken at Baumann's optimal center
-// for it, the upper end at the one for it (the face where F is largest in each coordinate
-// whose gradient excludes 0, elsewhere the point that balances the term's two ends): on the
-// hermite chains of benchmarks/tight_scaling.sh this needs about a third fewer boxes to a 1%
-// gap than the midpoint. Both forms are intersected with the natural interval extension (the value part of
-// the same IntervalGrad run). The mean-value term's width is
-// |G| |W| with |G - grad F(c)| = O(|W|), so the overestimation over the true range is O(|W|^2)
+// seeded by e_i (numeric/interval_grad.h). Two refinements, both valid for any box:
+//  * faces: where G_i excludes 0, F is monotone in w_i over the box, so its max lies on the
+//    face w_i = hi_i (G_i > 0) or lo_i (G_i < 0) and its min on the opposite one; the upper
+//    end is taken from the form over the upper face (the gradient recomputed there, narrower),
+//    the lower end from the lower face;
+//  * centers: on each face the center is Baumann's optimal one for that end (the face itself
+//    in a monotone coordinate, elsewhere the point that balances the term's two ends).
+// On the hermite chains of benchmarks/tight_scaling.sh these need 30-45% fewer boxes to a
+// 1% gap than the midpoint form over the box. The ends are intersected with the natural
+// interval extension (the value part of the same IntervalGrad run). The mean-value term's
+// width is |G| |W| with |G - grad F(c)| = O(|W|), so the overestimation over the true range is O(|W|^2)
 // (tests/test_tight.cpp measures the ratio as boxes shrink).
 //
 // The jets run in the coordinates r = K x (r_i = k_i'x = w_i - a_{i-1} sigma_{i-1}(w_{i-1})),
