@@ -131,8 +131,8 @@ TEST(TightChecker, DyadicArithmeticEnclosesExactResults) {
   }
 }
 
-// The checker's enclosure (mean-value forms at the midpoint and at Baumann's centers, joined
-// with the natural extension) contains F_j in exact rationals at random rational points of
+// The checker's enclosure (mean-value forms at the midpoint over the box and on monotone faces
+// at Baumann's centers, joined with the natural extension) contains F_j in exact rationals at random rational points of
 // random boxes, boxes that straddle the saturations' breakpoints included.
 TEST(TightChecker, TheCheckersEnclosureContainsExactValuesAtRationalPointsOfTheBox) {
   const Fact& spec = honest_log()[index_of(honest_log(), "tight.spec")];
@@ -163,9 +163,10 @@ TEST(TightChecker, TheCheckersEnclosureContainsExactValuesAtRationalPointsOfTheB
     }
 }
 
-// The producer's enclosures (Baumann's centers) are never wider than the checker's, which
-// includes the midpoint form, by more than the 2^-30 slack: the optimal centers do not lose
-// against the midpoint one (Baumann's theorem, here up to rounding).
+// The producer's enclosures (forms on monotone faces at Baumann's centers) are never wider
+// than the checker's, which is intersected with the first-order form at the midpoint over the
+// box, by more than the slack: the faces and the optimal centers never lose against the
+// midpoint form (exact arithmetic: Baumann's theorem and inclusion; here up to rounding).
 TEST(TightChecker, TheProducersEnclosuresAreNoWiderThanTheMidpointFormBeyondRounding) {
   const std::vector<Fact>& log = honest_log();
   check::CheckChain c = check::chain_from_spec(log[index_of(log, "tight.spec")].data);
