@@ -56,6 +56,24 @@ std::vector<SaturationJet<T>> saturation_jets(const ChainFeedback& f) {
   return out;
 }
 
+// Baumann's optimal center for the lower bound of the mean-value form in one coordinate
+// (Baumann 1988, "Optimal centered forms"), given the box [a, b] and the gradient's range
+// [gl, gu] over it. The coordinate's term G (W - c) has lower end min(gu (a - c), gl (b - c));
+// the two are equal at c = (gu a - gl b) / (gu - gl). Where G excludes 0 the center is the
+// face on which F is smallest (a when G >= 0), where the term's lower end is 0: F's
+// monotonicity in that coordinate, used without naming it. The upper end of the term is
+// max(gu (b - c), gl (a - c)): the same formula with a and b swapped, so the upper bound's
+// center is this function of the mirrored box [b, a]. The center is continuous in (gl, gu),
+// so a checker that recomputes it from its own gradient with other rounding lands next to it;
+// any point of the box is sound (rounding only moves the center, which is clamped into the box).
+double baumann_center(double a, double b, double gl, double gu) {
+  if (gl >= 0) return a;
+  if (gu <= 0) return b;
+  double c = (gu * a - gl * b) / (gu - gl);  // gu - gl > 0 here
+  double lo = std::min(a, b), hi = std::max(a, b);
+  return std::isfinite(c) ? std::min(std::max(c, lo), hi) : lo + 0.5 * (hi - lo);
+}
+
 class ChainTightEvaluator : public TightEvaluator {
  public:
   ChainTightEvaluator(const ChainFeedback& f, const ClosedLoop& argument_loop, int order)
@@ -63,26 +81,70 @@ class ChainTightEvaluator : public TightEvaluator {
         sat_grad_(saturation_jets<IntervalGrad>(f)), sat_(saturation_jets<Interval>(f)) {}
 
   Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid) override {
-    std::vector<IntervalGrad> w(n_), x(n_);
-    std::vector<double> c(n_);
-    for (int i = 0; i < n_; ++i) {
-      w[i] = IntervalGrad::variable(Interval(lo[i], hi[i]), i, n_);
-      c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
+    const IntervalGrad F = gradient_over(lo, hi);
+    if (at_mid) {
+      std::vector<double> c(n_);
+      for (int i = 0; i < n_; ++i) c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
+      *at_mid = at_point(c);
     }
+    smear_.assign(n_, 0.0);
+    for (int i = 0; i < n_ && i < F.dim; ++i)
+      smear_[i] = std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
+    Interval ends(face_form(F, lo, hi, false).lo(), face_form(F, lo, hi, true).hi()), out;
+    if (!intersect(ends, F.v, out)) out = hull(ends, F.v);  // both contain the range; disjoint would be a bug: stay safe
+    return out;
+  }
+
+  // F_j and its gradient over the box (the jets on IntervalGrad, w_i seeded by e_i).
+  IntervalGrad gradient_over(const std::vector<double>& lo, const std::vector<double>& hi) {
+    std::vector<IntervalGrad> w(n_), x(n_);
+    for (int i = 0; i < n_; ++i) w[i] = IntervalGrad::variable(Interval(lo[i], hi[i]), i, n_);
     arguments_to_r(f_, sat_grad_, w.data(), x.data());
     std::vector<IntervalGrad> D(order_ + 1);
     grad_.derivatives(x.data(), D.data());
-    const IntervalGrad& F = D[order_];
-    Interval mv = at_point(c);
-    if (at_mid) *at_mid = mv;
-    smear_.assign(n_, 0.0);
+    return D[order_];
+  }
+
+  // The mean-value form over the face of the box where F is largest (upper) or smallest, F
+  // the jet over the whole box: where F.g[i] excludes 0, F is monotone in w_i over the box,
+  // so its max is on the face w_i = hi_i (rising) or lo_i (falling), its min on the opposite
+  // one (all such coordinates at once: move them one by one). The form's upper (lower) end
+  // then bounds F over the whole box; the gradient recomputed over the face is narrower, and
+  // the center is Baumann's for that end.
+  Interval face_form(const IntervalGrad& F, const std::vector<double>& lo, const std::vector<double>& hi, bool upper) {
+    std::vector<double> flo = lo, fhi = hi;
+    // A coordinate is pinned only when the gradient's distance from 0 times the width is more
+    // than 2^-20 of F's scale over the box, so that the checker's gradient (other rounding)
+    // excludes 0 too (check/chain_jets.cpp pins wherever its own excludes 0; pinning more
+    // only tightens).
+    double scale = std::max(std::fabs(F.v.lo()), std::fabs(F.v.hi()));
+    for (int i = 0; i < n_ && i < F.dim; ++i) scale += std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
+    const double margin = std::ldexp(scale, -20);
+    bool pinned = false;
     for (int i = 0; i < n_ && i < F.dim; ++i) {
-      mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(c[i]));
-      smear_[i] = std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
+      const double w = hi[i] - lo[i];
+      const bool rising = F.g[i].lo() * w > margin, falling = -F.g[i].hi() * w > margin;
+      if (!rising && !falling) continue;
+      flo[i] = fhi[i] = rising == upper ? hi[i] : lo[i];
+      pinned = true;
     }
-    Interval out;
-    if (!intersect(mv, F.v, out)) out = hull(mv, F.v);  // both contain the range; disjoint would be a bug: stay safe
+    const IntervalGrad G = pinned ? gradient_over(flo, fhi) : F;
+    std::vector<double> c(n_);
+    for (int i = 0; i < n_; ++i) {
+      Interval g = i < G.dim ? G.g[i] : Interval(0.0);
+      c[i] = upper ? baumann_center(fhi[i], flo[i], g.lo(), g.hi()) : baumann_center(flo[i], fhi[i], g.lo(), g.hi());
+    }
+    Interval mv = mean_value(G, flo, fhi, c), out;
+    if (!intersect(mv, G.v, out)) out = hull(mv, G.v);  // both contain F over the face
     return out;
+  }
+
+  // F(center) + sum_i G_i (W_i - center_i): contains F over the box for every center in it.
+  Interval mean_value(const IntervalGrad& F, const std::vector<double>& lo, const std::vector<double>& hi,
+                      const std::vector<double>& center) {
+    Interval mv = at_point(center);
+    for (int i = 0; i < n_ && i < F.dim; ++i) mv += F.g[i] * (Interval(lo[i], hi[i]) - Interval(center[i]));
+    return mv;
   }
 
   bool last_smear(std::vector<double>& smear) const override {
