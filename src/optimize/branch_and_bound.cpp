@@ -22,7 +22,11 @@ double abs_lower(const Interval& e) { return e.contains_zero() ? 0.0 : std::min(
 
 // Every enclosure is widened by 2^-30 of its magnitude (outward): a checker that re-derives it
 // with other arithmetic (check/tight_rules.cpp) then has room for its own rounding.
+// An exact [0, 0] (a skew box that holds no point of the hemisphere, proven with outward
+// rounding, so the checker's exact test proves it too) needs no room and gets none: its slack
+// would be written as a 300-digit rational in the proof log.
 Interval with_slack(const Interval& e) {
+  if (e.lo() == 0 && e.hi() == 0) return e;
   double eps = std::ldexp(std::max(std::fabs(e.lo()), std::fabs(e.hi())), -30) + 1e-300;
   return e + Interval(-eps, eps);
 }
