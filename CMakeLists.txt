@@ -33,6 +33,8 @@ function(pbound_layer name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${ARGN})
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  # -frounding-math: CGAL's interval filters switch the rounding mode (pbound's own Interval
+  # does not: numeric/widened_rounding.h).
   target_compile_options(${name} PRIVATE -Wall -Wextra -frounding-math)
 endfunction()
 
