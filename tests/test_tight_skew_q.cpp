@@ -281,9 +281,6 @@ TEST(TightSkewQ, CliCertifiesAndTunesAQGreaterThanOneSpec) {
   EXPECT_LE(parse_rational(b["lower_exact"].get<std::string>()), parse_rational(b["upper_exact"].get<std::string>()));
   RunResult t = run_pbound("tune " + spec + " --tight --json", 60);
   ASSERT_EQ(t.exit_code, 0) << t.out;
-  RunResult bad = run_pbound("certify " + spec + " --tight --proof-log /tmp/never.jsonl", 30);
-  EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_EQ(line_count(bad.out), 1) << bad.out;
 }
 
 }  // namespace

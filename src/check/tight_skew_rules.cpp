@@ -4,7 +4,8 @@
 // alpha, beta (check/skew_field.h, the code that checks the recursion's skew logs), re-encloses
 // P_j over every leaf with its own outward-rounded arithmetic (check/hemisphere_enclosure.h),
 // proves every leaf claimed empty to miss the hemisphere exactly, re-evaluates the witness in
-// exact rationals on the hemisphere, and replays the cover's tree (check/tight_tree.h).
+// exact rationals on the hemisphere (or, for q > 1, proves a rational lower bound on |U^(j)| at
+// a state whose tau is algebraic), and replays the cover's tree (check/tight_tree.h).
 #include <map>
 
 #include "check/checker.h"
@@ -105,9 +106,75 @@ void check_leaf(const Fact& f, const Earlier& e) {
                    exact_string(mine.hi.exact()) + "]");
 }
 
+// Q(t) = U(x t^q, t): U along the ray of the state x, as a polynomial in tau (the checker's own
+// substitution, from its own U).
+QPoly along_ray(const MPoly& U, const Rational& beta, const std::vector<Rational>& x, int q) {
+  std::map<int, Rational> by_degree;
+  for (const auto& [e, c] : U.terms()) {
+    int k = e.back();
+    Rational coef = c(beta);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      coef *= pow_q(x[i], e[i]);
+      k += q * e[i];
+    }
+    by_degree[k] += coef;
+  }
+  std::vector<Rational> coefs(by_degree.empty() ? 0 : static_cast<std::size_t>(by_degree.rbegin()->first) + 1);
+  for (const auto& [k, c] : by_degree) coefs[static_cast<std::size_t>(k)] = c;
+  return QPoly(coefs);
+}
+
+// The exact range of Q over [a, b], 0 <= a <= b, outward: Q's positive and negative terms are
+// each monotone on t >= 0, so [Q+(a) + Q-(b), Q+(b) + Q-(a)] holds Q([a, b]).
+std::pair<Rational, Rational> range_on(const QPoly& Q, const Rational& a, const Rational& b) {
+  Rational lo = 0, hi = 0, pa = 1, pb = 1;
+  for (const auto& c : Q.coefficients()) {
+    if (c > 0) lo += c * pa, hi += c * pb;
+    else lo += c * pb, hi += c * pa;
+    pa *= a;
+    pb *= b;
+  }
+  return {lo, hi};
+}
+
+// Bisections of the tau interval before a witness's lower bound counts as unproven.
+constexpr int kMaxWitnessBisections = 512;
+
+// A finite witness of q > 1 (docs/tight-bounds.md): the state x (exact rationals), tau =
+// G^(-1/(2q)), G = 1 + |x|^2, given by an interval [t_lo, t_hi] holding it, and a rational lower
+// <= |U^(j)(x)| = |Q(tau)|, Q = U^(j)(x t^q, t). G t^(2q) - 1 increases on t > 0, so its signs
+// at the two ends show the root inside; Q's exact range over the interval, bisected with exact
+// sign tests, must leave the band (-lower, lower).
+void check_algebraic_witness(const Fact& f, const SkewTight& t, int j) {
+  expect(!f.data.contains("value"), "a witness with an algebraic tau claims a lower bound, not a value");
+  std::vector<Rational> x = rationals_of(field(f.data, "x"), static_cast<std::size_t>(t.s.n), f.id + " x");
+  Rational G = 1;
+  for (const auto& xi : x) G += xi * xi;
+  std::vector<Rational> iv = rationals_of(field(f.data, "tau"), 2, f.id + " tau");
+  Rational a = iv[0], b = iv[1];
+  expect(0 < a && a <= b && b <= 1, "the tau interval is not inside (0, 1]");
+  auto excess = [&](const Rational& s) -> Rational { return G * pow_q(s, 2 * t.q) - 1; };  // not a GMP expression of a temporary
+  expect(excess(a) <= 0 && excess(b) >= 0, "the tau interval does not hold the root of (1 + |x|^2) t^(2q) - 1");
+  const Rational lower = rational(f.data, "lower");
+  expect(lower >= 0, "the claimed lower bound is negative");
+  if (lower == 0) return;
+  const QPoly Q = along_ray(t.U[static_cast<std::size_t>(j)], t.beta, x, t.q);
+  for (int step = 0;; ++step) {
+    auto [lo, hi] = range_on(Q, a, b);
+    if (lo >= lower || hi <= -lower) return;
+    expect(step < kMaxWitnessBisections, "|U^(j)| at the witness is not shown >= lower: U^(j) there lies in [" +
+                                             exact_string(lo) + ", " + exact_string(hi) + "]");
+    Rational mid = (a + b) / 2;
+    if (excess(mid) >= 0) b = mid;
+    else a = mid;
+  }
+}
+
 void check_witness(const Fact& f, const Earlier& e) {
   const SkewTight& t = spec_of(f, e);
   const int j = order_of(f, t);
+  if (field(f.data, "point").is_null()) return check_algebraic_witness(f, t, j);
+  expect(!f.data.contains("lower"), "a witness at a rational point gives its value, not a lower bound");
   std::vector<Rational> v = point_of(f, "point", t);
   const Rational& tau = v.back();
   expect(tau >= 0 && tau <= 1, "the witness's tau is not in [0, 1]");
@@ -146,7 +213,7 @@ json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
         if (e.get(id).rule == "tight.skew.witness") witness[f.data.value("order", -1)] = &e.get(id);
   for (auto& o : claims["orders"]) {
     const Fact* w = witness.at(o["order"].get<int>());
-    o["witness_point"] = w->data.at("point");
+    o["witness_point"] = w->data.at("point");  // null when tau is algebraic (q > 1)
     if (w->data.at("x").is_null()) o["witness_at_infinity"] = true;
     else o["witness_state"] = w->data.at("x");
   }

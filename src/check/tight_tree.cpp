@@ -24,7 +24,7 @@ const TightRules& chain_tight_rules() {
 }
 const TightRules& skew_tight_rules() {
   static const TightRules r{"tight_skew", "tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
-                            "tight.skew.bound"};
+                            "tight.skew.bound", true};
   return r;
 }
 const TightRules* tight_rules_for_spec(const std::string& spec_rule) {
@@ -98,8 +98,13 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   if (pos != tree.size() || next_leaf != leaves.size()) throw Mismatch(f.id + ": the tree and the cited leaves differ");
   if (upper != rational_of(data_of(f, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
   if (witness->data.value("order", -1) != j) throw Mismatch(f.id + ": the witness is of another order");
-  Rational lower = abs_q(rational_of(witness->data.at("value"), witness->id));
-  if (lower != rational_of(data_of(f, "lower"), f.id)) throw Mismatch(f.id + ": lower is not |U^(j)| at the witness");
+  // A witness whose value is algebraic (skew systems, q > 1) carries a proven rational lower
+  // bound on its |U^(j)| instead of the value (check/tight_skew_rules.cpp).
+  const bool claims_lower = r.witness_may_claim_lower && witness->data.contains("lower");
+  Rational lower = claims_lower ? rational_of(witness->data.at("lower"), witness->id)
+                                : abs_q(rational_of(witness->data.at("value"), witness->id));
+  if (lower != rational_of(data_of(f, "lower"), f.id))
+    throw Mismatch(f.id + (claims_lower ? ": lower is not the witness's lower" : ": lower is not |U^(j)| at the witness"));
   const Rational R = Rj ? *Rj : Rational(0);
   if (Rj && rational_of(data_of(f, "R"), f.id) != R) throw Mismatch(f.id + ": R_j differs from the spec");
   const json& status = data_of(f, "status");

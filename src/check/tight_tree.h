@@ -18,6 +18,9 @@ struct TightRules {
   std::string spec;     // the id (and rule) of the spec fact: "tight.spec"
   std::string domain;   // the id (and rule) of the domain fact: "tight.domain"
   std::string leaf, witness, bound;  // rule ids
+  // The witness rule may prove a rational "lower" <= |U^(j)| instead of giving the value exactly
+  // (skew systems with q > 1, whose value at a state is algebraic); its checker proves it.
+  bool witness_may_claim_lower = false;
 };
 const TightRules& chain_tight_rules();
 const TightRules& skew_tight_rules();
@@ -51,7 +54,7 @@ std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f
 // A bound fact of order j over the cited domain's box [lo, hi] (n coordinates): the tree,
 // replayed from [lo, hi], has the cited leaf facts (rule r.leaf, order j) as its leaves in
 // preorder with exactly its leaf boxes; upper = max of their |enclosure|; lower = |value| of
-// the cited witness (rule r.witness, order j); the status against R_j (R_j absent: chains'
+// the cited witness (or its proven "lower", see witness_may_claim_lower) (rule r.witness, order j); the status against R_j (R_j absent: chains'
 // order 0, compared with 0 and no "R" field checked). Throws Mismatch.
 void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int j, int n, const std::optional<Rational>& Rj);
 

@@ -193,9 +193,6 @@ int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, 
   TightRequest req = tight_request(o);
   req.bnb.keep_cover = !proof_log.empty();
   SkewCertificate cert = skew_certificate(pr);
-  if (!proof_log.empty() && cert.field.q != 1)  // docs/tight-bounds.md, "Limits"
-    throw InputError("--proof-log", "tight proof logs of skew systems need 2 alpha - 1 to be an integer (here q = " +
-                                        std::to_string(cert.field.q) + "): the witness value would be algebraic");
   std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
   if (!proof_log.empty()) write_proof_log(proof_log, tight_skew_log(cert, cert.beta_used, req, orders));
   print_skew_tight(cert, orders, req, o, as_json, skew_report_json(cert), "");

@@ -97,8 +97,9 @@ void cover_facts(std::vector<Fact>& out, const std::string& prefix, const TightO
   std::string wid = fmt::format("{}.witness[{}]", prefix, t.order);
   json w = witness_data;
   w["order"] = t.order;
-  w["value"] = q(r.witness_value);
-  out.push_back({wid, prefix + ".witness", fmt::format("U^({}) at the witness, exactly", t.order), {prefix + ".spec"}, w});
+  if (!w.contains("lower")) w["value"] = q(r.witness_value);  // else an algebraic value's proven lower bound
+  const std::string said = w.contains("lower") ? "|U^({})| at the witness is at least lower" : "U^({}) at the witness, exactly";
+  out.push_back({wid, prefix + ".witness", fmt::format(said, t.order), {prefix + ".spec"}, w});
   cites.push_back(wid);
   out.push_back({fmt::format("{}.bound[{}]", prefix, t.order), prefix + ".bound",
                  fmt::format("max |U^({})| over the domain is in [lower, upper]; verdict against R_{}", t.order, t.order), cites,
@@ -165,8 +166,15 @@ std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& 
   out.push_back(skew_domain_fact(cert, req, orders[0].bnb));
   for (const auto& t : orders) {
     json x = t.witness_state.empty() ? json(nullptr) : rationals(t.witness_state);  // empty: tau = 0, a limit at infinity
+    json witness = {{"point", rationals(t.witness_point)}, {"x", x}};
+    if (t.witness_point.empty() && !t.witness_state.empty()) {
+      // q > 1 and tau = (1 + |x|^2)^(-1/(2q)) irrational: no rational point, an algebraic value.
+      // The state, an interval isolating tau, and the rational lower bound the bound rests on.
+      const RealRoot& tau = t.bnb.witness_value.root();
+      witness = {{"point", nullptr}, {"x", x}, {"tau", json::array({q(tau.lo), q(tau.hi)})}, {"lower", q(t.bnb.lower)}};
+    }
     const int qh = cert.field.q;
-    cover_facts(out, "tight.skew", t, {{"point", rationals(t.witness_point)}, {"x", x}}, [qh](const BnbLeaf& L, json& d) {
+    cover_facts(out, "tight.skew", t, witness, [qh](const BnbLeaf& L, json& d) {
       if (misses_hemisphere(L.lo, L.hi, qh)) d["empty"] = true;  // its enclosure bounds nothing
     });
   }

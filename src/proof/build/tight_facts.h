@@ -32,7 +32,9 @@ ProofLog tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, c
 //                       |w|^2 + tau^(2q) = 1 (docs/tight-bounds.md), or a shard of it;
 //   tight.skew.leaf     as tight.leaf, for P_j(w, tau); "empty" when the box misses the hemisphere;
 //   tight.skew.witness  an exact rational point (w, tau) of the hemisphere, P_j there, and the
-//                       state x = w / tau^q (null at tau = 0, a limit at infinity);
+//                       state x = w / tau^q (null at tau = 0, a limit at infinity); for q > 1
+//                       and an irrational tau, no point: the state x, an interval holding tau
+//                       and the rational lower bound <= |U^(j)(x)| (the bound's lower);
 //   tight.skew.bound    as tight.bound.
 // Precondition: every order of tight_skew_orders(cert, beta, req) run with keep_cover, and no metric.
 std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
