@@ -75,8 +75,9 @@ const std::vector<RuleInfo>& rule_table() {
        "reduction, q, domain_lo, domain_hi, lo, hi (the shard's slab), (shard)"},
       {"tight.skew.leaf", "docs/tight-bounds.md", "P_j over the leaf box's points of the hemisphere lies in the enclosure (empty: the box misses the hemisphere)",
        "order, lo, hi, enclosure, (empty)"},
-      {"tight.skew.witness", "docs/tight-bounds.md", "P_j at an exact rational point of the hemisphere (a lower bound on the sup); the state x = w / tau^q when tau > 0",
-       "order, point (w, tau), x (null at tau = 0), value"},
+      {"tight.skew.witness", "docs/tight-bounds.md", "P_j at an exact rational point of the hemisphere (a lower bound on the sup); the state x = w / tau^q when tau > 0; "
+       "for q > 1 and an irrational tau, a proven rational lower bound on |U^(j)| at the state x instead",
+       "order, point (w, tau), x (null at tau = 0), value; or point null, x, tau [t_lo, t_hi], lower"},
       {"tight.skew.bound", "docs/tight-bounds.md",
        "the leaves of the bisection tree cover the domain; the bound is the max of their enclosures; the status follows",
        "order, tree, upper, lower, R, status"},
