@@ -209,15 +209,6 @@ TEST(LtiTight, MetricHemispherePointsAreExactAndEnclosuresContainTheirValues) {
   }
 }
 
-TEST(LtiTight, ProofLogWithTightOnLtiExitsTwoWithOneLine) {
-  RunResult r = run_pbound("certify " + source_path("examples/lti_double_integrator_rotated.json") + " --tight --proof-log " +
-                               write_spec_file("lti_tight_log_unused", "{}") + ".log",
-                           30);
-  EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_EQ(line_count(r.out), 1) << r.out;
-  EXPECT_NE(r.out.find("--proof-log"), std::string::npos) << r.out;
-}
-
 // No system type silently ignores --tight: every shipped example either prints a tight section
 // (text) / a "tight" key (JSON), or exits 2 with one line.
 TEST(LtiTight, EveryShippedExampleHonoursOrRefusesTight) {

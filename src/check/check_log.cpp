@@ -46,9 +46,9 @@ CheckResult check_log(const std::vector<Fact>& facts) {
   FinalClaims final_claims;
   if (facts[spec_at].rule == "chain.spec") final_claims = chain_final_claims;
   else if (facts[spec_at].rule == "skew.spec") final_claims = skew_final_claims;
-  else if (!lti && facts[spec_at].rule == "tight.spec") final_claims = tight_final_claims;
-  else if (!lti && facts[spec_at].rule == "tight.skew.spec") final_claims = tight_skew_final_claims;
-  else return fail(spec_at + 1, &facts[spec_at], "must state the problem (chain.spec or skew.spec)");
+  else if (facts[spec_at].rule == "tight.spec") final_claims = tight_final_claims;
+  else if (facts[spec_at].rule == "tight.skew.spec") final_claims = tight_skew_final_claims;
+  else return fail(spec_at + 1, &facts[spec_at], "must state the problem (chain.spec, skew.spec, tight.spec or tight.skew.spec)");
 
   for (std::size_t i = 0; i < facts.size(); ++i) {
     const Fact& f = facts[i];

@@ -1,5 +1,7 @@
 // Re-derivation of the LTI reduction (docs/lti.md, the paper's Section 2.1): the facts that make
 // the chain or skew certificate that follows a certificate of the original system x' = A x + b u.
+#include <algorithm>
+
 #include "check/checker.h"
 #include "check/read_exact.h"
 #include "exact/linear_algebra.h"
@@ -157,21 +159,43 @@ void reduction_rule(const Fact& f, const Earlier& E) {
   }
 }
 
+// The certified system's problem statement: the one fact besides the reduction that the link
+// cites (the recursion's "spec", or the tight "tight.spec" / "tight.skew.spec").
+const Fact& linked_spec(const Fact& link, const Earlier& E) {
+  const Fact* spec = nullptr;
+  for (const auto& id : link.cites) {
+    if (id == "lti_reduction") continue;
+    expect(spec == nullptr, "must cite the reduction and one problem statement only");
+    spec = &E.cited(link, id);
+  }
+  expect(spec != nullptr, "cites no problem statement");
+  return *spec;
+}
+
 void link_rule(const Fact& f, const Earlier& E) {
   const Fact& red = E.cited(f, "lti_reduction");
-  const Fact& spec = E.cited(f, "spec");
+  const Fact& spec = linked_spec(f, E);
   const json& d = red.data;
   const std::size_t r = rationals(d, "g").size();
   RationalMatrix F = matrix(d, "F", r, r);
   if (field(d, "case") == "integrator_chain") {
-    expect(spec.rule == "chain.spec" && integer(spec.data, "n") == static_cast<int>(r), "the chain certificate is not of length r");
+    // Both chain families fix the system to J_n, e_n; the reduction proved F = J_r, g = e_r.
+    expect((spec.rule == "chain.spec" || spec.rule == "tight.spec") && integer(spec.data, "n") == static_cast<int>(r),
+           "the chain certificate is not of length r");
+    if (spec.rule == "tight.spec")
+      expect(field(spec.data, "system") == "integrator_chain", "the tight certificate is not an integrator chain's");
   } else {
-    expect(spec.rule == "skew.spec", "the certificate after a Case 2 reduction must be a skew one");
+    expect(spec.rule == "skew.spec" || spec.rule == "tight.skew.spec", "the certificate after a Case 2 reduction must be a skew one");
     const std::size_t n = static_cast<std::size_t>(integer(spec.data, "n"));
     expect(n == r, "the skew system is not of dimension r");
     expect(matrix(spec.data, "A", n, n) == F, "the skew system's A is not the reduction's F");
     expect(rationals(spec.data, "b") == rationals(d, "g"), "the skew system's b is not the reduction's g");
-    expect(spec.data.contains("metric") && rationals(spec.data, "metric") == rationals(d, "D"), "the skew system's metric is not D");
+    const std::vector<Rational> D = rationals(d, "D");
+    if (spec.rule == "tight.skew.spec")  // its checker takes the Euclidean norm: the reduction's D must be I
+      expect(std::all_of(D.begin(), D.end(), [](const Rational& w) { return w == 1; }),
+             "the tight skew certificate is Euclidean but the reduction's metric D is not I");
+    else
+      expect(spec.data.contains("metric") && rationals(spec.data, "metric") == D, "the skew system's metric is not D");
   }
 }
 

@@ -7,6 +7,7 @@
 #include "cli/tight_report.h"
 #include "exact/input_error.h"
 #include "optimize/lti_tight.h"
+#include "proof/build/lti_facts.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -24,9 +25,8 @@ std::string reduction_note(const LtiCertificate& c) {
 }  // namespace
 
 int run_lti_tight_certify(const nlohmann::json& spec, const LtiCertifyOptions& o, const TightCliOptions& tight) {
-  if (!o.proof_log.empty())
-    throw InputError("--proof-log", "with --tight is not supported for lti specs (the checker does not verify the reduction and the tight cover together)");
   TightRequest req = tight_request(tight);  // bad options fail before any work
+  req.bnb.keep_cover = !o.proof_log.empty();
   LtiProblem pr = parse_lti_problem(spec);
   set_lti_gain(pr, o.lambda, o.beta);
   if (o.paper_min_R) {
@@ -34,7 +34,15 @@ int run_lti_tight_certify(const nlohmann::json& spec, const LtiCertifyOptions& o
     pr.chain->against_min_R = true;
   }
   LtiCertificate cert = lti_certificate(pr);
-  std::vector<TightOrder> orders = lti_tight_orders(cert, req);
+  if (!o.proof_log.empty() && cert.skew) {
+    if (!cert.skew->problem.metric.empty())  // docs/tight-bounds.md, "Limits"
+      throw InputError("--proof-log", "with --tight is not supported for lti specs reduced in a metric D != I (the tight skew facts and checker use the Euclidean hemisphere)");
+    require_rational_hemisphere(*cert.skew);
+  }
+  // The log records the reduced system's witnesses z; the report shows the states x = E z.
+  std::vector<TightOrder> orders = lti_reduced_orders(cert, req);
+  if (!o.proof_log.empty()) write_proof_log(o.proof_log, lti_tight_proof_log(cert, req, orders));
+  lift_witnesses(cert.problem.reduction, orders);
   if (cert.chain)
     print_chain_tight(*cert.chain, orders, req, tight, o.json, lti_report_json(cert), reduction_note(cert));
   else

@@ -46,11 +46,11 @@ TightRequest tight_request(const TightCliOptions& o) {
   return r;
 }
 
-namespace {
-// FILE (JSON lines, for `pbound check`) and FILE.md (for a reader), as the other certificates.
 void write_proof_log(const std::string& path, const ProofLog& log) {
   write_files_atomically({{path, log.jsonl(), "--proof-log"}, {markdown_path_for(path), log.markdown(), "--proof-log"}});
 }
+
+namespace {
 
 std::string exact_list(const std::vector<Rational>& v) {
   std::string s;
@@ -183,6 +183,12 @@ void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>
   if (!note.empty()) std::cout << "  " << note << "\n";
 }
 
+void require_rational_hemisphere(const SkewCertificate& cert) {
+  if (cert.field.q != 1)  // docs/tight-bounds.md, "Limits"
+    throw InputError("--proof-log", "tight proof logs of skew systems need 2 alpha - 1 to be an integer (here q = " +
+                                        std::to_string(cert.field.q) + "): the witness value would be algebraic");
+}
+
 int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
                            const std::string& proof_log) {
   SkewProblem pr = parse_skew_problem(spec);
@@ -193,9 +199,7 @@ int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, 
   TightRequest req = tight_request(o);
   req.bnb.keep_cover = !proof_log.empty();
   SkewCertificate cert = skew_certificate(pr);
-  if (!proof_log.empty() && cert.field.q != 1)  // docs/tight-bounds.md, "Limits"
-    throw InputError("--proof-log", "tight proof logs of skew systems need 2 alpha - 1 to be an integer (here q = " +
-                                        std::to_string(cert.field.q) + "): the witness value would be algebraic");
+  if (!proof_log.empty()) require_rational_hemisphere(cert);
   std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
   if (!proof_log.empty()) write_proof_log(proof_log, tight_skew_log(cert, cert.beta_used, req, orders));
   print_skew_tight(cert, orders, req, o, as_json, skew_report_json(cert), "");

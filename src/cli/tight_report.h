@@ -8,6 +8,7 @@
 
 #include "optimize/tight_certify.h"
 #include "optimize/tight_tune.h"
+#include "proof/format/proof_log.h"
 
 namespace CLI {
 class App;
@@ -49,6 +50,12 @@ void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>
 // `certify --tight` for a skew-symmetric spec (at the given beta, else the certificate's).
 int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
                            const std::string& proof_log);
+
+// FILE (JSON lines, for `pbound check`) and FILE.md (for a reader), as the other certificates.
+void write_proof_log(const std::string& path, const ProofLog& log);
+// Throws InputError (--proof-log) unless the hemisphere is |w|^2 + tau^2 = 1 (q = 1): elsewhere
+// the witness value would be algebraic, not rational.
+void require_rational_hemisphere(const SkewCertificate& cert);
 
 nlohmann::json tight_order_json(const TightOrder& t);
 void print_tight_order(std::ostream& out, const TightOrder& t);

@@ -21,8 +21,12 @@ namespace pbound {
 // a witness at infinity).
 std::vector<Rational> lti_state(const LtiReduction& reduction, const std::vector<Rational>& z);
 
-// The orders of the reduced system at the certificate's gain, witnesses mapped to x = E z.
+// The orders of the reduced system at the certificate's gain, witnesses in its own coordinates z
+// (what the reduced system's tight proof facts record).
+std::vector<TightOrder> lti_reduced_orders(const LtiCertificate& cert, const TightRequest& req);
+// The same with the witnesses mapped to x = E z.
 std::vector<TightOrder> lti_tight_orders(const LtiCertificate& cert, const TightRequest& req);
+void lift_witnesses(const LtiReduction& reduction, std::vector<TightOrder>& orders);
 
 // A tuning result of the reduced system (tune_chain_tight, tune_mu_tight, tune_skew_tight) with
 // its witnesses mapped to x = E z; the gains and bounds are the original system's as they are.

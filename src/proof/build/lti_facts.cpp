@@ -3,13 +3,15 @@
 #include "exact/exact_json.h"
 #include "proof/build/chain_facts.h"
 #include "proof/build/skew_facts.h"
+#include "proof/build/tight_facts.h"
 
 namespace pbound {
 
-ProofLog lti_proof_log(const LtiCertificate& c) {
-  using nlohmann::json;
-  const LtiReduction& R = c.problem.reduction;
-  ProofLog log;
+namespace {
+using nlohmann::json;
+
+// lti.spec and lti.reduction: the system and its exact reduction to z = M x.
+void add_reduction_facts(ProofLog& log, const LtiReduction& R) {
   log.add({"lti_spec", "lti.spec", "single-input LTI system of dimension " + std::to_string(R.n), {},
            {{"A", exact_json(R.A)}, {"b", exact_json(R.b)}}});
   const bool chain = R.kind == LtiCase::IntegratorChain;
@@ -30,15 +32,38 @@ ProofLog lti_proof_log(const LtiCertificate& c) {
                (chain ? "F = J_" + std::to_string(R.r) + ", g = e_" + std::to_string(R.r)
                       : std::string("F'D + D F = 0 with D > 0")),
            {"lti_spec"}, d});
-  ProofLog sub = chain ? chain_proof_log(*c.chain) : skew_proof_log(*c.skew);
-  for (Fact f : sub.facts()) {
-    if (f.id == "spec") f.cites.push_back("lti_reduction");
+}
+
+// The reduced system's facts, its problem statement (id spec_id) citing the reduction and
+// followed by the link, then the feedback in the original coordinates.
+void add_linked_facts(ProofLog& log, const LtiCertificate& c, const std::vector<Fact>& sub, const std::string& spec_id) {
+  for (Fact f : sub) {
+    const bool spec = f.id == spec_id;
+    if (spec) f.cites.push_back("lti_reduction");
     log.add(f);
-    if (f.id == "spec")
+    if (spec)
       log.add({"lti_link", "lti.link", "the certified system is the reduction's (F, g): its bounds on U^(j) are those of the LTI system",
-               {"lti_reduction", "spec"}, json::object()});
+               {"lti_reduction", spec_id}, json::object()});
   }
   log.add({"lti_feedback", "lti.feedback", c.feedback.formula, {"lti_reduction", "lti_link"}, {{"formula", c.feedback.formula}}});
+}
+}  // namespace
+
+ProofLog lti_proof_log(const LtiCertificate& c) {
+  ProofLog log;
+  add_reduction_facts(log, c.problem.reduction);
+  ProofLog sub = c.chain ? chain_proof_log(*c.chain) : skew_proof_log(*c.skew);
+  add_linked_facts(log, c, sub.facts(), "spec");
+  return log;
+}
+
+ProofLog lti_tight_proof_log(const LtiCertificate& c, const TightRequest& req, const std::vector<TightOrder>& orders) {
+  ProofLog log;
+  add_reduction_facts(log, c.problem.reduction);
+  if (c.chain)
+    add_linked_facts(log, c, tight_chain_facts(*c.chain, c.chain->feedback, req, orders), "tight.spec");
+  else
+    add_linked_facts(log, c, tight_skew_facts(*c.skew, c.skew->beta_used, req, orders), "tight.skew.spec");
   return log;
 }
 

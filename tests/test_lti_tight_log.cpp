@@ -1,0 +1,132 @@
+// Proof logs of `certify LTI_SPEC --tight` (proof/build/lti_facts.h, lti_tight_proof_log): the
+// LTI prefix (lti.spec, lti.reduction) then the reduced system's tight facts, linked by lti.link.
+// An honest log passes `pbound check` with claims reduced_from lti; a changed transform, or a
+// tight spec that is not the reduction's system, fails at the fact that carries it; the cases
+// the tight facts cannot state (a metric D != I, an algebraic witness) are refused with exit 2.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "check/checker.h"
+#include "exact/rational.h"
+#include "test_support.h"
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+using nlohmann::json;
+
+std::vector<Fact> read_log(const std::string& path) {
+  std::vector<Fact> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) out.push_back(fact_from_json(json::parse(line)));
+  return out;
+}
+
+std::string log_path(const std::string& name) {
+  return ::testing::TempDir() + "/pbound_lti_tight_" + std::to_string(::getpid()) + "_" + name + ".jsonl";
+}
+
+// Case 1: the rotated double integrator (r = n = 2, M != I).
+const std::string& chain_log_path() {
+  static const std::string path = [] {
+    std::string p = log_path("chain");
+    RunResult r = run_pbound("certify " + source_path("examples/lti_double_integrator_rotated.json") + " --tight --gap 0.2 --proof-log " + p, 120);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return p;
+  }();
+  return path;
+}
+
+// Case 2 with D = I: the harmonic oscillator stated as an lti system (alpha = 1/2, q = 1).
+const std::string& skew_log_path() {
+  static const std::string path = [] {
+    std::ifstream in(source_path("examples/harmonic_oscillator.json"));
+    json spec = json::parse(in);
+    spec["system"]["type"] = "lti";
+    spec.erase("simulation");
+    std::string p = log_path("skew");
+    RunResult r = run_pbound("certify " + write_spec_file("lti_tight_log_skew", spec.dump()) + " --tight --gap 0.2 --proof-log " + p, 120);
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return p;
+  }();
+  return path;
+}
+
+std::size_t index_of(const std::vector<Fact>& log, const std::string& id) {
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i].id == id) return i;
+  return log.size();
+}
+
+TEST(LtiTightLog, HonestLogsPassPbondCheckAndClaimTheReduction) {
+  for (const std::string& p : {chain_log_path(), skew_log_path()}) {
+    std::vector<Fact> log = read_log(p);
+    ASSERT_GT(log.size(), 5u) << p;
+    EXPECT_EQ(log[0].rule, "lti.spec");
+    EXPECT_EQ(log[1].rule, "lti.reduction");
+    EXPECT_LT(index_of(log, "lti_link"), log.size());
+    check::CheckResult c = check::check_log(log);
+    ASSERT_TRUE(c.ok) << p << ": " << (c.failure ? c.failure->id + ": " + c.failure->what : "");
+    EXPECT_EQ(c.claims["reduced_from"], "lti");
+    EXPECT_TRUE(c.claims.contains("orders"));
+    RunResult r = run_pbound("check --json " + p, 120);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_EQ(json::parse(r.out)["claims"]["reduced_from"], "lti") << r.out;
+  }
+}
+
+TEST(LtiTightLog, AChangedTransformEntryFailsAtTheReduction) {
+  std::vector<Fact> log = read_log(chain_log_path());
+  Fact& red = log[index_of(log, "lti_reduction")];
+  Rational m = parse_rational(red.data["M"][0][0]);
+  red.data["M"][0][0] = exact_string(Rational(m + 1));
+  check::CheckResult c = check::check_log(log);
+  ASSERT_FALSE(c.ok);
+  EXPECT_EQ(c.failure->id, "lti_reduction") << c.failure->what;
+  std::vector<Fact> log2 = read_log(chain_log_path());
+  Fact& red2 = log2[index_of(log2, "lti_reduction")];
+  red2.data["T"][1][0] = exact_string(Rational(parse_rational(red2.data["T"][1][0]) + Rational(1, 3)));
+  check::CheckResult c2 = check::check_log(log2);
+  ASSERT_FALSE(c2.ok);
+  EXPECT_EQ(c2.failure->id, "lti_reduction") << c2.failure->what;
+}
+
+// A tight skew spec that is still skew-symmetric (its own rule passes) but not the reduction's F.
+TEST(LtiTightLog, ATightSpecThatIsNotTheReducedSystemFailsAtTheLink) {
+  std::vector<Fact> log = read_log(skew_log_path());
+  Fact& spec = log[index_of(log, "tight.skew.spec")];
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) spec.data["A"][i][j] = exact_string(Rational(parse_rational(spec.data["A"][i][j]) * 2));
+  check::CheckResult c = check::check_log(log);
+  ASSERT_FALSE(c.ok);
+  EXPECT_EQ(c.failure->id, "lti_link") << c.failure->what;
+  EXPECT_NE(c.failure->what.find("not the reduction's F"), std::string::npos) << c.failure->what;
+  // A chain log whose link cites no problem statement links nothing.
+  std::vector<Fact> log2 = read_log(chain_log_path());
+  log2[index_of(log2, "lti_link")].cites = {"lti_reduction"};
+  check::CheckResult c2 = check::check_log(log2);
+  ASSERT_FALSE(c2.ok);
+  EXPECT_EQ(c2.failure->id, "lti_link") << c2.failure->what;
+}
+
+TEST(LtiTightLog, MetricOrAlgebraicWitnessIsRefusedWithOneLine) {
+  json metric = json::parse(std::ifstream(source_path("examples/lti_oscillator_rotated.json")));  // D != I
+  json quarter = json::parse(std::ifstream(source_path("examples/harmonic_oscillator.json")));
+  quarter["system"]["type"] = "lti";
+  quarter.erase("simulation");
+  quarter["alpha"] = "3/4";  // 2 alpha - 1 = 1/2: q = 2
+  for (const json& spec : {metric, quarter}) {
+    RunResult r = run_pbound("certify " + write_spec_file("lti_tight_log_refused", spec.dump()) + " --tight --gap 0.3 --proof-log " +
+                                 log_path("refused"),
+                             60);
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    EXPECT_EQ(line_count(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find("--proof-log"), std::string::npos) << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace pbound
