@@ -55,6 +55,15 @@ const std::string& skew_log_path() {
   return path;
 }
 
+// `pbound check` on a (tampered) log written back as JSON lines.
+RunResult check_written(const std::vector<Fact>& log, const std::string& name) {
+  std::string p = log_path(name);
+  std::ofstream out(p);
+  for (const Fact& f : log) out << fact_to_json(f).dump() << "\n";
+  out.close();
+  return run_pbound("check " + p, 120);
+}
+
 std::size_t index_of(const std::vector<Fact>& log, const std::string& id) {
   for (std::size_t i = 0; i < log.size(); ++i)
     if (log[i].id == id) return i;
@@ -86,6 +95,9 @@ TEST(LtiTightLog, AChangedTransformEntryFailsAtTheReduction) {
   check::CheckResult c = check::check_log(log);
   ASSERT_FALSE(c.ok);
   EXPECT_EQ(c.failure->id, "lti_reduction") << c.failure->what;
+  RunResult r = check_written(log, "changed_M");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("lti_reduction"), std::string::npos) << r.out;
   std::vector<Fact> log2 = read_log(chain_log_path());
   Fact& red2 = log2[index_of(log2, "lti_reduction")];
   red2.data["T"][1][0] = exact_string(Rational(parse_rational(red2.data["T"][1][0]) + Rational(1, 3)));
@@ -104,6 +116,15 @@ TEST(LtiTightLog, ATightSpecThatIsNotTheReducedSystemFailsAtTheLink) {
   ASSERT_FALSE(c.ok);
   EXPECT_EQ(c.failure->id, "lti_link") << c.failure->what;
   EXPECT_NE(c.failure->what.find("not the reduction's F"), std::string::npos) << c.failure->what;
+  EXPECT_EQ(check_written(log, "changed_A").exit_code, 1);
+  // Case 1's gains are the certificate's own (the reduction fixes only J_r, e_r): a changed gain
+  // is caught by the cover it no longer encloses.
+  std::vector<Fact> log3 = read_log(chain_log_path());
+  Fact& chain = log3[index_of(log3, "tight.spec")];
+  chain.data["k"][0][0] = exact_string(Rational(parse_rational(chain.data["k"][0][0]) * 2));
+  check::CheckResult c3 = check::check_log(log3);
+  ASSERT_FALSE(c3.ok);
+  EXPECT_EQ(c3.failure->rule, "tight.leaf") << c3.failure->what;
   // A chain log whose link cites no problem statement links nothing.
   std::vector<Fact> log2 = read_log(chain_log_path());
   log2[index_of(log2, "lti_link")].cites = {"lti_reduction"};

@@ -60,6 +60,7 @@ std::string claims_text(const nlohmann::json& c) {
     if (c.contains("shard"))
       t += "; shard " + std::to_string(c["shard"].value("k", 0)) + " of " + std::to_string(c["shard"].value("n", 0)) +
            ": these bounds hold on its slab only, give all the shards' logs for the whole domain";
+    if (c.contains("reduced_from")) t += "; of the lti system, through its checked reduction";
     return t;
   }
   if (c.contains("lambda_min_upper"))
