@@ -46,11 +46,11 @@ TightRequest tight_request(const TightCliOptions& o) {
   return r;
 }
 
-namespace {
-// FILE (JSON lines, for `pbound check`) and FILE.md (for a reader), as the other certificates.
 void write_proof_log(const std::string& path, const ProofLog& log) {
   write_files_atomically({{path, log.jsonl(), "--proof-log"}, {markdown_path_for(path), log.markdown(), "--proof-log"}});
 }
+
+namespace {
 
 std::string exact_list(const std::vector<Rational>& v) {
   std::string s;
@@ -181,6 +181,12 @@ void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>
   for (const auto& t : orders) print_tight_order(std::cout, t);
   std::cout << "  status: " << status_name(all) << "\n";
   if (!note.empty()) std::cout << "  " << note << "\n";
+}
+
+void require_rational_hemisphere(const SkewCertificate& cert) {
+  if (cert.field.q != 1)  // docs/tight-bounds.md, "Limits": not wired through the lti path yet
+    throw InputError("--proof-log", "tight proof logs of lti specs reduced to a skew system need 2 alpha - 1 to be an integer (here q = " +
+                                        std::to_string(cert.field.q) + ")");
 }
 
 int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
