@@ -29,13 +29,19 @@ const TightOrder* violated_order(const std::vector<TightOrder>& orders) {
     if (o.status == TightStatus::Violated) return &o;
   return nullptr;
 }
+// Tuning needs verdicts only: each order stops at its verdict, and the orders after a VIOLATED
+// one are skipped.
+TightRequest decision_request(const TightRequest& request) {
+  TightRequest req = request;
+  req.decide_only = true;
+  req.stop_at_violation = true;
+  return req;
+}
 }  // namespace
 
 TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& request, double bracket) {
   auto start = std::chrono::steady_clock::now();
-  TightRequest req = request;
-  req.decide_only = true;
-  req.stop_at_violation = true;
+  const TightRequest req = decision_request(request);
   TightTuneResult res;
   auto refute = [&](const Rational& lambda, const Judged& j) {
     res.refuted = lambda;
@@ -86,9 +92,7 @@ TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightReques
 
 TightTuneResult tune_skew_tight(const SkewCertificate& cert, const TightRequest& request, double bracket) {
   auto start = std::chrono::steady_clock::now();
-  TightRequest req = request;
-  req.decide_only = true;
-  req.stop_at_violation = true;
+  const TightRequest req = decision_request(request);
   TightTuneResult res;
   Rational lo = cert.beta_max.lower;  // certified by the hemisphere certificate (Theorem 2)
   Judged base = judge(cert, lo, req);
