@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 
+#include "check/chain_series.h"
 #include "check/checker.h"
 #include "check/exact_data.h"
 
@@ -46,12 +47,8 @@ std::vector<std::vector<Rational>> inverse(std::vector<std::vector<Rational>> M)
   return I;
 }
 
-// A dyadic interval with a gradient (forward mode) of at most 8 components.
-struct DG {
-  DInterval v;
-  std::array<DInterval, 8> g{};
-  int dim = 0;
-};
+}  // namespace
+
 DG operator+(const DG& a, const DG& b) {
   DG r = a.dim >= b.dim ? a : b;
   const DG& o = a.dim >= b.dim ? b : a;
@@ -87,85 +84,84 @@ DG hull(const DG& a, const DG& b) {
   return r;
 }
 
+std::vector<DG> variables(const std::vector<DInterval>& box) {
+  const int n = static_cast<int>(box.size());
+  std::vector<DG> w(n);
+  for (int i = 0; i < n; ++i) {
+    w[i].v = box[i];
+    w[i].dim = n;
+    for (int t = 0; t < n; ++t) w[i].g[t] = DInterval::point(Dyadic::from(Rational(t == i ? 1 : 0), Dir::Down));
+  }
+  return w;
+}
+
+namespace {
+// The piece's dyadic coefficients expanded at the point m (a Taylor shift).
+std::vector<DInterval> shifted(const CheckPiece& pc, const DInterval& m) {
+  std::vector<DInterval> cs = pc.cd;
+  const int deg = static_cast<int>(cs.size()) - 1;
+  for (int i = 0; i < deg; ++i)
+    for (int k = deg - 1; k >= i; --k) cs[k] = cs[k] + m * cs[k + 1];
+  return cs;
+}
+
+// d[t] = sum_k C(k, t) e_k u^(k - t), t < count: the Taylor coefficients at m + u of the
+// polynomial whose coefficients at m are e.
 template <class S>
-S konst(const Rational& q);
-template <>
-DG konst<DG>(const Rational& q) {
-  DG d;
-  d.v = DInterval::from(q);
+std::vector<S> expand(const std::vector<DInterval>& e, const S& u, int count) {
+  const int deg = static_cast<int>(e.size()) - 1;
+  std::vector<S> pw(deg + 1, konst<S>(1));
+  for (int k = 1; k <= deg; ++k) pw[k] = pw[k - 1] * u;
+  std::vector<S> d(count, konst<S>(0));
+  for (int t = 0; t < count; ++t) {
+    S s = konst<S>(0);
+    Rational binom = 1;  // C(k, t)
+    for (int k = t; k <= deg; ++k) {
+      s = s + konst<S>(0, DInterval::from(binom) * e[k]) * pw[k - t];
+      binom = binom * (k + 1) / (k + 1 - t);
+    }
+    d[t] = s;
+  }
   return d;
 }
-template <>
-Rational konst<Rational>(const Rational& q) {
-  return q;
-}
 
-// A constant given exactly and as a dyadic enclosure (the scalar picks what it uses).
-template <class S>
-S konst(const Rational& q, const DInterval& d);
-template <>
-DG konst<DG>(const Rational&, const DInterval& d) {
-  DG r;
-  r.v = d;
-  return r;
+DInterval exact_half(const Dyadic& lo, const Dyadic& hi) {  // a dyadic at (or just below) (lo + hi) / 2
+  Dyadic mid = add(lo, hi, Dir::Down);
+  if (mid.m != 0) mid.e -= 1;  // exact halving
+  return DInterval::point(mid);
 }
-template <>
-Rational konst<Rational>(const Rational& q, const DInterval&) {
-  return q;
-}
+}  // namespace
 
-template <class S>
-std::vector<S> series_mul(const std::vector<S>& a, const std::vector<S>& b, int len) {
-  std::vector<S> out(len);
-  for (int t = 0; t < len; ++t) {
-    S s = a[0] * b[t];
-    for (int m = 1; m <= t; ++m) s = s + a[m] * b[t - m];
-    out[t] = s;
-  }
-  return out;
-}
-
-template <class S>
-std::vector<S> horner(const std::vector<S>& c, const std::vector<S>& g, int len) {
-  std::vector<S> out(len, konst<S>(0));
-  out[0] = c.back();
-  for (int i = static_cast<int>(c.size()) - 2; i >= 0; --i) {
-    out = series_mul(out, g, len);
-    out[0] = out[0] + c[i];
-  }
-  return out;
-}
-
-// sigma composed with the series f (len terms), exactly: the piece holding f_0 (the left one at
-// a breakpoint, where the C^p pieces agree up to order p).
-std::vector<Rational> compose(const std::vector<CheckPiece>& pieces, const std::vector<Rational>& f, int len) {
+std::vector<Rational> taylor_exact(const std::vector<CheckPiece>& pieces, const Rational& w, int count) {
   for (const auto& pc : pieces)
-    if (pc.to_inf || f[0] <= pc.to) return horner(pc.c, f, len);
+    if (pc.to_inf || w <= pc.to) {
+      std::vector<Rational> c = pc.c;  // exact Taylor shift to w
+      const int deg = static_cast<int>(c.size()) - 1;
+      for (int i = 0; i < deg; ++i)
+        for (int k = deg - 1; k >= i; --k) c[k] += w * c[k + 1];
+      c.resize(std::max<std::size_t>(c.size(), static_cast<std::size_t>(count)), Rational(0));
+      c.resize(count);
+      return c;
+    }
   throw Mismatch("checker: no saturation piece holds the argument");
 }
 
-// sigma composed with f (len terms) on dyadic intervals: every piece that f_0's range meets,
-// with f_0 restricted to it and the piece re-expanded at the midpoint m of that part; joined.
-std::vector<DG> compose(const std::vector<CheckPiece>& pieces, const std::vector<DG>& f, int len) {
+std::vector<DG> taylor_interval(const std::vector<CheckPiece>& pieces, const DG& w, int count) {
   std::optional<std::vector<DG>> out;
+  const bool open = compare(w.v.lo, w.v.hi) < 0;
+  const Rational lo = w.v.lo.exact(), hi = w.v.hi.exact();
   for (const auto& pc : pieces) {
-    DInterval dom = f[0].v, part;
+    DInterval dom = w.v, part;
     if (!pc.from_inf) dom.lo = pc.from_d;
     if (!pc.to_inf) dom.hi = pc.to_d;
-    if (!intersect(f[0].v, dom, part)) continue;
-    Dyadic mid = add(part.lo, part.hi, Dir::Down);
-    if (mid.m != 0) mid.e -= 1;  // exact halving
-    DInterval m = DInterval::point(mid);
-    std::vector<DInterval> cs = pc.cd;
-    const int deg = static_cast<int>(cs.size()) - 1;
-    for (int i = 0; i < deg; ++i)
-      for (int k = deg - 1; k >= i; --k) cs[k] = cs[k] + m * cs[k + 1];
-    std::vector<DG> c(cs.size()), g = f;
-    for (std::size_t k = 0; k < cs.size(); ++k) c[k].v = cs[k];
-    g[0].v = part - m;
-    std::vector<DG> r = horner(c, g, len);
+    if (!intersect(w.v, dom, part)) continue;
+    if (open && ((!pc.to_inf && lo >= pc.to) || (!pc.from_inf && hi <= pc.from))) continue;  // misses (lo, hi)
+    const DInterval m = exact_half(part.lo, part.hi);
+    DG u = w;
+    u.v = part - m;
+    std::vector<DG> r = expand(shifted(pc, m), u, count);
     if (out)
-      for (int t = 0; t < len; ++t) (*out)[t] = hull((*out)[t], r[t]);
+      for (int t = 0; t < count; ++t) (*out)[t] = hull((*out)[t], r[t]);
     else
       out = r;
   }
@@ -173,41 +169,10 @@ std::vector<DG> compose(const std::vector<CheckPiece>& pieces, const std::vector
   return *out;
 }
 
-// F_j at w (any scalar), in the coordinates r = K x; xr receives r.
-template <class S>
-S jet(const CheckChain& c, int j, const std::vector<S>& w, std::vector<S>& r) {
-  const int n = c.n;
-  r.assign(n, konst<S>(0));
-  for (int i = 0; i < n; ++i) {
-    r[i] = w[i];
-    if (i > 0) r[i] = r[i] - konst<S>(c.a[i - 1], c.a_d[i - 1]) * compose(c.sigma[i - 1], std::vector<S>{w[i - 1]}, 1)[0];
-  }
-  std::vector<std::vector<S>> X(j + 1, std::vector<S>(n, konst<S>(0)));
-  X[0] = r;
-  S U = konst<S>(0);
-  for (int k = 0; k <= j; ++k) {
-    const int len = k + 1;
-    std::vector<S> inner(len, konst<S>(0)), arg(len, konst<S>(0));
-    for (int i = 0; i < n; ++i) {
-      for (int t = 0; t < len; ++t) arg[t] = X[t][i] + inner[t];
-      std::vector<S> s = compose(c.sigma[i], arg, len);
-      for (int t = 0; t < len; ++t) inner[t] = konst<S>(c.a[i], c.a_d[i]) * s[t];
-    }
-    U = -inner[k];
-    if (k == j) break;
-    S inv = konst<S>(Rational(1, k + 1));
-    for (int i = 0; i < n; ++i) {
-      S acc = konst<S>(c.br[i], c.br_d[i]) * U;
-      for (int col = 0; col < n; ++col)
-        if (c.Ar[i][col] != 0) acc = acc + konst<S>(c.Ar[i][col], c.Ar_d[i][col]) * X[k][col];
-      X[k + 1][i] = acc * inv;
-    }
-  }
-  Rational fact = 1;
-  for (int t = 2; t <= j; ++t) fact *= t;
-  return konst<S>(fact) * U;
+std::vector<DTaylor> taylor_model(const CheckPiece& piece, const DTaylor& w, const Dyadic& center, int count) {
+  const DInterval m = DInterval::point(center);
+  return expand(shifted(piece, m), w - DTaylor::constant(m), count);
 }
-}  // namespace
 
 CheckChain chain_from_spec(const json& d) {
   CheckChain c;
@@ -320,23 +285,18 @@ Dyadic baumann_center(const Dyadic& a, const Dyadic& b, const DInterval& g) {
 // tightens. The result is intersected with the midpoint form over the box and the natural
 // extension F(box).
 namespace {
-std::vector<DG> variables(const std::vector<DInterval>& box) {
-  const int n = static_cast<int>(box.size());
-  std::vector<DG> w(n);
-  for (int i = 0; i < n; ++i) {
-    w[i].v = box[i];
-    w[i].dim = n;
-    for (int t = 0; t < n; ++t) w[i].g[t] = DInterval::point(Dyadic::from(Rational(t == i ? 1 : 0), Dir::Down));
-  }
-  return w;
+DG jet_over(const CheckChain& c, int j, const std::vector<DG>& w) {
+  std::vector<DG> r;
+  SigmaTaylor<DG> at = [&c](int i, const DG& x, int count) { return taylor_interval(c.sigma[i], x, count); };
+  return chain_jet<DG>(c, j, w, at, r);
 }
 
 // F(center) + sum_i G_i (box_i - center_i), G = grad F over the box.
 DInterval mean_value(const CheckChain& c, int j, const DG& F, const std::vector<DInterval>& box, const std::vector<Dyadic>& center) {
   const int n = c.n;
-  std::vector<DG> wc(n), rc;
+  std::vector<DG> wc(n);
   for (int i = 0; i < n; ++i) wc[i].v = DInterval::point(center[i]);
-  DInterval mv = jet(c, j, wc, rc).v;
+  DInterval mv = jet_over(c, j, wc).v;
   for (int i = 0; i < n; ++i) mv = mv + F.g[i] * (box[i] - DInterval::point(center[i]));
   return mv;
 }
@@ -354,8 +314,7 @@ DInterval face_form(const CheckChain& c, int j, const DG& F, const std::vector<D
     face[i] = DInterval::point(rising == upper ? box[i].hi : box[i].lo);
     pinned = true;
   }
-  std::vector<DG> r;
-  DG G = pinned ? jet(c, j, variables(face), r) : F;
+  DG G = pinned ? jet_over(c, j, variables(face)) : F;
   std::vector<Dyadic> center(n);
   for (int i = 0; i < n; ++i)
     center[i] = upper ? baumann_center(face[i].hi, face[i].lo, G.g[i]) : baumann_center(face[i].lo, face[i].hi, G.g[i]);
@@ -374,8 +333,7 @@ DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>&
     mid[i] = Dyadic::from(Rational((lo[i] + hi[i]) / 2), Dir::Down);  // any point of the box serves
     if (compare(mid[i], box[i].lo) < 0) mid[i] = box[i].lo;
   }
-  std::vector<DG> r;
-  DG F = jet(c, j, variables(box), r);
+  DG F = jet_over(c, j, variables(box));
   DInterval ends{face_form(c, j, F, box, false).lo, face_form(c, j, F, box, true).hi};
   DInterval out = F.v;
   for (const DInterval& form : {mean_value(c, j, F, box, mid), ends}) {
@@ -386,9 +344,45 @@ DInterval enclose_chain(const CheckChain& c, int j, const std::vector<Rational>&
   return out;
 }
 
+std::optional<std::vector<int>> single_pieces(const CheckChain& c, const std::vector<Rational>& lo, const std::vector<Rational>& hi) {
+  std::vector<int> out(c.n);
+  for (int i = 0; i < c.n; ++i) {
+    const auto& P = c.sigma[i];
+    int found = -1;
+    for (std::size_t t = 0; t < P.size() && found < 0; ++t)
+      if ((P[t].from_inf || P[t].from <= lo[i]) && (P[t].to_inf || hi[i] <= P[t].to)) found = static_cast<int>(t);
+    if (found < 0) return std::nullopt;
+    out[i] = found;
+  }
+  return out;
+}
+
+// On a box where every level's argument stays in one piece (single_pieces), F_j is one
+// composition of polynomials (at a breakpoint on the box's boundary the pieces agree to order
+// p, and F_j reads no more), so a Taylor model of it over the box contains F_j there.
+DInterval enclose_chain_taylor(const CheckChain& c, int j, const std::vector<Rational>& lo, const std::vector<Rational>& hi,
+                               const std::vector<int>& pieces) {
+  const int n = c.n;
+  std::vector<DTaylor> w(n);
+  std::vector<Dyadic> center(n);
+  for (int i = 0; i < n; ++i) {
+    const Dyadic a = Dyadic::from(lo[i], Dir::Down), b = Dyadic::from(hi[i], Dir::Up);
+    center[i] = Dyadic::from(Rational((lo[i] + hi[i]) / 2), Dir::Down);
+    // half >= max(b - center, center - a): the model's box [center - half, center + half] holds the leaf
+    Dyadic up = add(b, neg(center[i]), Dir::Up), down = add(center[i], neg(a), Dir::Up);
+    w[i] = DTaylor::variable(center[i], compare(up, down) >= 0 ? up : down, i, n);
+  }
+  std::vector<DTaylor> r;
+  SigmaTaylor<DTaylor> at = [&](int i, const DTaylor& x, int count) {
+    return taylor_model(c.sigma[i][pieces[i]], x, center[i], count);
+  };
+  return range(chain_jet<DTaylor>(c, j, w, at, r));
+}
+
 Rational exact_chain(const CheckChain& c, int j, const std::vector<Rational>& w, std::vector<Rational>& x) {
   std::vector<Rational> r;
-  Rational F = jet(c, j, w, r);
+  SigmaTaylor<Rational> at = [&c](int i, const Rational& v, int count) { return taylor_exact(c.sigma[i], v, count); };
+  Rational F = chain_jet<Rational>(c, j, w, at, r);
   x.assign(c.n, Rational(0));
   for (int i = 0; i < c.n; ++i)
     for (int t = 0; t < c.n; ++t) x[i] += c.Kinv[i][t] * r[t];

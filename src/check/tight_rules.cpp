@@ -5,6 +5,7 @@
 // from the domain's box (check/tight_tree.h), so the claimed bound is the max over boxes that
 // tile the domain.
 #include "check/chain_jets.h"
+#include "check/chain_leaf.h"
 #include "check/checker.h"
 #include "check/exact_data.h"
 #include "check/read_exact.h"
@@ -59,7 +60,7 @@ void check_leaf(const Fact& f, const Earlier& e) {
   for (int i = 0; i < c.n; ++i)
     if (!(lo[i] <= hi[i])) throw Mismatch(f.id + ": empty box");
   std::vector<Rational> claim = rats(field(f, "enclosure"), 2, f.id + " enclosure");
-  DInterval mine = enclose_chain(c, j, lo, hi);
+  DInterval mine = enclose_leaf(c, j, lo, hi, claim[0], claim[1]);
   if (!(claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1]))
     throw Mismatch(f.id + ": the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
                    exact_string(mine.hi.exact()) + "]");

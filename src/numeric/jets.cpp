@@ -53,7 +53,11 @@ struct JetEvaluator<T>::Impl {
   std::vector<T> weights;  // of the metric (empty: 1)
   std::vector<T> y;        // workspace: the series of the metric's rows
   // Workspace, sized for order + 1 terms.
-  std::vector<T> X, arg, inner, s, t1, t2, G, h, bx, Ux;
+  std::vector<T> X, s, G, h, bx, Ux;
+  // Saturation laws, per term i: its argument's coefficients, sigma's Taylor coefficients at
+  // the argument's constant term, and the coefficients of the powers of the argument's
+  // non-constant part (saturation_coefficient).
+  std::vector<T> args, sigma_taylor, powers;
 
   Impl(const ClosedLoop& loop, int ord) : n(loop.n), order(ord), kind(static_cast<int>(loop.law.index())) {
     if (ord < 0) throw std::invalid_argument("jet order must be >= 0");
@@ -90,28 +94,68 @@ struct JetEvaluator<T>::Impl {
                                   std::to_string(loop.p) + " of the saturations");
     std::size_t len = static_cast<std::size_t>(ord) + 1;
     X.assign(len * n, T(0));
-    for (auto* v : {&arg, &inner, &s, &t1, &t2, &G, &h, &bx, &Ux, &y}) v->assign(len, T(0));
+    for (auto* v : {&s, &G, &h, &bx, &Ux, &y}) v->assign(len, T(0));
+    args.assign(sats.size() * len, T(0));
+    sigma_taylor.assign(sats.size() * len, T(0));
+    powers.assign(sats.size() * len * len, T(0));
   }
 
-  // Ux[0..len) = coefficients of nu(x(t)) from X's first len coefficients.
-  void law(int len) {
+  // Coefficient k of sigma_i(arg_i(t)) for a saturation term i, from its argument's
+  // coefficients 0..k (args[i * len + 0..k]): with d_m = sigma^(m)(arg_0) / m! (computed at
+  // k = 0) and g = arg - arg_0, which has no constant term, sigma(arg) = sum_m d_m g^m and only
+  // m <= k reaches coefficient k. The powers' coefficients [g^m]_k are kept
+  // (pw[(i * len + m) * len + k]), so each coefficient costs O(k^2) products.
+  T saturation_coefficient(int i, int k, bool coordinate) {
+    const int len = order + 1;
+    const T* g = &args[i * len];
+    T* d = &sigma_taylor[i * len];
+    if (k == 0) {
+      sats[i].taylor_coefficients(g[0], d, len, coordinate);
+      return d[0];
+    }
+    auto pw = [&](int m, int t) -> T& { return powers[(i * len + m) * len + t]; };
+    pw(1, k) = g[k];
+    T out = d[1] * g[k];
+    for (int m = 2; m <= k; ++m) {
+      T c = g[1] * pw(m - 1, k - 1);
+      for (int l = 2; l <= k - m + 1; ++l) c += g[l] * pw(m - 1, k - l);
+      pw(m, k) = c;
+      out += d[m] * c;
+    }
+    return out;
+  }
+
+  // Ux[k], the coefficient k of nu(x(t)), from X's first k + 1 coefficients (the saturation
+  // laws keep what the lower coefficients computed; see saturation_coefficient).
+  void law_coefficient(int k) {
+    const int len = order + 1;
     const T* Xp = X.data();
     if (kind == 0) {  // nested saturations, innermost level first
-      for (int k = 0; k < len; ++k) inner[k] = T(0);
+      T inner_k(0);
       for (std::size_t i = 0; i < sats.size(); ++i) {
-        for (int k = 0; k < len; ++k) arg[k] = forms[i].at(Xp, n, k) + inner[k];
-        sats[i].compose(arg.data(), s.data(), t1.data(), t2.data(), len);
-        for (int k = 0; k < len; ++k) inner[k] = factors[i] * s[k];
+        const int I = static_cast<int>(i);
+        args[I * len + k] = k == 0 && arguments ? arguments[i]  // the same value, known without recombination
+                                               : T(forms[i].at(Xp, n, k) + inner_k);
+        inner_k = factors[i] * saturation_coefficient(I, k, arguments != nullptr);
       }
-      for (int k = 0; k < len; ++k) Ux[k] = -inner[k];
+      Ux[k] = -inner_k;
     } else if (kind == 1) {  // sum of saturations
-      for (int k = 0; k < len; ++k) Ux[k] = T(0);
+      T sum(0);
       for (std::size_t i = 0; i < sats.size(); ++i) {
-        for (int k = 0; k < len; ++k) arg[k] = forms[i].at(Xp, n, k);
-        sats[i].compose(arg.data(), s.data(), t1.data(), t2.data(), len);
-        for (int k = 0; k < len; ++k) Ux[k] += factors[i] * s[k];
+        const int I = static_cast<int>(i);
+        args[I * len + k] = forms[i].at(Xp, n, k);
+        sum += factors[i] * saturation_coefficient(I, k, false);
       }
-    } else {  // -beta b'x (1 + |x|^2)^(-alpha); Assertion 2 of Section 3.2 differentiates this
+      Ux[k] = sum;
+    } else {
+      law(k + 1);
+    }
+  }
+
+  // Ux[0..len) = coefficients of nu(x(t)) from X's first len coefficients (rational decay).
+  void law(int len) {
+    const T* Xp = X.data();
+    {  // -beta b'x (1 + |x|^2)^(-alpha); Assertion 2 of Section 3.2 differentiates this
       for (int k = 0; k < len; ++k) {
         bx[k] = forms[0].at(Xp, n, k);
         T g(k == 0 ? 1 : 0);
@@ -137,10 +181,12 @@ struct JetEvaluator<T>::Impl {
     }
   }
 
+  const T* arguments = nullptr;  // nested law: the saturation arguments at x, when known
+
   void taylor(const T* x, T* U) {
     for (int i = 0; i < n; ++i) X[i] = x[i];
     for (int k = 0; k <= order; ++k) {
-      law(k + 1);
+      law_coefficient(k);
       U[k] = Ux[k];
       if (k == order) break;
       T inv = T(1) / T(k + 1);
@@ -177,6 +223,18 @@ void JetEvaluator<T>::derivatives(const T* x, T* D) {
   }
 }
 template <class T>
+void JetEvaluator<T>::derivatives_at_arguments(const T* x, const T* w, T* D) {
+  if (impl_->kind != 0) throw std::invalid_argument("jet: saturation arguments are given for nested saturations only");
+  impl_->arguments = w;
+  try {
+    derivatives(x, D);
+  } catch (...) {
+    impl_->arguments = nullptr;
+    throw;
+  }
+  impl_->arguments = nullptr;
+}
+template <class T>
 std::vector<T> JetEvaluator<T>::derivatives(const std::vector<T>& x) {
   if (static_cast<int>(x.size()) != impl_->n) throw std::invalid_argument("jet: state has the wrong dimension");
   std::vector<T> D(impl_->order + 1);
@@ -195,5 +253,6 @@ template class JetEvaluator<Rational>;
 template class JetEvaluator<Interval>;
 template class JetEvaluator<Tangent>;
 template class JetEvaluator<IntervalGrad>;
+template class JetEvaluator<TaylorModel2>;
 
 }  // namespace pbound

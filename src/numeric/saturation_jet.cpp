@@ -5,7 +5,6 @@
 #include <type_traits>
 
 #include "numeric/scalar_traits.h"
-#include "numeric/series.h"
 
 namespace pbound {
 
@@ -76,49 +75,87 @@ SaturationJet<T>::SaturationJet(SaturationJet&&) noexcept = default;
 template <class T>
 SaturationJet<T>& SaturationJet<T>::operator=(SaturationJet&&) noexcept = default;
 
+namespace {
+// The piece's coefficients expanded at m (a Taylor shift, computed in T at the point m).
+template <class Piece, class T>
+std::vector<T> shifted(const Piece& pc, const T& m) {
+  std::vector<T> c = pc.c;
+  for (int i = 0; i < pc.deg; ++i)
+    for (int k = pc.deg - 1; k >= i; --k) c[k] += m * c[k + 1];
+  return c;
+}
+
+// d[j] = P^(j)(m + u) / j!, j < count, for the piece P expanded at the point m: with e the
+// coefficients at m, d[j] = sum_k C(k, j) e_k u^(k - j), from the powers of u.
+template <class Piece, class T>
+void expand(const Piece& pc, const T& m, const T& u, T* d, int count) {
+  const std::vector<T> e = shifted(pc, m);
+  std::vector<T> pw(std::max(pc.deg, 0) + 1, T(1));
+  for (int k = 1; k <= pc.deg; ++k) pw[k] = pw[k - 1] * u;
+  for (int j = 0; j < count; ++j) {
+    T s(0);
+    double binom = 1;  // C(k, j), k = j, j + 1, ... (exact: small integers)
+    for (int k = j; k <= pc.deg; ++k) {
+      s += T(binom) * e[k] * pw[k - j];
+      binom = binom * (k + 1) / (k + 1 - j);
+    }
+    d[j] = s;
+  }
+}
+}  // namespace
+
 template <class T>
-void SaturationJet<T>::compose(const T* f, T* out, T* tmp1, T* tmp2, int len) const {
-  if constexpr (ScalarTraits<T>::is_interval) {
-    // Every piece the enclosure of f(0) meets, with f(0) restricted to that piece; joined.
+void SaturationJet<T>::taylor_coefficients(const T& r, T* d, int count, bool coordinate) const {
+  using Tr = ScalarTraits<T>;
+  if constexpr (Tr::is_interval) {
+    // Every piece the enclosure of r meets, with r restricted to that piece; joined. Each is
+    // expanded at the midpoint m of its part of the range (a centered form: the powers of the
+    // small, centered r - m, where plain Horner on the wide r would multiply its width by
+    // sum_k k |c_k| |r|^(k-1) at every nesting level: the dependency problem).
     bool any = false;
-    std::vector<T> g(f, f + len);
-    using Tr = ScalarTraits<T>;
+    const Interval range = Tr::range(r);
+    const bool open = coordinate && range.lo() < range.hi();
+    std::vector<T> part(count);
     for (const auto& pc : impl_->pieces) {
       Interval r0;
-      if (!intersect(Tr::range(f[0]), Interval(pc.dlo, pc.dhi), r0)) continue;
-      // Centered form: expand the piece at the midpoint m of its argument range (Taylor
-      // shift, computed at the point m) and compose with f - m, whose constant term is small
-      // and centered. Plain Horner on the wide constant term would multiply its width by
-      // sum_k k |c_k| |r|^(k-1) at every nesting level (the dependency problem).
+      if (!intersect(range, Interval(pc.dlo, pc.dhi), r0)) continue;
+      // (lo, hi) misses the piece's domain when it starts at or above the domain's upper end
+      // (dhi >= the exact end: skipping on it is conservative), or ends at or below its lower.
+      if (open && (range.lo() >= pc.dhi || range.hi() <= pc.dlo)) continue;
       T m(r0.mid());
-      std::vector<T> c = pc.c;
-      for (int i = 0; i < pc.deg; ++i)
-        for (int k = pc.deg - 1; k >= i; --k) c[k] += m * c[k + 1];
-      g[0] = Tr::with_range(f[0], r0) - m;
-      series_poly(c.data(), pc.deg, g.data(), tmp1, tmp2, len);
-      for (int k = 0; k < len; ++k) out[k] = any ? hull(out[k], tmp1[k]) : tmp1[k];
+      expand(pc, m, T(Tr::with_range(r, r0) - m), part.data(), count);
+      for (int k = 0; k < count; ++k) d[k] = any ? hull(d[k], part[k]) : part[k];
       any = true;
     }
-    if (!any)  // f(0) is NaN-free and the pieces cover the line, so this cannot happen
-      for (int k = 0; k < len; ++k) out[k] = T(Interval::whole());
+    if (!any)  // r is NaN-free and the pieces cover the line, so this cannot happen
+      for (int k = 0; k < count; ++k) d[k] = T(Interval::whole());
   } else {
+    (void)coordinate;
     if constexpr (!std::is_same_v<T, Rational>) {
-      if (std::isnan(ScalarTraits<T>::key(f[0]))) {  // no piece holds NaN: the jet is NaN
-        for (int k = 0; k < len; ++k) out[k] = T(std::numeric_limits<double>::quiet_NaN());
+      if (std::isnan(Tr::key(r))) {  // no piece holds NaN: the jet is NaN
+        for (int k = 0; k < count; ++k) d[k] = T(std::numeric_limits<double>::quiet_NaN());
         return;
       }
     }
-    const auto& pc = impl_->piece_for(f[0]);
-    (void)tmp2;
-    series_poly(pc.c.data(), pc.deg, f, out, tmp1, len);
+    const auto& pc = impl_->piece_for(r);
+    if constexpr (std::is_same_v<T, TaylorModel2>) {
+      // Expanded at the constant term's center m, as for intervals: r - m has no constant
+      // part, so the terms a product truncates are small (powers of the linear part), where a
+      // shift at r itself would truncate large, cancelling terms.
+      T m(Tr::key(r));
+      expand(pc, m, T(r - m), d, count);
+    } else {
+      const std::vector<T> c = shifted(pc, r);  // exact Taylor coefficients at the point r
+      for (int k = 0; k < count; ++k) d[k] = k <= pc.deg ? c[k] : T(0);
+    }
   }
 }
 
 template <class T>
-T SaturationJet<T>::value(const T& r) const {
-  T f[1] = {r}, out[1], t1[1], t2[1];
-  compose(f, out, t1, t2, 1);
-  return out[0];
+T SaturationJet<T>::value(const T& r, bool coordinate) const {
+  T d[1];
+  taylor_coefficients(r, d, 1, coordinate);
+  return d[0];
 }
 
 template class SaturationJet<double>;
@@ -126,5 +163,6 @@ template class SaturationJet<Rational>;
 template class SaturationJet<Interval>;
 template class SaturationJet<Tangent>;
 template class SaturationJet<IntervalGrad>;
+template class SaturationJet<TaylorModel2>;
 
 }  // namespace pbound

@@ -13,6 +13,7 @@
 #include "numeric/interval.h"
 #include "numeric/interval_grad.h"
 #include "numeric/tangent.h"
+#include "numeric/taylor_model.h"
 
 namespace pbound {
 
@@ -97,6 +98,22 @@ struct ScalarTraits<IntervalGrad> {
     o.v = r;
     return o;
   }
+};
+
+// Taylor models choose a saturation piece like a point does, by their constant term (the
+// center of the box): the tight evaluator uses them only on boxes where every saturation
+// argument stays in one piece, with the center strictly inside (optimize/tight_chain.cpp).
+template <>
+struct ScalarTraits<TaylorModel2> {
+  using Key = double;
+  static constexpr bool is_interval = false;
+  static TaylorModel2 from(const Rational& q) { return TaylorModel2(Interval::enclose(q)); }
+  static Key key(const TaylorModel2& t) { return t.c.mid(); }
+  static Key key_of(const Rational& q) { return q.get_d(); }
+  static TaylorModel2 pow_neg(const TaylorModel2&, const Rational&) {
+    throw std::logic_error("TaylorModel2: the rational-decay law is not supported");
+  }
+  static double to_double(const TaylorModel2& t) { return t.c.mid(); }
 };
 
 }  // namespace pbound

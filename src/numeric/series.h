@@ -14,18 +14,4 @@ void series_mul(const T* a, const T* b, T* out, int len) {
   }
 }
 
-// out = P(f) truncated to len terms, P(r) = c[0] + c[1] r + ... + c[deg] r^deg, by Horner's
-// rule on series. tmp has len entries; out, tmp and f are distinct.
-template <class T>
-void series_poly(const T* c, int deg, const T* f, T* out, T* tmp, int len) {
-  for (int k = 0; k < len; ++k) out[k] = T(0);
-  if (deg < 0) return;
-  out[0] = c[deg];
-  for (int i = deg - 1; i >= 0; --i) {
-    series_mul(out, f, tmp, len);
-    for (int k = 0; k < len; ++k) out[k] = tmp[k];
-    out[0] += c[i];
-  }
-}
-
 }  // namespace pbound

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <queue>
+#include <tuple>
 #include <thread>
 
 namespace pbound {
@@ -90,6 +92,29 @@ int bisection_coordinate(const Open& b, const std::vector<double>& scale) {
   return widest(b, scale);
 }
 
+// A breakpoint strictly inside the box, as (coordinate, point): the coordinate with the largest
+// smear among those that have one (the widest scaled one without a smear), at its breakpoint
+// nearest to the middle. Splitting there first puts every box in one piece per coordinate; the
+// point is then an end of both halves, so no box is split twice at it.
+std::optional<std::pair<int, double>> breakpoint_split(const Open& b, const std::vector<std::vector<double>>& breaks,
+                                                       const std::vector<double>& scale) {
+  std::optional<std::pair<int, double>> best;
+  double best_weight = -1;
+  for (int i = 0; i < static_cast<int>(breaks.size()) && i < static_cast<int>(b.lo.size()); ++i) {
+    const double mid = b.lo[i] + 0.5 * (b.hi[i] - b.lo[i]);
+    std::optional<double> at;
+    for (double x : breaks[i])
+      if (b.lo[i] < x && x < b.hi[i] && (!at || std::fabs(x - mid) < std::fabs(*at - mid))) at = x;
+    if (!at) continue;
+    const double weight = b.smear.size() == b.lo.size() ? b.smear[i] : (b.hi[i] - b.lo[i]) / scale[i];
+    if (weight > best_weight) {
+      best_weight = weight;
+      best = std::make_pair(i, *at);
+    }
+  }
+  return best;
+}
+
 // Evaluates every child with one evaluator per thread; child i goes to thread i % threads.
 void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluator>>& ev) {
   int T = static_cast<int>(ev.size());
@@ -157,6 +182,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
     offer(ev[0]->at_point(v), v);
   }
 
+  const std::vector<std::vector<double>> breaks = obj.breakpoints();
   std::priority_queue<Open, std::vector<Open>, Later> open;
   double closed_max = 0;
   auto close = [&](Open&& b) {
@@ -205,6 +231,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       open.pop();
       int d = bisection_coordinate(b, scale);
       double m = b.lo[d] + 0.5 * (b.hi[d] - b.lo[d]);
+      if (auto at = breakpoint_split(b, breaks, scale)) std::tie(d, m) = *at;
       if (!(b.lo[d] < m && m < b.hi[d])) {  // too thin to split: it stays a leaf
         close(std::move(b));
         continue;
@@ -222,6 +249,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       kids.push_back(std::move(hi));
       parents.push_back(std::move(b));
     }
+    for (auto& e : ev) e->enough_below(decide ? std::max(best, R) : best);
     evaluate(kids, ev);
     for (Child& c : kids) c.enc = with_slack(c.enc);
     res.boxes += static_cast<long>(kids.size());

@@ -7,6 +7,7 @@
 #include "exact/linear_algebra.h"
 #include "numeric/jets.h"
 #include "numeric/saturation_jet.h"
+#include "numeric/scalar_traits.h"
 
 namespace pbound {
 
@@ -40,12 +41,12 @@ ClosedLoop in_argument_coordinates(const ClosedLoop& loop, const ChainFeedback& 
   return out;
 }
 
-// r_i = w_i - a_{i-1} sigma_{i-1}(w_{i-1}).
+// r_i = w_i - a_{i-1} sigma_{i-1}(w_{i-1}), w the box's coordinates (exactly).
 template <class T>
 void arguments_to_r(const ChainFeedback& f, const std::vector<SaturationJet<T>>& sat, const T* w, T* r) {
   for (int i = 0; i < f.n; ++i) {
     r[i] = w[i];
-    if (i > 0) r[i] -= T(Interval::enclose(f.a[i - 1])) * sat[i - 1].value(w[i - 1]);
+    if (i > 0) r[i] -= T(Interval::enclose(f.a[i - 1])) * sat[i - 1].value(w[i - 1], true);
   }
 }
 
@@ -77,8 +78,17 @@ double baumann_center(double a, double b, double gl, double gu) {
 class ChainTightEvaluator : public TightEvaluator {
  public:
   ChainTightEvaluator(const ChainFeedback& f, const ClosedLoop& argument_loop, int order)
-      : f_(f), order_(order), grad_(argument_loop, order), point_(argument_loop, order), n_(f.n),
-        sat_grad_(saturation_jets<IntervalGrad>(f)), sat_(saturation_jets<Interval>(f)) {}
+      : f_(f), order_(order), grad_(argument_loop, order), point_(argument_loop, order), tm_(argument_loop, order), n_(f.n),
+        sat_grad_(saturation_jets<IntervalGrad>(f)), sat_(saturation_jets<Interval>(f)), sat_tm_(saturation_jets<TaylorModel2>(f)) {
+    for (const auto& sigma : f.sigma) {  // the breakpoints on the whole line (odd: mirrored)
+      std::vector<Interval> b;
+      for (const auto& pc : sigma.pieces()) {
+        b.push_back(Interval::enclose(pc.from));
+        b.push_back(-Interval::enclose(pc.from));
+      }
+      breakpoints_.push_back(b);
+    }
+  }
 
   Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid) override {
     const IntervalGrad F = gradient_over(lo, hi);
@@ -92,7 +102,41 @@ class ChainTightEvaluator : public TightEvaluator {
       smear_[i] = std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
     Interval ends(face_form(F, lo, hi, false).lo(), face_form(F, lo, hi, true).hi()), out;
     if (!intersect(ends, F.v, out)) out = hull(ends, F.v);  // both contain the range; disjoint would be a bug: stay safe
+    if (std::max(std::fabs(out.lo()), std::fabs(out.hi())) <= enough_ || !in_one_piece(lo, hi)) return out;
+    Interval both;
+    if (intersect(out, model_over(lo, hi).range(), both)) out = both;  // both contain the range
     return out;
+  }
+
+  void enough_below(double level) override { enough_ = level; }
+
+  // Every level's argument stays in one polynomial piece over the box: no breakpoint strictly
+  // inside (lo_i, hi_i) (breakpoints enclosed outward), and the center strictly inside, so that
+  // the Taylor model's jets, which choose the piece by the center, choose that piece.
+  bool in_one_piece(const std::vector<double>& lo, const std::vector<double>& hi) const {
+    for (int i = 0; i < n_; ++i) {
+      if (lo[i] == hi[i]) continue;
+      const double c = lo[i] + 0.5 * (hi[i] - lo[i]);
+      if (!(lo[i] < c && c < hi[i])) return false;
+      for (const Interval& b : breakpoints_[i])
+        if (b.hi() > lo[i] && b.lo() < hi[i]) return false;
+    }
+    return true;
+  }
+
+  // A second-order Taylor model of F_j over the box (numeric/taylor_model.h), the variables
+  // w_i = c_i + h_i t_i, t_i in [-1, 1], covering the box. Precondition: in_one_piece.
+  TaylorModel2 model_over(const std::vector<double>& lo, const std::vector<double>& hi) {
+    std::vector<TaylorModel2> w(n_), x(n_);
+    for (int i = 0; i < n_; ++i) {
+      double c = lo[i] + 0.5 * (hi[i] - lo[i]);
+      double h = WidenedRounding::succ(std::max(hi[i] - c, c - lo[i]));
+      w[i] = TaylorModel2::variable(c, h, i, n_);
+    }
+    arguments_to_r(f_, sat_tm_, w.data(), x.data());
+    std::vector<TaylorModel2> D(order_ + 1);
+    tm_.derivatives_at_arguments(x.data(), w.data(), D.data());
+    return D[order_];
   }
 
   // F_j and its gradient over the box (the jets on IntervalGrad, w_i seeded by e_i).
@@ -101,7 +145,7 @@ class ChainTightEvaluator : public TightEvaluator {
     for (int i = 0; i < n_; ++i) w[i] = IntervalGrad::variable(Interval(lo[i], hi[i]), i, n_);
     arguments_to_r(f_, sat_grad_, w.data(), x.data());
     std::vector<IntervalGrad> D(order_ + 1);
-    grad_.derivatives(x.data(), D.data());
+    grad_.derivatives_at_arguments(x.data(), w.data(), D.data());
     return D[order_];
   }
 
@@ -155,7 +199,7 @@ class ChainTightEvaluator : public TightEvaluator {
   Interval at_point(const std::vector<double>& v) override {
     std::vector<Interval> w(v.begin(), v.end()), x(n_), D(order_ + 1);
     arguments_to_r(f_, sat_, w.data(), x.data());
-    point_.derivatives(x.data(), D.data());
+    point_.derivatives_at_arguments(x.data(), w.data(), D.data());
     return D[order_];
   }
 
@@ -164,9 +208,13 @@ class ChainTightEvaluator : public TightEvaluator {
   int order_;
   JetEvaluator<IntervalGrad> grad_;
   JetEvaluator<Interval> point_;
+  JetEvaluator<TaylorModel2> tm_;
   int n_;
   std::vector<SaturationJet<IntervalGrad>> sat_grad_;
   std::vector<SaturationJet<Interval>> sat_;
+  std::vector<SaturationJet<TaylorModel2>> sat_tm_;
+  std::vector<std::vector<Interval>> breakpoints_;  // per level
+  double enough_ = -1;  // enclosures of magnitude <= this are not refined (enough_below)
   std::vector<double> smear_;
 };
 }  // namespace
@@ -189,6 +237,19 @@ std::vector<double> ChainTightObjective::upper() const { return hi_; }
 
 std::unique_ptr<TightEvaluator> ChainTightObjective::evaluator() const {
   return std::make_unique<ChainTightEvaluator>(f_, argument_loop_, order_);
+}
+
+std::vector<std::vector<double>> ChainTightObjective::breakpoints() const {
+  std::vector<std::vector<double>> out;
+  for (const auto& sigma : f_.sigma) {
+    std::vector<double> b;
+    for (const auto& pc : sigma.pieces())
+      for (double d : {pc.from.get_d(), -pc.from.get_d()}) b.push_back(d);
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());
+    out.push_back(b);
+  }
+  return out;
 }
 
 std::vector<Rational> ChainTightObjective::state(const std::vector<double>& w) const {

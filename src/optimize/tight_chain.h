@@ -41,6 +41,7 @@ class ChainTightObjective : public TightObjective {
   std::unique_ptr<TightEvaluator> evaluator() const override;
   ExactValue exact(const std::vector<double>& w) const override;  // always a rational
   std::vector<Rational> state(const std::vector<double>& w) const override;
+  std::vector<std::vector<double>> breakpoints() const override;
 
   const ChainBox& box() const { return box_; }
   const ClosedLoop& loop() const { return loop_; }

@@ -31,6 +31,10 @@ class TightEvaluator {
     (void)smear;
     return false;
   }
+  // Enclosures whose magnitude is already at most `level` need not be refined by costlier
+  // forms (the branch-and-bound closes such boxes anyway: they are below its lower bound or
+  // its decision threshold). Only the work depends on it, never the soundness.
+  virtual void enough_below(double level) { (void)level; }
 };
 
 class TightObjective {
@@ -45,6 +49,10 @@ class TightObjective {
   virtual ExactValue exact(const std::vector<double>& v) const = 0;
   // The state (original coordinates) that v stands for, exactly.
   virtual std::vector<Rational> state(const std::vector<double>& v) const = 0;
+  // Per coordinate, points where F changes its formula (chains: the saturations'
+  // breakpoints, as doubles): a box with one of them strictly inside is split there first, so
+  // that every box lies in one piece per coordinate. Empty: none.
+  virtual std::vector<std::vector<double>> breakpoints() const { return {}; }
 };
 
 }  // namespace pbound
