@@ -5,6 +5,7 @@
 
 #include "check/exact_data.h"
 #include "check/read_exact.h"
+#include "check/tight_mirror.h"
 
 namespace pbound::check {
 
@@ -19,7 +20,8 @@ Rational abs_max(const Rational& a, const Rational& b) { return std::max(abs_q(a
 }  // namespace
 
 const TightRules& chain_tight_rules() {
-  static const TightRules r{"tight_chain", "tight.spec", "tight.domain", "tight.leaf", "tight.witness", "tight.bound"};
+  static const TightRules r{"tight_chain", "tight.spec", "tight.domain", "tight.leaf", "tight.witness", "tight.bound", false,
+                            check_chain_mirror};
   return r;
 }
 const TightRules& skew_tight_rules() {
@@ -94,7 +96,20 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
     replay(a, b1, depth + 1);
     replay(a2, b, depth + 1);
   };
-  replay(lo, hi, 0);
+  if (tree.size() >= 2 && tree[1] == "M") {  // the root's lower half mirrors its upper half
+    const json& root = tree[0];
+    if (!r.mirror) throw Mismatch(f.id + ": a mirror leaf, but " + r.system + " logs have no symmetry rule");
+    if (!root.is_array() || root.size() != 2 || !root[0].is_number_integer()) throw Mismatch(f.id + ": malformed tree node");
+    const int k = root[0];
+    if (rational_of(root[1], f.id + " split") != 0) throw Mismatch(f.id + ": a mirror leaf needs the root split at 0");
+    r.mirror(e, lo, hi, k);
+    std::vector<Rational> upper_half = lo;
+    upper_half[static_cast<std::size_t>(k)] = 0;
+    pos = 2;
+    replay(upper_half, hi, 1);
+  } else {
+    replay(lo, hi, 0);
+  }
   if (pos != tree.size() || next_leaf != leaves.size()) throw Mismatch(f.id + ": the tree and the cited leaves differ");
   if (upper != rational_of(data_of(f, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
   if (witness->data.value("order", -1) != j) throw Mismatch(f.id + ": the witness is of another order");

@@ -4,6 +4,7 @@
 // domain fact names, the bisection tree of a bound fact replayed against its cited leaves, the
 // bound as the max of the leaves' |enclosure|, the witnessed lower bound, the verdict, and the
 // final claims of the log. Each family names its own rules (TightRules).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,10 @@ struct TightRules {
   // The witness rule may prove a rational "lower" <= |U^(j)| instead of giving the value exactly
   // (skew systems with q > 1, whose value at a state is algebraic); its checker proves it.
   bool witness_may_claim_lower = false;
+  // A mirror leaf "M" (the lower child of the root, split at 0 along coordinate k) is allowed
+  // when this is set; it throws Mismatch unless the root box and the spec make |F_j| even
+  // (check/tight_mirror.h). Empty: no mirror leaves.
+  std::function<void(const Earlier&, const std::vector<Rational>& lo, const std::vector<Rational>& hi, int k)> mirror;
 };
 const TightRules& chain_tight_rules();
 const TightRules& skew_tight_rules();

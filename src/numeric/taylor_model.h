@@ -39,16 +39,20 @@ struct TaylorModel2 {
     return m;
   }
   static int quad(int i, int j) { return j * (j + 1) / 2 + i; }  // i <= j
+  // Variables and quadratic terms in use (clamped: variable() refuses more than kMaxDim, and
+  // saying so here lets the compiler see the loops' bounds).
+  int n() const { return dim < 0 ? 0 : dim > kMaxDim ? kMaxDim : dim; }
+  int nq() const { return n() * (n() + 1) / 2; }
 
   // Ranges over [-1, 1]^n of the linear and quadratic parts, and of the whole model.
   Interval linear_range() const {
     Interval s(0.0);
-    for (int i = 0; i < dim; ++i) s += a[i] * Interval(-1, 1);
+    for (int i = 0; i < n(); ++i) s += a[i] * Interval(-1, 1);
     return s;
   }
   Interval quadratic_range() const {
     Interval s(0.0);
-    for (int j = 0; j < dim; ++j)
+    for (int j = 0; j < n(); ++j)
       for (int i = 0; i <= j; ++i) s += b[quad(i, j)] * (i == j ? Interval(0, 1) : Interval(-1, 1));
     return s;
   }
@@ -60,7 +64,7 @@ struct TaylorModel2 {
   // maximizer where the quadratic part is diagonally dominant.
   Interval range() const {
     std::array<Interval, kMaxDim> r{};
-    for (int j = 1; j < dim; ++j)
+    for (int j = 1; j < n(); ++j)
       for (int i = 0; i < j; ++i) {
         const Interval& x = b[quad(i, j)];
         const Interval half = Interval(0.5) * Interval(0.0, std::max(std::fabs(x.lo()), std::fabs(x.hi())));
@@ -68,7 +72,7 @@ struct TaylorModel2 {
         r[j] += half;
       }
     Interval up = c + rem, down = c + rem;
-    for (int i = 0; i < dim; ++i) {
+    for (int i = 0; i < n(); ++i) {
       const Interval& q = b[quad(i, i)];
       up += axis_range(a[i], q + Interval(r[i].hi()));
       down += axis_range(a[i], q - Interval(r[i].hi()));
@@ -83,7 +87,9 @@ struct TaylorModel2 {
     Interval out = hull(q + a, q - a);
     const double amin = a.contains_zero() ? 0.0 : std::min(std::fabs(a.lo()), std::fabs(a.hi()));
     const double qmax = std::max(std::fabs(q.lo()), std::fabs(q.hi()));
-    if (!(amin <= 2 * qmax)) return out;  // no vertex inside for any coefficients
+    // (A relative margin: where rounding makes the test close, the vertex is kept, so that a
+    // checker deciding it with other rounding never keeps a vertex that this one dropped.)
+    if (!(amin <= 2 * qmax * (1 + 0x1p-40))) return out;  // no vertex inside for any coefficients
     Interval v(std::min(0.0, -q.hi()), std::max(0.0, -q.lo()));
     if (!q.contains_zero()) {
       Interval sharp;
@@ -99,16 +105,16 @@ struct TaylorModel2 {
   TaylorModel2& operator+=(const TaylorModel2& o) {
     c += o.c;
     widen(o.dim);
-    for (int i = 0; i < o.dim; ++i) a[i] += o.a[i];
-    for (int k = 0; k < o.dim * (o.dim + 1) / 2; ++k) b[k] += o.b[k];
+    for (int i = 0; i < o.n(); ++i) a[i] += o.a[i];
+    for (int k = 0; k < o.nq(); ++k) b[k] += o.b[k];
     rem += o.rem;
     return *this;
   }
   TaylorModel2& operator-=(const TaylorModel2& o) {
     c -= o.c;
     widen(o.dim);
-    for (int i = 0; i < o.dim; ++i) a[i] -= o.a[i];
-    for (int k = 0; k < o.dim * (o.dim + 1) / 2; ++k) b[k] -= o.b[k];
+    for (int i = 0; i < o.n(); ++i) a[i] -= o.a[i];
+    for (int k = 0; k < o.nq(); ++k) b[k] -= o.b[k];
     rem -= o.rem;
     return *this;
   }
@@ -118,8 +124,9 @@ struct TaylorModel2 {
 
  private:
   void widen(int d) {
-    for (int i = dim; i < d; ++i) a[i] = Interval(0.0);
-    for (int k = dim * (dim + 1) / 2; k < d * (d + 1) / 2; ++k) b[k] = Interval(0.0);
+    d = std::min(d, kMaxDim);
+    for (int i = n(); i < d; ++i) a[i] = Interval(0.0);
+    for (int k = nq(); k < d * (d + 1) / 2; ++k) b[k] = Interval(0.0);
     if (d > dim) dim = d;
   }
 };
@@ -131,12 +138,12 @@ inline TaylorModel2& TaylorModel2::operator*=(const TaylorModel2& o) {
     const Interval k = constant(o) ? o.c : c;
     if (!constant(o)) *this = o;
     c *= k;
-    for (int i = 0; i < dim; ++i) a[i] *= k;
-    for (int q = 0; q < dim * (dim + 1) / 2; ++q) b[q] *= k;
+    for (int i = 0; i < n(); ++i) a[i] *= k;
+    for (int q = 0; q < nq(); ++q) b[q] *= k;
     rem *= k;
     return *this;
   }
-  const int d = std::max(dim, o.dim);
+  const int d = std::max(n(), o.n());
   TaylorModel2 x = *this, y = o;
   x.widen(d);
   y.widen(d);
@@ -161,13 +168,13 @@ inline TaylorModel2& TaylorModel2::operator*=(const TaylorModel2& o) {
 
 inline TaylorModel2& TaylorModel2::operator/=(const TaylorModel2& o) {
   bool constant = o.rem.lo() == 0 && o.rem.hi() == 0;
-  for (int i = 0; i < o.dim && constant; ++i) constant = o.a[i].lo() == 0 && o.a[i].hi() == 0;
-  for (int k = 0; k < o.dim * (o.dim + 1) / 2 && constant; ++k) constant = o.b[k].lo() == 0 && o.b[k].hi() == 0;
+  for (int i = 0; i < o.n() && constant; ++i) constant = o.a[i].lo() == 0 && o.a[i].hi() == 0;
+  for (int k = 0; k < o.nq() && constant; ++k) constant = o.b[k].lo() == 0 && o.b[k].hi() == 0;
   if (!constant) throw std::logic_error("TaylorModel2: division by a non-constant model");
   const Interval inv = Interval(1.0) / o.c;
   c *= inv;
-  for (int i = 0; i < dim; ++i) a[i] *= inv;
-  for (int k = 0; k < dim * (dim + 1) / 2; ++k) b[k] *= inv;
+  for (int i = 0; i < n(); ++i) a[i] *= inv;
+  for (int k = 0; k < nq(); ++k) b[k] *= inv;
   rem *= inv;
   return *this;
 }

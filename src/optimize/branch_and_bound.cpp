@@ -115,6 +115,12 @@ std::optional<std::pair<int, double>> breakpoint_split(const Open& b, const std:
   return best;
 }
 
+bool mirror_symmetric(const std::vector<double>& lo, const std::vector<double>& hi) {
+  for (std::size_t i = 0; i < lo.size(); ++i)
+    if (lo[i] != -hi[i]) return false;
+  return true;
+}
+
 // Evaluates every child with one evaluator per thread; child i goes to thread i % threads.
 void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluator>>& ev) {
   int T = static_cast<int>(ev.size());
@@ -194,12 +200,25 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
     std::vector<Child> root(1);
     root[0].lo = res.root_lo;
     root[0].hi = res.root_hi;
+    long node = 0;
+    // An odd objective (|F(-v)| = |F(v)|) on a box symmetric about 0: the half v_k <= 0 is the
+    // mirror image of the half v_k >= 0, so only the latter is searched; the tree's root is
+    // split at v_k = 0 and its lower child is a mirror node, bounded by the other half's leaves.
+    const int k = obj.odd_coordinate();
+    if (k >= 0 && k < n && mirror_symmetric(res.root_lo, res.root_hi) && res.root_lo[k] < 0) {
+      res.tree[0] = {k, 0.0, 1};
+      res.tree.push_back({});
+      res.tree.back().mirror = true;
+      res.tree.push_back({});
+      root[0].lo[k] = 0;
+      node = 2;
+    }
     root[0].mid = midpoint(root[0].lo, root[0].hi);
     evaluate(root, ev);
     root[0].enc = with_slack(root[0].enc);
     res.boxes = 1;
     offer(root[0].at_mid, root[0].mid);
-    open.push({abs_upper(root[0].enc), 0, root[0].lo, root[0].hi, root[0].enc, root[0].smear});
+    open.push({abs_upper(root[0].enc), node, root[0].lo, root[0].hi, root[0].enc, root[0].smear});
   }
 
   while (!open.empty()) {

@@ -13,6 +13,8 @@
 //   lower bound is closed (pruned).
 // * Decision mode (threshold R): leaves with upper <= R are closed too, and the search stops as
 //   soon as the upper bound is <= R or a point with |F| > R is found (not at the gap).
+// * Odd objectives (|F(-v)| = |F(v)|, TightObjective::odd_coordinate) on a box symmetric
+//   about 0 search the half v_k >= 0 only (the tree's root gets a mirror leaf).
 // * Threads evaluate the children of a fixed-size batch of leaves; the batch, the order in which
 //   results are merged, and so the whole cover and verdict, do not depend on the thread count
 //   (only a time limit makes a run depend on the machine).
@@ -37,11 +39,14 @@ struct BnbOptions {
 };
 
 // A node of the bisection tree: a leaf (dim < 0) or split at `at` along `dim` into children
-// `left` (below) and left + 1 (above).
+// `left` (below) and left + 1 (above). A mirror leaf (only the lower child of the root, split at
+// 0 along the objective's odd coordinate of a box symmetric about 0) is the mirror image of its
+// sibling: it has no enclosure of its own, |F| there is |F| at the mirrored points.
 struct BnbNode {
   int dim = -1;
   double at = 0;
   long left = -1;
+  bool mirror = false;
 };
 
 struct BnbLeaf {

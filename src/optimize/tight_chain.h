@@ -42,6 +42,9 @@ class ChainTightObjective : public TightObjective {
   ExactValue exact(const std::vector<double>& w) const override;  // always a rational
   std::vector<Rational> state(const std::vector<double>& w) const override;
   std::vector<std::vector<double>> breakpoints() const override;
+  // F_j(-w) = -F_j(w): the saturations are odd and the loop linear (docs/tight-bounds.md), so
+  // the half w_n >= 0 carries the max of |F_j|.
+  int odd_coordinate() const override { return box_.n() - 1; }
 
   const ChainBox& box() const { return box_; }
   const ClosedLoop& loop() const { return loop_; }

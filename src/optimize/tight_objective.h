@@ -53,6 +53,9 @@ class TightObjective {
   // breakpoints, as doubles): a box with one of them strictly inside is split there first, so
   // that every box lies in one piece per coordinate. Empty: none.
   virtual std::vector<std::vector<double>> breakpoints() const { return {}; }
+  // A coordinate k such that |F(-v)| = |F(v)| for every v of the domain, so that a box
+  // symmetric about 0 needs only its half v_k >= 0 searched; -1: no such symmetry.
+  virtual int odd_coordinate() const { return -1; }
 };
 
 }  // namespace pbound

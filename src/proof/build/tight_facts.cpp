@@ -78,6 +78,10 @@ void cover_facts(std::vector<Fact>& out, const std::string& prefix, const TightO
   std::vector<std::string> cites = {prefix + ".domain"};
   std::function<void(long)> walk = [&](long node) {
     const BnbNode& nd = r.tree[node];
+    if (nd.mirror) {  // the mirror image of its sibling: no leaf fact (check/tight_tree.cpp)
+      tree.push_back("M");
+      return;
+    }
     if (nd.dim < 0) {
       const BnbLeaf& L = r.leaves.at(leaf_of.at(node));
       std::string id = fmt::format("{}.leaf[{},{}]", prefix, t.order, node);
