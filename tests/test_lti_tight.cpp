@@ -217,7 +217,7 @@ TEST(LtiTight, EveryShippedExampleHonoursOrRefusesTight) {
     if (entry.path().extension() != ".json") continue;
     ++seen;
     const std::string path = entry.path().string();
-    RunResult j = run_pbound("certify " + path + " --tight --json --gap 0.3 --max-boxes 1000", 120);
+    RunResult j = run_pbound("certify " + path + " --tight --json --quiet --gap 0.3 --max-boxes 1000", 120);
     if (j.exit_code == 2) {
       EXPECT_EQ(line_count(j.out), 1) << path << ": " << j.out;
       continue;

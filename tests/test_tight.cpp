@@ -142,7 +142,9 @@ TEST(TightBranchAndBound, LeavesTileTheDomainAndTheBoundIsTheirMax) {
     volume += v;
     mx = std::max(mx, std::max(abs_q(Rational(L.enclosure.lo())), abs_q(Rational(L.enclosure.hi()))));
   }
-  EXPECT_EQ(volume, root);
+  // The root's lower half w_3 <= 0 is a mirror leaf (the odd symmetry), the leaves tile the rest.
+  ASSERT_TRUE(r.tree.size() > 1 && r.tree[1].mirror);
+  EXPECT_EQ(volume, root / 2);
   EXPECT_EQ(mx, r.upper);
 }
 
@@ -297,7 +299,7 @@ using namespace pbound::testing;
 TEST(TightCli, JsonBoundsCarryStatusUpperLowerWitnessAndGap) {
   std::string spec = write_spec_file("tight_double", R"({"system": {"type": "integrator_chain", "n": 2}, "p": 1,
     "R": ["1", "1"], "saturation": {"type": "hermite", "p": 2, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})");
-  RunResult r = run_pbound("certify " + spec + " --tight --json --time-limit 30", 60);
+  RunResult r = run_pbound("certify " + spec + " --tight --json --quiet --time-limit 30", 60);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   nlohmann::json j = nlohmann::json::parse(r.out);
   const auto& b = j["bounds"][0];
@@ -309,7 +311,7 @@ TEST(TightCli, JsonBoundsCarryStatusUpperLowerWitnessAndGap) {
   EXPECT_EQ(b["witness"].size(), 2u);
   EXPECT_LE(std::stod(b["gap"].get<std::string>()), 0.01);
   EXPECT_EQ(j["tight"]["status"], "CERTIFIED");
-  RunResult t = run_pbound("tune " + spec + " --tight --json --time-limit 30", 120);
+  RunResult t = run_pbound("tune " + spec + " --tight --json --quiet --time-limit 30", 120);
   ASSERT_EQ(t.exit_code, 0) << t.out;
   nlohmann::json k = nlohmann::json::parse(t.out);
   EXPECT_EQ(k["status"], "CERTIFIED");
@@ -326,7 +328,7 @@ using namespace pbound::testing;
 TEST(TightTune, FreeMuMaxIsNeverWorseThanTheSpecsAndStaysCertified) {
   std::string spec = write_spec_file("tight_mu", R"({"system": {"type": "integrator_chain", "n": 2}, "p": 1,
     "R": ["1", "0.5"], "saturation": {"type": "hermite", "p": 2, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})");
-  RunResult r = run_pbound("tune " + spec + " --tight --free mu_max --candidates 4 --json", 120);
+  RunResult r = run_pbound("tune " + spec + " --tight --free mu_max --candidates 4 --json --quiet", 120);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["status"], "CERTIFIED");

@@ -271,7 +271,7 @@ TEST(TightSkewQ, TheTunedBetaIsCertifiedAndTheRefutedOneViolatedExactly) {
 
 TEST(TightSkewQ, CliCertifiesAndTunesAQGreaterThanOneSpec) {
   const std::string spec = source_path("examples/harmonic_oscillator_alpha_three_quarters.json");
-  RunResult r = run_pbound("certify " + spec + " --tight --json --time-limit 30", 60);
+  RunResult r = run_pbound("certify " + spec + " --tight --json --quiet --time-limit 30", 60);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["tight"]["status"], "CERTIFIED");
@@ -279,7 +279,7 @@ TEST(TightSkewQ, CliCertifiesAndTunesAQGreaterThanOneSpec) {
   for (const char* k : {"witness", "lower", "upper", "witness_value_enclosure", "witness_tau"})
     EXPECT_TRUE(b.contains(k)) << k;
   EXPECT_LE(parse_rational(b["lower_exact"].get<std::string>()), parse_rational(b["upper_exact"].get<std::string>()));
-  RunResult t = run_pbound("tune " + spec + " --tight --json", 60);
+  RunResult t = run_pbound("tune " + spec + " --tight --json --quiet", 60);
   ASSERT_EQ(t.exit_code, 0) << t.out;
 }
 

@@ -49,6 +49,7 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
                         {"at_floor", r.at_floor},
                         {"bracket", o.bracket},
                         {"bracket_reached", r.bracket_reached},
+                        {"stopped_by_budget", r.stopped_by_budget},
                         {"refuted", refuted_json(r, gain)},
                         {certificate_name, certificate_gain},
                         {"steps", r.steps},
@@ -64,10 +65,18 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
             << fmt::format("{:.1f}", r.seconds) << " s)\n";
   std::cout << "  " << certificate_name << ": " << certificate_gain
             << fmt::format("  (local decay rate {:.4g}: slowest eigenvalue of the linearization at 0)", decay_at(certificate_value)) << "\n";
+  if (r.stopped_by_budget)  // what follows is the bracket reached so far
+    std::cout << "  stopped at the time budget (--max-seconds): the bracket so far"
+              << (r.status == TightStatus::Certified ? "" : ", no gain certified on tight certificates yet (the " + certificate_name + " above is certified)")
+              << "\n";
   if (r.status != TightStatus::Certified) {
     std::cout << "  status: " << status_name(r.status) << " at " << gain << " = " << decimal_string(r.gain, 12)
-              << " (raise --max-boxes or --time-limit)\n";
+              << (r.stopped_by_budget ? " (raise --max-seconds)\n" : " (raise --max-boxes or --time-limit)\n");
     for (const auto& t : r.orders) print_tight_order(std::cout, t);
+    if (r.refuted) {
+      std::cout << "  refuted " << gain << ":   " << decimal_string(*r.refuted, 12) << "\n";
+      print_tight_order(std::cout, *r.refuting);
+    }
     return 0;
   }
   std::cout << "  certified " << gain << ": " << decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)

@@ -30,6 +30,8 @@ char g_time_message[256];
 
 void out_of_memory() { stop_with(g_memory_message); }
 
+std::optional<std::chrono::steady_clock::time_point> g_deadline;
+
 void* gmp_alloc(std::size_t n) {
   void* p = std::malloc(n);
   if (!p) out_of_memory();
@@ -91,10 +93,13 @@ void enforce_run_budget(const RunBudget& budget) {
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(budget.max_seconds));
+  g_deadline = deadline;
   std::thread([deadline] {
     std::this_thread::sleep_until(deadline);
     stop_with(g_time_message);
   }).detach();
 }
+
+std::optional<std::chrono::steady_clock::time_point> run_deadline() { return g_deadline; }
 
 }  // namespace pbound

@@ -10,6 +10,8 @@
 // Memory: RLIMIT_AS (the address space, which bounds the resident memory too); an allocation
 // that fails (operator new, or GMP's, which would otherwise abort) prints the line and exits.
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <optional>
 
 namespace pbound {
 
@@ -24,5 +26,9 @@ void add_budget_options(CLI::App& app, RunBudget& budget);
 
 // Installs the limits for the rest of the process. Call once, after parsing the options.
 void enforce_run_budget(const RunBudget& budget);
+
+// The instant the time limit ends the process (set by enforce_run_budget), so that long searches
+// can stop shortly before it and report what they found; nullopt before it is installed.
+std::optional<std::chrono::steady_clock::time_point> run_deadline();
 
 }  // namespace pbound

@@ -9,6 +9,7 @@
 #include "cli/skew_report.h"
 #include "spec/spec.h"
 #include "cli/output_files.h"
+#include "cli/run_budget.h"
 #include "exact/input_error.h"
 #include "optimize/shard.h"
 #include "proof/build/tight_facts.h"
@@ -28,7 +29,24 @@ void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard) {
       ->needs(tight);
   if (with_shard)
     cmd->add_option("--shard", o.shard, "--tight: K/N, certify the K-th of N disjoint slabs of the domain")->needs(tight);
+  cmd->add_flag("--quiet", o.quiet, "--tight: no progress lines on stderr")->needs(tight);
 }
+
+namespace {
+// Long searches stop this much before the process's time limit, to write what they found.
+std::optional<std::chrono::steady_clock::time_point> search_deadline() {
+  const auto end = run_deadline();
+  if (!end) return std::nullopt;
+  const auto left = *end - std::chrono::steady_clock::now();
+  const auto reserve = std::max<std::chrono::steady_clock::duration>(std::chrono::seconds(1), left / 10);
+  return *end - reserve;
+}
+
+void print_progress(const std::string& what, const BnbProgress& p) {
+  std::cerr << fmt::format("tight: {}: {} boxes, upper {:.8g}, lower {:.8g}, gap {:.3g}%, {:.0f} s\n", what, p.boxes, p.upper,
+                           p.lower, p.upper > 0 ? 100 * (p.upper - p.lower) / p.upper : 0.0, p.seconds);
+}
+}  // namespace
 
 TightRequest tight_request(const TightCliOptions& o) {
   if (!(o.gap > 0 && o.gap < 1)) throw InputError("--gap", "must be in (0, 1), got " + fmt::format("{}", o.gap));
@@ -42,6 +60,8 @@ TightRequest tight_request(const TightCliOptions& o) {
   r.bnb.max_boxes = o.max_boxes;
   r.bnb.time_limit = timed ? o.time_limit : 0;
   r.bnb.threads = o.threads;
+  r.bnb.deadline = search_deadline();
+  if (!o.quiet) r.progress = print_progress;
   if (!o.shard.empty()) r.shard = parse_shard(o.shard);
   return r;
 }

@@ -25,11 +25,14 @@ struct TightCliOptions {
   const CLI::Option* time_limit_option = nullptr;  // set by add_tight_options: was --time-limit given?
   int threads = 0;
   std::string shard;  // "K/N"
+  bool quiet = false;  // no progress lines on stderr
 };
 
-// Adds --tight, --gap, --max-boxes, --time-limit, --threads, --shard to a subcommand.
+// Adds --tight, --gap, --max-boxes, --time-limit, --threads, --shard, --quiet to a subcommand.
 void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard);
-// Throws InputError on a gap outside (0, 1), non-positive budgets, a malformed shard.
+// Throws InputError on a gap outside (0, 1), non-positive budgets, a malformed shard. The
+// request stops its searches shortly before the run's time limit (--max-seconds), so that what
+// was found is reported, and prints a progress line to stderr every few seconds unless quiet.
 TightRequest tight_request(const TightCliOptions& o);
 
 // `certify --tight` for a chain certificate (at cert.lambda_used): prints text or JSON,

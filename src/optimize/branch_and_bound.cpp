@@ -189,6 +189,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
   }
 
   const std::vector<std::vector<double>> breaks = obj.breakpoints();
+  double next_progress = o.progress_seconds;
   std::priority_queue<Open, std::vector<Open>, Later> open;
   double closed_max = 0;
   auto close = [&](Open&& b) {
@@ -239,9 +240,13 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       res.budget_hit = true;
       break;
     }
-    if (o.time_limit > 0 && elapsed() > o.time_limit) {
+    if ((o.time_limit > 0 && elapsed() > o.time_limit) || (o.deadline && std::chrono::steady_clock::now() >= *o.deadline)) {
       res.time_hit = true;
       break;
+    }
+    if (o.progress && elapsed() >= next_progress) {
+      o.progress({res.boxes, U, std::max(best, 0.0), elapsed()});
+      next_progress = elapsed() + o.progress_seconds;
     }
     std::vector<Open> parents;
     std::vector<Child> kids;

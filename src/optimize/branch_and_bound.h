@@ -18,6 +18,8 @@
 // * Threads evaluate the children of a fixed-size batch of leaves; the batch, the order in which
 //   results are merged, and so the whole cover and verdict, do not depend on the thread count
 //   (only a time limit makes a run depend on the machine).
+#include <chrono>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,13 @@
 #include "optimize/tight_objective.h"
 
 namespace pbound {
+
+// A snapshot of a running search, for progress lines (upper: the bound over the leaves so far;
+// lower: the best proven |F| at a point so far).
+struct BnbProgress {
+  long boxes = 0;
+  double upper = 0, lower = 0, seconds = 0;
+};
 
 struct BnbOptions {
   double gap = 0.01;             // stop when upper - lower <= gap * upper
@@ -36,6 +45,12 @@ struct BnbOptions {
   std::vector<std::vector<double>> seeds;  // points whose |F| seeds the lower bound
   bool keep_cover = false;       // record leaves and the bisection tree (proof logs)
   std::vector<double> root_lo, root_hi;  // domain override (a shard); empty: the objective's
+  // Stop (time_hit) at this instant too: the run's overall budget, so that what was found so
+  // far is reported before the process's own limit ends it.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  // Called every progress_seconds with a snapshot (from the calling thread, between batches).
+  std::function<void(const BnbProgress&)> progress;
+  double progress_seconds = 5;
 };
 
 // A node of the bisection tree: a leaf (dim < 0) or split at `at` along `dim` into children

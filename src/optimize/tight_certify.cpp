@@ -78,6 +78,10 @@ std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int la
     if (j < static_cast<int>(seeds.size()) && !seeds[j].empty()) o.seeds.push_back(seeds[j]);
     if (req.shard) std::tie(o.root_lo, o.root_hi) = shard_box(obj->lower(), obj->upper(), *req.shard);
     if (req.decide_only) o.threshold = t.R;
+    if (req.progress) {
+      const std::string what = req.progress_label + "U^(" + std::to_string(j) + ")";
+      o.progress = [&req, what](const BnbProgress& p) { req.progress(what, p); };
+    }
     t.bnb = maximize_abs(*obj, o);
     t.status = verdict(t.bnb, t.R);
     // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left.

@@ -7,6 +7,7 @@
 //   UNDECIDED  the budget ran out with lower <= R_j < upper.
 // And tuning on these verdicts: the smallest lambda >= 1 with every order CERTIFIED, as a
 // bracket [refuted, certified] (optimize/tight_tune.h).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ struct TightRequest {
   bool decide_only = false;   // stop at the verdict (tuning) instead of at the gap
   std::optional<Shard> shard;       // certify one slab of the domain only
   bool stop_at_violation = false;  // skip the orders after a VIOLATED one (tuning)
+  // Progress of each order's search (bnb.progress_seconds apart): `what` names it ("U^(2)",
+  // after progress_label, which tuning sets to the gain being judged).
+  std::function<void(const std::string& what, const BnbProgress&)> progress;
+  std::string progress_label;
 };
 
 // The chain feedback at `lambda` for the problem's saturations, mu^max and R_0.

@@ -239,6 +239,12 @@ std::unique_ptr<TightEvaluator> ChainTightObjective::evaluator() const {
   return std::make_unique<ChainTightEvaluator>(f_, argument_loop_, order_);
 }
 
+std::optional<TaylorModel2> ChainTightObjective::taylor_model(const std::vector<double>& lo, const std::vector<double>& hi) const {
+  ChainTightEvaluator ev(f_, argument_loop_, order_);
+  if (!ev.in_one_piece(lo, hi)) return std::nullopt;
+  return ev.model_over(lo, hi);
+}
+
 std::vector<std::vector<double>> ChainTightObjective::breakpoints() const {
   std::vector<std::vector<double>> out;
   for (const auto& sigma : f_.sigma) {

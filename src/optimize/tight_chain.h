@@ -24,8 +24,11 @@
 // where the loop is r' = K A K^{-1} r + K b u and the saturation arguments are r_i plus the
 // inner terms. Running them on x = K^{-1} r would lose the box: K's rows grow like lambda^i
 // and k_i'x recombines wide intervals of x with large cancellation (the wrapping effect).
+#include <optional>
+
 #include "certify/chain_feedback.h"
 #include "numeric/closed_loop.h"
+#include "numeric/taylor_model.h"
 #include "optimize/search_domain.h"
 #include "optimize/tight_objective.h"
 
@@ -45,6 +48,10 @@ class ChainTightObjective : public TightObjective {
   // F_j(-w) = -F_j(w): the saturations are odd and the loop linear (docs/tight-bounds.md), so
   // the half w_n >= 0 carries the max of |F_j|.
   int odd_coordinate() const override { return box_.n() - 1; }
+
+  // The second-order Taylor model of F_j over [lo, hi] (whose range enclose() intersects the
+  // mean-value forms with), or nullopt when some level's argument crosses a breakpoint.
+  std::optional<TaylorModel2> taylor_model(const std::vector<double>& lo, const std::vector<double>& hi) const;
 
   const ChainBox& box() const { return box_; }
   const ClosedLoop& loop() const { return loop_; }

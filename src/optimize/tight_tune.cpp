@@ -11,15 +11,22 @@ struct Judged {
   std::vector<TightOrder> orders;
 };
 
+// The progress lines of a trial name its gain.
+TightRequest labelled(const TightRequest& req, const std::string& gain, const Rational& value) {
+  TightRequest r = req;
+  r.progress_label = req.progress_label + gain + " = " + decimal_string(value, 10) + ", ";
+  return r;
+}
+
 Judged judge(const ChainCertificate& cert, const Rational& lambda, const TightRequest& req) {
   Judged j;
-  j.orders = tight_chain_orders(cert, chain_feedback_at(cert, lambda), req);
+  j.orders = tight_chain_orders(cert, chain_feedback_at(cert, lambda), labelled(req, "lambda", lambda));
   j.status = overall(j.orders);
   return j;
 }
 Judged judge(const SkewCertificate& cert, const Rational& beta, const TightRequest& req) {
   Judged j;
-  j.orders = tight_skew_orders(cert, beta, req);
+  j.orders = tight_skew_orders(cert, beta, labelled(req, "beta", beta));
   j.status = overall(j.orders);
   return j;
 }
@@ -37,6 +44,9 @@ TightRequest decision_request(const TightRequest& request) {
   req.stop_at_violation = true;
   return req;
 }
+
+// The run's overall deadline has passed: the bisection stops with what it has proven.
+bool out_of_time(const TightRequest& req) { return req.bnb.deadline && std::chrono::steady_clock::now() >= *req.bnb.deadline; }
 }  // namespace
 
 TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& request, double bracket) {
@@ -50,7 +60,12 @@ TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightReques
 
   Judged floor = judge(cert, Rational(1), req);
   ++res.steps;
-  if (floor.status == TightStatus::Certified) {
+  if (floor.status != TightStatus::Certified && out_of_time(req)) {
+    if (floor.status == TightStatus::Violated) refute(Rational(1), floor);
+    res.orders = std::move(floor.orders);
+    res.gain = 1;
+    res.stopped_by_budget = true;
+  } else if (floor.status == TightStatus::Certified) {
     res.status = TightStatus::Certified;
     res.gain = 1;
     res.orders = std::move(floor.orders);
@@ -66,6 +81,10 @@ TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightReques
       res.status = TightStatus::Certified;
       res.orders = std::move(top.orders);
       while (Rational((hi - lo) / hi) > Rational(bracket)) {
+        if (out_of_time(req)) {
+          res.stopped_by_budget = true;
+          break;
+        }
         Rational mid = round_dyadic(Rational((lo + hi) / 2), 20, Rounding::Nearest);
         if (!(lo < mid && mid < hi)) break;
         Judged m = judge(cert, mid, req);
@@ -84,6 +103,7 @@ TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightReques
       res.status = top.status == TightStatus::Violated ? TightStatus::Violated : TightStatus::Undecided;
       res.orders = std::move(top.orders);
       res.gain = hi;
+      res.stopped_by_budget = out_of_time(req);
     }
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -101,12 +121,13 @@ TightTuneResult tune_skew_tight(const SkewCertificate& cert, const TightRequest&
   res.gain = lo;
   if (base.status != TightStatus::Certified) {
     res.status = base.status;
+    res.stopped_by_budget = out_of_time(req);
   } else {
     res.status = TightStatus::Certified;
     // A refuted beta above: double until one order is VIOLATED (at most 2^12 times beta_max).
     std::optional<Rational> hi;
     Rational b = lo;
-    for (int k = 0; k < 12 && !hi; ++k) {
+    for (int k = 0; k < 12 && !hi && !(res.stopped_by_budget = out_of_time(req)); ++k) {
       b *= 2;
       Judged m = judge(cert, b, req);
       ++res.steps;
@@ -122,6 +143,10 @@ TightTuneResult tune_skew_tight(const SkewCertificate& cert, const TightRequest&
       }
     }
     while (hi && Rational((*hi - lo) / lo) > Rational(bracket)) {
+      if (out_of_time(req)) {
+        res.stopped_by_budget = true;
+        break;
+      }
       Rational mid = round_dyadic(Rational((lo + *hi) / 2), 24, Rounding::Nearest);
       if (!(lo < mid && mid < *hi)) break;
       Judged m = judge(cert, mid, req);

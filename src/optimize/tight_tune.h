@@ -21,6 +21,7 @@ struct TightTuneResult {
   std::optional<Rational> refuted;   // a more aggressive gain with a violated order
   std::optional<TightOrder> refuting;  // that order, its witness and exact value
   bool bracket_reached = false;
+  bool stopped_by_budget = false;    // the run's deadline (TightRequest::bnb.deadline) ended the bisection early
   int steps = 0;                     // gains judged
   double seconds = 0;
 };
