@@ -169,9 +169,21 @@ std::vector<DG> taylor_interval(const std::vector<CheckPiece>& pieces, const DG&
   return *out;
 }
 
-std::vector<DTaylor> taylor_model(const CheckPiece& piece, const DTaylor& w, const Dyadic& center, int count) {
-  const DInterval m = DInterval::point(center);
-  return expand(shifted(piece, m), w - DTaylor::constant(m), count);
+std::vector<DTaylor> taylor_model(const CheckPiece& piece, int index, int n, const Dyadic& center, const Dyadic& half, int count) {
+  // sigma^(t)(center + half s) / t! = sum_k C(k, t) e_k (half s)^(k - t), e the coefficients at center.
+  const std::vector<DInterval> e = shifted(piece, DInterval::point(center));
+  const int deg = static_cast<int>(e.size()) - 1;
+  std::vector<DTaylor> d;
+  for (int t = 0; t < count; ++t) {
+    std::vector<DInterval> q;
+    Rational binom = 1;
+    for (int k = t; k <= deg; ++k) {
+      q.push_back(DInterval::from(binom) * e[k]);
+      binom = binom * (k + 1) / (k + 1 - t);
+    }
+    d.push_back(DTaylor::univariate(index, n, DInterval::point(half), q, deg - t));
+  }
+  return d;
 }
 
 CheckChain chain_from_spec(const json& d) {
@@ -364,17 +376,18 @@ DInterval enclose_chain_taylor(const CheckChain& c, int j, const std::vector<Rat
                                const std::vector<int>& pieces) {
   const int n = c.n;
   std::vector<DTaylor> w(n);
-  std::vector<Dyadic> center(n);
+  std::vector<Dyadic> center(n), half(n);
   for (int i = 0; i < n; ++i) {
     const Dyadic a = Dyadic::from(lo[i], Dir::Down), b = Dyadic::from(hi[i], Dir::Up);
     center[i] = Dyadic::from(Rational((lo[i] + hi[i]) / 2), Dir::Down);
     // half >= max(b - center, center - a): the model's box [center - half, center + half] holds the leaf
     Dyadic up = add(b, neg(center[i]), Dir::Up), down = add(center[i], neg(a), Dir::Up);
-    w[i] = DTaylor::variable(center[i], compare(up, down) >= 0 ? up : down, i, n);
+    half[i] = compare(up, down) >= 0 ? up : down;
+    w[i] = DTaylor::variable(center[i], half[i], i, n);
   }
   std::vector<DTaylor> r;
-  SigmaTaylor<DTaylor> at = [&](int i, const DTaylor& x, int count) {
-    return taylor_model(c.sigma[i][pieces[i]], x, center[i], count);
+  SigmaTaylor<DTaylor> at = [&](int i, const DTaylor&, int count) {
+    return taylor_model(c.sigma[i][pieces[i]], i, n, center[i], half[i], count);
   };
   return range(chain_jet<DTaylor>(c, j, w, at, r));
 }

@@ -66,8 +66,9 @@ std::vector<Rational> taylor_exact(const std::vector<CheckPiece>& pieces, const 
 // and taken at w restricted to that part; joined. Exact on the closed box: at a breakpoint the
 // pieces agree to order p, and jets of orders <= p read no more.
 std::vector<DG> taylor_interval(const std::vector<CheckPiece>& pieces, const DG& w, int count);
-// At a Taylor model of a coordinate that stays in the given piece, expanded at `center`.
-std::vector<DTaylor> taylor_model(const CheckPiece& piece, const DTaylor& w, const Dyadic& center, int count);
+// At the Taylor model center + half s_index (s in [-1, 1]) of a coordinate that stays in the
+// given piece: the coefficients expanded at the center, as univariate models.
+std::vector<DTaylor> taylor_model(const CheckPiece& piece, int index, int n, const Dyadic& center, const Dyadic& half, int count);
 
 // U^(j) at w, in the coordinates r = K x; r receives r(w).
 template <class S>

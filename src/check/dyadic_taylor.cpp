@@ -91,6 +91,19 @@ DTaylor DTaylor::variable(const Dyadic& center, const Dyadic& half, int index, i
   return t;
 }
 
+DTaylor DTaylor::univariate(int index, int n, const DInterval& h, const std::vector<DInterval>& q, int deg) {
+  DTaylor t = variable(Dyadic{}, Dyadic{}, index, n);
+  t.c = deg >= 0 ? q[0] : kZero;
+  t.a[index] = deg >= 1 ? q[1] * h : kZero;
+  DInterval hk = h * h;
+  if (deg >= 2) t.b[quad(index, index)] = q[2] * hk;
+  for (int k = 3; k <= deg; ++k) {
+    hk = hk * h;
+    t.rem = t.rem + q[k] * hk * (k % 2 == 0 ? unit_square() : unit());
+  }
+  return t;
+}
+
 bool DTaylor::is_constant() const { return dim == 0 && is_zero(rem); }
 
 DTaylor operator+(const DTaylor& x, const DTaylor& y) {

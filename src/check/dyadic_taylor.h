@@ -5,6 +5,7 @@
 // standing for every function f on the box with f(t) - P(t) in the remainder for all t.
 // Products keep the terms of degree <= 2 and bound the rest over [-1, 1]^n into the remainder.
 #include <array>
+#include <vector>
 
 #include "check/dyadic_interval.h"
 
@@ -21,6 +22,9 @@ struct DTaylor {
   static DTaylor constant(const DInterval& v);
   // center + half t_index, half >= 0.
   static DTaylor variable(const Dyadic& center, const Dyadic& half, int index, int n);
+  // sum_m q[m] (h t_index)^m, m = 0..deg: the terms of degree <= 2 exactly, the others bounded
+  // in the remainder by q_m h^m over t in [-1, 1] (t^m in [0, 1] for even m).
+  static DTaylor univariate(int index, int n, const DInterval& h, const std::vector<DInterval>& q, int deg);
   static int quad(int i, int j) { return j * (j + 1) / 2 + i; }
   bool is_constant() const;  // no variables and no remainder
 };

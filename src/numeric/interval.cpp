@@ -19,6 +19,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Interval Interval::whole() { return Interval(-kInf, kInf); }
 
+void Interval::refuse_ends() { throw std::logic_error("Interval: lower end above upper end (or NaN)"); }
+
+Interval add_slow(const Interval& a, const Interval& b) { return wrap(raw(a) + raw(b)); }
+Interval sub_slow(const Interval& a, const Interval& b) { return wrap(raw(a) - raw(b)); }
+Interval mul_slow(const Interval& a, const Interval& b) { return wrap(raw(a) * raw(b)); }
+
 Interval Interval::enclose(const Rational& q) {
   double d = q.get_d();  // truncation toward zero; +-inf beyond the double range
   if (std::isinf(d)) return d > 0 ? Interval(std::numeric_limits<double>::max(), kInf)

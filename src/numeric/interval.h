@@ -27,7 +27,7 @@ class Interval {
   Interval() : lo_(0), hi_(0) {}
   Interval(double x) : lo_(x), hi_(x) {}  // NOLINT: doubles are exact points
   Interval(double lo, double hi) : lo_(lo), hi_(hi) {  // precondition lo <= hi (checked)
-    if (!(lo <= hi)) throw std::logic_error("Interval: lower end above upper end (or NaN)");
+    if (__builtin_expect(!(lo <= hi), 0)) refuse_ends();
   }
   // The smallest double interval containing q (both ends exact when q is a double).
   static Interval enclose(const Rational& q);
@@ -46,6 +46,7 @@ class Interval {
   Interval& operator/=(const Interval& b);
 
  private:
+  [[noreturn]] static void refuse_ends();  // out of line: keeps the constructor small enough to inline
   double lo_, hi_;
 };
 
@@ -66,35 +67,49 @@ inline Rigorous raw(const Interval& a) { return Rigorous(a.lo(), a.hi()); }
 inline Interval wrap(const Rigorous& r) { return Interval(r.lower(), r.upper()); }
 }  // namespace interval_detail
 
-inline Interval operator+(const Interval& a, const Interval& b) {
-  using namespace interval_detail;
-  return wrap(raw(a) + raw(b));
+// The operations' common case (finite ends) is written out so that it inlines: each end
+// computed in round-to-nearest and moved one double outward (WidenedRounding); infinite ends
+// take Boost's case analysis out of line.
+Interval add_slow(const Interval& a, const Interval& b);
+Interval sub_slow(const Interval& a, const Interval& b);
+Interval mul_slow(const Interval& a, const Interval& b);
+inline bool finite_ends(const Interval& a, const Interval& b) {
+  return std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) && std::isfinite(b.hi());
 }
-inline Interval operator-(const Interval& a, const Interval& b) {
-  using namespace interval_detail;
-  return wrap(raw(a) - raw(b));
+__attribute__((always_inline)) inline Interval operator+(const Interval& a, const Interval& b) {
+  if (__builtin_expect(finite_ends(a, b), 1)) {
+    const double lo = WidenedRounding::pred(a.lo() + b.lo()), hi = WidenedRounding::succ(a.hi() + b.hi());
+    if (__builtin_expect(std::isfinite(lo) && std::isfinite(hi), 1)) return Interval(lo, hi);
+  }
+  return add_slow(a, b);
+}
+__attribute__((always_inline)) inline Interval operator-(const Interval& a, const Interval& b) {
+  if (__builtin_expect(finite_ends(a, b), 1)) {
+    const double lo = WidenedRounding::pred(a.lo() - b.hi()), hi = WidenedRounding::succ(a.hi() - b.lo());
+    if (__builtin_expect(std::isfinite(lo) && std::isfinite(hi), 1)) return Interval(lo, hi);
+  }
+  return sub_slow(a, b);
 }
 inline Interval operator-(const Interval& a) { return Interval(-a.hi(), -a.lo()); }
-inline Interval operator*(const Interval& a, const Interval& b) {
-  using namespace interval_detail;
+__attribute__((always_inline)) inline Interval operator*(const Interval& a, const Interval& b) {
   // Finite ends (the common case): the exact products of the ends bound the product set, and
   // pred/succ are monotone, so pred(min of the rounded products) and succ(max) enclose it.
   // Infinite ends (0 times infinity) take Boost's case analysis.
-  if (std::isfinite(a.lo()) && std::isfinite(a.hi()) && std::isfinite(b.lo()) && std::isfinite(b.hi())) {
+  if (__builtin_expect(finite_ends(a, b), 1)) {
     double p1 = a.lo() * b.lo(), p2 = a.lo() * b.hi(), p3 = a.hi() * b.lo(), p4 = a.hi() * b.hi();
     double lo = std::min(std::min(p1, p2), std::min(p3, p4)), hi = std::max(std::max(p1, p2), std::max(p3, p4));
     return Interval(WidenedRounding::pred(lo), WidenedRounding::succ(hi));
   }
-  return wrap(raw(a) * raw(b));
+  return mul_slow(a, b);
 }
 inline Interval operator/(const Interval& a, const Interval& b) {
   using namespace interval_detail;
   if (b.contains_zero()) return Interval::whole();
   return wrap(raw(a) / raw(b));
 }
-inline Interval& Interval::operator+=(const Interval& b) { return *this = *this + b; }
-inline Interval& Interval::operator-=(const Interval& b) { return *this = *this - b; }
-inline Interval& Interval::operator*=(const Interval& b) { return *this = *this * b; }
+__attribute__((always_inline)) inline Interval& Interval::operator+=(const Interval& b) { return *this = *this + b; }
+__attribute__((always_inline)) inline Interval& Interval::operator-=(const Interval& b) { return *this = *this - b; }
+__attribute__((always_inline)) inline Interval& Interval::operator*=(const Interval& b) { return *this = *this * b; }
 inline Interval& Interval::operator/=(const Interval& b) { return *this = *this / b; }
 
 }  // namespace pbound

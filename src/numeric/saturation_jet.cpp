@@ -141,9 +141,26 @@ void SaturationJet<T>::taylor_coefficients(const T& r, T* d, int count, bool coo
     if constexpr (std::is_same_v<T, TaylorModel2>) {
       // Expanded at the constant term's center m, as for intervals: r - m has no constant
       // part, so the terms a product truncates are small (powers of the linear part), where a
-      // shift at r itself would truncate large, cancelling terms.
+      // shift at r itself would truncate large, cancelling terms. For a coordinate r = m + h t_i
+      // (what the chain jets pass) d[j] = sum_k C(k, j) e_k (h t_i)^(k - j) directly.
       T m(Tr::key(r));
-      expand(pc, m, T(r - m), d, count);
+      const int i = r.coordinate_index();
+      if (i < 0) {
+        expand(pc, m, T(r - m), d, count);
+        return;
+      }
+      std::vector<Interval> e(pc.deg + 1), q(pc.deg + 1);
+      for (int k = 0; k <= pc.deg; ++k) e[k] = pc.c[k].c;
+      for (int a = 0; a < pc.deg; ++a)  // the Taylor shift to m, on the coefficients' intervals
+        for (int k = pc.deg - 1; k >= a; --k) e[k] += r.c * e[k + 1];
+      for (int j = 0; j < count; ++j) {
+        double binom = 1;  // C(k, j), k = j, j + 1, ...
+        for (int k = j; k <= pc.deg; ++k) {
+          q[k - j] = Interval(binom) * e[k];
+          binom = binom * (k + 1) / (k + 1 - j);
+        }
+        d[j] = TaylorModel2::univariate(i, r.dim, r.a[i], q.data(), pc.deg - j);
+      }
     } else {
       const std::vector<T> c = shifted(pc, r);  // exact Taylor coefficients at the point r
       for (int k = 0; k < count; ++k) d[k] = k <= pc.deg ? c[k] : T(0);

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "numeric/interval.h"
+#include "numeric/widened_rounding.h"
 
 namespace pbound {
 
@@ -38,6 +39,11 @@ struct TaylorModel2 {
     m.a[index] = Interval(half);
     return m;
   }
+  // sum_m q[m] (h t_index)^m, m = 0..deg, as a model: the terms of degree <= 2 exactly, the
+  // others bounded in the remainder by |q_m| h^m over t in [-1, 1] (t^m in [0, 1] for even m).
+  static TaylorModel2 univariate(int index, int n, const Interval& h, const Interval* q, int deg);
+  // The index of the only variable of a model c + a_i t_i (point c, nothing else), or -1.
+  int coordinate_index() const;
   static int quad(int i, int j) { return j * (j + 1) / 2 + i; }  // i <= j
   // Variables and quadratic terms in use (clamped: variable() refuses more than kMaxDim, and
   // saying so here lets the compiler see the loops' bounds).
@@ -45,17 +51,23 @@ struct TaylorModel2 {
   int nq() const { return n() * (n() + 1) / 2; }
 
   // Ranges over [-1, 1]^n of the linear and quadratic parts, and of the whole model.
-  Interval linear_range() const {
-    Interval s(0.0);
-    for (int i = 0; i < n(); ++i) s += a[i] * Interval(-1, 1);
-    return s;
+  Interval linear_range() const {  // sum_i a_i [-1, 1] = [-s, s], s = sum_i |a_i| rounded up
+    double m = 0;
+    for (int i = 0; i < n(); ++i) m = WidenedRounding::succ(m + magnitude(a[i]));
+    return Interval(-m, m);
   }
-  Interval quadratic_range() const {
-    Interval s(0.0);
+  Interval quadratic_range() const {  // sum_i b_ii [0, 1] + sum_(i<j) b_ij [-1, 1]
+    double lo = 0, hi = 0;
     for (int j = 0; j < n(); ++j)
-      for (int i = 0; i <= j; ++i) s += b[quad(i, j)] * (i == j ? Interval(0, 1) : Interval(-1, 1));
-    return s;
+      for (int i = 0; i <= j; ++i) {
+        const Interval& x = b[quad(i, j)];
+        const double m = i == j ? 0.0 : magnitude(x);
+        lo = WidenedRounding::pred(lo + (i == j ? std::min(0.0, x.lo()) : -m));
+        hi = WidenedRounding::succ(hi + (i == j ? std::max(0.0, x.hi()) : m));
+      }
+    return Interval(lo, hi);
   }
+  static double magnitude(const Interval& x) { return std::max(std::fabs(x.lo()), std::fabs(x.hi())); }
   // The model's range over the box. Each cross term is bounded by the squares it multiplies,
   // -|b_ij| (t_i^2 + t_j^2) / 2 <= b_ij t_i t_j <= |b_ij| (t_i^2 + t_j^2) / 2, which leaves one
   // quadratic a_i t + q_i t^2 per coordinate, bounded exactly (its ends and its vertex): for
@@ -143,27 +155,29 @@ inline TaylorModel2& TaylorModel2::operator*=(const TaylorModel2& o) {
     rem *= k;
     return *this;
   }
-  const int d = std::max(n(), o.n());
-  TaylorModel2 x = *this, y = o;
-  x.widen(d);
-  y.widen(d);
-  // Parts of each factor: constant, linear L, quadratic Q, remainder r over the box.
-  const Interval Lx = x.linear_range(), Ly = y.linear_range(), Qx = x.quadratic_range(), Qy = y.quadratic_range();
-  const Interval Px = x.c + Lx + Qx, Py = y.c + Ly + Qy;
-  TaylorModel2 r;
-  r.dim = d;
-  r.c = x.c * y.c;
-  for (int i = 0; i < d; ++i) r.a[i] = x.c * y.a[i] + y.c * x.a[i];
+  if (n() != o.n()) {  // a model of fewer variables: widen both to the same (rare)
+    TaylorModel2 y = o;
+    y.widen(n());
+    widen(y.n());
+    return *this *= y;
+  }
+  // In place (o may be *this): the quadratic terms read the old linear ones, so they go first.
+  const int d = n();
+  const Interval Lx = linear_range(), Ly = o.linear_range(), Qx = quadratic_range(), Qy = o.quadratic_range();
+  const Interval Px = c + Lx + Qx, Py = o.c + Ly + Qy;
+  // Degree 3 and 4: L Q' + Q L' + Q Q'; and the remainders: P r' + r P' + r r'.
+  const Interval new_rem = Lx * Qy + Qx * Ly + Qx * Qy + Px * o.rem + rem * Py + rem * o.rem;
   for (int j = 0; j < d; ++j)
     for (int i = 0; i <= j; ++i) {
       const int k = quad(i, j);
-      Interval s = x.c * y.b[k] + y.c * x.b[k];
-      s += i == j ? x.a[i] * y.a[i] : x.a[i] * y.a[j] + x.a[j] * y.a[i];
-      r.b[k] = s;
+      Interval s = c * o.b[k] + o.c * b[k];
+      s += i == j ? a[i] * o.a[i] : a[i] * o.a[j] + a[j] * o.a[i];
+      b[k] = s;
     }
-  // Degree 3 and 4: L Q' + Q L' + Q Q'; and the remainders: P r' + r P' + r r'.
-  r.rem = Lx * Qy + Qx * Ly + Qx * Qy + Px * y.rem + x.rem * Py + x.rem * y.rem;
-  return *this = r;
+  for (int i = 0; i < d; ++i) a[i] = c * o.a[i] + o.c * a[i];
+  c = c * o.c;
+  rem = new_rem;
+  return *this;
 }
 
 inline TaylorModel2& TaylorModel2::operator/=(const TaylorModel2& o) {
@@ -177,6 +191,32 @@ inline TaylorModel2& TaylorModel2::operator/=(const TaylorModel2& o) {
   for (int k = 0; k < nq(); ++k) b[k] *= inv;
   rem *= inv;
   return *this;
+}
+
+inline TaylorModel2 TaylorModel2::univariate(int index, int n, const Interval& h, const Interval* q, int deg) {
+  TaylorModel2 m = variable(0.0, 0.0, index, n);
+  m.c = deg >= 0 ? q[0] : Interval(0.0);
+  m.a[index] = deg >= 1 ? q[1] * h : Interval(0.0);
+  Interval hk = h * h;
+  if (deg >= 2) m.b[quad(index, index)] = q[2] * hk;
+  for (int k = 3; k <= deg; ++k) {
+    hk *= h;
+    m.rem += q[k] * hk * (k % 2 == 0 ? Interval(0, 1) : Interval(-1, 1));
+  }
+  return m;
+}
+
+inline int TaylorModel2::coordinate_index() const {
+  if (c.lo() != c.hi() || rem.lo() != 0 || rem.hi() != 0) return -1;
+  int found = -1;
+  for (int i = 0; i < n(); ++i)
+    if (a[i].lo() != 0 || a[i].hi() != 0) {
+      if (found >= 0 || a[i].lo() != a[i].hi()) return -1;
+      found = i;
+    }
+  for (int k = 0; k < nq(); ++k)
+    if (b[k].lo() != 0 || b[k].hi() != 0) return -1;
+  return found;
 }
 
 inline TaylorModel2 operator+(TaylorModel2 x, const TaylorModel2& y) { return x += y; }

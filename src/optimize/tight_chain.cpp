@@ -100,8 +100,14 @@ class ChainTightEvaluator : public TightEvaluator {
     smear_.assign(n_, 0.0);
     for (int i = 0; i < n_ && i < F.dim; ++i)
       smear_[i] = std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
-    Interval ends(face_form(F, lo, hi, false).lo(), face_form(F, lo, hi, true).hi()), out;
+    bool lower_at_vertex = false, upper_at_vertex = false;
+    Interval ends(face_form(F, lo, hi, false, lower_at_vertex).lo(), face_form(F, lo, hi, true, upper_at_vertex).hi()), out;
     if (!intersect(ends, F.v, out)) out = hull(ends, F.v);  // both contain the range; disjoint would be a bug: stay safe
+    // The Taylor model can only tighten the ends that decide |F|'s bound (the upper end where F
+    // is positive, the lower where negative), and not an end taken at a vertex (F there, exact
+    // up to rounding), nor a box the search closes anyway.
+    const bool upper_decides = out.hi() > 0, lower_decides = out.lo() < 0;
+    if ((!upper_decides || upper_at_vertex) && (!lower_decides || lower_at_vertex)) return out;
     if (std::max(std::fabs(out.lo()), std::fabs(out.hi())) <= enough_ || !in_one_piece(lo, hi)) return out;
     Interval both;
     if (intersect(out, model_over(lo, hi).range(), both)) out = both;  // both contain the range
@@ -155,7 +161,8 @@ class ChainTightEvaluator : public TightEvaluator {
   // one (all such coordinates at once: move them one by one). The form's upper (lower) end
   // then bounds F over the whole box; the gradient recomputed over the face is narrower, and
   // the center is Baumann's for that end.
-  Interval face_form(const IntervalGrad& F, const std::vector<double>& lo, const std::vector<double>& hi, bool upper) {
+  Interval face_form(const IntervalGrad& F, const std::vector<double>& lo, const std::vector<double>& hi, bool upper,
+                     bool& at_vertex) {
     std::vector<double> flo = lo, fhi = hi;
     // A coordinate is pinned only when the gradient's distance from 0 times the width is more
     // than 2^-20 of F's scale over the box, so that the checker's gradient (other rounding)
@@ -165,10 +172,14 @@ class ChainTightEvaluator : public TightEvaluator {
     for (int i = 0; i < n_ && i < F.dim; ++i) scale += std::max(std::fabs(F.g[i].lo()), std::fabs(F.g[i].hi())) * (hi[i] - lo[i]);
     const double margin = std::ldexp(scale, -20);
     bool pinned = false;
-    for (int i = 0; i < n_ && i < F.dim; ++i) {
+    at_vertex = true;
+    for (int i = 0; i < n_; ++i) {
       const double w = hi[i] - lo[i];
-      const bool rising = F.g[i].lo() * w > margin, falling = -F.g[i].hi() * w > margin;
-      if (!rising && !falling) continue;
+      const bool rising = i < F.dim && F.g[i].lo() * w > margin, falling = i < F.dim && -F.g[i].hi() * w > margin;
+      if (!rising && !falling) {
+        at_vertex = at_vertex && w == 0;
+        continue;
+      }
       flo[i] = fhi[i] = rising == upper ? hi[i] : lo[i];
       pinned = true;
     }
