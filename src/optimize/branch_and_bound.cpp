@@ -148,13 +148,23 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       best_at = v;
     }
   };
-  // Seeds are clamped into the objective's domain, not into a shard: any state gives a lower
-  // bound on the sup, and pruning a shard's boxes below it does not change the max over shards.
+  // Seeds are clamped into the objective's domain. A seed in the covered box (a shard's slab,
+  // or the whole domain) is a witness candidate. One outside it still bounds the sup over all
+  // shards from below, so it may prune this shard's boxes (the max over the shards is
+  // unchanged), but it cannot be this shard's witness: the shard's lower bound must be attained
+  // in the box its leaves cover, or it would exceed their upper bound.
   const std::vector<double> dlo = obj.lower(), dhi = obj.upper();
+  double outside = -1;  // proven lower bound of |F| at a seed outside the covered box
   for (const auto& s : o.seeds) {
     std::vector<double> v = s;
-    for (int i = 0; i < n; ++i) v[i] = std::min(std::max(v[i], dlo[i]), dhi[i]);
-    offer(ev[0]->at_point(v), v);
+    bool inside = true;
+    for (int i = 0; i < n; ++i) {
+      v[i] = std::min(std::max(v[i], dlo[i]), dhi[i]);
+      inside = inside && res.root_lo[i] <= v[i] && v[i] <= res.root_hi[i];
+    }
+    Interval at = ev[0]->at_point(v);
+    if (inside) offer(at, v);
+    else outside = std::max(outside, abs_lower(at));
   }
 
   std::priority_queue<Open, std::vector<Open>, Later> open;
@@ -186,7 +196,9 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       res.decided_above = true;
       break;
     }
-    if (!decide && U - best <= o.gap * U) {  // a decision runs to its verdict, not to the gap
+    // A decision runs to its verdict, not to the gap. A shard may stop within the gap of a value
+    // attained outside its slab: its upper bound then cannot widen the combined gap.
+    if (!decide && U - std::max(best, outside) <= o.gap * U) {
       res.gap_reached = true;
       break;
     }
@@ -230,7 +242,7 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       long node = res.tree[parents[i / 2].node].left + static_cast<long>(i % 2);
       Open b{abs_upper(kids[i].enc), node, std::move(kids[i].lo), std::move(kids[i].hi), kids[i].enc,
              std::move(kids[i].smear)};
-      if (b.up <= best || (decide && b.up <= R))
+      if (b.up <= std::max(best, outside) || (decide && b.up <= R))
         close(std::move(b));
       else
         open.push(std::move(b));
