@@ -16,6 +16,7 @@
 #include "proof/build/skew_facts.h"
 #include "spec/examples.h"
 #include "spec/spec.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace {
@@ -40,6 +41,7 @@ std::string describe(const check::CheckResult& r) {
 void expect_rejected_at(std::vector<Fact> facts, const std::function<void(std::vector<Fact>&)>& tamper, const std::string& at,
                         const std::string& what) {
   tamper(facts);
+  pbound::testing::restate(facts);
   check::CheckResult r = check::check_log(facts);
   ASSERT_FALSE(r.ok) << what << ": the tampered log was accepted";
   EXPECT_EQ(r.failure->id, at) << what << ": " << describe(r);

@@ -117,14 +117,15 @@ TEST(LtiTightLog, ATightSpecThatIsNotTheReducedSystemFailsAtTheLink) {
   EXPECT_EQ(c.failure->id, "lti_link") << c.failure->what;
   EXPECT_NE(c.failure->what.find("not the reduction's F"), std::string::npos) << c.failure->what;
   EXPECT_EQ(check_written(log, "changed_A").exit_code, 1);
-  // Case 1's gains are the certificate's own (the reduction fixes only J_r, e_r): a changed gain
-  // is caught by the cover it no longer encloses.
+  // Case 1's gains are Theorem 1's at the spec's lambda (the reduction fixes only J_r, e_r): a
+  // changed gain is not the checker's derivation.
   std::vector<Fact> log3 = read_log(chain_log_path());
   Fact& chain = log3[index_of(log3, "tight.spec")];
   chain.data["k"][0][0] = exact_string(Rational(parse_rational(chain.data["k"][0][0]) * 2));
   check::CheckResult c3 = check::check_log(log3);
   ASSERT_FALSE(c3.ok);
-  EXPECT_EQ(c3.failure->rule, "tight.leaf") << c3.failure->what;
+  EXPECT_EQ(c3.failure->id, "tight.spec") << c3.failure->what;
+  EXPECT_NE(c3.failure->what.find("not Theorem 1's gain"), std::string::npos) << c3.failure->what;
   // A chain log whose link cites no problem statement links nothing.
   std::vector<Fact> log2 = read_log(chain_log_path());
   log2[index_of(log2, "lti_link")].cites = {"lti_reduction"};

@@ -17,6 +17,7 @@
 #include "proof/format/proof_log.h"
 #include "spec/examples.h"
 #include "spec/spec.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace pbound {
@@ -70,7 +71,8 @@ std::size_t index_of(const std::vector<Fact>& log, const std::string& rule, int 
 bool claimed_empty(const Fact& f) { return f.data.value("empty", false); }
 
 // The id of the first failing fact and what the checker says, or "" when the log passes.
-std::pair<std::string, std::string> failure(const std::vector<Fact>& log) {
+std::pair<std::string, std::string> failure(std::vector<Fact> log) {
+  restate(log);  // a forger rewrites the statements too
   check::CheckResult r = check::check_log(log);
   if (r.ok) return {"", ""};
   return {r.failure->id, r.failure->what};
@@ -253,7 +255,7 @@ TEST(SkewTightCheckerQ2, TheWitnessCheckUsesTauToThe2qAndTheProducersPolynomialA
   std::vector<Rational> point = {q(1, 9), q(8, 9), q(2, 3)};
   for (int j = 0; j <= cert.problem.p; ++j) {
     Rational s = point[2] * point[2];  // tau^q
-    Fact w{"tight.skew.witness[" + std::to_string(j) + "]", "tight.skew.witness", "", {"tight.skew.spec"},
+    Fact w{"tight.skew.witness[" + std::to_string(j) + "]", "tight.skew.witness", {"tight.skew.spec"},
            {{"order", j},
             {"point", {exact_string(point[0]), exact_string(point[1]), exact_string(point[2])}},
             {"x", {exact_string(Rational(point[0] / s)), exact_string(Rational(point[1] / s))}},

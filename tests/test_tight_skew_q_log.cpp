@@ -10,6 +10,7 @@
 #include "check/checker.h"
 #include "exact/rational.h"
 #include "proof/format/proof_log.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace pbound {
@@ -39,7 +40,8 @@ Fact& witness_of(std::vector<Fact>& log, int order) {
 }
 
 // The id of the first failing fact, or "" when the log passes.
-std::string first_failure(const std::vector<Fact>& log) {
+std::string first_failure(std::vector<Fact> log) {
+  restate(log);  // a forger rewrites the statements too
   check::CheckResult r = check::check_log(log);
   return r.ok ? "" : r.failure->id;
 }

@@ -1,5 +1,7 @@
 #include "certify/chain_feedback.h"
 
+#include "exact/feedback_text.h"
+
 namespace pbound {
 
 namespace {
@@ -9,16 +11,6 @@ Rational binomial(int n, int k) {
   return Rational(r);
 }
 
-std::string linear_form(const std::vector<Rational>& k) {
-  std::string out;
-  for (std::size_t i = 0; i < k.size(); ++i) {
-    if (k[i] == 0) continue;
-    Rational a = abs_q(k[i]);
-    out += out.empty() ? (k[i] < 0 ? "-" : "") : (k[i] < 0 ? " - " : " + ");
-    out += (a == 1 ? "" : exact_string(a) + " ") + "x" + std::to_string(i + 1);
-  }
-  return out.empty() ? "0" : out;
-}
 }  // namespace
 
 Rational scaled_linear_zone(const Rational& m, const SaturationParams& sp) { return m * sp.L * sp.alpha / sp.sigma_max; }
@@ -64,14 +56,6 @@ Rational ChainFeedback::operator()(const std::vector<Rational>& x) const {
   return -inner;
 }
 
-std::string ChainFeedback::formula() const {
-  std::string inner;
-  for (int i = 0; i < n; ++i) {
-    std::string arg = linear_form(k[i]) + (inner.empty() ? "" : " + " + inner);
-    std::string coef = a[i] == 1 ? "" : exact_string(a[i]) + " ";
-    inner = coef + "sigma" + std::to_string(i + 1) + "(" + arg + ")";
-  }
-  return "nu(x) = -" + inner;
-}
+std::string ChainFeedback::formula() const { return nested_saturation_text(k, a); }
 
 }  // namespace pbound

@@ -6,6 +6,7 @@
 
 #include "check/checker.h"
 #include "check/read_exact.h"
+#include "check/saturation_membership.h"
 
 namespace pbound::check {
 
@@ -246,26 +247,15 @@ void saturation_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n);
   const auto& P = s.sigma[static_cast<std::size_t>(i - 1)];
-  // Structure: pieces contiguous from 0, only the last unbounded.
-  expect(P.front().from == 0, "the first piece must start at 0");
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    bool last = k + 1 == P.size();
-    expect(last == !P[k].to.has_value(), "only the last piece may, and must, reach infinity");
-    if (!last) expect(*P[k].to > P[k].from && P[k + 1].from == *P[k].to, "the pieces must be contiguous and non-empty");
-  }
-  const QPoly& first = P.front().poly;
-  expect(first.degree() == 1 && first.coefficient(0) == 0 && first.coefficient(1) > 0, "the first piece must be alpha r, alpha > 0");
-  const QPoly& tail = P.back().poly;
-  expect(tail.degree() == 0 && tail.coefficient(0) > 0, "the last piece must be a positive constant");
-  std::size_t lin_end = 0, sat_begin = P.size() - 1;
-  while (lin_end + 1 < P.size() && P[lin_end + 1].poly == first) ++lin_end;
-  while (sat_begin > 0 && P[sat_begin - 1].poly == tail) --sat_begin;
+  std::vector<SaturationPieceQ> pieces;
+  for (const auto& pc : P) pieces.push_back({pc.from, pc.to, pc.poly});
+  const SaturationTuple t = decide_membership(pieces, s.p);
   Params d = params_of(f);
-  expect_equal(d.alpha, first.coefficient(1), "alpha");
-  expect_equal(d.sigma_max, tail.coefficient(0), "sigma_max");
-  expect_equal(d.L, *P[lin_end].to, "L");
-  expect_equal(d.S, P[sat_begin].from, "S");
-  // C^p: derivatives 0..p agree at every breakpoint, and the claimed values are those.
+  expect_equal(d.alpha, t.alpha, "alpha");
+  expect_equal(d.sigma_max, t.sigma_max, "sigma_max");
+  expect_equal(d.L, t.L, "L");
+  expect_equal(d.S, t.S, "S");
+  // The claimed derivatives at each breakpoint (equal from both sides: decide_membership).
   const json& bps = field(f.data, "breakpoints");
   expect(bps.is_array() && bps.size() + 1 == P.size(), "one breakpoint per pair of adjacent pieces");
   for (std::size_t k = 0; k + 1 < P.size(); ++k) {
@@ -273,20 +263,15 @@ void saturation_rule(const Fact& f, const Earlier& E) {
     expect_equal(rational(bps[k], "r"), b, "breakpoint " + std::to_string(k + 1));
     auto claimed = rationals(bps[k], "derivatives");
     expect(static_cast<int>(claimed.size()) == s.p + 1, "derivatives 0..p at each breakpoint");
-    for (int o = 0; o <= s.p; ++o) {
-      Rational left = P[k].poly.derivative(o)(b), right = P[k + 1].poly.derivative(o)(b);
-      expect(left == right, "sigma is not C^p at r = " + exact_string(b) + " (order " + std::to_string(o) + ")");
-      expect_equal(claimed[static_cast<std::size_t>(o)], left, "derivative " + std::to_string(o) + " at r = " + exact_string(b));
-    }
+    for (int o = 0; o <= s.p; ++o)
+      expect_equal(claimed[static_cast<std::size_t>(o)], P[k].poly.derivative(o)(b), "derivative " + std::to_string(o) + " at r = " + exact_string(b));
   }
-  // 0 < sigma <= sigma_max on every transition piece, decided again.
+  // The transition pieces, on each of which 0 < sigma <= sigma_max was decided.
   const json& trans = field(f.data, "transition_pieces");
-  expect(trans.is_array() && trans.size() == (sat_begin > lin_end ? sat_begin - lin_end - 1 : 0), "one entry per transition piece");
-  for (std::size_t k = lin_end + 1, t = 0; k < sat_begin; ++k, ++t) {
-    expect_equal(rational(trans[t], "from"), P[k].from, "transition piece start");
-    expect_equal(rational(trans[t], "to"), *P[k].to, "transition piece end");
-    expect(positive_on_half_open(P[k].poly, P[k].from, *P[k].to), "sigma is not positive on a transition piece");
-    expect(nonnegative_on(QPoly::constant(d.sigma_max) - P[k].poly, P[k].from, P[k].to), "sigma exceeds sigma_max on a transition piece");
+  expect(trans.is_array() && trans.size() == t.saturation_begin - t.linear_end - 1, "one entry per transition piece");
+  for (std::size_t k = t.linear_end + 1, m = 0; k < t.saturation_begin; ++k, ++m) {
+    expect_equal(rational(trans[m], "from"), P[k].from, "transition piece start");
+    expect_equal(rational(trans[m], "to"), *P[k].to, "transition piece end");
   }
 }
 
@@ -553,14 +538,37 @@ RuleCheckers chain_rule_checkers() {
           {"chain.amplitude", amplitude_rule}, {"chain.lambda_min", lambda_min_rule}, {"chain.verdict", verdict_rule}};
 }
 
+ChainGains recursion_chain_gains(const Earlier& E) {
+  const ChainSpec s = spec_of(E);
+  std::vector<SaturationTuple> tuples;
+  for (int i = 1; i <= s.n; ++i) {
+    const Fact& sat = E.get(lvl("sigma", i));
+    expect(sat.rule == "chain.saturation", "the fact " + lvl("sigma", i) + " is not a chain.saturation");
+    Params t = params_of(sat);
+    tuples.push_back({t.sigma_max, t.L, t.S, t.alpha});
+  }
+  Rational lambda;
+  if (s.lambda) {
+    lambda = *s.lambda;
+  } else {
+    const Fact& lm = E.get("lambda_min");
+    expect(lm.rule == "chain.lambda_min", "the fact lambda_min is not a chain.lambda_min");
+    lambda = rational(lm.data, "upper");
+  }
+  return theorem1_gains(tuples, s.mu_max, s.R[0], lambda);
+}
+
 json chain_final_claims(const std::vector<Fact>& facts, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   std::map<int, const Fact*> verdicts;
   const Fact* lm = nullptr;
   bool amplitude = false;
   for (const auto& f : facts) {
-    if (f.rule == "chain.verdict") verdicts[integer(f.data, "order")] = &f;
-    if (f.rule == "chain.lambda_min") lm = &f;
+    if (f.rule == "chain.verdict") expect(verdicts.emplace(integer(f.data, "order"), &f).second, "an order has two verdicts");
+    if (f.rule == "chain.lambda_min") {
+      expect(lm == nullptr, "the log has two lambda_min facts");
+      lm = &f;
+    }
     if (f.rule == "chain.amplitude") amplitude = true;
   }
   expect(lm != nullptr, "the log has no lambda_min");

@@ -1,6 +1,8 @@
 #include <set>
 
 #include "check/checker.h"
+#include "proof/format/rules.h"
+#include "proof/format/statement.h"
 
 namespace pbound::check {
 
@@ -18,6 +20,26 @@ const Fact& Earlier::cited(const Fact& f, const std::string& id) const {
 }
 
 namespace {
+// What the format fixes for every fact, before its rule re-derives anything: the data carry
+// only the fields the rule defines (rules.h), and the statement is the rule's template
+// rendered from the data, so the line a person reads says what the checked data say.
+void check_form(const Fact& f) {
+  const RuleInfo* rule = find_rule(f.rule);
+  if (!rule) throw Mismatch("unknown rule");
+  for (const auto& [key, value] : f.data.items()) {
+    bool known = false;
+    for (const auto& field : rule->fields) known = known || field.name == key;
+    if (!known) throw Mismatch("carries the field \"" + key + "\", which rule " + f.rule + " does not define");
+  }
+  std::string said;
+  try {
+    said = render_statement(*rule, f.data);
+  } catch (const std::invalid_argument& e) {
+    throw Mismatch(e.what());
+  }
+  if (f.statement != said) throw Mismatch("the statement does not say what the data say; from the data: \"" + said + "\"");
+}
+
 const RuleCheckers& all_checkers() {
   static const RuleCheckers all = [] {
     RuleCheckers r;
@@ -61,6 +83,7 @@ CheckResult check_log(const std::vector<Fact>& facts) {
     auto it = all_checkers().find(f.rule);
     if (it == all_checkers().end()) return fail(i + 1, &f, "unknown rule");
     try {
+      check_form(f);
       it->second(f, earlier);
     } catch (const Mismatch& m) {
       return fail(i + 1, &f, m.what());
@@ -75,7 +98,16 @@ CheckResult check_log(const std::vector<Fact>& facts) {
     if (lti) {
       bool linked = earlier.has("lti_link") && earlier.get("lti_link").rule == "lti.link";
       if (!linked) throw Mismatch("the log does not link the certificate to the LTI reduction");
+      const bool fed = earlier.has("lti_feedback") && earlier.get("lti_feedback").rule == "lti.feedback";
+      if (!fed) throw Mismatch("the log does not give the feedback in the LTI system's coordinates (lti.feedback)");
       result.claims["reduced_from"] = "lti";
+      // The controller as checked: the feedback fact's data, with the reduction's M (and D)
+      // that its formula reads.
+      nlohmann::json fb = earlier.get("lti_feedback").data;
+      const nlohmann::json& red = earlier.get("lti_reduction").data;
+      fb["M"] = red.at("M");
+      if (red.contains("D")) fb["D"] = red.at("D");
+      result.claims["feedback"] = fb;
     }
   } catch (const std::exception& e) {
     return fail(facts.size() + 1, nullptr, e.what());

@@ -15,6 +15,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "check/chain_gains.h"
 #include "proof/format/fact.h"
 
 namespace pbound::check {
@@ -56,6 +57,11 @@ nlohmann::json chain_final_claims(const std::vector<Fact>& facts, const Earlier&
 nlohmann::json skew_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
 nlohmann::json tight_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
 nlohmann::json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& earlier);
+
+// Theorem 1's gains (check/chain_gains.h) at the lambda a recursion chain log uses: its spec's
+// lambda, else its lambda_min's upper. From the log's spec and saturation facts, both checked
+// before; throws Mismatch.
+ChainGains recursion_chain_gains(const Earlier& earlier);
 
 struct Failure {
   std::size_t index = 0;  // 1-based position of the fact in the log

@@ -1,6 +1,7 @@
 // Re-derivation of the LTI reduction (docs/lti.md, the paper's Section 2.1): the facts that make
 // the chain or skew certificate that follows a certificate of the original system x' = A x + b u.
 #include <algorithm>
+#include <optional>
 
 #include "check/checker.h"
 #include "check/read_exact.h"
@@ -199,10 +200,53 @@ void link_rule(const Fact& f, const Earlier& E) {
   }
 }
 
+// The feedback the user deploys, nu(x) = nu_c(M x), re-derived: Case 1, k_i (in x) = k_i^z' M
+// with k^z, a Theorem 1's gains of the certified chain (derived by the checker from its spec);
+// Case 2, form = M' D g with the certified beta and alpha (the denominator's M and D are the
+// reduction's).
 void feedback_rule(const Fact& f, const Earlier& E) {
-  E.cited(f, "lti_reduction");
-  E.cited(f, "lti_link");
-  expect(field(f.data, "formula").is_string(), "the formula must be a string");
+  const Fact& red = E.cited(f, "lti_reduction");
+  const Fact& spec = linked_spec(E.cited(f, "lti_link"), E);
+  const json& d = red.data;
+  const std::size_t r = rationals(d, "g").size(), n = rationals(E.get("lti_spec").data, "b").size();
+  const RationalMatrix M = matrix(d, "M", r, n);
+  const std::string kind = field(d, "case").get<std::string>();
+  expect(field(f.data, "case") == kind, "the case differs from the reduction's");
+  if (kind == "integrator_chain") {
+    expect(!f.data.contains("beta") && !f.data.contains("alpha") && !f.data.contains("form"), "a chain feedback has k and a only");
+    ChainGains g;
+    if (spec.rule == "tight.spec") {  // its gains were checked to be Theorem 1's
+      for (const auto& row : field(spec.data, "k")) g.k.push_back(rationals(json{{"row", row}}, "row"));
+      g.a = rationals(spec.data, "a");
+    } else {
+      g = recursion_chain_gains(E);
+    }
+    RationalMatrix kx;
+    for (const auto& kz : g.k) {
+      std::vector<Rational> row(n);
+      for (std::size_t c = 0; c < n; ++c)
+        for (std::size_t i = 0; i < r; ++i) row[c] += kz[i] * M[i][c];
+      kx.push_back(row);
+    }
+    expect(matrix(f.data, "k", r, n) == kx, "the gains k_i in x are not k_i^z' M");
+    expect(rationals(f.data, "a") == g.a, "the a_i are not the certified chain's");
+  } else {
+    expect(!f.data.contains("k") && !f.data.contains("a"), "a skew feedback has beta, alpha and form only");
+    std::optional<Rational> beta;
+    if (spec.data.contains("beta")) beta = rational(spec.data, "beta");
+    if (!beta) {
+      const Fact& bm = E.get("beta_max");
+      expect(bm.rule == "skew.beta_max", "the fact beta_max is not a skew.beta_max");
+      beta = rational(bm.data, "lower");
+    }
+    expect_equal(rational(f.data, "beta"), *beta, "beta");
+    expect_equal(rational(f.data, "alpha"), rational(spec.data, "alpha"), "alpha");
+    const std::vector<Rational> D = rationals(d, "D"), g = rationals(d, "g");
+    std::vector<Rational> form(n);
+    for (std::size_t c = 0; c < n; ++c)
+      for (std::size_t i = 0; i < r; ++i) form[c] += M[i][c] * D[i] * g[i];
+    expect(rationals(f.data, "form") == form, "form is not M' D g");
+  }
 }
 }  // namespace
 

@@ -326,8 +326,11 @@ json skew_final_claims(const std::vector<Fact>& facts, const Earlier& E) {
   const Fact* bm = nullptr;
   bool controllable = false;
   for (const auto& f : facts) {
-    if (f.rule == "skew.verdict") verdicts[integer(f.data, "order")] = &f;
-    if (f.rule == "skew.beta_max") bm = &f;
+    if (f.rule == "skew.verdict") expect(verdicts.emplace(integer(f.data, "order"), &f).second, "an order has two verdicts");
+    if (f.rule == "skew.beta_max") {
+      expect(bm == nullptr, "the log has two beta_max facts");
+      bm = &f;
+    }
     if (f.rule == "skew.controllability") controllable = true;
   }
   expect(controllable, "the log does not establish controllability");

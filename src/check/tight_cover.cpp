@@ -56,23 +56,31 @@ std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fa
     edge = rat(hi[0]);
   }
   if (edge != rat(dhi[0])) throw Mismatch("shards: the last shard does not end at the domain's end");
-  // Per order: every log must bound it.
+  // Per order: every log bounds it exactly once (check_log's claims already demand that of
+  // each log: orders first..p, once each); the combined upper is the max of the shards' uppers,
+  // the combined lower the best witness's, and the two must not contradict each other.
   std::map<int, CombinedBound> by_order;
-  std::map<int, int> count;
-  for (const auto& log : logs)
-    for (const auto& f : log)
-      if (f.rule == rules->bound) {
-        int j = f.data.at("order");
-        CombinedBound& b = by_order[j];
-        b.order = j;
-        b.R = rat(f.data.at("R"));
-        b.upper = std::max(b.upper, rat(f.data.at("upper")));
-        b.lower = std::max(b.lower, rat(f.data.at("lower")));
-        ++count[j];
-      }
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    std::map<int, const Fact*> mine;
+    for (const auto& f : logs[k])
+      if (f.rule == rules->bound && !mine.emplace(f.data.at("order").get<int>(), &f).second)
+        throw Mismatch("shards: a log bounds order " + std::to_string(f.data.at("order").get<int>()) + " twice");
+    if (k == 0)
+      for (const auto& [j, f] : mine) by_order[j] = CombinedBound{j, rat(f->data.at("upper")), rat(f->data.at("lower")), rat(f->data.at("R")), ""};
+    if (mine.size() != by_order.size()) throw Mismatch("shards: the logs do not bound the same orders");
+    for (const auto& [j, f] : mine) {
+      auto it = by_order.find(j);
+      if (it == by_order.end()) throw Mismatch("shards: order " + std::to_string(j) + " is not bounded in every shard");
+      CombinedBound& b = it->second;
+      if (rat(f->data.at("R")) != b.R) throw Mismatch("shards: the logs bound order " + std::to_string(j) + " against different R_j");
+      b.upper = std::max(b.upper, rat(f->data.at("upper")));
+      b.lower = std::max(b.lower, rat(f->data.at("lower")));
+    }
+  }
   std::vector<CombinedBound> out;
   for (auto& [j, b] : by_order) {
-    if (count[j] != N) throw Mismatch("shards: order " + std::to_string(j) + " is not bounded in every shard");
+    if (b.lower > b.upper)
+      throw Mismatch("shards: order " + std::to_string(j) + ": a shard's witness exceeds the combined upper bound, so a shard's leaves are false");
     b.status = b.upper <= b.R ? "CERTIFIED" : b.lower > b.R ? "VIOLATED" : "UNDECIDED";
     out.push_back(b);
   }

@@ -4,6 +4,7 @@
 // witness is re-evaluated in exact rationals, and the cover is replayed as a bisection tree
 // from the domain's box (check/tight_tree.h), so the claimed bound is the max over boxes that
 // tile the domain.
+#include "check/chain_gains.h"
 #include "check/chain_jets.h"
 #include "check/checker.h"
 #include "check/exact_data.h"
@@ -30,10 +31,26 @@ int order_of(const Fact& f, const CheckChain& c) {
 const CheckChain& parsed(const json& data) { return parsed_once<CheckChain>(data, chain_from_spec); }
 const CheckChain& spec_of(const Fact& f, const Earlier& e) { return parsed(e.cited(f, "tight.spec").data); }
 
+// The closed loop is Theorem 1's: every saturation is in S(p) (decided exactly), the parameters
+// meet the theorem's hypotheses, and the gains k_i, a_i are the ones the checker derives from
+// lambda, R_0, mu^max and the saturations' 4-tuples (check/chain_gains.h). The clamp of the
+// domain and the GAS of the loop rest on that structure, so gains given any other way fail.
 void check_spec(const Fact& f, const Earlier&) {
-  CheckChain c = chain_from_spec(f.data);
+  const CheckChain& c = parsed(f.data);
+  if (field(f, "system") != "integrator_chain") throw Mismatch(f.id + ": not an integrator_chain");
   for (const Rational& R : rats(field(f, "R"), c.p, f.id + " R"))
     if (R <= 0) throw Mismatch(f.id + ": every R_j must be positive");
+  std::vector<SaturationTuple> tuples;
+  for (int i = 0; i < c.n; ++i) {
+    std::vector<SaturationPieceQ> pieces;
+    for (const auto& pc : c.sigma_pos[i]) pieces.push_back({pc.from, pc.to_inf ? Bound() : Bound(pc.to), QPoly(pc.c)});
+    tuples.push_back(decide_membership(pieces, c.p));
+  }
+  const Rational lambda = rat(field(f, "lambda"), f.id + " lambda");
+  ChainGains g = theorem1_gains(tuples, rats(field(f, "mu_max"), c.n - 1, f.id + " mu_max"), rat(field(f, "R0"), f.id + " R0"), lambda);
+  for (int i = 0; i < c.n; ++i)
+    if (g.k[i] != c.k[i]) throw Mismatch(f.id + ": k_" + std::to_string(i + 1) + " is not Theorem 1's gain at lambda = " + exact_string(lambda));
+  if (g.a != c.a) throw Mismatch(f.id + ": the a_i are not Theorem 1's at lambda = " + exact_string(lambda));
 }
 
 // docs/where-the-sup-lives.md (integrator chains): for j <= p, F_j(x) = F_j(clamp(x)) with
@@ -42,6 +59,12 @@ void check_spec(const Fact& f, const Earlier&) {
 void check_domain(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
   if (field(f, "reduction") != "chain.clamp") throw Mismatch(f.id + ": unknown domain reduction");
+  // The clamp's premise (step 2 of the argument): in r = K x each r_i' involves only r_l, l > i,
+  // and u, so K A K^-1 is strictly upper triangular. Theorem 1's gains (checked with the spec)
+  // have it by construction; it is decided again here because the reduction rests on it.
+  for (int i = 0; i < c.n; ++i)
+    for (int col = 0; col <= i; ++col)
+      if (c.Ar[i][col] != 0) throw Mismatch(f.id + ": K A K^-1 is not strictly upper triangular, so the clamp does not hold");
   std::vector<Rational> S = rats(field(f, "S"), c.n, f.id + " S");
   std::vector<Rational> dlo = rats(field(f, "domain_lo"), c.n, f.id), dhi = rats(field(f, "domain_hi"), c.n, f.id);
   for (int i = 0; i < c.n; ++i) {
@@ -83,7 +106,13 @@ void check_bound(const Fact& f, const Earlier& e) {
 }
 }  // namespace
 
-json tight_final_claims(const std::vector<Fact>& facts, const Earlier& e) { return tight_claims(facts, e, chain_tight_rules()); }
+// The amplitude is no bound fact: |U| = a_n |sigma_n| <= a_n sigma_n^max = R_0, with equality
+// where sigma_n saturates (the checked gains have a_n = R_0 / sigma_n^max).
+json tight_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
+  json claims = tight_claims(facts, e, chain_tight_rules());
+  claims["amplitude"] = named_fact(e, "tight.spec").data.at("R0");
+  return claims;
+}
 
 RuleCheckers tight_rule_checkers() {
   return {{"tight.spec", check_spec},

@@ -24,7 +24,7 @@ const TightRules& chain_tight_rules() {
 }
 const TightRules& skew_tight_rules() {
   static const TightRules r{"tight_skew", "tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
-                            "tight.skew.bound", true};
+                            "tight.skew.bound", true, 0};
   return r;
 }
 const TightRules* tight_rules_for_spec(const std::string& spec_rule) {
@@ -105,6 +105,7 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
                                 : abs_q(rational_of(witness->data.at("value"), witness->id));
   if (lower != rational_of(data_of(f, "lower"), f.id))
     throw Mismatch(f.id + (claims_lower ? ": lower is not the witness's lower" : ": lower is not |U^(j)| at the witness"));
+  if (lower > upper) throw Mismatch(f.id + ": lower is above upper: the witness's value exceeds the bound over the covered box");
   const Rational R = Rj ? *Rj : Rational(0);
   if (Rj && rational_of(data_of(f, "R"), f.id) != R) throw Mismatch(f.id + ": R_j differs from the spec");
   const json& status = data_of(f, "status");
@@ -117,11 +118,16 @@ json tight_claims(const std::vector<Fact>& facts, const Earlier& e, const TightR
   const int p = integer(named_fact(e, r.spec).data, "p");
   std::map<int, const Fact*> bounds;
   for (const auto& f : facts)
-    if (f.rule == r.bound) bounds[f.data.value("order", -1)] = &f;
-  expect(!bounds.empty(), "the log bounds no order");
+    if (f.rule == r.bound) {
+      const int j = f.data.value("order", -1);
+      expect(j >= r.first_order && j <= p, "a bound of order " + std::to_string(j) + ", outside " + std::to_string(r.first_order) + "..p");
+      expect(bounds.emplace(j, &f).second, "order " + std::to_string(j) + " is bounded twice");
+    }
   json orders = json::array();
-  for (const auto& [j, f] : bounds) {
-    expect(j >= 0 && j <= p, "a bound of an order outside 0..p");
+  for (int j = r.first_order; j <= p; ++j) {
+    auto it = bounds.find(j);
+    expect(it != bounds.end(), "the log does not bound order " + std::to_string(j));
+    const Fact* f = it->second;
     orders.push_back({{"order", j}, {"status", f->data.at("status")}, {"upper", f->data.at("upper")}, {"lower", f->data.at("lower")}});
   }
   json claims = {{"system", r.system}, {"orders", orders}};

@@ -21,6 +21,7 @@ struct TightRules {
   // The witness rule may prove a rational "lower" <= |U^(j)| instead of giving the value exactly
   // (skew systems with q > 1, whose value at a state is algebraic); its checker proves it.
   bool witness_may_claim_lower = false;
+  int first_order = 1;  // every order first_order..p is bounded exactly once (chains: 1, the amplitude is R_0 by construction)
 };
 const TightRules& chain_tight_rules();
 const TightRules& skew_tight_rules();
@@ -54,11 +55,13 @@ std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f
 // A bound fact of order j over the cited domain's box [lo, hi] (n coordinates): the tree,
 // replayed from [lo, hi], has the cited leaf facts (rule r.leaf, order j) as its leaves in
 // preorder with exactly its leaf boxes; upper = max of their |enclosure|; lower = |value| of
-// the cited witness (or its proven "lower", see witness_may_claim_lower) (rule r.witness, order j); the status against R_j (R_j absent: chains'
-// order 0, compared with 0 and no "R" field checked). Throws Mismatch.
+// the cited witness (or its proven "lower", see witness_may_claim_lower) (rule r.witness, order j);
+// lower <= upper (the witness lies in the covered box, so a larger value refutes the leaves); the
+// status against R_j (R_j absent: compared with 0 and no "R" field checked). Throws Mismatch.
 void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int j, int n, const std::optional<Rational>& Rj);
 
 // The final claims: every order's status and bounds, and the shard when the domain names one.
+// Throws Mismatch unless every order r.first_order..p is bounded by exactly one bound fact.
 nlohmann::json tight_claims(const std::vector<Fact>& facts, const Earlier& e, const TightRules& r);
 
 }  // namespace pbound::check

@@ -7,6 +7,7 @@
 #include "check/checker.h"
 #include "check/tight_cover.h"
 #include "cli/commands.h"
+#include "exact/feedback_text.h"
 #include "exact/input_error.h"
 #include "proof/format/proof_log.h"
 #include "proof/format/rules.h"
@@ -26,9 +27,10 @@ int print_rules() {
     for (std::size_t k = t.find('|'); k != std::string::npos; k = t.find('|', k + 2)) t.replace(k, 1, "\\|");
     return t;
   };
-  std::cout << "| rule id | paper / docs | what a fact claims | the data it carries |\n|---|---|---|---|\n";
+  std::cout << "| rule id | paper / docs | what a fact claims | the data it carries | its statement |\n|---|---|---|---|---|\n";
   for (const auto& r : rule_table())
-    std::cout << "| `" << r.id << "` | " << cell(r.reference) << " | " << cell(r.claim) << " | " << cell(r.data) << " |\n";
+    std::cout << "| `" << r.id << "` | " << cell(r.reference) << " | " << cell(r.claim) << " | " << cell(fields_text(r)) << " | "
+              << cell(r.statement) << " |\n";
   return 0;
 }
 
@@ -50,7 +52,32 @@ nlohmann::json result_json(const std::string& path, const check::CheckResult& r)
   return j;
 }
 
+std::string claims_summary(const nlohmann::json& c);
+
+std::vector<Rational> rationals_of(const nlohmann::json& v) {
+  std::vector<Rational> out;
+  for (const auto& x : v) out.push_back(parse_rational(x.get<std::string>()));
+  return out;
+}
+std::vector<std::vector<Rational>> matrix_of(const nlohmann::json& v) {
+  std::vector<std::vector<Rational>> out;
+  for (const auto& row : v) out.push_back(rationals_of(row));
+  return out;
+}
+
+// The controller of an LTI log as the checker confirmed it (claims "feedback"), written out.
+std::string feedback_text(const nlohmann::json& fb) {
+  if (fb.at("case") == "integrator_chain") return nested_saturation_text(matrix_of(fb.at("k")), rationals_of(fb.at("a")));
+  return skew_feedback_text(parse_rational(fb.at("beta").get<std::string>()), rationals_of(fb.at("form")), matrix_of(fb.at("M")),
+                            rationals_of(fb.at("D")), parse_rational(fb.at("alpha").get<std::string>()));
+}
+
 std::string claims_text(const nlohmann::json& c) {
+  const std::string controller = c.contains("feedback") ? "; the controller, checked: " + feedback_text(c["feedback"]) : "";
+  return claims_summary(c) + controller;
+}
+
+std::string claims_summary(const nlohmann::json& c) {
   std::string s;
   if (c.contains("orders")) {  // a tight log
     std::string t;

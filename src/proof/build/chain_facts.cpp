@@ -31,8 +31,6 @@ json constant_json(const Constant& c) {
           {"witness", witness_json(c.extremum.where)}};
 }
 
-std::string how(const Constant& c) { return c.extremum.describe(); }
-
 json spec_json(const ChainProblem& pr) {
   json spec = {{"n", pr.n}, {"p", pr.p}, {"against_min_R", pr.against_min_R}, {"R", rationals_json(pr.R)},
                {"mu_max", rationals_json(pr.mu_max)}, {"mu_max_defaulted", pr.mu_max_defaulted}};
@@ -68,15 +66,11 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
   const ChainConstants& K = cert.constants;
   const Assertion2& A = cert.bounds;
   const int n = pr.n, p = pr.p;
-  log.add({"spec", "chain.spec", "integrator chain of length " + std::to_string(n) + ", p = " + std::to_string(p), {}, spec_json(pr)});
+  log.add({"spec", "chain.spec", {}, spec_json(pr)});
 
   for (int i = 1; i <= n; ++i) {
     const auto& m = cert.membership[i - 1];
-    const auto& sp = m.params;
     log.add({level("sigma", i), "chain.saturation",
-             "sigma_" + std::to_string(i) + " is in S(" + std::to_string(p) + ") with (sigma_max, L, S, alpha) = (" +
-                 exact_string(sp.sigma_max) + ", " + exact_string(sp.L) + ", " + exact_string(sp.S) + ", " + exact_string(sp.alpha) +
-                 "), and |sigma| <= sigma_max",
              {"spec"}, membership_json(i, m, pr.sigma[i - 1])});
   }
   for (int i = 1; i <= n; ++i)
@@ -86,7 +80,6 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
       d["level"] = i;
       d["order"] = a;
       log.add({level("sigma", i) + ".bar" + std::to_string(a), "chain.sigma_bar",
-               "max_r |sigma_" + std::to_string(i) + "^(" + std::to_string(a) + ")(r)| <= " + exact_string(c.value) + " (" + how(c) + ")",
                {level("sigma", i)}, d});
     }
   // mu_i's constraint involves L_{mu_{i+1}}: the levels are recorded from the top down.
@@ -94,8 +87,6 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
     std::vector<std::string> cites = {"spec", level("sigma", i)};
     if (i + 1 < n) cites.push_back(level("mu", i + 1));
     log.add({level("mu", i), "chain.mu_params",
-             "mu_" + std::to_string(i) + "^max = " + exact_string(pr.mu_max[i - 1]) + ", L = " + exact_string(K.L_mu[i - 1]) +
-                 ", S = " + exact_string(K.S_mu[i - 1]),
              cites,
              {{"level", i}, {"mu_max", exact_string(pr.mu_max[i - 1])}, {"L", exact_string(K.L_mu[i - 1])}, {"S", exact_string(K.S_mu[i - 1])}}});
   }
@@ -103,7 +94,6 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
     std::string mi = level("mu", i);
     for (int a = 1; a <= p; ++a)
       log.add({mi + ".bar" + std::to_string(a), "chain.mu_bar",
-               "max |mu_" + std::to_string(i) + "^(" + std::to_string(a) + ")| = " + exact_string(K.mu_bar[i - 1][a - 1]),
                {mi, level("sigma", i), level("sigma", i) + ".bar" + std::to_string(a)},
                {{"level", i}, {"order", a}, {"value", exact_string(K.mu_bar[i - 1][a - 1])}}});
     json d = constant_json(K.b_mu[i - 1]);
@@ -111,24 +101,22 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
     d["T"] = exact_string(K.b_mu_range[i - 1]);
     std::vector<std::string> bc = {mi, level("sigma", i)};
     if (i > 1) bc.push_back(level("mu", i - 1));
-    log.add({level("b_mu", i), "chain.b_mu",
-             "b_mu_" + std::to_string(i) + " <= " + exact_string(K.b_mu[i - 1].value) + " (" + how(K.b_mu[i - 1]) + ")", bc, d});
+    log.add({level("b_mu", i), "chain.b_mu", bc, d});
   }
   const std::string sn = level("sigma", n);
-  log.add({"alpha_tilde", "chain.alpha_tilde", "alpha-tilde = " + exact_string(K.alpha_tilde), {"spec", sn},
+  log.add({"alpha_tilde", "chain.alpha_tilde", {"spec", sn},
            {{"value", exact_string(K.alpha_tilde)}}});
   for (int q = 1; q <= p; ++q)
-    log.add({level("mu_tilde", q), "chain.mu_tilde", "mu-tilde_{n," + std::to_string(q) + "} = " + exact_string(K.mu_tilde_n[q - 1]),
+    log.add({level("mu_tilde", q), "chain.mu_tilde",
              {"spec", sn, sn + ".bar" + std::to_string(q)}, {{"order", q}, {"value", exact_string(K.mu_tilde_n[q - 1])}}});
   if (n >= 2) {
     json du = constant_json(*K.b_under);
     du["T"] = exact_string(K.b_under_range);
-    log.add({"b_under", "chain.b_under", "min_{0<r<=" + exact_string(K.b_under_range) + "} " + sn + "(r)/r >= " +
-                                           exact_string(K.b_under->value) + " (" + how(*K.b_under) + ")",
+    log.add({"b_under", "chain.b_under",
              {"spec", sn}, du});
-    log.add({"b_over", "chain.b_over", "max_{r>0} " + sn + "(r)/r <= " + exact_string(K.b_over->value) + " (" + how(*K.b_over) + ")",
+    log.add({"b_over", "chain.b_over",
              {sn}, constant_json(*K.b_over)});
-    log.add({"Delta", "chain.Delta", "Delta = " + exact_string(K.Delta), {"b_under", "b_over", "spec", sn},
+    log.add({"Delta", "chain.Delta", {"b_under", "b_over", "spec", sn},
              {{"value", exact_string(K.Delta)}}});
   }
 
@@ -147,8 +135,7 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
         yc.push_back(pj_id(j - 1));
       }
       const QPoly& y = A.Y[i - 1][j - 1];
-      log.add({idx("Y", i, j), "chain.Y",
-               "|y_" + std::to_string(i) + "^(" + std::to_string(j) + ")| <= " + y.to_string("s") + " on I_" + std::to_string(i), yc,
+      log.add({idx("Y", i, j), "chain.Y", yc,
                {{"level", i}, {"order", j}, {"s_coefficients", poly_json(y)}}});
       std::vector<std::string> zc = {idx("Y", i, j)};
       if (i >= 2) {
@@ -156,8 +143,7 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
         for (int k = 1; k <= j; ++k) zc.push_back(idx("Z", i - 1, k));
       }
       const QPoly& z = A.Z[i - 1][j - 1];
-      log.add({idx("Z", i, j), "chain.Z",
-               "|z_" + std::to_string(i) + "^(" + std::to_string(j) + ")| <= " + z.to_string("s") + " on I_" + std::to_string(i), zc,
+      log.add({idx("Z", i, j), "chain.Z", zc,
                {{"level", i}, {"order", j}, {"s_coefficients", poly_json(z)}}});
     }
     std::vector<std::string> pc;
@@ -165,38 +151,30 @@ ProofLog chain_proof_log(const ChainCertificate& cert) {
       std::vector<std::string> gc;
       for (int k = 1; k <= j - q + 1; ++k) gc.push_back(idx("Z", n, k));
       const QPoly& G = A.G[j - 1][q - 1];
-      log.add({idx("G", q, j), "chain.G", "G_{" + std::to_string(q) + "," + std::to_string(j) + "} = " + G.to_string("s"), gc,
+      log.add({idx("G", q, j), "chain.G", gc,
                {{"q", q}, {"order", j}, {"s_coefficients", poly_json(G)}}});
       pc.push_back(idx("G", q, j));
       pc.push_back(level("mu_tilde", q));
     }
     const QPoly& P = A.P[j - 1];
     log.add({pj_id(j), "chain.P",
-             "sup_t |U^(" + std::to_string(j) + ")(t)| <= P_" + std::to_string(j) + "(1/lambda), P_" + std::to_string(j) + "(s) = " +
-                 P.to_string("s"),
              pc, {{"order", j}, {"s_coefficients", poly_json(P)}}});
   }
-  log.add({"amplitude", "chain.amplitude", "sup_t |U(t)| <= R_0 = " + exact_string(pr.R[0]) + " for every lambda", {"spec", sn},
+  log.add({"amplitude", "chain.amplitude", {"spec", sn},
            {{"R0", exact_string(pr.R[0])}}});
 
   const LambdaMin& lm = cert.lambda_min;
   std::vector<std::string> lc = {"spec"};
   for (int j = 1; j <= p; ++j) lc.push_back(pj_id(j));
   json ld = {{"upper", exact_string(lm.upper)}, {"is_one", lm.is_one}, {"binding_order", lm.binding_order}};
-  std::string st = "lambda_min = 1 (every inequality holds at lambda = 1)";
   if (!lm.is_one) {
     ld["polynomial_in_lambda"] = poly_json(lm.exact.poly);
     ld["isolating_interval"] = interval_json(lm.exact.lo, lm.exact.hi);
-    st = "lambda_min is the root of " + lm.exact.poly.to_string("lambda") + " in [" + decimal_string(lm.exact.lo, 16, Rounding::Down) + ", " +
-         decimal_string(lm.exact.hi, 16, Rounding::Up) + "] (order " + std::to_string(lm.binding_order) + " binds); P_j(1/" +
-         exact_string(lm.upper) + ") <= R_j holds exactly for every j";
   }
-  log.add({"lambda_min", "chain.lambda_min", st, lc, ld});
+  log.add({"lambda_min", "chain.lambda_min", lc, ld});
 
   for (const auto& v : cert.verdicts)
     log.add({"verdict[" + std::to_string(v.order) + "]", "chain.verdict",
-             "at lambda = " + exact_string(cert.lambda_used) + ": P_" + std::to_string(v.order) + " = " + exact_string(v.value) +
-                 (v.holds ? " <= " : " > ") + exact_string(v.R) + (v.holds ? " (holds)" : " (FAILS)"),
              {"spec", pj_id(v.order)},
              {{"order", v.order}, {"lambda", exact_string(cert.lambda_used)}, {"value", exact_string(v.value)}, {"R", exact_string(v.R)},
               {"holds", v.holds}}});

@@ -12,7 +12,7 @@ using nlohmann::json;
 
 // lti.spec and lti.reduction: the system and its exact reduction to z = M x.
 void add_reduction_facts(ProofLog& log, const LtiReduction& R) {
-  log.add({"lti_spec", "lti.spec", "single-input LTI system of dimension " + std::to_string(R.n), {},
+  log.add({"lti_spec", "lti.spec", {},
            {{"A", exact_json(R.A)}, {"b", exact_json(R.b)}}});
   const bool chain = R.kind == LtiCase::IntegratorChain;
   json d = {{"case", chain ? "integrator_chain" : "skew_symmetric"},
@@ -28,9 +28,6 @@ void add_reduction_facts(ProofLog& log, const LtiReduction& R) {
             {"g", exact_json(R.g)}};
   if (!chain) d["D"] = exact_json(R.D);
   log.add({"lti_reduction", "lti.reduction",
-           "chi_A = (" + R.critical.to_string("s") + ") (" + R.stable.to_string("s") + "); z = M x solves z' = F z + g u (M A = F M, M b = g), " +
-               (chain ? "F = J_" + std::to_string(R.r) + ", g = e_" + std::to_string(R.r)
-                      : std::string("F'D + D F = 0 with D > 0")),
            {"lti_spec"}, d});
 }
 
@@ -42,10 +39,17 @@ void add_linked_facts(ProofLog& log, const LtiCertificate& c, const std::vector<
     if (spec) f.cites.push_back("lti_reduction");
     log.add(f);
     if (spec)
-      log.add({"lti_link", "lti.link", "the certified system is the reduction's (F, g): its bounds on U^(j) are those of the LTI system",
+      log.add({"lti_link", "lti.link",
                {"lti_reduction", spec_id}, json::object()});
   }
-  log.add({"lti_feedback", "lti.feedback", c.feedback.formula, {"lti_reduction", "lti_link"}, {{"formula", c.feedback.formula}}});
+  json fb;
+  if (c.chain) {
+    fb = {{"case", "integrator_chain"}, {"k", exact_json(c.feedback.k)}, {"a", exact_json(c.chain->feedback.a)}};
+  } else {
+    fb = {{"case", "skew_symmetric"}, {"beta", exact_string(c.skew->beta_used)}, {"alpha", exact_string(c.skew->problem.alpha)},
+          {"form", exact_json(c.feedback.form)}};
+  }
+  log.add({"lti_feedback", "lti.feedback", {"lti_reduction", "lti_link"}, fb});
 }
 }  // namespace
 

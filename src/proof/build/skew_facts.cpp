@@ -9,7 +9,6 @@ namespace pbound {
 namespace {
 using nlohmann::json;
 
-std::string order_name(int j) { return j == 0 ? "amplitude" : "order " + std::to_string(j); }
 std::string uid(int j) { return "U[" + std::to_string(j) + "]"; }
 std::string bound_id(int j) { return j == 0 ? std::string("amplitude") : "M[" + std::to_string(j) + "]"; }
 
@@ -36,14 +35,11 @@ ProofLog skew_proof_log(const SkewCertificate& cert) {
     if (pr.beta) spec["beta"] = exact_string(*pr.beta);
     if (!pr.metric.empty()) spec["metric"] = rationals_json(pr.metric);
     log.add({"spec", "skew.spec",
-             "skew-symmetric system of dimension " + std::to_string(n) + ", p = " + std::to_string(p) + ", alpha = " + exact_string(pr.alpha),
              {}, spec});
   }
   log.add({"skew_symmetry", "skew.skew_symmetry",
-           pr.metric.empty() ? "A[i][k] = -A[k][i] for all i, k, hence x'Ax = 0 for every x"
-                             : "D_i A[i][k] = -D_k A[k][i] for all i, k (metric D > 0), hence x'DAx = 0 for every x",
            {"spec"}, json::object()});
-  log.add({"controllability", "skew.controllability", "rank [b, Ab, ..., A^(n-1) b] = " + std::to_string(n) + " = n", {"spec"},
+  log.add({"controllability", "skew.controllability", {"spec"},
            {{"rank", rank(kalman_matrix(pr.A, pr.b))}}});
   const auto names = f.names();
   {
@@ -52,16 +48,12 @@ ProofLog skew_proof_log(const SkewCertificate& cert) {
     std::string vars;
     for (std::size_t i = 0; i < names.size(); ++i) vars += (i ? ", " : "") + names[i];
     log.add({"hemisphere_field", "skew.field",
-             "2 alpha - 1 = " + std::to_string(f.m) + "/" + std::to_string(f.q) + "; u = " + f.u.to_string(names) + "; variables (" + vars +
-                 ") on |w|^2 + tau^(2q) = 1",
              {"spec", "skew_symmetry"}, {{"q", f.q}, {"m", f.m}, {"variables", names}, {"u", mpoly_json(f.u)}, {"field", comps}}});
   }
-  log.add({uid(0), "skew.lie", "U = " + f.u.to_string(names), {"hemisphere_field"}, {{"order", 0}, {"terms", mpoly_json(cert.U[0])}}});
+  log.add({uid(0), "skew.lie", {"hemisphere_field"}, {{"order", 0}, {"terms", mpoly_json(cert.U[0])}}});
   for (int j = 1; j <= p; ++j) {
     const MPoly& Uj = cert.U[j];
     log.add({uid(j), "skew.lie",
-             "U^(" + std::to_string(j) + ") is a polynomial with " + std::to_string(Uj.size()) + " terms, degree " +
-                 std::to_string(Uj.total_degree()) + " in (w, tau), degree " + std::to_string(Uj.beta_degree()) + " in beta",
              {uid(j - 1), "hemisphere_field"}, {{"order", j}, {"terms", mpoly_json(Uj)}}});
   }
   for (int j = 1; j <= p; ++j) {
@@ -69,13 +61,10 @@ ProofLog skew_proof_log(const SkewCertificate& cert) {
     for (const auto& part : cert.M_parts[j - 1]) parts.push_back(part_json(part, f.q, pr.metric));
     const QPoly& Mj = cert.M[j - 1];
     log.add({bound_id(j), "skew.M",
-             "sup_t |U^(" + std::to_string(j) + ")(t)| <= M_" + std::to_string(j) + "(beta) = " + Mj.to_string("beta") + " for every beta > 0",
              {uid(j), "hemisphere_field"}, {{"order", j}, {"beta_coefficients", Mj.exact_coefficients()}, {"per_beta_power", parts}}});
   }
   const AmplitudeBound& amp = cert.amplitude;
   log.add({"amplitude", "skew.amplitude",
-           "sup |U| = c0 beta with c0^" + std::to_string(amp.root) + " = " + exact_string(amp.c0_power) + ", c0 <= " + exact_string(amp.c0_upper) +
-               (amp.c0_exact ? " (exact)" : " (rounded up)"),
            {"spec", "hemisphere_field"},
            {{"c0_power", exact_string(amp.c0_power)}, {"root", amp.root}, {"c0_upper", exact_string(amp.c0_upper)}, {"exact", amp.c0_exact}}});
 
@@ -85,29 +74,18 @@ ProofLog skew_proof_log(const SkewCertificate& cert) {
     const RealRoot& r = *cert.order_roots[static_cast<std::size_t>(j)];
     std::string id = "beta_root[" + std::to_string(j) + "]";
     bc.push_back(log.add({id, "skew.beta_root",
-                          order_name(j) + " holds exactly for 0 < beta <= beta_" + std::to_string(j) + ", the root of " +
-                              r.poly.to_string("beta") + " in [" + exact_string(r.lo) + ", " + exact_string(r.hi) + "]",
                           {"spec", bound_id(j)},
                           {{"order", j}, {"polynomial", poly_json(r.poly)}, {"isolating_interval", interval_json(r.lo, r.hi)}}}));
   }
   for (int j = 0; j <= p; ++j) bc.push_back(bound_id(j));
   const BetaMax& bm = cert.beta_max;
   log.add({"beta_max", "skew.beta_max",
-           "beta_max is the root of " + bm.exact.poly.to_string("beta") + " in [" + decimal_string(bm.exact.lo, 16, Rounding::Down) + ", " +
-               decimal_string(bm.exact.hi, 16, Rounding::Up) + "] (" + order_name(bm.binding_order) +
-               " binds); every inequality holds exactly at beta = " + exact_string(bm.lower),
            bc,
            {{"binding_order", bm.binding_order}, {"polynomial", poly_json(bm.exact.poly)},
             {"isolating_interval", interval_json(bm.exact.lo, bm.exact.hi)}, {"lower", exact_string(bm.lower)}}});
   for (const auto& v : cert.verdicts) {
     int j = v.order;
-    std::string st = "at beta = " + exact_string(cert.beta_used) + ": " +
-                     (j == 0 ? "c0 beta <= " + decimal_string(v.value, 12, Rounding::Up) + "; (c0 beta)^" + std::to_string(amp.root) +
-                                   (v.holds ? " <= " : " > ") + "R_0^" + std::to_string(amp.root) + ", R_0 = " + exact_string(v.R)
-                             : "M_" + std::to_string(j) + " = " + decimal_string(v.value, 12, Rounding::Up) + (v.holds ? " <= " : " > ") +
-                                   exact_string(v.R)) +
-                     (v.holds ? " (holds)" : " (FAILS)");
-    log.add({"verdict[" + std::to_string(j) + "]", "skew.verdict", st, {"spec", bound_id(j)},
+    log.add({"verdict[" + std::to_string(j) + "]", "skew.verdict", {"spec", bound_id(j)},
              {{"order", j}, {"beta", exact_string(cert.beta_used)}, {"value", exact_string(v.value)}, {"R", exact_string(v.R)}, {"holds", v.holds}}});
   }
   return log;

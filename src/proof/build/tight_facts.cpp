@@ -43,12 +43,11 @@ Fact spec_fact(const ChainCertificate& cert, const ChainFeedback& f) {
   for (const auto& s : f.sigma) sig.push_back(saturation_json(s));
   std::vector<Rational> R;
   for (int j = 1; j <= cert.problem.p; ++j) R.push_back(bound_for_order(cert.problem, j));
+  // lambda, R_0 and mu^max are what the checker derives the gains k, a from (check/chain_gains.h).
   json d = {{"system", "integrator_chain"}, {"n", f.n}, {"p", cert.problem.p}, {"lambda", q(f.lambda)},
+            {"R0", q(cert.problem.R[0])}, {"mu_max", rationals(cert.problem.mu_max)},
             {"k", k}, {"a", rationals(f.a)}, {"sigma", sig}, {"R", rationals(R)}};
-  return {"tight.spec", "tight.spec",
-          "the closed loop x_i' = x_{i+1}, x_n' = nu(x) with the nested saturations of Theorem 1 at lambda = " +
-              decimal_string(f.lambda, 12),
-          {}, d};
+  return {"tight.spec", "tight.spec", {}, d};
 }
 
 Fact domain_fact(const ChainCertificate& cert, const TightRequest& req, const BnbResult& r) {
@@ -60,9 +59,7 @@ Fact domain_fact(const ChainCertificate& cert, const TightRequest& req, const Bn
             {"lo", doubles(r.root_lo)},
             {"hi", doubles(r.root_hi)}};
   if (req.shard) d["shard"] = shard_json(req);
-  return {"tight.domain", "tight.domain",
-          "sup over all states of |U^(j)| (j <= p) = max over the box |w_i| <= S_{sigma_i} of the saturation arguments",
-          {"tight.spec"}, d};
+  return {"tight.domain", "tight.domain", {"tight.spec"}, d};
 }
 
 // One order's cover as facts, for either family (prefix "tight" or "tight.skew"): a leaf fact
@@ -84,7 +81,7 @@ void cover_facts(std::vector<Fact>& out, const std::string& prefix, const TightO
       json d = {{"order", t.order}, {"lo", doubles(L.lo)}, {"hi", doubles(L.hi)},
                 {"enclosure", json::array({q(L.enclosure.lo()), q(L.enclosure.hi())})}};
       leaf_data(L, d);
-      out.push_back({id, prefix + ".leaf", fmt::format("U^({}) over the box lies in the enclosure", t.order), {prefix + ".spec"}, d});
+      out.push_back({id, prefix + ".leaf", {prefix + ".spec"}, d});
       cites.push_back(id);
       tree.push_back("L");
       return;
@@ -98,11 +95,9 @@ void cover_facts(std::vector<Fact>& out, const std::string& prefix, const TightO
   json w = witness_data;
   w["order"] = t.order;
   if (!w.contains("lower")) w["value"] = q(r.witness_value);  // else an algebraic value's proven lower bound
-  const std::string said = w.contains("lower") ? "|U^({})| at the witness is at least lower" : "U^({}) at the witness, exactly";
-  out.push_back({wid, prefix + ".witness", fmt::format(said, t.order), {prefix + ".spec"}, w});
+  out.push_back({wid, prefix + ".witness", {prefix + ".spec"}, w});
   cites.push_back(wid);
-  out.push_back({fmt::format("{}.bound[{}]", prefix, t.order), prefix + ".bound",
-                 fmt::format("max |U^({})| over the domain is in [lower, upper]; verdict against R_{}", t.order, t.order), cites,
+  out.push_back({fmt::format("{}.bound[{}]", prefix, t.order), prefix + ".bound", cites,
                  {{"order", t.order}, {"tree", tree}, {"upper", q(r.upper)}, {"lower", q(r.lower)}, {"R", q(t.R)},
                   {"status", status_name(t.status)}}});
 }
@@ -128,9 +123,7 @@ Fact skew_spec_fact(const SkewCertificate& cert, const Rational& beta) {
   for (const auto& row : pr.A) A.push_back(rationals(row));
   json d = {{"system", "skew_symmetric"}, {"n", pr.n}, {"p", pr.p}, {"A", A}, {"b", rationals(pr.b)}, {"R", rationals(pr.R)},
             {"alpha", q(pr.alpha)}, {"beta", q(beta)}, {"q", cert.field.q}, {"m", cert.field.m}};
-  return {"tight.skew.spec", "tight.skew.spec",
-          "the closed loop x' = A x + b nu(x), nu(x) = -beta b'x / (1 + |x|^2)^alpha of Theorem 2 at beta = " + decimal_string(beta, 12),
-          {}, d};
+  return {"tight.skew.spec", "tight.skew.spec", {}, d};
 }
 
 Fact skew_domain_fact(const SkewCertificate& cert, const TightRequest& req, const BnbResult& r) {
@@ -139,10 +132,7 @@ Fact skew_domain_fact(const SkewCertificate& cert, const TightRequest& req, cons
             {"domain_hi", doubles(r.domain_hi)}, {"lo", doubles(r.root_lo)},
             {"hi", doubles(r.root_hi)}};
   if (req.shard) d["shard"] = shard_json(req);
-  return {"tight.skew.domain", "tight.skew.domain",
-          "sup over all states of |U^(j)| (j <= p) = max over the closed hemisphere |w|^2 + tau^(2q) = 1, tau >= 0, of |P_j(w, tau)|, "
-          "inside the box [-1, 1]^n x [0, 1]",
-          {"tight.skew.spec"}, d};
+  return {"tight.skew.domain", "tight.skew.domain", {"tight.skew.spec"}, d};
 }
 }  // namespace
 

@@ -12,11 +12,16 @@
 namespace pbound {
 
 struct Fact {
-  std::string id;         // unique within a log
-  std::string rule;       // a rule id of rules.h ("chain.Z", "skew.beta_max", ...)
-  std::string statement;  // one line for a human; the checker never reads it
+  Fact() = default;
+  Fact(std::string id, std::string rule, std::vector<std::string> cites, nlohmann::json data)
+      : id(std::move(id)), rule(std::move(rule)), cites(std::move(cites)), data(std::move(data)) {}
+  std::string id;    // unique within a log
+  std::string rule;  // a rule id of rules.h ("chain.Z", "skew.beta_max", ...)
   std::vector<std::string> cites;
-  nlohmann::json data;    // the exact values the rule re-derives or decides
+  nlohmann::json data;  // the exact values the rule re-derives or decides
+  // One line for a human, rendered from the data by the rule's template (statement.h); the
+  // checker renders it again and rejects a fact whose statement differs.
+  std::string statement;
 };
 
 nlohmann::json fact_to_json(const Fact& f);

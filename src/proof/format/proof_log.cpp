@@ -1,6 +1,7 @@
 #include "proof/format/proof_log.h"
 
 #include "proof/format/rules.h"
+#include "proof/format/statement.h"
 
 #include <sstream>
 #include <stdexcept>
@@ -10,7 +11,13 @@ namespace pbound {
 
 const std::string& ProofLog::add(Fact fact) {
   if (has(fact.id)) throw std::logic_error("proof log: duplicate fact id " + fact.id);
-  if (!find_rule(fact.rule)) throw std::logic_error("proof log: fact " + fact.id + " has unknown rule " + fact.rule);
+  const RuleInfo* rule = find_rule(fact.rule);
+  if (!rule) throw std::logic_error("proof log: fact " + fact.id + " has unknown rule " + fact.rule);
+  try {
+    fact.statement = render_statement(*rule, fact.data);
+  } catch (const std::invalid_argument& e) {
+    throw std::logic_error("proof log: fact " + fact.id + ": " + e.what());
+  }
   for (const auto& c : fact.cites)
     if (!has(c)) throw std::logic_error("proof log: fact " + fact.id + " cites unknown " + c);
   ids_.insert(fact.id);

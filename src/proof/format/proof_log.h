@@ -12,8 +12,9 @@ namespace pbound {
 
 class ProofLog {
  public:
-  // Records a fact and returns its id. Precondition (std::logic_error otherwise): the id is
-  // new, the rule is in the rule table and every cited id is an earlier fact.
+  // Records a fact, with its statement rendered from its data (statement.h), and returns its
+  // id. Precondition (std::logic_error otherwise): the id is new, the rule is in the rule
+  // table, every cited id is an earlier fact and the data hold every field the template shows.
   const std::string& add(Fact fact);
   bool has(const std::string& id) const;
   const std::vector<Fact>& facts() const { return facts_; }
