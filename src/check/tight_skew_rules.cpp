@@ -43,6 +43,8 @@ SkewTight derive(const json& data) {
   // The domain box [-1, 1]^n x [0, 1] and the emptiness test are for the Euclidean hemisphere.
   expect(s.metric.empty(), "tight bounds are checked for the Euclidean norm only (no metric)");
   expect_skew_symmetric(s);  // x'Ax = 0: what makes the loop the polynomial field
+  // Theorem 2's other hypothesis (the closed loop is GAS): (A, b) controllable.
+  expect(rank(kalman_matrix(s.A, s.b)) == s.n, "(A, b) is not controllable (Theorem 2)");
   t.beta = *s.beta;
   exponents_of(s, t.m, t.q);
   expect(integer(data, "q") == t.q && integer(data, "m") == t.m, "q or m differs from 2 alpha - 1 = m/q");

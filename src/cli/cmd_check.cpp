@@ -1,5 +1,6 @@
 // pbound check PROOF.jsonl... [--json]: re-derive every fact of proof logs with the independent
 // checker (src/check/). Exit 0: every log OK; 1: a fact fails; 2: a file is unreadable or malformed.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -34,14 +35,43 @@ int print_rules() {
   return 0;
 }
 
+// A proof log is a regular file below kMaxLogBytes (checked before reading: a folder, a device
+// such as /dev/zero or a FIFO is refused, not read until a budget stops it).
+constexpr std::uintmax_t kMaxLogBytes = std::uintmax_t(2) << 30;
+
+// A JSON object with a "system" key is a spec: say so, and how a log is written.
+bool looks_like_spec(const std::string& path) {
+  std::ifstream in(path);
+  try {
+    nlohmann::json j = nlohmann::json::parse(in);
+    return j.is_object() && j.contains("system");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 std::vector<Fact> read_log_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(path, "no such file");
+  if (fs::is_directory(st)) throw InputError(path, "is a folder, not a proof log");
+  if (!fs::is_regular_file(st)) throw InputError(path, "is not a regular file (a device or a pipe), not a proof log");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path, "cannot read the proof log");
+  if (size > kMaxLogBytes) throw InputError(path, "is " + std::to_string(size >> 20) + " MiB, above the 2048 MiB a proof log may have");
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot read the proof log");
+  std::vector<Fact> facts;
   try {
-    return read_proof_log(in);
+    facts = read_proof_log(in);
   } catch (const std::invalid_argument& e) {
+    if (size <= (4u << 20) && looks_like_spec(path))
+      throw InputError(path, "is a spec, not a proof log (write one with: pbound certify " + path + " --proof-log LOG.jsonl)");
     throw InputError(path, std::string("not a proof log: ") + e.what());
   }
+  if (facts.empty()) throw InputError(path, "not a proof log: it holds no fact");
+  return facts;
 }
 
 nlohmann::json result_json(const std::string& path, const check::CheckResult& r) {

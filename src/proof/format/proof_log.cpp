@@ -3,6 +3,7 @@
 #include "proof/format/rules.h"
 #include "proof/format/statement.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,13 +60,44 @@ std::string ProofLog::markdown() const {
   return out.str();
 }
 
+namespace {
+// The deepest nesting of [ and { in a JSON text, outside strings, without parsing it: a line
+// of nested brackets is refused before the parser builds (and frees) a tree that deep.
+std::size_t nesting_depth(const std::string& text) {
+  std::size_t depth = 0, deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+}  // namespace
+
 std::vector<Fact> read_proof_log(std::istream& in) {
   std::vector<Fact> facts;
   std::string line;
   for (long k = 1; std::getline(in, line); ++k) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      facts.push_back(fact_from_json(nlohmann::json::parse(line)));
+      if (nesting_depth(line) > kMaxFactNesting)
+        throw std::invalid_argument("nested deeper than " + std::to_string(kMaxFactNesting) + " levels, which no fact is");
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(line);
+      } catch (const nlohmann::json::parse_error& e) {
+        throw std::invalid_argument("not JSON (syntax error at column " + std::to_string(e.byte) + ")");
+      }
+      facts.push_back(fact_from_json(j));
     } catch (const std::exception& e) {
       throw std::invalid_argument("line " + std::to_string(k) + ": " + e.what());
     }

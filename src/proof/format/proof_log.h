@@ -28,7 +28,9 @@ class ProofLog {
 };
 
 // Reads a JSON-lines proof log. Throws std::invalid_argument("line K: ...") on a line that is
-// not a fact (malformed JSON, missing or mistyped fields); blank lines are skipped.
+// not a fact (malformed JSON, missing or mistyped fields, brackets nested deeper than
+// kMaxFactNesting, checked before parsing); blank lines are skipped.
+constexpr std::size_t kMaxFactNesting = 32;
 std::vector<Fact> read_proof_log(std::istream& in);
 
 // "out.jsonl" -> "out.md"; any other name gets ".md" appended.

@@ -1,0 +1,332 @@
+// The red team: proof logs forged from genuine ones, each consistent in every field the format
+// fixes (statements rewritten with the data, forge.h) and each false, must be rejected by
+// `pbound check` at the fact that is false. Forged by program, so they follow format changes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "certify/chain_certificate.h"
+#include "certify/chain_feedback.h"
+#include "certify/lti_certificate.h"
+#include "certify/skew_certificate.h"
+#include "check/chain_jets.h"
+#include "check/checker.h"
+#include "check/tight_cover.h"
+#include "optimize/tight_certify.h"
+#include "proof/build/chain_facts.h"
+#include "proof/build/lti_facts.h"
+#include "proof/build/tight_facts.h"
+#include "spec/examples.h"
+#include "spec/spec.h"
+#include "forge.h"
+#include "test_support.h"
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+using nlohmann::json;
+
+const ChainCertificate& paper_at_6_5() {
+  static const ChainCertificate cert = [] {
+    ChainProblem pr = paper_triple_integrator();
+    pr.lambda = Rational(13, 2);
+    return chain_certificate(pr);
+  }();
+  return cert;
+}
+
+// A genuine tight log of the paper's triple integrator at lambda = 13/2 (coarse: a forgery needs
+// a log, not a tight one), whole or one shard.
+std::vector<Fact> genuine_chain_log(std::optional<Shard> shard = std::nullopt, double gap = 0.5, long seed_evals = 500) {
+  const ChainCertificate& c = paper_at_6_5();
+  TightRequest req;
+  req.bnb.gap = gap;
+  req.bnb.max_boxes = 2000;
+  req.bnb.keep_cover = true;
+  req.bnb.threads = 1;
+  req.seed_evals = seed_evals;
+  req.shard = shard;
+  return tight_chain_log(c, c.feedback, req, tight_chain_orders(c, c.feedback, req)).facts();
+}
+
+std::vector<Fact> genuine_skew_log() {
+  SkewProblem pr = paper_harmonic_oscillator();
+  pr.beta = Rational(7, 20);
+  SkewCertificate c = skew_certificate(pr);
+  TightRequest req;
+  req.bnb.gap = 0.3;
+  req.bnb.keep_cover = true;
+  req.bnb.threads = 1;
+  req.seed_evals = 300;
+  return tight_skew_log(c, *pr.beta, req, tight_skew_orders(c, *pr.beta, req)).facts();
+}
+
+std::vector<Fact> genuine_lti_log() {
+  return lti_proof_log(lti_certificate(parse_lti_problem(load_example("lti_double_integrator_rotated")))).facts();
+}
+
+Fact& fact(std::vector<Fact>& log, const std::string& id) {
+  for (auto& f : log)
+    if (f.id == id) return f;
+  throw std::runtime_error("no fact " + id);
+}
+
+std::string describe(const check::CheckResult& r) {
+  return r.ok ? "OK" : "FAILED at " + std::to_string(r.failure->index) + " (" + r.failure->id + "): " + r.failure->what;
+}
+
+// The forged log, restated, must be rejected at fact `at` with a message holding `why`.
+void expect_rejected(std::vector<Fact> forged, const std::string& at, const std::string& why) {
+  restate(forged);
+  check::CheckResult r = check::check_log(forged);
+  ASSERT_FALSE(r.ok) << "forgery accepted; it should fail at " << at;
+  EXPECT_EQ(r.failure->id, at) << describe(r);
+  EXPECT_NE(r.failure->what.find(why), std::string::npos) << describe(r);
+}
+
+std::string times(const json& q, const Rational& k) { return exact_string(Rational(parse_rational(q.get<std::string>()) * k)); }
+
+TEST(GenuineLogs, PassTheCheckerWholeAndInShards) {
+  EXPECT_TRUE(check::check_log(genuine_chain_log()).ok);
+  EXPECT_TRUE(check::check_log(genuine_lti_log()).ok);
+  for (int k = 1; k <= 3; ++k) EXPECT_TRUE(check::check_log(genuine_chain_log(Shard{k, 3})).ok) << k;
+}
+
+// The forgery of a non-triangular K: U' is unbounded along that loop, yet the leaves could be
+// closed with the checker's own enclosures. The gains are not Theorem 1's, so the spec fails.
+TEST(ForgedTightLogs, AGainMatrixThatIsNotTheoremOnesIsRejectedAtTheSpec) {
+  std::vector<Fact> log = genuine_chain_log();
+  Fact& spec = fact(log, "tight.spec");
+  spec.data["k"][1][0] = "1/13";  // K no longer upper triangular
+  spec.data["R"] = {"1000", "1000"};
+  expect_rejected(log, "tight.spec", "not Theorem 1's gain");
+}
+
+TEST(ForgedTightLogs, ARelabelledLambdaIsRejectedAtTheSpec) {
+  std::vector<Fact> log = genuine_chain_log();
+  fact(log, "tight.spec").data["lambda"] = "7";
+  expect_rejected(log, "tight.spec", "not Theorem 1's gain");
+}
+
+// Relabelled and given the gains of the new lambda: the spec holds, but the leaves enclose the
+// old loop, so the first leaf whose box the new loop leaves fails.
+TEST(ForgedTightLogs, ALambdaWithItsOwnGainsOverTheOldLeavesIsRejectedAtALeaf) {
+  std::vector<Fact> log = genuine_chain_log();
+  Fact& spec = fact(log, "tight.spec");
+  ChainFeedback f = chain_feedback_at(paper_at_6_5(), Rational(9));
+  spec.data["lambda"] = "9";
+  json k = json::array();
+  for (const auto& row : f.k) {
+    k.push_back(json::array());
+    for (const auto& x : row) k.back().push_back(exact_string(x));
+  }
+  spec.data["k"] = k;
+  json a = json::array();
+  for (const auto& x : f.a) a.push_back(exact_string(x));
+  spec.data["a"] = a;
+  restate(log);
+  check::CheckResult r = check::check_log(log);
+  ASSERT_FALSE(r.ok);
+  EXPECT_TRUE(r.failure->rule == "tight.leaf" || r.failure->rule == "tight.witness") << describe(r);
+}
+
+TEST(ForgedTightLogs, ParametersOutsideTheoremOnesHypothesesAreRejectedAtTheSpec) {
+  const ChainCertificate& c = paper_at_6_5();
+  std::vector<SaturationParams> params;
+  for (const auto& m : c.membership) params.push_back(m.params);
+  auto with = [&](const std::vector<Rational>& mu, const Rational& lambda) {
+    std::vector<Fact> log = genuine_chain_log();
+    Fact& spec = fact(log, "tight.spec");
+    ChainFeedback f = chain_feedback(c.problem.sigma, params, mu, c.problem.R[0], lambda);
+    spec.data["lambda"] = exact_string(lambda);
+    spec.data["mu_max"] = {exact_string(mu[0]), exact_string(mu[1])};
+    for (int i = 0; i < 3; ++i) {
+      for (int m = 0; m < 3; ++m) spec.data["k"][i][m] = exact_string(f.k[i][m]);
+      spec.data["a"][i] = exact_string(f.a[i]);
+    }
+    return log;
+  };
+  expect_rejected(with({Rational(1, 12), Rational(3, 5)}, Rational(13, 2)), "tight.spec", "mu_{n-1}^max must be < 1/2");
+  expect_rejected(with({Rational(1, 12), Rational(2, 5)}, Rational(1, 2)), "tight.spec", "lambda must be >= 1");
+}
+
+TEST(ForgedTightSkewLogs, AnUncontrollablePairOrAFieldOutsideTheRuleIsRejectedAtTheSpec) {
+  std::vector<Fact> log = genuine_skew_log();
+  ASSERT_TRUE(check::check_log(log).ok);
+  fact(log, "tight.skew.spec").data["A"] = json::array({json::array({"0", "0"}), json::array({"0", "0"})});  // skew, but (A, b) is not controllable
+  expect_rejected(log, "tight.skew.spec", "not controllable");
+  std::vector<Fact> log2 = genuine_skew_log();
+  fact(log2, "tight.skew.spec").data["metric"] = {"1", "4"};  // a metric the tight rules do not take
+  expect_rejected(log2, "tight.skew.spec", "does not define");
+}
+
+TEST(ForgedTightSkewLogs, TheAmplitudeOrderRemovedIsRejectedAtTheEndOfTheLog) {
+  std::vector<Fact> log = genuine_skew_log();
+  log.erase(std::remove_if(log.begin(), log.end(), [](const Fact& f) { return f.data.value("order", -1) == 0; }), log.end());
+  expect_rejected(log, "(end of log)", "does not bound order 0");
+}
+
+TEST(ForgedTightLogs, AMissingOrderIsRejectedAtTheEndOfTheLog) {
+  std::vector<Fact> log = genuine_chain_log();
+  log.erase(std::remove_if(log.begin(), log.end(), [](const Fact& f) { return f.data.value("order", 0) == 2; }), log.end());
+  expect_rejected(log, "(end of log)", "does not bound order 2");
+}
+
+TEST(ForgedTightLogs, AnOrderBoundTwiceIsRejectedAtTheEndOfTheLog) {
+  std::vector<Fact> log = genuine_chain_log();
+  Fact twice = fact(log, "tight.bound[1]");
+  twice.id = "tight.bound[1]'";
+  log.push_back(twice);
+  expect_rejected(log, "(end of log)", "bounded twice");
+}
+
+// A leaf moved onto another leaf's box, with an enclosure that contains the checker's own
+// there: the leaf is true of its new box, but the tree no longer covers the domain.
+TEST(ForgedTightLogs, ALeafOverTheWrongBoxIsRejectedAtItsBound) {
+  std::vector<Fact> log = genuine_chain_log();
+  std::vector<Fact*> leaves;
+  for (auto& f : log)
+    if (f.rule == "tight.leaf" && f.data["order"] == 1) leaves.push_back(&f);
+  ASSERT_GE(leaves.size(), 3u);
+  Fact& moved = *leaves[1];
+  moved.data["lo"] = leaves[2]->data["lo"];
+  moved.data["hi"] = leaves[2]->data["hi"];
+  const check::CheckChain c = check::chain_from_spec(fact(log, "tight.spec").data);
+  std::vector<Rational> lo, hi;
+  for (int i = 0; i < 3; ++i) {
+    lo.push_back(parse_rational(moved.data["lo"][i].get<std::string>()));
+    hi.push_back(parse_rational(moved.data["hi"][i].get<std::string>()));
+  }
+  check::DInterval mine = check::enclose_chain(c, 1, lo, hi);
+  moved.data["enclosure"] = {exact_string(mine.lo.exact()), exact_string(mine.hi.exact())};
+  expect_rejected(log, "tight.bound[1]", "not the tree's leaf box");
+}
+
+TEST(ForgedTightLogs, AStatementThatContradictsItsDataIsRejectedAtThatFact) {
+  std::vector<Fact> log = genuine_chain_log();
+  Fact& b = fact(log, "tight.bound[2]");
+  b.statement = "max |U^(2)| over the log's box is in [0, 1]: CERTIFIED against R_2 = 18";  // the data say otherwise
+  check::CheckResult r = check::check_log(log);  // not restated: the forger changed the text only
+  ASSERT_FALSE(r.ok);
+  EXPECT_EQ(r.failure->id, "tight.bound[2]") << describe(r);
+  EXPECT_NE(r.failure->what.find("statement does not say what the data say"), std::string::npos) << describe(r);
+}
+
+TEST(ForgedTightLogs, AFieldTheRuleDoesNotDefineIsRejectedAtThatFact) {
+  std::vector<Fact> log = genuine_chain_log();
+  fact(log, "tight.witness[1]").data["certified_by"] = "a trusted party";
+  expect_rejected(log, "tight.witness[1]", "does not define");
+}
+
+// A shard's witness replaced by the whole domain's best one (a genuine state, outside the
+// slab): its value exceeds what the slab's leaves bound (the paper's U' peaks near the domain's
+// ends, so a middle slab of eight is bounded below it).
+TEST(ForgedTightLogs, AShardWhoseWitnessExceedsItsLeavesIsRejectedAtTheBound) {
+  std::vector<Fact> whole = genuine_chain_log(std::nullopt, 0.02);
+  const Fact& best = fact(whole, "tight.witness[1]");
+  const Rational top = abs_q(parse_rational(best.data["value"].get<std::string>()));
+  for (int k : {4, 5, 3, 6}) {
+    std::vector<Fact> log = genuine_chain_log(Shard{k, 8}, 0.02);
+    Fact& b = fact(log, "tight.bound[1]");
+    if (parse_rational(b.data["upper"].get<std::string>()) >= top) continue;
+    Fact& w = fact(log, "tight.witness[1]");
+    w.data["w"] = best.data["w"];
+    w.data["x"] = best.data["x"];
+    w.data["value"] = best.data["value"];
+    b.data["lower"] = exact_string(top);
+    expect_rejected(log, "tight.bound[1]", "lower is above upper");
+    return;
+  }
+  FAIL() << "no slab bounded below the whole domain's witness";
+}
+
+std::vector<std::vector<Fact>> three_shards() {
+  std::vector<std::vector<Fact>> logs;
+  for (int k = 1; k <= 3; ++k) logs.push_back(genuine_chain_log(Shard{k, 3}));
+  return logs;
+}
+
+// Shards 1 and 3 of 3 relabelled as 1 and 2 of 2: each log is true of its slab, but the middle
+// slab is covered by none.
+TEST(ForgedShards, SlabsThatDoNotTileTheDomainAreRejected) {
+  auto logs = three_shards();
+  std::vector<std::vector<Fact>> two = {logs[0], logs[2]};
+  fact(two[0], "tight.domain").data["shard"] = {{"k", 1}, {"n", 2}};
+  fact(two[1], "tight.domain").data["shard"] = {{"k", 2}, {"n", 2}};
+  for (auto& l : two) {
+    restate(l);
+    ASSERT_TRUE(check::check_log(l).ok) << describe(check::check_log(l));
+  }
+  try {
+    check::combine_tight_shards(two);
+    FAIL() << "the slabs leave a gap, yet they combined";
+  } catch (const check::Mismatch& m) {
+    EXPECT_NE(std::string(m.what()).find("does not start where the previous ends"), std::string::npos) << m.what();
+  }
+}
+
+// One shard bounds order 2 three times, another not at all: the count over the shards is right,
+// the bound is false. Each log is rejected on its own.
+TEST(ForgedShards, AnOrderTripledInOneShardAndMissingInAnotherIsRejectedInBoth) {
+  auto logs = three_shards();
+  Fact twice = fact(logs[0], "tight.bound[2]");
+  for (const char* suffix : {"'", "''"}) {
+    twice.id = std::string("tight.bound[2]") + suffix;
+    logs[0].push_back(twice);
+  }
+  auto& second = logs[1];
+  second.erase(std::remove_if(second.begin(), second.end(), [](const Fact& f) { return f.data.value("order", 0) == 2; }),
+               second.end());
+  expect_rejected(logs[0], "(end of log)", "bounded twice");
+  expect_rejected(logs[1], "(end of log)", "does not bound order 2");
+}
+
+TEST(ForgedShards, TheCommandRefusesShardsThatDoNotTileWithExitOne) {
+  auto logs = three_shards();
+  std::string p1 = ::testing::TempDir() + "/pbound_forged_shard1.jsonl", p3 = ::testing::TempDir() + "/pbound_forged_shard3.jsonl";
+  write_log_file(p1, logs[0]);
+  write_log_file(p3, logs[2]);
+  RunResult r = run_pbound("check " + p1 + " " + p3, 120);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("the shards do not combine"), std::string::npos) << r.out;
+}
+
+// The controller the user deploys: one gain of the lti feedback changed (1/39 -> 1/3).
+TEST(ForgedLtiLogs, AChangedFeedbackGainIsRejectedAtTheFeedback) {
+  std::vector<Fact> log = genuine_lti_log();
+  Fact& fb = fact(log, "lti_feedback");
+  ASSERT_EQ(fb.data["k"][2][0], "1/39");
+  fb.data["k"][2][0] = "1/3";
+  expect_rejected(log, "lti_feedback", "not k_i^z' M");
+  std::vector<Fact> log2 = genuine_lti_log();
+  fact(log2, "lti_feedback").data["a"][1] = times(fact(log2, "lti_feedback").data["a"][1], Rational(2));
+  expect_rejected(log2, "lti_feedback", "not the certified chain's");
+}
+
+TEST(ForgedLtiLogs, ALogWithoutTheFeedbackIsRejectedAtTheEnd) {
+  std::vector<Fact> log = genuine_lti_log();
+  log.erase(std::remove_if(log.begin(), log.end(), [](const Fact& f) { return f.rule == "lti.feedback"; }), log.end());
+  expect_rejected(log, "(end of log)", "lti.feedback");
+}
+
+TEST(ForgedRecursionLogs, ASecondVerdictForAnOrderIsRejectedAtTheEnd) {
+  std::vector<Fact> log = chain_proof_log(paper_at_6_5()).facts();
+  Fact extra = fact(log, "verdict[1]");
+  extra.id = "verdict[1]'";  // a true verdict, at another lambda
+  const Rational lambda(100);
+  extra.data["lambda"] = exact_string(lambda);
+  QPoly P1;
+  {
+    std::vector<Rational> c;
+    for (const auto& x : fact(log, "P[1]").data["s_coefficients"]) c.push_back(parse_rational(x.get<std::string>()));
+    P1 = QPoly(c);
+  }
+  Rational v = P1(Rational(1) / lambda);
+  extra.data["value"] = exact_string(v);
+  extra.data["holds"] = v <= parse_rational(extra.data["R"].get<std::string>());
+  log.push_back(extra);
+  expect_rejected(log, "(end of log)", "two verdicts");
+}
+
+}  // namespace
+}  // namespace pbound
