@@ -78,6 +78,14 @@ const Fact& cited_of(const Fact& f, const Earlier& E, const std::string& id, con
 }
 
 std::string lvl(const std::string& name, int i) { return name + std::to_string(i); }
+
+// The cited chain.saturation fact of level i, whose data must say level i (the id alone could
+// name another level's fact).
+const Fact& saturation_fact(const Fact& f, const Earlier& E, int i) {
+  const Fact& sat = cited_of(f, E, lvl("sigma", i), "chain.saturation");
+  expect(integer(sat.data, "level") == i, "the cited " + lvl("sigma", i) + " is not level " + std::to_string(i));
+  return sat;
+}
 std::string idx(const std::string& name, int i, int j) { return name + "[" + std::to_string(i) + "," + std::to_string(j) + "]"; }
 
 // The 4-tuple of sigma_i from its (already checked) chain.saturation fact.
@@ -278,7 +286,7 @@ void saturation_rule(const Fact& f, const Earlier& E) {
 void sigma_bar_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n), a = order_in(f, "order", 1, s.p);
-  cited_of(f, E, lvl("sigma", i), "chain.saturation");
+  saturation_fact(f, E, i);
   check_scaled(f.data, Rational(1));
   std::vector<Piece> d = s.sigma[static_cast<std::size_t>(i - 1)];
   for (auto& pc : d) pc.poly = pc.poly.derivative(a);
@@ -289,7 +297,7 @@ void mu_params_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n - 1);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", i), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, i));
   Rational mu = rational(f.data, "mu_max");
   expect_equal(mu, s.mu_max[static_cast<std::size_t>(i - 1)], "mu_max");
   Rational L = mu * sp.L * sp.alpha / sp.sigma_max;
@@ -309,7 +317,7 @@ void mu_bar_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n - 1), a = order_in(f, "order", 1, s.p);
   const Fact& mu = cited_of(f, E, lvl("mu", i), "chain.mu_params");
-  Params sp = params_of(cited_of(f, E, lvl("sigma", i), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, i));
   const Fact& bar = cited_of(f, E, lvl("sigma", i) + ".bar" + std::to_string(a), "chain.sigma_bar");
   expect(integer(bar.data, "level") == i && integer(bar.data, "order") == a, "the cited sigma-bar is not (i, a)");
   Rational v = rational(mu.data, "mu_max") / sp.sigma_max * pow_q(sp.L / rational(mu.data, "L"), a) * rational(bar.data, "value");
@@ -320,7 +328,7 @@ void b_mu_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n - 1);
   const Fact& mu = cited_of(f, E, lvl("mu", i), "chain.mu_params");
-  Params sp = params_of(cited_of(f, E, lvl("sigma", i), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, i));
   Rational prev = i == 1 ? Rational(0) : rational(cited_of(f, E, lvl("mu", i - 1), "chain.mu_params").data, "mu_max");
   Rational L_mu = rational(mu.data, "L");
   Rational T = (rational(mu.data, "S") + 2 * prev) * sp.L / L_mu;
@@ -334,7 +342,7 @@ void b_mu_rule(const Fact& f, const Earlier& E) {
 void alpha_tilde_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   expect_equal(rational(f.data, "value"), s.R[0] * sp.L * sp.alpha / sp.sigma_max, "alpha-tilde");
 }
 
@@ -342,7 +350,7 @@ void mu_tilde_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
   const int q = order_in(f, "order", 1, s.p);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   const Fact& bar = cited_of(f, E, lvl("sigma", s.n) + ".bar" + std::to_string(q), "chain.sigma_bar");
   expect(integer(bar.data, "level") == s.n && integer(bar.data, "order") == q, "the cited sigma-bar is not (n, q)");
   expect_equal(rational(f.data, "value"), s.R[0] * rational(bar.data, "value") * pow_q(sp.L, q) / sp.sigma_max, "mu-tilde");
@@ -352,7 +360,7 @@ void b_under_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
   expect(s.n >= 2, "b-under exists for n >= 2");
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   Rational T = sp.S + 2 * s.mu_max[static_cast<std::size_t>(s.n - 2)] * sp.L;
   expect_equal(rational(f.data, "T"), T, "T");
   check_scaled(f.data, Rational(1));
@@ -362,7 +370,7 @@ void b_under_rule(const Fact& f, const Earlier& E) {
 void b_over_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   expect(s.n >= 2, "b-over exists for n >= 2");
-  cited_of(f, E, lvl("sigma", s.n), "chain.saturation");
+  saturation_fact(f, E, s.n);
   check_scaled(f.data, Rational(1));
   check_extremum(s.sigma[static_cast<std::size_t>(s.n - 1)], 1, Kind::Max, f.data, rational(f.data, "value"));
 }
@@ -370,7 +378,7 @@ void b_over_rule(const Fact& f, const Earlier& E) {
 void delta_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   Rational over = rational(cited_of(f, E, "b_over", "chain.b_over").data, "value");
   Rational under = rational(cited_of(f, E, "b_under", "chain.b_under").data, "value");
   expect_equal(rational(f.data, "value"), (over - under) * sp.L * s.R[0] / sp.sigma_max, "Delta");
@@ -400,7 +408,7 @@ void y_rule(const Fact& f, const Earlier& E) {
     } else {
       Rational Delta = rational(cited_of(f, E, "Delta", "chain.Delta").data, "value");
       Rational at = rational(cited_of(f, E, "alpha_tilde", "chain.alpha_tilde").data, "value");
-      Params spn = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+      Params spn = params_of(saturation_fact(f, E, s.n));
       Rational mu_top = rational(cited_of(f, E, lvl("mu", s.n - 1), "chain.mu_params").data, "mu_max");
       Rational sum_b = s.mu_max[static_cast<std::size_t>(i - 1)];
       for (int l = i + 1; l <= s.n - 1; ++l) {
@@ -459,7 +467,7 @@ void p_rule(const Fact& f, const Earlier& E) {
 void amplitude_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  cited_of(f, E, lvl("sigma", s.n), "chain.saturation");  // |sigma_n| <= sigma_max, so |mu_n| <= R_0
+  saturation_fact(f, E, s.n);  // |sigma_n| <= sigma_max, so |mu_n| <= R_0
   expect_equal(rational(f.data, "R0"), s.R[0], "R_0");
 }
 
@@ -495,6 +503,9 @@ void lambda_min_rule(const Fact& f, const Earlier& E) {
   interval(f.data, "isolating_interval", root.lo, root.hi);
   expect_equal(root.poly, in_lambda(P[b - 1], bound_for_order(s, b)), "the polynomial in lambda");
   expect(root.lo >= 1 && isolates_one_root(root), "the isolating interval does not isolate one root >= 1");
+  // upper is the smallest certified lambda to the stated precision: within 10^-12 relative of
+  // the root (an inflated upper would still be certified, but not the smallest).
+  expect(upper - root.lo <= upper / Rational(1000000000000), "upper is not within 10^-12 of lambda_min");
   // P_b(1/lambda) - R_b is strictly decreasing in lambda > 0, so the isolated root is the one
   // threshold lambda* of order b: no smaller lambda works, and upper >= lambda* follows from
   // order b holding at upper (checked above). Every other order must hold at lambda*: its own
@@ -543,7 +554,8 @@ ChainGains recursion_chain_gains(const Earlier& E) {
   std::vector<SaturationTuple> tuples;
   for (int i = 1; i <= s.n; ++i) {
     const Fact& sat = E.get(lvl("sigma", i));
-    expect(sat.rule == "chain.saturation", "the fact " + lvl("sigma", i) + " is not a chain.saturation");
+    expect(sat.rule == "chain.saturation" && integer(sat.data, "level") == i, "the fact " + lvl("sigma", i) + " is not level " +
+                                                                                std::to_string(i) + "'s chain.saturation");
     Params t = params_of(sat);
     tuples.push_back({t.sigma_max, t.L, t.S, t.alpha});
   }

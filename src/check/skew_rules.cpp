@@ -287,7 +287,9 @@ void beta_max_rule(const Fact& f, const Earlier& E) {
     int c = compare(root_of(f, E, j), root);
     expect(c > 0 || (c == 0 && j > b), "order " + std::to_string(j) + " binds at a smaller beta than the claimed order " + std::to_string(b));
   }
-  // Q_b is increasing, so Q_b(lower) <= 0 (checked above) places lower at or below beta_max.
+  // Q_b is increasing, so Q_b(lower) <= 0 (checked above) places lower at or below beta_max;
+  // and lower is the largest certified beta to the stated precision, within 10^-12 relative.
+  expect(root.hi - lower <= lower / Rational(1000000000000), "lower is not within 10^-12 of beta_max");
 }
 
 void verdict_rule(const Fact& f, const Earlier& E) {

@@ -34,6 +34,7 @@ struct SkewTight {
 // Validates a tight.skew.spec fact's data and derives the polynomials from it.
 SkewTight derive(const json& data) {
   SkewTight t;
+  expect(field(data, "system") == "skew_symmetric", "not a skew_symmetric system");
   t.s = read_skew_spec(data);
   const SkewSpec& s = t.s;
   expect(static_cast<int>(s.R.size()) == s.p + 1, "R must have p + 1 entries (orders 0..p)");
