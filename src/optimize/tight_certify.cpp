@@ -65,6 +65,8 @@ std::vector<std::vector<double>> seeds(const ChainTightObjective& obj, long eval
 namespace {
 using ObjectiveFor = std::function<std::unique_ptr<TightObjective>(int order)>;
 
+constexpr long kShardWarmUpBoxes = 3000;
+
 // Orders first..last: seeds[j] (may be empty) seeds order j, R[j] is its bound.
 std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int last, const std::vector<Rational>& R,
                                      const std::vector<std::vector<double>>& seeds, const TightRequest& req) {
@@ -75,10 +77,28 @@ std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int la
     t.order = j;
     t.R = R[j];
     BnbOptions o = req.bnb;
+    long warm_boxes = 0;
+    double warm_seconds = 0;
     if (j < static_cast<int>(seeds.size()) && !seeds[j].empty()) o.seeds.push_back(seeds[j]);
-    if (req.shard) std::tie(o.root_lo, o.root_hi) = shard_box(obj->lower(), obj->upper(), *req.shard);
+    if (req.shard) {
+      // A short run over the whole domain first: its witness, a state that is usually outside
+      // the slab, prunes the slab's boxes below the sup over all slabs (orders the sup search
+      // does not seed, such as a skew system's amplitude, would otherwise run the slab to its
+      // own gap, which near an edge of the domain can be much harder than the whole problem).
+      BnbOptions warm = o;
+      warm.keep_cover = false;
+      warm.max_boxes = std::min(o.max_boxes, kShardWarmUpBoxes);
+      warm.gap = std::max(o.gap, 0.05);
+      BnbResult w = maximize_abs(*obj, warm);
+      o.seeds.push_back(w.witness);
+      warm_boxes = w.boxes;
+      warm_seconds = w.seconds;
+      std::tie(o.root_lo, o.root_hi) = shard_box(obj->lower(), obj->upper(), *req.shard);
+    }
     if (req.decide_only) o.threshold = t.R;
     t.bnb = maximize_abs(*obj, o);
+    t.bnb.boxes += warm_boxes;  // the order's work includes its warm-up
+    t.bnb.seconds += warm_seconds;
     t.status = verdict(t.bnb, t.R);
     // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left.
     if (t.status == TightStatus::Undecided && !req.decide_only && t.bnb.gap_reached) {
