@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(pbound CXX)
+project(pbound VERSION 0.9.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,6 +44,7 @@ target_link_libraries(pbound_exact PUBLIC CGAL::CGAL ${GMPXX_LIB} ${MPFR_LIB} ${
 # The proof format (facts, rule table, reading and writing logs): no certificate code.
 pbound_layer(pbound_proof ${CMAKE_SOURCE_DIR}/src/proof/format/*.cpp)
 target_link_libraries(pbound_proof PUBLIC pbound_exact nlohmann_json::nlohmann_json)
+target_compile_definitions(pbound_proof PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")  # the producer named in a log's header
 
 # The independent checker: exact/ and the proof format only, never certify/.
 pbound_layer(pbound_check ${CMAKE_SOURCE_DIR}/src/check/*.cpp)

@@ -32,7 +32,7 @@ inline std::vector<Fact> read_log_file(const std::string& path) {
 
 inline void write_log_file(const std::string& path, const std::vector<Fact>& facts) {
   std::ofstream out(path);
-  for (const auto& f : facts) out << fact_to_json(f).dump() << "\n";
+  write_proof_log(out, facts);
 }
 
 }  // namespace pbound::testing

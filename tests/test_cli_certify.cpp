@@ -76,6 +76,10 @@ TEST(CertifyCli, ProofLogIsJsonLinesWithEarlierCitationsAndAMarkdownTwin) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::ifstream in(log);
   std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  auto header = nlohmann::json::parse(line);  // the format's header comes first
+  EXPECT_EQ(header["format"], "pbound-proof-log") << line;
+  EXPECT_EQ(header["version"], 1) << line;
   std::set<std::string> ids;
   int n = 0;
   while (std::getline(in, line)) {

@@ -9,6 +9,7 @@
 
 #include "check/checker.h"
 #include "exact/rational.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace pbound {
@@ -16,14 +17,7 @@ namespace {
 using namespace pbound::testing;
 using nlohmann::json;
 
-std::vector<Fact> read_log(const std::string& path) {
-  std::vector<Fact> out;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(fact_from_json(json::parse(line)));
-  return out;
-}
+std::vector<Fact> read_log(const std::string& path) { return read_log_file(path); }
 
 std::string log_path(const std::string& name) {
   return ::testing::TempDir() + "/pbound_lti_tight_" + std::to_string(::getpid()) + "_" + name + ".jsonl";
@@ -59,7 +53,7 @@ const std::string& skew_log_path() {
 RunResult check_written(const std::vector<Fact>& log, const std::string& name) {
   std::string p = log_path(name);
   std::ofstream out(p);
-  for (const Fact& f : log) out << fact_to_json(f).dump() << "\n";
+  write_proof_log(out, log);
   out.close();
   return run_pbound("check " + p, 120);
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "proof/format/proof_log.h"
 #include "test_support.h"
 
 using pbound::testing::line_count;
@@ -77,8 +78,7 @@ TEST(SkewCli, ProofLogHasEveryFactOfTheTwoFrequencyExample) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::ifstream in(log);
   std::set<std::string> ids;
-  std::string line;
-  while (std::getline(in, line)) ids.insert(nlohmann::json::parse(line)["id"].get<std::string>());
+  for (const pbound::Fact& f : pbound::read_proof_log(in)) ids.insert(f.id);
   for (const char* id : {"spec", "controllability", "hemisphere_field", "U[2]", "M[1]", "M[2]", "amplitude", "beta_max", "verdict[2]"})
     EXPECT_TRUE(ids.count(id)) << id;
   std::ifstream md(::testing::TempDir() + "/pbound_skew_log.md");

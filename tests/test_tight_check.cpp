@@ -11,20 +11,14 @@
 #include "check/checker.h"
 #include "check/dyadic_interval.h"
 #include "check/tight_cover.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace pbound {
 namespace {
 using namespace pbound::testing;
 
-std::vector<Fact> read_log(const std::string& path) {
-  std::vector<Fact> out;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(fact_from_json(nlohmann::json::parse(line)));
-  return out;
-}
+std::vector<Fact> read_log(const std::string& path) { return read_log_file(path); }
 
 // The facts in order, each by its rule's checker (what the lead's check_log does for tight.*).
 std::optional<std::string> failure(const std::vector<Fact>& facts) {

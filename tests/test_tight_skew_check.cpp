@@ -36,7 +36,7 @@ std::vector<Fact> read_log(const std::string& path) {
 
 void write_log(const std::string& path, const std::vector<Fact>& facts) {
   std::ofstream out(path);
-  for (const auto& f : facts) out << fact_to_json(f).dump() << "\n";
+  write_proof_log(out, facts);
 }
 
 const std::string& oscillator() {

@@ -28,11 +28,19 @@ const std::string& ProofLog::add(Fact fact) {
 
 bool ProofLog::has(const std::string& id) const { return ids_.count(id) > 0; }
 
+std::string proof_log_header() {
+  return nlohmann::json{{"format", kProofLogFormat}, {"version", kProofLogVersion}, {"producer", std::string("pbound ") + PBOUND_VERSION}}
+      .dump();
+}
+
+void write_proof_log(std::ostream& out, const std::vector<Fact>& facts) {
+  out << proof_log_header() << "\n";
+  for (const auto& f : facts) out << fact_to_json(f).dump() << "\n";
+}
+
 std::string ProofLog::jsonl() const {
   std::ostringstream out;
-  for (const auto& f : facts_) {
-    out << fact_to_json(f).dump() << "\n";
-  }
+  write_proof_log(out, facts_);
   return out.str();
 }
 
@@ -83,9 +91,28 @@ std::size_t nesting_depth(const std::string& text) {
 }
 }  // namespace
 
+namespace {
+// The header line: this format, a version this reader knows, and who wrote it.
+void read_header(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("format"))
+    throw std::invalid_argument("the first line is not the format header {\"format\": \"" + std::string(kProofLogFormat) +
+                                "\", \"version\": " + std::to_string(kProofLogVersion) + ", ...}");
+  if (j["format"] != kProofLogFormat) throw std::invalid_argument("the format is not " + std::string(kProofLogFormat));
+  if (!j.contains("version") || !j["version"].is_number_integer())
+    throw std::invalid_argument("the header has no integer version");
+  if (j["version"] != kProofLogVersion)
+    throw std::invalid_argument("format version " + j["version"].dump() + " is not one this checker reads (it reads version " +
+                                std::to_string(kProofLogVersion) + ")");
+  if (!j.contains("producer") || !j["producer"].is_string()) throw std::invalid_argument("the header does not name its producer");
+  for (const auto& [key, value] : j.items())
+    if (key != "format" && key != "version" && key != "producer") throw std::invalid_argument("the header has an unknown field \"" + key + "\"");
+}
+}  // namespace
+
 std::vector<Fact> read_proof_log(std::istream& in) {
   std::vector<Fact> facts;
   std::string line;
+  bool header = false;
   for (long k = 1; std::getline(in, line); ++k) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
@@ -96,6 +123,11 @@ std::vector<Fact> read_proof_log(std::istream& in) {
         j = nlohmann::json::parse(line);
       } catch (const nlohmann::json::parse_error& e) {
         throw std::invalid_argument("not JSON (syntax error at column " + std::to_string(e.byte) + ")");
+      }
+      if (!header) {
+        read_header(j);
+        header = true;
+        continue;
       }
       facts.push_back(fact_from_json(j));
     } catch (const std::exception& e) {
