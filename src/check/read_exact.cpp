@@ -1,6 +1,6 @@
 #include "check/read_exact.h"
 
-#include "exact/rational.h"
+#include "check/exact_data.h"
 
 namespace pbound::check {
 
@@ -11,14 +11,7 @@ const json& field(const json& obj, const std::string& key) {
   return obj[key];
 }
 
-Rational rational_value(const json& v, const std::string& what) {
-  if (!v.is_string()) throw Mismatch(what + " is not an exact number (a string)");
-  try {
-    return parse_rational(v.get<std::string>());
-  } catch (const std::exception&) {
-    throw Mismatch(what + " is not an exact number");
-  }
-}
+Rational rational_value(const json& v, const std::string& what) { return rational_of(v, what); }
 
 Rational rational(const json& obj, const std::string& key) { return rational_value(field(obj, key), "\"" + key + "\""); }
 

@@ -22,16 +22,9 @@ struct CheckOptions {
   bool rules = false;
 };
 
-// The rule table (proof/format/rules.h) as Markdown, for the README and for readers of a log.
+// The rule table (proof/format/rules.h) as Markdown: the generated part of docs/proof-format.md.
 int print_rules() {
-  auto cell = [](std::string t) {  // a literal | would end the table cell
-    for (std::size_t k = t.find('|'); k != std::string::npos; k = t.find('|', k + 2)) t.replace(k, 1, "\\|");
-    return t;
-  };
-  std::cout << "| rule id | paper / docs | what a fact claims | the data it carries | its statement |\n|---|---|---|---|---|\n";
-  for (const auto& r : rule_table())
-    std::cout << "| `" << r.id << "` | " << cell(r.reference) << " | " << cell(r.claim) << " | " << cell(fields_text(r)) << " | "
-              << cell(r.statement) << " |\n";
+  std::cout << rules_markdown();
   return 0;
 }
 

@@ -26,14 +26,27 @@ struct RuleInfo {
   std::string claim;      // what a fact of this rule asserts
   std::vector<FieldInfo> fields;
   std::string statement;  // the template of the human line (statement.h)
+  std::string premises;   // the facts a fact of this rule cites (ids), and what they must be
+  std::string checks;     // what the checker recomputes or decides; the fact is accepted iff all hold
 };
+
+// The checks made at the end of a log of each family (a claim the whole log must make).
+struct LogClaimInfo {
+  std::string family;  // the first fact's rule (after an LTI prefix): "chain.spec", ...
+  std::string checks;
+};
+const std::vector<LogClaimInfo>& log_claim_table();
 
 const std::vector<RuleInfo>& rule_table();
 
 // The rule with this id, or nullptr.
 const RuleInfo* find_rule(const std::string& id);
 
-// The fields as one line for the README's table: "level: int, value: rational, doc (informational)".
+// The fields as one line: "level: int, value: rational, doc: string (informational)".
 std::string fields_text(const RuleInfo& r);
+
+// Every rule and every end-of-log claim as Markdown: the generated part of
+// docs/proof-format.md (a test keeps the two equal) and what `pbound check --rules` prints.
+std::string rules_markdown();
 
 }  // namespace pbound
