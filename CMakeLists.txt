@@ -12,6 +12,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -38,17 +39,40 @@ function(pbound_layer name)
   target_compile_options(${name} PRIVATE -Wall -Wextra -frounding-math)
 endfunction()
 
-pbound_layer(pbound_exact ${CMAKE_SOURCE_DIR}/src/exact/*.cpp)
-target_link_libraries(pbound_exact PUBLIC CGAL::CGAL ${GMPXX_LIB} ${MPFR_LIB} ${GMP_LIB})
+# The exact core: GMP rationals, polynomials, the linear algebra and sparse multivariate
+# polynomials the checker needs, and the text of feedback laws. GMP only: no CGAL, no MPFR
+# (tests/test_trusted_base.cpp compiles the checker's sources and checks that no header of
+# those libraries is read).
+set(PBOUND_EXACT_CORE rational poly linear_algebra mpoly feedback_text)
+set(PBOUND_EXACT_CORE_SOURCES "")
+foreach(f ${PBOUND_EXACT_CORE})
+  list(APPEND PBOUND_EXACT_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/exact/${f}.cpp)
+endforeach()
+add_library(pbound_exact_core STATIC ${PBOUND_EXACT_CORE_SOURCES})
+target_include_directories(pbound_exact_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(pbound_exact_core PRIVATE -Wall -Wextra)
+target_link_libraries(pbound_exact_core PUBLIC ${GMPXX_LIB} ${GMP_LIB})
+
+file(GLOB PBOUND_EXACT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/exact/*.cpp)
+list(REMOVE_ITEM PBOUND_EXACT_SOURCES ${PBOUND_EXACT_CORE_SOURCES})
+pbound_layer(pbound_exact ${PBOUND_EXACT_SOURCES})
+target_link_libraries(pbound_exact PUBLIC pbound_exact_core CGAL::CGAL ${MPFR_LIB} ${GMPXX_LIB} ${GMP_LIB})
 
 # The proof format (facts, rule table, reading and writing logs): no certificate code.
 pbound_layer(pbound_proof ${CMAKE_SOURCE_DIR}/src/proof/format/*.cpp)
-target_link_libraries(pbound_proof PUBLIC pbound_exact nlohmann_json::nlohmann_json)
+target_link_libraries(pbound_proof PUBLIC pbound_exact_core nlohmann_json::nlohmann_json)
 target_compile_definitions(pbound_proof PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")  # the producer named in a log's header
 
 # The independent checker: exact/ and the proof format only, never certify/.
 pbound_layer(pbound_check ${CMAKE_SOURCE_DIR}/src/check/*.cpp)
-target_link_libraries(pbound_check PUBLIC pbound_proof pbound_exact)
+target_link_libraries(pbound_check PUBLIC pbound_proof pbound_exact_core)
+
+# pbound-check: the checker as a program of its own (the code `pbound check` runs), linked
+# from the checker, the proof format and the exact core only.
+add_executable(pbound-check ${CMAKE_SOURCE_DIR}/src/cli/check_main.cpp ${CMAKE_SOURCE_DIR}/src/cli/run_budget.cpp)
+target_link_libraries(pbound-check PRIVATE pbound_check Threads::Threads)
+target_compile_options(pbound-check PRIVATE -Wall -Wextra)
+target_compile_definitions(pbound-check PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
 
 pbound_layer(pbound_core
   ${CMAKE_SOURCE_DIR}/src/certify/*.cpp
@@ -61,6 +85,7 @@ target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
 target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+list(REMOVE_ITEM PBOUND_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/check_main.cpp)
 add_executable(pbound ${PBOUND_CLI_SOURCES})
 target_link_libraries(pbound PRIVATE pbound_core pbound_check CLI11::CLI11)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
@@ -73,8 +98,9 @@ target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"
+  PBOUND_CHECK_BINARY="$<TARGET_FILE:pbound-check>"
   PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(pbound_tests pbound)
+add_dependencies(pbound_tests pbound pbound-check)
 include(GoogleTest)
 gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

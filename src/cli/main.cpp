@@ -3,7 +3,7 @@
 
 #include "cli/commands.h"
 #include "cli/output_files.h"
-#include "cli/run_budget.h"
+#include "cli/budget_options.h"
 #include "exact/input_error.h"
 
 int main(int argc, char** argv) {
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     std::cerr << "pbound: error: " << pbound::echo_input(e.what(), 1000) << "\n";
     return 2;
   }
-  pbound::enforce_run_budget(budget);
+  pbound::enforce_run_budget(budget, "pbound", pbound::abandon_pending_output);
   try {
     int code = run ? run() : 2;
     pbound::finish_stdout();  // a failed write of the result is an error, not exit 0

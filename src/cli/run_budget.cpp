@@ -12,17 +12,16 @@
 #include <string>
 #include <thread>
 
-#include "cli/output_files.h"
-
 namespace pbound {
 
 namespace {
 // Filled before any limit can be reached, so that reporting needs no allocation.
 char g_memory_message[256];
 char g_time_message[256];
+void (*g_before_exit)() = nullptr;
 
 [[noreturn]] void stop_with(const char* message) {
-  abandon_pending_output();
+  if (g_before_exit) g_before_exit();
   ssize_t ignored = ::write(2, message, std::strlen(message));
   (void)ignored;
   ::_exit(2);
@@ -50,17 +49,8 @@ std::string number(double x) {
 }
 }  // namespace
 
-void add_budget_options(CLI::App& app, RunBudget& budget) {
-  app.fallthrough();
-  app.add_option("--max-seconds", budget.max_seconds,
-                 "stop with exit code 2 after this many seconds of wall-clock time (default 60)")
-      ->check(CLI::Range(0.001, 1e6));
-  app.add_option("--max-memory", budget.max_memory_mib,
-                 "stop with exit code 2 when the process needs more than this many MiB (default 4096)")
-      ->check(CLI::Range(64L, 1L << 30));
-}
-
-void enforce_run_budget(const RunBudget& budget) {
+void enforce_run_budget(const RunBudget& budget, const char* program, void (*before_exit)()) {
+  g_before_exit = before_exit;
   // Memory: never raise a limit the caller already set lower (ulimit -v).
   rlim_t want = static_cast<rlim_t>(budget.max_memory_mib) << 20;
   rlimit rl{};
@@ -77,17 +67,17 @@ void enforce_run_budget(const RunBudget& budget) {
     ::setrlimit(RLIMIT_AS, &rl);
   }
   std::snprintf(g_memory_message, sizeof g_memory_message,
-                "pbound: error: budget: stopped at the memory limit of %ld MiB (%s); the exact computation this "
+                "%s: error: budget: stopped at the memory limit of %ld MiB (%s); the exact computation this "
                 "input asks for is larger (lower p, n or the numbers' sizes, or raise --max-memory)\n",
-                effective_mib, outer_limit ? "the limit this process was started with" : "--max-memory");
+                program, effective_mib, outer_limit ? "the limit this process was started with" : "--max-memory");
   std::set_new_handler(out_of_memory);
   mp_set_memory_functions(gmp_alloc, gmp_realloc, gmp_free);
 
   const std::string secs = number(budget.max_seconds);
   std::snprintf(g_time_message, sizeof g_time_message,
-                "pbound: error: budget: stopped after %s s, the time limit (--max-seconds %s); the computation this "
+                "%s: error: budget: stopped after %s s, the time limit (--max-seconds %s); the computation this "
                 "input asks for is larger (lower p, n or the numbers' sizes, or raise --max-seconds)\n",
-                secs.c_str(), secs.c_str());
+                program, secs.c_str(), secs.c_str());
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(budget.max_seconds));

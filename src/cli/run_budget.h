@@ -9,8 +9,8 @@
 // finish (output_files.h), removes temporary files, prints the line and exits.
 // Memory: RLIMIT_AS (the address space, which bounds the resident memory too); an allocation
 // that fails (operator new, or GMP's, which would otherwise abort) prints the line and exits.
-#include <CLI/CLI.hpp>
-
+// Shared by pbound and pbound-check (which has no CLI11: add_budget_options is in
+// budget_options.h).
 namespace pbound {
 
 struct RunBudget {
@@ -18,11 +18,9 @@ struct RunBudget {
   long max_memory_mib = 4096;  // address space
 };
 
-// Adds --max-seconds and --max-memory to `app`. Call before the subcommands are added, which
-// then accept them too (e.g. pbound certify SPEC --max-seconds 10).
-void add_budget_options(CLI::App& app, RunBudget& budget);
-
 // Installs the limits for the rest of the process. Call once, after parsing the options.
-void enforce_run_budget(const RunBudget& budget);
+// `program` prefixes the one line; `before_exit` (may be null) runs first when a limit stops the
+// run (pbound removes its temporary output files there).
+void enforce_run_budget(const RunBudget& budget, const char* program = "pbound", void (*before_exit)() = nullptr);
 
 }  // namespace pbound

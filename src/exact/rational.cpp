@@ -1,6 +1,5 @@
 #include "exact/rational.h"
 
-#include <mpfr.h>
 
 #include <cctype>
 
@@ -194,13 +193,5 @@ std::string decimal_string(const Rational& q, int digits, Rounding dir) {
   return negative ? "-" + out : out;
 }
 
-double nearest_double(const Rational& q) {
-  mpfr_t f;
-  mpfr_init2(f, 53);
-  mpfr_set_q(f, q.get_mpq_t(), MPFR_RNDN);
-  double d = mpfr_get_d(f, MPFR_RNDN);  // exact: f has 53 bits
-  mpfr_clear(f);
-  return d;
-}
 
 }  // namespace pbound
