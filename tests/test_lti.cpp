@@ -8,6 +8,7 @@
 #include <random>
 
 #include "certify/lti_certificate.h"
+#include "check/hurwitz.h"
 #include "exact/half_plane.h"
 #include "exact/matrix_poly.h"
 #include "numeric/interval.h"
@@ -397,4 +398,33 @@ TEST(LtiCli, SystemsOutsideThePaperExitWithCodeTwoAndTheirReason) {
   auto wrong = run_pbound("certify " + write_spec_file("lti_wrong_keys", R"({"system": {"type": "lti", "A": [["0", "5"], ["-5", "0"]], "b": ["0", "1"]}, "p": 1, "R": ["2", "2"], "alpha": "1/2", "lambda": "2"})"), 30);
   EXPECT_EQ(wrong.exit_code, 2) << wrong.out;
   EXPECT_NE(wrong.out.find("lambda: does not apply"), std::string::npos) << wrong.out;
+}
+
+// The checker decides "stable factor Hurwitz" by determinants, the producer by the Routh array:
+// the two agree on random polynomials with known roots (real, complex pairs, on and right of
+// the axis) and on random integer polynomials.
+TEST(HurwitzCheck, TheCheckersDeterminantsAgreeWithTheProducersRouthArray) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> root(-6, 6), deg(1, 7), coef(-9, 9);
+  const pbound::QPoly s = pbound::QPoly::monomial(pbound::Rational(1), 1);
+  int stable = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    pbound::QPoly p = pbound::QPoly::constant(pbound::Rational(1 + trial % 3));
+    if (trial % 2 == 0) {  // from roots: (s - r) or (s^2 - 2 a s + a^2 + b^2)
+      for (int k = deg(rng); k > 0; --k) {
+        const pbound::Rational a = pbound::testing::q(root(rng) - 3, 2), b = pbound::testing::q(root(rng), 3);  // mostly Re < 0
+        p = k % 2 ? p * (s - pbound::QPoly::constant(a)) : p * (s * s - s * (2 * a) + pbound::QPoly::constant(a * a + b * b));
+      }
+    } else {
+      std::vector<pbound::Rational> c;
+      for (int k = deg(rng); k >= 0; --k) c.push_back(pbound::Rational(coef(rng)));
+      if (c.back() == 0) c.back() = 1;
+      p = pbound::QPoly(c);
+    }
+    const bool routh = pbound::is_hurwitz(p);
+    EXPECT_EQ(pbound::check::hurwitz(p), routh) << p.to_string("s");
+    stable += routh;
+  }
+  EXPECT_GT(stable, 40);
+  EXPECT_LT(stable, 360);
 }

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "check/checker.h"
+#include "check/hurwitz.h"
 #include "check/read_exact.h"
 #include "exact/linear_algebra.h"
 
@@ -55,27 +56,6 @@ QPoly characteristic(const RationalMatrix& A) {
     c[n - k] = -tr / Rational(static_cast<long>(k));
   }
   return QPoly(c);
-}
-
-// Every root of p has a negative real part (Routh: the first column never vanishes and keeps its sign).
-bool hurwitz(const QPoly& p) {
-  if (p.degree() <= 0) return !p.is_zero();
-  const int n = p.degree();
-  std::vector<Rational> r0, r1;
-  for (int k = n; k >= 0; k -= 2) r0.push_back(p.coefficient(k));
-  for (int k = n - 1; k >= 0; k -= 2) r1.push_back(p.coefficient(k));
-  const int sign = p.coefficient(n) > 0 ? 1 : -1;
-  for (int row = 0; row < n; ++row) {
-    if (r1.empty() || r1[0] == 0 || (r1[0] > 0 ? 1 : -1) != sign) return false;
-    std::vector<Rational> r2;
-    for (std::size_t k = 0; k + 1 < r0.size(); ++k) {
-      Rational next = k + 1 < r1.size() ? r1[k + 1] : Rational(0);
-      r2.push_back((r1[0] * r0[k + 1] - r0[0] * next) / r1[0]);
-    }
-    r0 = r1;
-    r1 = r2;
-  }
-  return true;
 }
 
 QPoly mirrored(const QPoly& p) {  // p(-s)
