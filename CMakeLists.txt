@@ -99,7 +99,10 @@ target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"
   PBOUND_CHECK_BINARY="$<TARGET_FILE:pbound-check>"
+  PBOUND_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures"
   PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Logs the tests share (tests/test_support.h shared_proof_log) belong to one build of pbound.
+add_custom_command(TARGET pbound POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-fixtures)
 add_dependencies(pbound_tests pbound pbound-check)
 include(GoogleTest)
 gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

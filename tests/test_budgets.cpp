@@ -86,9 +86,14 @@ TEST(Budgets, SkewSystemWithFractionalAlphaEndsWithinItsTimeBudget) {
                         Case{R"([["0","5"],["-5","0"]])", R"(["0","1"])", 8, "255/256"},
                         Case{R"([["0","5"],["-5","0"]])", R"(["0","1"])", 12, "383/256"}}) {
     std::string spec = write_spec_file("budget_skew", skew_spec(c.A, c.b, c.p, c.alpha));
-    RunResult r = run_pbound("certify " + spec + " --max-seconds 3", kTimeout, kMemoryKb);
+    const std::string log = ::testing::TempDir() + "/pbound_budget_skew.jsonl";
+    RunResult r = run_pbound("certify " + spec + " --max-seconds 3 --proof-log " + log, kTimeout, kMemoryKb);
     std::string what = "skew p = " + std::to_string(c.p) + ", alpha = " + c.alpha;
-    if (r.exit_code == 0) continue;  // a correct result within the budget is fine
+    if (r.exit_code == 0) {  // an answer within the budget: its proof log must pass the checker
+      RunResult k = run_pbound("check " + log, kTimeout, kMemoryKb);
+      EXPECT_EQ(k.exit_code, 0) << what << ": " << k.out.substr(0, 400);
+      continue;
+    }
     expect_refused_in_one_line(r, what, "budget");
   }
 }
@@ -114,8 +119,11 @@ TEST(Budgets, DenseHighDimensionalSkewSystemIsDecidedWithinTheDefaultBudget) {
     b += std::string(i ? "," : "") + "\"" + std::to_string(i + 1) + "\"";
   }
   std::string spec = write_spec_file("budget_dense", skew_spec(rows + "]", b + "]", 0, "1/2"));
-  RunResult r = run_pbound("certify " + spec, kTimeout, kMemoryKb);
-  EXPECT_TRUE(r.exit_code == 0 || (r.exit_code == 2 && line_count(r.out) == 1)) << r.out.substr(0, 400);
+  const std::string log = ::testing::TempDir() + "/pbound_budget_dense.jsonl";
+  RunResult r = run_pbound("certify " + spec + " --proof-log " + log, kTimeout, kMemoryKb);
+  ASSERT_EQ(r.exit_code, 0) << r.out.substr(0, 400);  // decided within the default budget, as the name says
+  RunResult k = run_pbound("check " + log, kTimeout, kMemoryKb);  // and the answer re-derived by the checker
+  EXPECT_EQ(k.exit_code, 0) << k.out.substr(0, 400);
 }
 
 // The isolation budget itself: a repeated root with huge coefficients is refused before CGAL

@@ -34,12 +34,20 @@ std::string oscillator_spec(const std::string& A01, const std::string& R0, const
          R"("})";
 }
 
-// "exit code 2 with one line, or a correct answer in reasonable time": 0 or 2, never 1 (internal
-// error), 124 (hang) or a signal.
-void expect_clean_exit(const RunResult& r, const std::string& what) {
-  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2)
-      << what << ": exit code " << r.exit_code << " (124 = still running after the time limit)\n"
-      << r.out.substr(0, 400);
+// "exit code 2 with one line, or a correct answer in reasonable time": never 1 (internal error),
+// 124 (hang) or a signal; and an answer is checked: certify writes its proof log, which the
+// independent checker must accept.
+void expect_checked_answer_or_refusal(const std::string& spec, const std::string& what, int timeout, long memory_kb) {
+  const std::string log = ::testing::TempDir() + "/pbound_hostile_" + std::to_string(::getpid()) + ".jsonl";
+  RunResult r = run_pbound("certify " + spec + " --proof-log " + log, timeout, memory_kb);
+  if (r.exit_code == 2) {
+    EXPECT_EQ(pbound::testing::line_count(r.out), 1) << what << ": a refusal is one line\n" << r.out.substr(0, 400);
+    return;
+  }
+  ASSERT_EQ(r.exit_code, 0) << what << ": exit code " << r.exit_code << " (124 = still running after the time limit)\n"
+                            << r.out.substr(0, 400);
+  RunResult c = run_pbound("check " + log, timeout, memory_kb);
+  EXPECT_EQ(c.exit_code, 0) << what << ": the answer's proof log fails the independent checker\n" << c.out.substr(0, 400);
 }
 
 }  // namespace
@@ -98,7 +106,10 @@ TEST(HostileInput, SearchWitnessIsAlwaysAFiniteState) {
 TEST(HostileInput, MeasureHugeLambdaIsAnAnswerOrBadInputNotAnInternalError) {
   RunResult r = run_pbound("measure " + source_path("examples/triple_integrator.json") + " --lambda 1e400 --max-evals 300",
                            60, 2000000);
-  expect_clean_exit(r, "measure --lambda 1e400");
+  // Refused (lambda has over 1000 bits), in one line, naming the option.
+  EXPECT_EQ(r.exit_code, 2) << r.out.substr(0, 400);
+  EXPECT_EQ(pbound::testing::line_count(r.out), 1) << r.out.substr(0, 400);
+  EXPECT_NE(r.out.find("--lambda"), std::string::npos) << r.out.substr(0, 400);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -127,19 +138,19 @@ TEST(HostileInput, SearchALargeTimeLimitDoesNotCutTheSearch) {
 // huge rationals.
 TEST(HostileInput, SkewHugeDerivativeBoundFinishesOrIsRejectedQuickly) {
   std::string spec = write_spec_file("huge_R1", oscillator_spec("5", "2", "1e100000", "1/2"));
-  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "R_1 = 1e100000");
+  expect_checked_answer_or_refusal(spec, "R_1 = 1e100000", 20, 2000000);
 }
 
 // A tiny R_1 (or huge A entries) makes beta_max ~ 1e-100000: isolate_roots is asked for 2^-64
 // relative precision, i.e. ~330 000 bits of absolute precision (real_roots.cpp make_root).
 TEST(HostileInput, SkewTinyDerivativeBoundFinishesOrIsRejectedQuickly) {
   std::string spec = write_spec_file("tiny_R1", oscillator_spec("5", "2", "1e-100000", "1/2"));
-  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "R_1 = 1e-100000");
+  expect_checked_answer_or_refusal(spec, "R_1 = 1e-100000", 20, 2000000);
 }
 
 TEST(HostileInput, SkewHugeMatrixEntriesFinishOrAreRejectedQuickly) {
   std::string spec = write_spec_file("huge_A", oscillator_spec("1e100000", "2", "2", "1/2"));
-  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "A entries 1e100000");
+  expect_checked_answer_or_refusal(spec, "A entries 1e100000", 20, 2000000);
 }
 
 // skew_problem.cpp accepts any alpha >= 1/2; hemisphere_field.cpp then throws std::logic_error
@@ -159,7 +170,7 @@ TEST(HostileInput, SkewAlphaAboveTheSupportedRangeIsBadInput) {
 // 2^31, q + 1 + m and 2 q overflow int in hemisphere_field.cpp / skew_certificate.cpp.
 TEST(HostileInput, SkewAlphaWithALargeDenominatorFinishesOrIsRejectedQuickly) {
   std::string spec = write_spec_file("alpha_q", oscillator_spec("5", "2", "2", "5001/10000"));
-  expect_clean_exit(run_pbound("certify " + spec, 20, 2000000), "alpha = 5001/10000");
+  expect_checked_answer_or_refusal(spec, "alpha = 5001/10000", 20, 2000000);
 }
 
 // The parser accepts n <= 32 and p <= 12, but the Lie derivatives have combinatorially many
@@ -181,5 +192,5 @@ TEST(HostileInput, SkewAcceptedDimensionAndOrderFinishOrAreRejectedQuickly) {
   std::string spec = write_spec_file("n8p6", R"({"system": {"type": "skew_symmetric", "A": )" + A +
                                             R"(, "b": ["1","1","1","1","1","1","1","1"]}, "p": 6,)"
                                             R"( "R": ["1","1","1","1","1","1","1"], "alpha": "1/2"})");
-  expect_clean_exit(run_pbound("certify " + spec, 20, 1500000), "n = 8, p = 6");
+  expect_checked_answer_or_refusal(spec, "n = 8, p = 6", 20, 1500000);
 }

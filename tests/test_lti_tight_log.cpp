@@ -25,12 +25,8 @@ std::string log_path(const std::string& name) {
 
 // Case 1: the rotated double integrator (r = n = 2, M != I).
 const std::string& chain_log_path() {
-  static const std::string path = [] {
-    std::string p = log_path("chain");
-    RunResult r = run_pbound("certify " + source_path("examples/lti_double_integrator_rotated.json") + " --tight --gap 0.2 --proof-log " + p, 120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return p;
-  }();
+  static const std::string path =
+      shared_proof_log("lti_tight_chain", source_path("examples/lti_double_integrator_rotated.json") + " --tight --gap 0.2");
   return path;
 }
 
@@ -41,10 +37,7 @@ const std::string& skew_log_path() {
     json spec = json::parse(in);
     spec["system"]["type"] = "lti";
     spec.erase("simulation");
-    std::string p = log_path("skew");
-    RunResult r = run_pbound("certify " + write_spec_file("lti_tight_log_skew", spec.dump()) + " --tight --gap 0.2 --proof-log " + p, 120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return p;
+    return shared_proof_log("lti_tight_skew", write_spec_file("lti_tight_log_skew", spec.dump()) + " --tight --gap 0.2");
   }();
   return path;
 }

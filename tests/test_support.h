@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <string>
@@ -62,5 +63,23 @@ inline std::string write_spec_file(const std::string& name, const std::string& t
 inline int line_count(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 inline std::string source_path(const std::string& rel) { return std::string(PBOUND_SOURCE_DIR) + "/" + rel; }
+
+// A proof log several tests read, written once for the whole test run rather than once per
+// test process: `pbound certify ARGS --proof-log FILE` into the build tree's fixture folder
+// (emptied whenever pbound is rebuilt), written to a temporary name and renamed, so that tests
+// running in parallel see either no file or the whole one. Returns FILE. Fails the calling test
+// when the run does.
+inline std::string shared_proof_log(const std::string& name, const std::string& certify_args) {
+  const std::string dir = std::string(PBOUND_FIXTURE_DIR), path = dir + "/" + name + ".jsonl";
+  if (std::ifstream(path).good()) return path;
+  std::string mk = "mkdir -p '" + dir + "'";
+  EXPECT_EQ(std::system(mk.c_str()), 0);
+  const std::string tmp = path + "." + std::to_string(::getpid()) + ".tmp";
+  RunResult r = run_pbound("certify " + certify_args + " --proof-log " + tmp, 300);
+  EXPECT_EQ(r.exit_code, 0) << certify_args << ": " << r.out;
+  std::rename(tmp.c_str(), path.c_str());
+  std::rename((tmp + ".md").c_str(), (dir + "/" + name + ".md").c_str());  // its markdown twin, beside it
+  return path;
+}
 
 }  // namespace pbound::testing

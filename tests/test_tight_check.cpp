@@ -38,14 +38,8 @@ std::optional<std::string> failure(const std::vector<Fact>& facts) {
 }
 
 const std::vector<Fact>& honest_log() {
-  static const std::vector<Fact> log = [] {
-    std::string path = ::testing::TempDir() + "/pbound_tight_" + std::to_string(::getpid()) + ".jsonl";
-    RunResult r = run_pbound("certify " + source_path("examples/triple_integrator.json") +
-                                 " --tight --gap 0.5 --max-boxes 600 --proof-log " + path,
-                             120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return read_log(path);
-  }();
+  static const std::vector<Fact> log = read_log(
+      shared_proof_log("tight_triple_integrator_coarse", source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600"));
   return log;
 }
 

@@ -47,12 +47,7 @@ const std::string& oscillator() {
 // The oscillator's tight log at a 5% gap (fast, and deep enough that some leaves miss the
 // hemisphere and are claimed empty), written by the CLI.
 const std::string& honest_path() {
-  static const std::string path = [] {
-    std::string p = temp_path("honest");
-    RunResult r = run_pbound("certify " + oscillator() + " --tight --gap 0.05 --proof-log " + p, 120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return p;
-  }();
+  static const std::string path = shared_proof_log("tight_oscillator_5pct", oscillator() + " --tight --gap 0.05");
   return path;
 }
 const std::vector<Fact>& honest_log() {

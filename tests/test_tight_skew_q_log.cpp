@@ -18,13 +18,8 @@ namespace {
 using namespace pbound::testing;
 
 const std::string& q2_log_path() {
-  static const std::string path = [] {
-    std::string p = ::testing::TempDir() + "/pbound_qlog_" + std::to_string(::getpid()) + ".jsonl";
-    std::string spec = source_path("examples/harmonic_oscillator_alpha_three_quarters.json");
-    RunResult r = run_pbound("certify " + spec + " --tight --gap 0.2 --proof-log " + p, 120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return p;
-  }();
+  static const std::string path =
+      shared_proof_log("tight_oscillator_q2", source_path("examples/harmonic_oscillator_alpha_three_quarters.json") + " --tight --gap 0.2");
   return path;
 }
 
