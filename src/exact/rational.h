@@ -31,6 +31,9 @@ Rational round_dyadic(const Rational& q, int bits, Rounding dir);
 
 // The double nearest to q (ties to even; +-inf beyond the doubles), by MPFR.
 double nearest_double(const Rational& q);
+// The double on the given side of q (Up: the least double >= q, +inf beyond the doubles; Down:
+// the greatest <= q), or the nearest, by MPFR.
+double rounded_double(const Rational& q, Rounding dir);
 
 // floor(log2 |q|) for q != 0.
 long floor_log2(const Rational& q);
