@@ -126,7 +126,7 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   expect_bad_input("R_count", with(R"(["2", "20", "18"])", R"(["2", "20"])"), "R: needs p + 1 = 3");
   expect_bad_input("R_zero", with(R"("20")", R"("0")"), "R[1]: must be positive");
   expect_bad_input("R_text", with(R"("20")", R"("twenty")"), "R[1]");
-  expect_bad_input("R_float", with(R"("20")", "20.5"), "R[1]: write the number as a string");
+  expect_bad_input("R_negative_number", with(R"("20")", "-20.5"), "R[1]: must be positive");
   expect_bad_input("mu_big", with(R"("2/5")", R"("1/2")"), "mu_max[1]");
   expect_bad_input("mu_chain", with(R"("1/12")", R"("1/10")"), "mu_max[0]");
   expect_bad_input("mu_count", with(R"(["1/12", "2/5"])", R"(["2/5"])"), "mu_max");

@@ -1,5 +1,9 @@
 #include "spec/spec.h"
 
+#include "spec/nearest_name.h"
+#include "spec/spec_json.h"
+
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -21,62 +25,13 @@ std::string read_spec_text(const std::string& path) {
   return text;
 }
 
-// Rejects a key given twice in one object (nlohmann::json would keep the last one silently:
-// a second "system" turned a chain spec into a skew spec). Keeps the keys of every open object.
-class DuplicateKeyCheck {
- public:
-  bool operator()(json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: open_.push_back({true, child_path(), {}}); break;
-      case json::parse_event_t::array_start: open_.push_back({false, child_path(), {}}); break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end: open_.pop_back(); break;
-      case json::parse_event_t::key: {
-        last_key_ = parsed.get<std::string>();
-        Frame& top = open_.back();
-        if (!top.keys.insert(last_key_).second)
-          throw InputError(top.path.empty() ? "spec" : top.path,
-                           "duplicate key \"" + echo_input(last_key_) + "\" (a key may appear only once in an object)");
-        break;
-      }
-      case json::parse_event_t::value: break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool is_object;
-    std::string path;  // as in error messages: "saturation.pieces[]"
-    std::set<std::string> keys;
-  };
-  std::string child_path() const {
-    if (open_.empty()) return "";
-    const Frame& top = open_.back();
-    if (!top.is_object) return top.path + "[]";
-    return top.path.empty() ? last_key_ : top.path + "." + last_key_;
-  }
-  std::vector<Frame> open_;
-  std::string last_key_;
-};
 }  // namespace
 
 json load_spec_file(const std::string& path) {
-  std::string text = read_spec_text(path);
   const std::string shown = echo_input(path);
-  try {
-    DuplicateKeyCheck dup;
-    json j = json::parse(text, [&dup](int, json::parse_event_t e, json& parsed) { return dup(e, parsed); });
-    if (!j.is_object()) throw InputError("spec", "the top level of '" + shown + "' must be a JSON object");
-    return j;
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    throw InputError("spec", "malformed JSON in '" + shown + "': " + echo_input(what.substr(what.find(']') + 2), 200));
-  } catch (const json::exception& e) {  // e.g. a number literal that overflows a double
-    std::string what = e.what();
-    throw InputError("spec", "unreadable JSON in '" + shown + "': " + echo_input(what.substr(what.find(']') + 2), 200) +
-                                 " (write exact numbers as strings)");
-  }
+  json j = parse_spec_json(read_spec_text(path), shown);
+  if (!j.is_object()) throw InputError("spec", "the top level of '" + shown + "' must be a JSON object");
+  return j;
 }
 
 const json& require(const json& obj, const std::string& key, const std::string& field) {
@@ -90,17 +45,26 @@ std::string system_type(const json& spec) {
   const json& sys = require(spec, "system", "");
   const json& t = require(sys, "type", "system");
   if (!t.is_string()) throw InputError("system.type", "must be a string");
-  return t.get<std::string>();
+  const std::string type = t.get<std::string>();
+  const std::vector<std::string> known = {"integrator_chain", "skew_symmetric", "lti", "ssy_double_integrator",
+                                          "oscillator_saturated"};
+  if (std::find(known.begin(), known.end(), type) == known.end())
+    throw InputError("system.type", "unknown system type '" + echo_input(type) + "'" + did_you_mean(type, known) +
+                                        " (integrator_chain, skew_symmetric, lti, ssy_double_integrator, oscillator_saturated)");
+  return type;
 }
 
 Rational parse_exact(const json& v, const std::string& field) {
   if (v.is_number_integer()) return Rational(Integer(v.dump(), 10));
-  if (v.is_number_float())
-    throw InputError(field, "write the number as a string (\"" + v.dump() + "\") so that it stays exact");
-  if (!v.is_string()) throw InputError(field, "must be an exact number given as a string, got " + std::string(v.type_name()));
+  if (v.is_number_float())  // only a json built in code has one: load_spec_file keeps the literal
+    throw InputError(field, "is a floating-point value without its decimal text; give the number as written (\"" +
+                                v.dump() + "\")");
+  if (!v.is_string() && !is_number_literal(v))
+    throw InputError(field, "must be an exact number (a JSON number or a string such as \"1/12\"), got " +
+                                std::string(v.type_name()));
   Rational q;
   try {
-    q = parse_rational(v.get<std::string>());
+    q = parse_rational(v.is_string() ? v.get<std::string>() : number_literal(v));
   } catch (const std::invalid_argument& e) {
     throw InputError(field, e.what());
   }
@@ -119,19 +83,27 @@ std::vector<Rational> parse_exact_list(const json& v, const std::string& field) 
 }
 
 int parse_int(const json& v, const std::string& field, int lo, int hi) {
+  const std::string range = "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got ";
+  // A literal such as 2.0 or 2e0 is the integer 2, as in JSON Schema's "integer".
+  if (is_number_literal(v)) {
+    Rational x = parse_exact(v, field);
+    if (x.get_den() != 1) throw InputError(field, "must be an integer, got " + echo_input(number_literal(v), 40));
+    if (x < lo || x > hi) throw InputError(field, range + echo_input(number_literal(v), 40));
+    return static_cast<int>(x.get_num().get_si());
+  }
   if (!v.is_number_integer()) throw InputError(field, "must be an integer");
   if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi))
-    throw InputError(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + v.dump());
+    throw InputError(field, range + v.dump());
   long long x = v.get<long long>();
-  if (x < lo || x > hi)
-    throw InputError(field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+  if (x < lo || x > hi) throw InputError(field, range + std::to_string(x));
   return static_cast<int>(x);
 }
 
 void reject_unknown_keys(const json& obj, const std::set<std::string>& allowed, const std::string& field) {
   for (auto it = obj.begin(); it != obj.end(); ++it)
     if (!allowed.count(it.key()))
-      throw InputError(field.empty() ? it.key() : field + "." + it.key(), "unknown field");
+      throw InputError(field.empty() ? it.key() : field + "." + it.key(),
+                       "unknown field" + did_you_mean(it.key(), {allowed.begin(), allowed.end()}));
 }
 
 Saturation parse_saturation(const json& v, const std::string& field) {
@@ -176,7 +148,9 @@ Saturation parse_saturation(const json& v, const std::string& field) {
     }
     return Saturation(pieces, "piecewise (" + std::to_string(pieces.size()) + " pieces)");
   }
-  throw InputError(field + ".type", "unknown saturation type '" + echo_input(type) + "' (paper_quartic, piecewise, hermite)");
+  throw InputError(field + ".type", "unknown saturation type '" + echo_input(type) + "'" +
+                                       did_you_mean(type, {"paper_quartic", "piecewise", "hermite"}) +
+                                       " (paper_quartic, piecewise, hermite)");
 }
 
 std::vector<Rational> parse_bounds(const json& spec, int p) {

@@ -1,7 +1,8 @@
 #pragma once
-// Spec files (JSON) -> validated problems. Every number is exact: a JSON integer or a string
-// holding an integer, a fraction ("1/12") or a decimal ("6.5" is 13/2). Any problem with the
-// input throws InputError naming the field.
+// Spec files (JSON) -> validated problems. Every number is exact: a JSON number, read from its
+// decimal text (0.1 is 1/10, 1e-3 is 1/1000; spec/spec_json.h), or a string holding an
+// integer, a fraction ("1/12") or a decimal ("6.5" is 13/2). Any problem with the input throws
+// InputError naming the field; an unknown key or type also names the nearest known one.
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -17,12 +18,13 @@ namespace pbound {
 
 using nlohmann::json;
 
-// Reads and parses a JSON file; a missing file, a file above kMaxSpecBytes (checked before
-// parsing), malformed JSON or a key repeated in an object is an InputError.
+// Reads and parses a JSON file (parse_spec_json); a missing file, a file above kMaxSpecBytes
+// (checked before parsing), malformed JSON or a key repeated in an object is an InputError.
 constexpr std::size_t kMaxSpecBytes = 4u << 20;
 json load_spec_file(const std::string& path);
 
-// The value of system.type ("integrator_chain", "skew_symmetric", ...).
+// The value of system.type: one of integrator_chain, skew_symmetric, lti,
+// ssy_double_integrator, oscillator_saturated (anything else is an InputError).
 std::string system_type(const json& spec);
 
 ChainProblem parse_chain_problem(const json& spec);
