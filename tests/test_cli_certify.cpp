@@ -52,13 +52,14 @@ TEST(CertifyCli, JsonHasBoundsLambdaMinAndFeedback) {
   EXPECT_EQ(j["bounds"][0]["holds"], true);
   EXPECT_EQ(j["bounds"][1]["holds"], false);
   EXPECT_EQ(j["status"], "NOT_CERTIFIED");
-  EXPECT_TRUE(j.contains("lambda_min") && j.contains("lambda_min_exact") && j.contains("feedback") && j.contains("constants"));
-  // The decimal lambda_min is an upper bound of the exact one, and the exact upper rational is certified.
+  EXPECT_TRUE(j.contains("lambda_min") && j.contains("lambda_min_root") && j.contains("feedback") && j.contains("constants"));
+  // lambda_min (the certified rational) is above the exact root and close to it; its float is above it too.
   pbound::Rational up = pbound::parse_rational(j["lambda_min"].get<std::string>());
-  pbound::Rational hi = pbound::parse_rational(j["lambda_min_exact"]["isolating_interval"][1].get<std::string>());
-  EXPECT_GE(up, pbound::parse_rational(j["lambda_min_exact"]["isolating_interval"][0].get<std::string>()));
+  pbound::Rational hi = pbound::parse_rational(j["lambda_min_root"]["isolating_interval"][1].get<std::string>());
+  EXPECT_GE(up, pbound::parse_rational(j["lambda_min_root"]["isolating_interval"][0].get<std::string>()));
   EXPECT_LT(pbound::Rational(up - hi) / hi, pbound::Rational(1, 1000000000));
-  EXPECT_EQ(j["constants"]["Delta"]["exact"], "25/63");
+  EXPECT_GE(pbound::Rational(j["lambda_min_float"].get<double>()), up);
+  EXPECT_EQ(j["constants"]["Delta"]["value"], "25/63");
 }
 
 TEST(CertifyCli, LambdaOptionOverridesTheSpecAndCertifiesWhenLargeEnough) {
@@ -98,7 +99,7 @@ TEST(CertifyCli, WithoutLambdaItReportsTheSmallestLambda) {
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "CERTIFIED");
   EXPECT_FALSE(j["bounds"][0].contains("holds"));
-  EXPECT_EQ(j["lambda_min"].get<std::string>().substr(0, 7), "17.8294");
+  EXPECT_NEAR(j["lambda_min_float"].get<double>(), 17.8294522095, 1e-9);
 }
 
 TEST(CertifyCli, HermiteAndPiecewiseSaturationsAreAccepted) {

@@ -337,12 +337,13 @@ TEST(LtiCli, CertifiedBetaMaxOfHiddenOscillatorIsConfirmedByMeasure) {
     auto r = run_pbound("measure " + spec + " --json --max-evals 3000", 120);
     ASSERT_EQ(r.exit_code, 0) << r.out;
     auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["beta"], cj["beta_max_lower"]);  // measured at the certified beta_max
+    ASSERT_TRUE(cj.contains("beta_max")) << cert.out;
+    EXPECT_EQ(j["beta"], cj["beta_max"]);  // measured at the certified beta_max
     for (const auto& d : j["derivatives"]) {
-      double found = std::stod(d["sup_found"].get<std::string>());
+      double found = d["sup_found"].get<double>();
       EXPECT_GT(found, 0);
       EXPECT_LE(found, 2.0) << spec;  // R_1
-      EXPECT_LE(found, std::stod(d["certified"].get<std::string>())) << spec;
+      EXPECT_LE(Rational(found), parse_rational(d["certified"].get<std::string>())) << spec;
       EXPECT_EQ(d["witness"].size(), h.b.size() == 3 && spec == path ? 3u : 2u);
     }
   }
@@ -355,7 +356,8 @@ TEST(LtiCli, ShippedExampleReproducesTheTripleIntegratorLambdaMin) {
   ASSERT_EQ(b.exit_code, 0) << b.out;
   auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
   EXPECT_EQ(ja["case"], "integrator_chain");
-  EXPECT_EQ(ja["lambda_min_upper"], jb["lambda_min_upper"]);
+  ASSERT_TRUE(jb.contains("lambda_min")) << b.out;
+  EXPECT_EQ(ja["lambda_min"], jb["lambda_min"]);
   EXPECT_EQ(ja["status"], jb["status"]);
 }
 

@@ -85,11 +85,13 @@ TEST(MeasureCli, JsonHasDerivativesWithCertifiedAndRatio) {
   auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["derivatives"].size(), 2u);
   for (const auto& d : j["derivatives"]) {
-    EXPECT_TRUE(d["sup_found"].is_string());
+    // Search results are numbers, the certificate's bound exact (docs/output-format.md).
+    EXPECT_TRUE(d["sup_found"].is_number());
     EXPECT_TRUE(d["certified"].is_string());
-    EXPECT_TRUE(d["ratio"].is_string());
+    EXPECT_TRUE(d["ratio"].is_number());
     EXPECT_EQ(d["witness"].size(), 3u);
-    EXPECT_LE(std::stod(d["sup_found"].get<std::string>()), std::stod(d["certified"].get<std::string>()));
+    EXPECT_LE(pbound::Rational(d["sup_found"].get<double>()), pbound::parse_rational(d["certified"].get<std::string>()));
+    EXPECT_GE(d["ratio"].get<double>(), 1.0);
   }
 }
 

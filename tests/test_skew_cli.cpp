@@ -64,7 +64,7 @@ TEST(SkewCli, JsonCarriesBoundsBetaMaxAndFeedback) {
   EXPECT_TRUE(j["bounds"][0].contains("value"));
   EXPECT_EQ(j["status"], "CERTIFIED");
   EXPECT_TRUE(j.contains("beta_max"));
-  EXPECT_EQ(j["beta_max_exact"]["binding_order"], 1);
+  EXPECT_EQ(j["beta_max_root"]["binding_order"], 1);
   EXPECT_NE(j["feedback"]["formula"].get<std::string>().find("7/20"), std::string::npos);
   auto r2 = run_pbound("certify " + source_path("examples/harmonic_oscillator.json") + " --json --beta 2/5");
   ASSERT_EQ(r2.exit_code, 0) << r2.out;

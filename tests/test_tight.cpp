@@ -303,11 +303,11 @@ TEST(TightCli, JsonBoundsCarryStatusUpperLowerWitnessAndGap) {
   const auto& b = j["bounds"][0];
   EXPECT_TRUE(b.contains("coefficients"));  // the recursion's fields stay
   EXPECT_EQ(b["status"], "CERTIFIED");
-  Rational upper = parse_rational(b["upper_exact"]), lower = parse_rational(b["lower_exact"]);
+  Rational upper = parse_rational(b["upper"]), lower = parse_rational(b["lower"]);
   EXPECT_LE(lower, upper);
   EXPECT_LE(upper, Rational(1));
   EXPECT_EQ(b["witness"].size(), 2u);
-  EXPECT_LE(std::stod(b["gap"].get<std::string>()), 0.01);
+  EXPECT_LE(b["gap"].get<double>(), 0.01);
   EXPECT_EQ(j["tight"]["status"], "CERTIFIED");
   RunResult t = run_pbound("tune " + spec + " --tight --json --time-limit 30", 120);
   ASSERT_EQ(t.exit_code, 0) << t.out;
@@ -330,7 +330,7 @@ TEST(TightTune, FreeMuMaxIsNeverWorseThanTheSpecsAndStaysCertified) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["status"], "CERTIFIED");
-  EXPECT_LE(parse_rational(j["lambda_exact"]), parse_rational(j["spec_lambda"]) + Rational(1, 1000000000));
+  EXPECT_LE(parse_rational(j["lambda"]), parse_rational(j["spec_lambda"]));
   Rational mu = parse_rational(j["mu_max"][0]);
   EXPECT_GT(mu, 0);
   EXPECT_LT(mu, Rational(1, 2));  // the paper's constraint mu_{n-1}^max < 1/2

@@ -278,7 +278,7 @@ TEST(TightSkewQ, CliCertifiesAndTunesAQGreaterThanOneSpec) {
   const auto& b = j["bounds"][0];
   for (const char* k : {"witness", "lower", "upper", "witness_value_enclosure", "witness_tau"})
     EXPECT_TRUE(b.contains(k)) << k;
-  EXPECT_LE(parse_rational(b["lower_exact"].get<std::string>()), parse_rational(b["upper_exact"].get<std::string>()));
+  EXPECT_LE(parse_rational(b["lower"].get<std::string>()), parse_rational(b["upper"].get<std::string>()));
   RunResult t = run_pbound("tune " + spec + " --tight --json", 60);
   ASSERT_EQ(t.exit_code, 0) << t.out;
 }

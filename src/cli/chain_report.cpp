@@ -2,16 +2,21 @@
 
 #include <fmt/format.h>
 
+#include "exact/exact_field.h"
+
 namespace pbound {
 
 using nlohmann::json;
 
 namespace {
-json constant_json(const Constant& c) {
-  return {{"exact", exact_string(c.value)},
-          {"decimal", decimal_string(c.value, 12)},
-          {"enclosure", json::array({exact_string(c.enclosure.lo), exact_string(c.enclosure.hi)})},
-          {"how", c.extremum.describe()}};
+// A constant of Section 3.1: its exact value (rounded to the safe side when irrational, see
+// `how`), the enclosure of the true value, and how it was found.
+json constant_json(const Constant& c, Rounding dir) {
+  json j;
+  put_exact(j, "value", c.value, dir);
+  put_exact(j, "enclosure", c.enclosure);
+  j["how"] = c.extremum.describe();
+  return j;
 }
 
 // The S(p) checks that passed, as (name, detail) lines for the report.
@@ -34,7 +39,11 @@ std::vector<std::pair<std::string, std::string>> membership_checks(const Members
   }
   return out;
 }
-json rational_json(const Rational& r) { return {{"exact", exact_string(r)}, {"decimal", decimal_string(r, 12)}}; }
+json rational_json(const Rational& r, Rounding dir) {
+  json j;
+  put_exact(j, "value", r, dir);
+  return j;
+}
 std::string dec(const Rational& r) { return decimal_string(r, 10); }
 }  // namespace
 
@@ -43,11 +52,8 @@ json chain_report_json(const ChainCertificate& c) {
   const auto& K = c.constants;
   json j;
   j["system"] = {{"type", "integrator_chain"}, {"n", pr.n}, {"p", pr.p}};
-  std::vector<std::string> R, mu;
-  for (const auto& r : pr.R) R.push_back(exact_string(r));
-  for (const auto& m : pr.mu_max) mu.push_back(exact_string(m));
-  j["R"] = R;
-  j["mu_max"] = mu;
+  put_exact(j, "R", pr.R);
+  put_exact(j, "mu_max", pr.mu_max);
   j["mu_max_defaulted"] = pr.mu_max_defaulted;
   j["against_min_R"] = pr.against_min_R;
 
@@ -56,61 +62,65 @@ json chain_report_json(const ChainCertificate& c) {
     const auto& m = c.membership[i];
     json checks = json::array();
     for (const auto& [name, detail] : membership_checks(m, pr.sigma[i], pr.p)) checks.push_back({{"check", name}, {"detail", detail}});
-    sat.push_back({{"description", pr.sigma[i].description()},
-                   {"sigma_max", exact_string(m.params.sigma_max)},
-                   {"L", exact_string(m.params.L)},
-                   {"S", exact_string(m.params.S)},
-                   {"alpha", exact_string(m.params.alpha)},
-                   {"checks", checks}});
+    json s = {{"description", pr.sigma[i].description()}};
+    put_exact(s, "sigma_max", m.params.sigma_max);
+    put_exact(s, "L", m.params.L);
+    put_exact(s, "S", m.params.S);
+    put_exact(s, "alpha", m.params.alpha);
+    s["checks"] = checks;
+    sat.push_back(s);
   }
   j["saturations"] = sat;
 
+  // Upper bounds (maxima, rounded up when irrational) except b_under, a lower bound.
+  const Rounding up = Rounding::Up;
   json cs;
   for (int i = 0; i < pr.n; ++i)
     for (int a = 1; a <= pr.p; ++a)
-      cs[fmt::format("sigma_bar[{},{}]", i + 1, a)] = constant_json(K.sigma_bar[i][a - 1]);
+      cs[fmt::format("sigma_bar[{},{}]", i + 1, a)] = constant_json(K.sigma_bar[i][a - 1], up);
   for (int i = 0; i + 1 < pr.n; ++i) {
-    cs[fmt::format("L_mu[{}]", i + 1)] = rational_json(K.L_mu[i]);
-    cs[fmt::format("S_mu[{}]", i + 1)] = rational_json(K.S_mu[i]);
-    for (int a = 1; a <= pr.p; ++a) cs[fmt::format("mu_bar[{},{}]", i + 1, a)] = rational_json(K.mu_bar[i][a - 1]);
-    cs[fmt::format("b_mu[{}]", i + 1)] = constant_json(K.b_mu[i]);
+    cs[fmt::format("L_mu[{}]", i + 1)] = rational_json(K.L_mu[i], Rounding::Nearest);
+    cs[fmt::format("S_mu[{}]", i + 1)] = rational_json(K.S_mu[i], Rounding::Nearest);
+    for (int a = 1; a <= pr.p; ++a) cs[fmt::format("mu_bar[{},{}]", i + 1, a)] = rational_json(K.mu_bar[i][a - 1], up);
+    cs[fmt::format("b_mu[{}]", i + 1)] = constant_json(K.b_mu[i], up);
   }
-  if (K.b_under) cs["b_under"] = constant_json(*K.b_under);
-  if (K.b_over) cs["b_over"] = constant_json(*K.b_over);
-  cs["Delta"] = rational_json(K.Delta);
-  cs["alpha_tilde"] = rational_json(K.alpha_tilde);
-  for (int q = 1; q <= pr.p; ++q) cs[fmt::format("mu_tilde[{}]", q)] = rational_json(K.mu_tilde_n[q - 1]);
+  if (K.b_under) cs["b_under"] = constant_json(*K.b_under, Rounding::Down);
+  if (K.b_over) cs["b_over"] = constant_json(*K.b_over, up);
+  cs["Delta"] = rational_json(K.Delta, up);
+  cs["alpha_tilde"] = rational_json(K.alpha_tilde, up);
+  for (int q = 1; q <= pr.p; ++q) cs[fmt::format("mu_tilde[{}]", q)] = rational_json(K.mu_tilde_n[q - 1], up);
   j["constants"] = cs;
 
   json bounds = json::array();
   for (int jj = 1; jj <= pr.p; ++jj) {
-    json b = {{"order", jj},
-              {"R", exact_string(bound_for_order(pr, jj))},
-              {"variable", "1/lambda"},
-              {"coefficients", c.bounds.P[jj - 1].exact_coefficients()}};
+    json b = {{"order", jj}, {"variable", "1/lambda"}};
+    put_exact(b, "R", bound_for_order(pr, jj));
+    // Nonnegative coefficients: rounded up, the polynomial stays an upper bound for s >= 0.
+    put_exact(b, "coefficients", c.bounds.P[jj - 1].coefficients(), up);
     if (pr.lambda) {
       const auto& v = c.verdicts[jj - 1];
-      b["value"] = decimal_string(v.value, 12, Rounding::Up);
-      b["value_exact"] = exact_string(v.value);
+      put_exact(b, "value", v.value, up);
       b["holds"] = v.holds;
     }
     bounds.push_back(b);
   }
   j["bounds"] = bounds;
-  j["amplitude"] = {{"R", exact_string(pr.R[0])}, {"holds", true}, {"why", "|mu_n| <= R_0 by construction"}};
+  j["amplitude"] = {{"holds", true}, {"why", "|mu_n| <= R_0 by construction"}};
+  put_exact(j["amplitude"], "R", pr.R[0]);
   const auto& lm = c.lambda_min;
-  j["lambda_min"] = decimal_string(lm.upper, 15, Rounding::Up);
-  j["lambda_min_upper"] = exact_string(lm.upper);
+  // Every lambda above lambda_min is certified too (P_j increasing in 1/lambda), so the float
+  // rounded up is certified as well.
+  put_exact(j, "lambda_min", lm.upper, up);
   if (lm.is_one) {
-    j["lambda_min_exact"] = {{"value", "1"}, {"why", "every inequality holds at lambda = 1"}};
+    j["lambda_min_root"] = {{"why", "every inequality holds at lambda = 1"}};
+    put_exact(j["lambda_min_root"], "value", Rational(1));
   } else {
-    j["lambda_min_exact"] = {{"polynomial", lm.exact.poly.exact_coefficients()},
-                             {"variable", "lambda"},
-                             {"isolating_interval", json::array({exact_string(lm.exact.lo), exact_string(lm.exact.hi)})},
-                             {"binding_order", lm.binding_order}};
+    j["lambda_min_root"] = {{"variable", "lambda"}, {"binding_order", lm.binding_order}};
+    put_exact(j["lambda_min_root"], "polynomial", lm.exact.poly.coefficients());
+    put_exact(j["lambda_min_root"], "isolating_interval", QInterval{lm.exact.lo, lm.exact.hi});
   }
   if (pr.lambda) {
-    j["lambda"] = exact_string(*pr.lambda);
+    put_exact(j, "lambda", *pr.lambda);
     bool all = true;
     for (const auto& v : c.verdicts) all = all && v.holds;
     j["status"] = all ? "CERTIFIED" : "NOT_CERTIFIED";
@@ -118,18 +128,12 @@ json chain_report_json(const ChainCertificate& c) {
     j["status"] = "CERTIFIED";
   }
   const auto& f = c.feedback;
-  json H = json::array(), k = json::array(), a = json::array();
-  for (int i = 0; i < f.n; ++i) {
-    std::vector<std::string> h, kk;
-    for (int col = 0; col < f.n; ++col) {
-      h.push_back(exact_string(f.H[i][col]));
-      kk.push_back(exact_string(f.k[i][col]));
-    }
-    H.push_back(h);
-    k.push_back(kk);
-    a.push_back(exact_string(f.a[i]));
-  }
-  j["feedback"] = {{"lambda", exact_string(f.lambda)}, {"H", H}, {"k", k}, {"a", a}, {"formula", f.formula()}};
+  json fb = {{"formula", f.formula()}};
+  put_exact(fb, "lambda", f.lambda);
+  put_exact(fb, "H", f.H);
+  put_exact(fb, "k", f.k);
+  put_exact(fb, "a", f.a);
+  j["feedback"] = fb;
   return j;
 }
 

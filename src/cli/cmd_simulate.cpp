@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/output_files.h"
 #include "cli/simulation_text.h"
+#include "exact/exact_field.h"
 #include "optimize/measure_run.h"
 #include "optimize/simulate_spec.h"
 #include "spec/spec.h"
@@ -42,13 +43,12 @@ json simulation_json(const CertifiedLoop& c, const SimulationResult& r) {
   json j;
   j["system"] = c.system_type;
   j["feedback"] = c.loop.description;
-  if (!c.gain_name.empty()) j[c.gain_name] = c.gain_value;
+  if (!c.gain_name.empty()) put_exact(j, c.gain_name, parse_rational(c.gain_value));
   j["t_end"] = r.t_end;
   j["note"] = "max_abs[j] is the largest |U^(j)| at the recorded times (jets at the integrator's states); "
-              "certified[j] is the certificate's bound (rounded up).";
+              "certified[j] is the certificate's bound.";
   if (!c.bound.empty()) {
-    j["certified"] = json::array();
-    for (const Rational& b : c.bound) j["certified"].push_back(decimal_up(b, 10));
+    put_exact(j, "certified", c.bound, Rounding::Up);
     j["within_certified_bounds"] = within_certified_bounds(r, c);
   }
   j["runs"] = json::array();
@@ -56,7 +56,7 @@ json simulation_json(const CertifiedLoop& c, const SimulationResult& r) {
     json t;
     t["x0"] = tr.x0;
     t["max_abs"] = tr.max_abs;
-    t["final_distance"] = tr.finite ? json(tr.final_distance) : json("inf");
+    t["final_distance"] = tr.finite ? json(tr.final_distance) : json(nullptr);  // null: the run overflowed
     t["steps"] = tr.steps;
     t["recorded_times"] = tr.size();
     t["finite"] = tr.finite;

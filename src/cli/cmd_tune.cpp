@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "certify/skew_certificate.h"
+#include "exact/exact_field.h"
 #include "cli/commands.h"
 #include "cli/tight_report.h"
 #include "optimize/decay_rate.h"
@@ -32,10 +33,12 @@ struct TuneOptions {
 nlohmann::json refuted_json(const TightTuneResult& r, const std::string& gain) {
   if (!r.refuted) return nullptr;
   nlohmann::json j = tight_order_json(*r.refuting);
-  j[gain] = decimal_string(*r.refuted, 12);
-  j[gain + "_exact"] = exact_string(*r.refuted);
+  put_exact(j, gain, *r.refuted);
   return j;
 }
+
+// The side on which a gain's float stays certified: lambda above lambda_min, beta below beta_max.
+Rounding safe_side(const std::string& gain) { return gain == "lambda" ? Rounding::Up : Rounding::Down; }
 
 // The bracket as text and JSON, for lambda (chains: smaller is more aggressive) or beta.
 int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::string& gain, const std::string& certificate_gain,
@@ -44,17 +47,16 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
   if (o.json) {
     nlohmann::json j = {{"status", status_name(r.status)},
                         {"method", "tight"},
-                        {gain, decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)},
-                        {gain + "_exact", exact_string(r.gain)},
                         {"at_floor", r.at_floor},
                         {"bracket", o.bracket},
                         {"bracket_reached", r.bracket_reached},
                         {"refuted", refuted_json(r, gain)},
-                        {certificate_name, certificate_gain},
                         {"steps", r.steps},
                         {"seconds", r.seconds},
                         {"decay_rate", decay_at(r.gain)},
                         {certificate_name + "_decay_rate", decay_at(certificate_value)}};
+    put_exact(j, gain, r.gain, safe_side(gain));
+    put_exact(j, certificate_name, certificate_value, safe_side(gain));
     j["orders"] = nlohmann::json::array();
     for (const auto& t : r.orders) j["orders"].push_back(tight_order_json(t));
     std::cout << j.dump(2) << "\n";
@@ -95,19 +97,24 @@ int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o, const std::funct
     return t.status == TightStatus::Certified ? decimal_string(t.gain, 12, Rounding::Up) : std::string("none");
   };
   if (o.json) {
-    std::vector<std::string> spec_mu, mu;
-    for (const auto& q : r.spec_mu) spec_mu.push_back(exact_string(q));
-    for (const auto& q : r.mu) mu.push_back(exact_string(q));
+    // A lambda is shown only where it is certified (null otherwise, as its float).
+    auto put_lambda = [](nlohmann::json& j, const std::string& key, const TightTuneResult& t) {
+      if (t.status == TightStatus::Certified) {
+        put_exact(j, key, t.gain, Rounding::Up);
+      } else {
+        j[key] = nullptr;
+        j[key + kFloatSuffix] = nullptr;
+      }
+    };
     nlohmann::json j = {{"status", status_name(r.best.status)},
-                        {"lambda", lam(r.best)},
-                        {"lambda_exact", exact_string(r.best.gain)},
-                        {"mu_max", mu},
-                        {"spec_mu_max", spec_mu},
-                        {"spec_lambda", lam(r.at_spec)},
                         {"candidates", r.candidates},
                         {"refuted", refuted_json(r.best, "lambda")},
                         {"decay_rate", decay_at(r.mu, r.best.gain)},
                         {"spec_decay_rate", decay_at(r.spec_mu, r.at_spec.gain)}};
+    put_lambda(j, "lambda", r.best);
+    put_lambda(j, "spec_lambda", r.at_spec);
+    put_exact(j, "mu_max", r.mu);
+    put_exact(j, "spec_mu_max", r.spec_mu);
     j["orders"] = nlohmann::json::array();
     for (const auto& t : r.best.orders) j["orders"].push_back(tight_order_json(t));
     std::cout << j.dump(2) << "\n";
@@ -147,12 +154,13 @@ int tune_chain(ChainProblem pr, const TuneOptions& o, const Reduced& red) {
   ChainCertificate cert = chain_certificate(pr);
   const std::string recursion = decimal_string(cert.lambda_min.upper, 12, Rounding::Up);
   if (!o.tight.tight) {
-    if (o.json)
-      std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "recursion"}, {"lambda", recursion},
-                                  {"lambda_exact", exact_string(cert.lambda_min.upper)}}.dump(2)
-                << "\n";
-    else
+    if (o.json) {
+      nlohmann::json j = {{"status", "CERTIFIED"}, {"method", "recursion"}};
+      put_exact(j, "lambda", cert.lambda_min.upper, Rounding::Up);
+      std::cout << j.dump(2) << "\n";
+    } else {
       std::cout << "smallest lambda certified by the recursion (Assertion 2): " << recursion << "\n";
+    }
     return 0;
   }
   TightRequest req = tight_request(o.tight);
@@ -174,12 +182,13 @@ int tune_skew(SkewProblem pr, const TuneOptions& o, const Reduced& red) {
   if (o.tight.tight)
     return print_tuned(red.lift(tune_skew_tight(cert, tight_request(o.tight), o.bracket)), o, "beta", beta, "hemisphere_beta",
                        decay, cert.beta_max.lower);
-  if (o.json)
-    std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "hemisphere"}, {"beta", beta},
-                                {"beta_exact", exact_string(cert.beta_max.lower)}}.dump(2)
-              << "\n";
-  else
+  if (o.json) {
+    nlohmann::json j = {{"status", "CERTIFIED"}, {"method", "hemisphere"}};
+    put_exact(j, "beta", cert.beta_max.lower, Rounding::Down);
+    std::cout << j.dump(2) << "\n";
+  } else {
     std::cout << "largest beta certified by the hemisphere certificate (Theorem 2): " << beta << "\n";
+  }
   return 0;
 }
 // An lti spec tunes its reduced system: the gain and the bounds are the original system's

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli/chain_report.h"
-#include "exact/exact_json.h"
+#include "exact/exact_field.h"
 #include "cli/emit_certificate.h"
 #include "proof/build/lti_facts.h"
 #include "cli/skew_report.h"
@@ -30,39 +30,43 @@ bool is_chain(const LtiCertificate& c) { return c.problem.reduction.kind == LtiC
 json lti_report_json(const LtiCertificate& c) {
   const LtiReduction& R = c.problem.reduction;
   json j;
-  j["system"] = {{"type", "lti"}, {"n", R.n}, {"A", exact_json(R.A)}, {"b", exact_json(R.b)}};
+  json sys = {{"type", "lti"}, {"n", R.n}};
+  put_exact(sys, "A", R.A);
+  put_exact(sys, "b", R.b);
+  j["system"] = sys;
   j["case"] = is_chain(c) ? "integrator_chain" : "skew_symmetric";
-  json red = {{"characteristic_polynomial", R.chi.exact_coefficients()},
-              {"critical_factor", R.critical.exact_coefficients()},
-              {"stable_factor", R.stable.exact_coefficients()},
-              {"critical_dimension", R.r},
-              {"Pi", exact_json(R.Pi)},
-              {"A2", exact_json(R.A2)},
-              {"B2", exact_json(R.B2)},
-              {"T", exact_json(R.T)},
-              {"M", exact_json(R.M)},
-              {"F", exact_json(R.F)},
-              {"g", exact_json(R.g)}};
+  json red = {{"critical_dimension", R.r}};
+  put_exact(red, "characteristic_polynomial", R.chi.coefficients());
+  put_exact(red, "critical_factor", R.critical.coefficients());
+  put_exact(red, "stable_factor", R.stable.coefficients());
+  put_exact(red, "Pi", R.Pi);
+  put_exact(red, "A2", R.A2);
+  put_exact(red, "B2", R.B2);
+  put_exact(red, "T", R.T);
+  put_exact(red, "M", R.M);
+  put_exact(red, "F", R.F);
+  put_exact(red, "g", R.g);
   if (!is_chain(c)) {
-    red["Q"] = exact_json(R.Q);
-    red["metric_D"] = exact_json(R.D);
+    put_exact(red, "Q", R.Q);
+    put_exact(red, "metric_D", R.D);
   }
   j["reduction"] = red;
   json sub = is_chain(c) ? chain_report_json(*c.chain) : skew_report_json(*c.skew);
-  for (const char* key : {"status", "lambda_min", "lambda_min_upper", "lambda", "beta_max", "beta_max_lower", "beta", "bounds", "amplitude"})
-    if (sub.contains(key)) j[key] = sub[key];
+  // The verdict and the bounds are the original system's (docs/lti.md): shown at the top level.
+  for (const std::string key : {"status", "lambda_min", "lambda_min_root", "lambda", "beta_max", "beta_max_root", "beta", "bounds", "amplitude"})
+    for (const std::string k : {key, key + kFloatSuffix})
+      if (sub.contains(k)) j[k] = sub[k];
   j["certificate_in_reduced_coordinates"] = sub;
-  json fb = {{"formula", c.feedback.formula}, {"coordinates_M", exact_json(R.M)}};
+  json fb = {{"formula", c.feedback.formula}};
+  put_exact(fb, "coordinates_M", R.M);
   if (is_chain(c)) {
-    json k = json::array();
-    for (const auto& row : c.feedback.k) k.push_back(exact_json(row));
-    fb["k"] = k;
-    fb["a"] = sub["feedback"]["a"];
+    put_exact(fb, "k", c.feedback.k);
+    put_exact(fb, "a", c.chain->feedback.a);
   } else {
-    fb["form"] = exact_json(c.feedback.form);
-    fb["metric_D"] = exact_json(R.D);
-    fb["beta"] = exact_string(c.skew->beta_used);
-    fb["alpha"] = exact_string(c.skew->problem.alpha);
+    put_exact(fb, "form", c.feedback.form);
+    put_exact(fb, "metric_D", R.D);
+    put_exact(fb, "beta", c.skew->beta_used);
+    put_exact(fb, "alpha", c.skew->problem.alpha);
   }
   j["feedback"] = fb;
   return j;

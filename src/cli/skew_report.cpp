@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "exact/exact_field.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -53,68 +54,55 @@ std::string poly_decimal(const QPoly& P, const std::string& var) {
 
 json skew_report_json(const SkewCertificate& c) {
   const auto& pr = c.problem;
+  const Rounding up = Rounding::Up;
   json j;
-  json A = json::array();
-  for (const auto& row : pr.A) {
-    std::vector<std::string> r;
-    for (const auto& x : row) r.push_back(exact_string(x));
-    A.push_back(r);
-  }
-  std::vector<std::string> b, R;
-  for (const auto& x : pr.b) b.push_back(exact_string(x));
-  for (const auto& x : pr.R) R.push_back(exact_string(x));
-  j["system"] = {{"type", "skew_symmetric"}, {"n", pr.n}, {"A", A}, {"b", b}};
-  if (!pr.metric.empty()) {
-    std::vector<std::string> D;
-    for (const auto& x : pr.metric) D.push_back(exact_string(x));
-    j["system"]["metric_D"] = D;
-  }
+  json sys = {{"type", "skew_symmetric"}, {"n", pr.n}};
+  put_exact(sys, "A", pr.A);
+  put_exact(sys, "b", pr.b);
+  if (!pr.metric.empty()) put_exact(sys, "metric_D", pr.metric);
+  j["system"] = sys;
   j["p"] = pr.p;
-  j["R"] = R;
-  j["alpha"] = exact_string(pr.alpha);
+  put_exact(j, "R", pr.R);
+  put_exact(j, "alpha", pr.alpha);
   j["hemisphere"] = {{"q", c.field.q}, {"m", c.field.m}, {"variables", c.field.names()}, {"u", c.field.u.to_string(c.field.names())}};
   const auto& a = c.amplitude;
-  j["amplitude"] = {{"R", exact_string(pr.R[0])},
-                    {"c0_power", exact_string(a.c0_power)},
-                    {"c0_root", a.root},
-                    {"c0_upper", exact_string(a.c0_upper)},
-                    {"c0_exact", a.c0_exact},
-                    {"why", "sup |nu| = c0 beta, c0^root = c0_power"}};
+  json amp = {{"c0_root", a.root}, {"c0_rational", a.c0_exact}, {"why", "sup |nu| = c0 beta, c0^c0_root = c0_power"}};
+  put_exact(amp, "R", pr.R[0]);
+  put_exact(amp, "c0_power", a.c0_power, up);
+  put_exact(amp, "c0_upper", a.c0_upper, up);
   if (pr.beta) {
-    j["amplitude"]["value"] = decimal_string(c.verdicts[0].value, 12, Rounding::Up);
-    j["amplitude"]["holds"] = c.verdicts[0].holds;
+    put_exact(amp, "value", c.verdicts[0].value, up);
+    amp["holds"] = c.verdicts[0].holds;
   }
+  j["amplitude"] = amp;
   json bounds = json::array();
   for (int o = 1; o <= pr.p; ++o) {
-    json bo = {{"order", o},
-               {"R", exact_string(pr.R[o])},
-               {"variable", "beta"},
-               {"coefficients", c.M[o - 1].exact_coefficients()},
-               {"terms_on_hemisphere", c.U[o].size()}};
+    json bo = {{"order", o}, {"variable", "beta"}, {"terms_on_hemisphere", c.U[o].size()}};
+    put_exact(bo, "R", pr.R[o]);
+    put_exact(bo, "coefficients", c.M[o - 1].coefficients(), up);  // nonnegative: still a bound for beta > 0
     if (pr.beta) {
       const auto& v = c.verdicts[o];
-      bo["value"] = decimal_string(v.value, 12, Rounding::Up);
-      bo["value_exact"] = exact_string(v.value);
+      put_exact(bo, "value", v.value, up);
       bo["holds"] = v.holds;
     }
     bounds.push_back(bo);
   }
   j["bounds"] = bounds;
   const auto& bm = c.beta_max;
-  j["beta_max"] = decimal_string(bm.lower, 15, Rounding::Down);
-  j["beta_max_lower"] = exact_string(bm.lower);
-  j["beta_max_exact"] = {{"polynomial", bm.exact.poly.exact_coefficients()},
-                         {"variable", "beta"},
-                         {"isolating_interval", json::array({exact_string(bm.exact.lo), exact_string(bm.exact.hi)})},
-                         {"binding_order", bm.binding_order}};
+  // Every beta below beta_max is certified too, so the float rounded down is certified as well.
+  put_exact(j, "beta_max", bm.lower, Rounding::Down);
+  j["beta_max_root"] = {{"variable", "beta"}, {"binding_order", bm.binding_order}};
+  put_exact(j["beta_max_root"], "polynomial", bm.exact.poly.coefficients());
+  put_exact(j["beta_max_root"], "isolating_interval", QInterval{bm.exact.lo, bm.exact.hi});
   bool all = true;
   for (const auto& v : c.verdicts) all = all && v.holds;
-  if (pr.beta) j["beta"] = exact_string(*pr.beta);
+  if (pr.beta) put_exact(j, "beta", *pr.beta);
   j["status"] = all ? "CERTIFIED" : "NOT_CERTIFIED";
-  j["feedback"] = {{"beta", exact_string(c.beta_used)},
-                   {"alpha", exact_string(pr.alpha)},
-                   {"b", b},
-                   {"formula", feedback_formula(pr, c.beta_used)}};
+  json fb = {{"formula", feedback_formula(pr, c.beta_used)}};
+  put_exact(fb, "beta", c.beta_used);
+  put_exact(fb, "alpha", pr.alpha);
+  put_exact(fb, "b", pr.b);
+  j["feedback"] = fb;
   return j;
 }
 

@@ -9,6 +9,7 @@
 #include "cli/skew_report.h"
 #include "spec/spec.h"
 #include "cli/output_files.h"
+#include "exact/exact_field.h"
 #include "exact/input_error.h"
 #include "optimize/shard.h"
 #include "proof/build/tight_facts.h"
@@ -71,27 +72,19 @@ nlohmann::json tight_order_json(const TightOrder& t) {
   nlohmann::json j;
   j["order"] = t.order;
   j["status"] = status_name(t.status);
-  j["upper"] = decimal_string(t.bnb.upper, 10, Rounding::Up);
-  j["lower"] = decimal_string(t.bnb.lower, 10, Rounding::Down);
-  j["upper_exact"] = exact_string(t.bnb.upper);
-  j["lower_exact"] = exact_string(t.bnb.lower);
-  std::vector<std::string> w;
-  for (const auto& q : t.witness_state) w.push_back(exact_string(q));
-  j["witness"] = w;
+  put_exact(j, "upper", t.bnb.upper, Rounding::Up);
+  put_exact(j, "lower", t.bnb.lower, Rounding::Down);
+  put_exact(j, "witness", t.witness_state);
   if (t.witness_state.empty()) j["witness_at_infinity"] = true;
-  if (!t.witness_point.empty()) {
-    std::vector<std::string> h;
-    for (const auto& q : t.witness_point) h.push_back(exact_string(q));
-    j["witness_hemisphere"] = h;
-  }
+  if (!t.witness_point.empty()) put_exact(j, "witness_hemisphere", t.witness_point);
   if (!t.bnb.witness_value.is_rational()) {  // q > 1: U^(j) at the witness is Q(tau), tau algebraic
     const ExactValue& v = t.bnb.witness_value;
-    QInterval e = v.enclosure(64);
-    j["witness_value_enclosure"] = {exact_string(e.lo), exact_string(e.hi)};
-    j["witness_tau"] = {{"root_of", v.root().poly.to_string("t")},
-                        {"isolating_interval", {exact_string(v.root().lo), exact_string(v.root().hi)}}};
+    put_exact(j, "witness_value_enclosure", v.enclosure(64));
+    nlohmann::json tau = {{"root_of", v.root().poly.to_string("t")}};
+    put_exact(tau, "isolating_interval", QInterval{v.root().lo, v.root().hi});
+    j["witness_tau"] = tau;
   }
-  j["gap"] = fmt::format("{:.4g}", relative_gap(t.bnb.upper, t.bnb.lower));
+  j["gap"] = relative_gap(t.bnb.upper, t.bnb.lower);
   j["boxes"] = t.bnb.boxes;
   j["seconds"] = t.bnb.seconds;
   j["gap_reached"] = t.bnb.gap_reached;
@@ -125,9 +118,9 @@ void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrde
       for (auto& [k, v] : tj.items()) b[k] = v;
     }
     j["tight"] = {{"status", status_name(all)},
-                  {"lambda", exact_string(cert.lambda_used)},
                   {"gap_target", o.gap},
                   {"domain", req.shard ? shard_text(*req.shard) : "ChainBox (docs/where-the-sup-lives.md)"}};
+    put_exact(j["tight"], "lambda", cert.lambda_used);
     if (!note.empty()) j["tight"]["note"] = note;
     std::cout << j.dump(2) << "\n";
     return;
@@ -168,10 +161,10 @@ void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>
       for (auto& [k, v] : tj.items()) b[k] = v;
     }
     j["tight"] = {{"status", status_name(all)},
-                  {"beta", exact_string(cert.beta_used)},
                   {"gap_target", o.gap},
                   {"amplitude", amplitude},
                   {"domain", req.shard ? shard_text(*req.shard) : "closed hemisphere (docs/tight-bounds.md)"}};
+    put_exact(j["tight"], "beta", cert.beta_used);
     if (!note.empty()) j["tight"]["note"] = note;
     std::cout << j.dump(2) << "\n";
     return;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "exact/exact_field.h"
 #include "numeric/jets.h"
 #include "certify/lti_certificate.h"
 #include "optimize/certified_loop.h"
@@ -128,23 +129,26 @@ json measurement_json(const Measurement& m) {
   json j;
   j["system"] = m.system_type;
   j["feedback"] = m.feedback;
-  if (!m.gain_name.empty()) j[m.gain_name] = m.gain_value;
+  if (!m.gain_name.empty()) put_exact(j, m.gain_name, parse_rational(m.gain_value));
   j["domain"] = m.domain;
   j["note"] =
       "sup_found is the largest |U^(j)| found by the search at a state (the witness): a LOWER bound on the true "
       "sup, not a certificate. verified_lower is that value re-evaluated in interval arithmetic (a proven lower "
       "bound). certified is an upper bound from the exact certificate.";
+  // Search results are doubles (JSON numbers; null where not finite); the certificate's bound
+  // is exact (docs/output-format.md).
+  auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   j["derivatives"] = json::array();
   for (const auto& o : m.orders) {
     const OrderResult& r = o.found;
     json d;
     d["order"] = r.order;
     if (o.radius) d["radius"] = *o.radius;
-    d["sup_found"] = decimal(r.sup_found);
-    d["verified_lower"] = decimal_down(o.verified_lower);
-    d["value_at_witness"] = decimal(r.value_at_witness);
+    d["sup_found"] = number(r.sup_found);
+    d["verified_lower"] = number(o.verified_lower);
+    d["value_at_witness"] = number(r.value_at_witness);
     d["witness"] = r.witness;
-    d["witness_norm"] = decimal(r.witness_norm);
+    d["witness_norm"] = number(r.witness_norm);
     d["evaluations"] = r.evals;
     d["global_evaluations"] = r.global_evals;
     d["polish_evaluations"] = r.polish_evals;
@@ -154,8 +158,8 @@ json measurement_json(const Measurement& m) {
     if (r.nonfinite) d["nonfinite_evaluations"] = r.nonfinite;
     if (r.at_infinity_cap) d["approached_at_infinity"] = true;
     if (o.certified) {
-      d["certified"] = decimal_up(*o.certified);
-      if (r.sup_found > 0) d["ratio"] = ratio_text(*o.certified, r.sup_found, 6);
+      put_exact(d, "certified", *o.certified, Rounding::Up);
+      if (r.sup_found > 0) d["ratio"] = number(o.certified->get_d() / r.sup_found);
     }
     j["derivatives"].push_back(d);
   }
