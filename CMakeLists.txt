@@ -70,9 +70,13 @@ list(APPEND PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/output_files.cpp)  #
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
 target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest GTest::gtest_main)
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
+# The schema tests run tests/validate_json.py with Debian's python3 and python3-jsonschema.
+find_program(PBOUND_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(PBOUND_PYTHON3 python3 REQUIRED)
 target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"
-  PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PBOUND_PYTHON3="${PBOUND_PYTHON3}")
 add_dependencies(pbound_tests pbound)
 include(GoogleTest)
 gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
