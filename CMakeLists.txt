@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.18)
-project(pbound CXX)
+project(pbound VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+include(GNUInstallDirs)  # make install: bin/, share/man/man1, share/bash-completion, share/pbound (prefix /usr/local)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -57,12 +58,35 @@ pbound_layer(pbound_core
   ${CMAKE_SOURCE_DIR}/src/optimize/*.cpp)
 target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
   Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT nlohmann_json::nlohmann_json fmt::fmt Boost::boost)
-target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
+  PBOUND_INSTALLED_EXAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pbound/examples")
 
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(pbound ${PBOUND_CLI_SOURCES})
 target_link_libraries(pbound PRIVATE pbound_core pbound_check CLI11::CLI11)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
+target_compile_definitions(pbound PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+
+# The man page (help2man, from `pbound --help-all` and docs/pbound.h2m) and the bash completion
+# (from the same help), built with pbound and installed by `make install`.
+find_program(HELP2MAN help2man REQUIRED)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/pbound.1
+  COMMAND ${HELP2MAN} --no-info --help-option=--help-all --version-option=--version
+          --name=certified\ bounds\ on\ a\ feedback\ and\ its\ time\ derivatives
+          --include=${CMAKE_SOURCE_DIR}/docs/pbound.h2m --output=${CMAKE_BINARY_DIR}/pbound.1 $<TARGET_FILE:pbound>
+  DEPENDS pbound ${CMAKE_SOURCE_DIR}/docs/pbound.h2m
+  COMMENT "Generating the man page pbound.1 (help2man)")
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/pbound.bash
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/make-bash-completion.sh $<TARGET_FILE:pbound> > ${CMAKE_BINARY_DIR}/pbound.bash
+  DEPENDS pbound ${CMAKE_SOURCE_DIR}/scripts/make-bash-completion.sh
+  COMMENT "Generating the bash completion pbound.bash")
+add_custom_target(pbound_docs ALL DEPENDS ${CMAKE_BINARY_DIR}/pbound.1 ${CMAKE_BINARY_DIR}/pbound.bash)
+
+install(TARGETS pbound RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_BINARY_DIR}/pbound.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_BINARY_DIR}/pbound.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME pbound)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pbound/examples FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pbound/schemas)
 
 enable_testing()
 file(GLOB PBOUND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
@@ -77,7 +101,7 @@ target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"
   PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PBOUND_PYTHON3="${PBOUND_PYTHON3}")
-add_dependencies(pbound_tests pbound)
+add_dependencies(pbound_tests pbound pbound_docs)  # the tests run the binary and read the man page
 include(GoogleTest)
 gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

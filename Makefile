@@ -1,9 +1,12 @@
 # make run   : install what is missing, build, reproduce the paper's examples, write build/report/index.html
 # make test  : install what is missing, build, run the whole test suite
+# make install: build, then install pbound, its man page, bash completion, examples and JSON
+#              schemas under PREFIX (default /usr/local; e.g. make install PREFIX=$HOME/.local)
 BUILD ?= build
 JOBS ?= 2
+PREFIX ?= /usr/local
 
-.PHONY: deps configure build run test bench clean
+.PHONY: deps configure build run test bench install clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -24,6 +27,11 @@ test: build
 
 bench: build
 	$(BUILD)/pbound_bench
+
+install: build
+	cmake -S . -B $(BUILD) -DCMAKE_INSTALL_PREFIX=$(PREFIX) > /dev/null
+	cmake --build $(BUILD) -j$(JOBS) --target pbound pbound_docs
+	cmake --install $(BUILD)
 
 clean:
 	rm -rf $(BUILD)

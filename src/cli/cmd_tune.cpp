@@ -205,9 +205,9 @@ void register_tune(CLI::App& app, CommandRunner& run) {
   auto* cmd = app.add_subcommand("tune", "The most aggressive certified gain (smallest lambda, largest beta)");
   cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
-  cmd->add_option("--bracket", o->bracket, "--tight: relative width of [refuted, certified] (default 0.01)");
+  cmd->add_option("--bracket", o->bracket, "with --tight, the relative width of [refuted, certified] (default 0.01)");
   cmd->add_option("--free", o->free, "also choose these parameters (mu_max), with --tight");
-  cmd->add_option("--candidates", o->candidates, "--free: designs judged at most (default 12)");
+  cmd->add_option("--candidates", o->candidates, "with --free, the designs judged at most (default 12)");
   add_tight_options(cmd, o->tight, false);
   cmd->callback([o, &run]() {
     run = [o]() {

@@ -54,7 +54,7 @@ json lti_report_json(const LtiCertificate& c) {
   json sub = is_chain(c) ? chain_report_json(*c.chain) : skew_report_json(*c.skew);
   // The verdict and the bounds are the original system's (docs/lti.md): shown at the top level.
   for (const std::string key : {"status", "lambda_min", "lambda_min_root", "lambda", "beta_max", "beta_max_root", "beta", "bounds", "amplitude"})
-    for (const std::string k : {key, key + kFloatSuffix})
+    for (const std::string& k : std::vector<std::string>{key, key + kFloatSuffix})
       if (sub.contains(k)) j[k] = sub[k];
   j["certificate_in_reduced_coordinates"] = sub;
   json fb = {{"formula", c.feedback.formula}};

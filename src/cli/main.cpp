@@ -2,16 +2,21 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/help_format.h"
 #include "cli/output_files.h"
 #include "cli/run_budget.h"
+#include "cli/unknown_arguments.h"
+#include "cli/version.h"
 #include "exact/input_error.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"pbound: global stabilization with certified bounds on the feedback and its derivatives"};
+  CLI::App app{"pbound: global stabilization with certified bounds on the feedback and its derivatives", "pbound"};
   app.require_subcommand(1);
+  app.formatter(std::make_shared<pbound::HelpFormatter>());  // before the subcommands, which share it
+  app.set_version_flag("--version", pbound::version_text(), "print pbound's version and its libraries' versions and exit");
   pbound::CommandRunner run;
   pbound::RunBudget budget;
-  pbound::add_budget_options(app, budget);  // before the subcommands, which inherit them
+  pbound::add_budget_options(app, budget);  // before the subcommand: pbound --max-seconds 10 certify ...
   pbound::register_certify(app, run);
   pbound::register_reproduce(app, run);
   pbound::register_measure(app, run);
@@ -20,12 +25,16 @@ int main(int argc, char** argv) {
   pbound::register_report(app, run);
   pbound::register_export(app, run);
   pbound::register_tune(app, run);
+  // ... and after it, listed in each subcommand's --help (pbound certify SPEC --max-seconds 10).
+  for (CLI::App* sub : app.get_subcommands({})) pbound::add_budget_options(*sub, budget);
+  // Set after the subcommands are added, which would otherwise inherit it.
+  app.set_help_all_flag("--help-all", "print the help of every subcommand and exit (the man page is made from it)");
   auto known = [&](const std::string& name) {
     for (const CLI::App* sub : app.get_subcommands({})) if (sub->check_name(name)) return true;
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::cerr << "pbound: error: unknown command '" << pbound::echo_input(argv[1]) << "' (certify, check, tune, measure, reproduce, simulate, report, export; see pbound --help)\n";
+    std::cerr << "pbound: error: " << pbound::unknown_command_message(app, argv[1]) << "\n";
     return 2;
   }
   try {
@@ -34,6 +43,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    std::cerr << "pbound: error: " << pbound::unexpected_arguments_message(app, e) << "\n";
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::cerr << "pbound: error: " << pbound::echo_input(e.what(), 1000) << "\n";
     return 2;

@@ -18,8 +18,9 @@ struct RunBudget {
   long max_memory_mib = 4096;  // address space
 };
 
-// Adds --max-seconds and --max-memory to `app`. Call before the subcommands are added, which
-// then accept them too (e.g. pbound certify SPEC --max-seconds 10).
+// Adds --max-seconds and --max-memory to `app`: to pbound itself (before the subcommand is
+// named, and inherited by the subcommands), and to each subcommand, so that its --help lists
+// them (e.g. pbound certify SPEC --max-seconds 10). Every copy sets the same budget.
 void add_budget_options(CLI::App& app, RunBudget& budget);
 
 // Installs the limits for the rest of the process. Call once, after parsing the options.

@@ -19,16 +19,16 @@ namespace pbound {
 void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard) {
   CLI::Option* tight =
       cmd->add_flag("--tight", o.tight, "tight bounds by interval branch-and-bound (proven upper, witnessed lower)");
-  cmd->add_option("--gap", o.gap, "--tight: relative gap target between proven upper and witnessed lower (default 0.01)")
+  cmd->add_option("--gap", o.gap, "relative gap target between proven upper and witnessed lower (default 0.01)")
       ->needs(tight);
-  cmd->add_option("--max-boxes", o.max_boxes, "--tight: boxes evaluated per order at most (default 4e6)")->needs(tight);
+  cmd->add_option("--max-boxes", o.max_boxes, "boxes evaluated per order at most (default 4e6)")->needs(tight);
   o.time_limit_option =
-      cmd->add_option("--time-limit", o.time_limit, "--tight: seconds per order at most (verdict then machine-dependent)")
+      cmd->add_option("--time-limit", o.time_limit, "seconds per order at most (verdict then machine-dependent)")
           ->needs(tight);
-  cmd->add_option("--threads", o.threads, "--tight: worker threads (default: all cores; the verdict does not depend on it)")
+  cmd->add_option("--threads", o.threads, "worker threads (default: all cores; the verdict does not depend on it)")
       ->needs(tight);
   if (with_shard)
-    cmd->add_option("--shard", o.shard, "--tight: K/N, certify the K-th of N disjoint slabs of the domain")->needs(tight);
+    cmd->add_option("--shard", o.shard, "K/N: certify the K-th of N disjoint slabs of the domain")->needs(tight);
 }
 
 TightRequest tight_request(const TightCliOptions& o) {

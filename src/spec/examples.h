@@ -9,7 +9,8 @@
 
 namespace pbound {
 
-// The folder holding the examples: $PBOUND_EXAMPLES when set, else the source tree's examples/.
+// The folder holding the examples: $PBOUND_EXAMPLES when set, else the source tree's examples/,
+// else (an installed binary whose sources are gone) the installed share/pbound/examples.
 std::string examples_dir();
 
 // examples_dir()/name.json, parsed. Throws InputError("spec", ...) when missing or malformed.
