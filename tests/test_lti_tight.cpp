@@ -249,7 +249,8 @@ TEST(LtiTight, TuneOnHiddenChainGivesTheChainsTunedLambda) {
   ASSERT_EQ(b.exit_code, 0) << b.out;
   nlohmann::json ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
   EXPECT_EQ(ja["status"], jb["status"]);
-  EXPECT_EQ(ja["lambda_exact"], jb["lambda_exact"]);
+  ASSERT_TRUE(jb.contains("lambda")) << b.out;
+  EXPECT_EQ(ja["lambda"], jb["lambda"]);
   EXPECT_EQ(ja["refuted"].is_null(), jb["refuted"].is_null());
   // The stable block (eigenvalues -1 +- 2i) caps the original loop's decay rate at 1.
   EXPECT_LE(ja["decay_rate"].get<double>(), 1.0 + 1e-9);
