@@ -13,6 +13,16 @@ import os
 import sys
 
 
+def describe(error):
+    """The violation in one line: for a oneOf/anyOf, the alternative that got deepest into the
+    instance before failing, and its own violation."""
+    if error.context:
+        sub = max(error.context, key=lambda e: len(e.absolute_path))
+        where = "/".join(str(p) for p in sub.absolute_path) or "(top)"
+        return f"no alternative of {error.validator} matches; the nearest fails at {where}: {describe(sub)}"
+    return error.message[:300]
+
+
 def main(argv):
     if len(argv) < 4:
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
@@ -56,7 +66,7 @@ def main(argv):
                 continue
         for error in sorted(validator.iter_errors(instance), key=lambda e: list(e.absolute_path)):
             where = "/".join(str(p) for p in error.absolute_path) or "(top)"
-            print(f"{path}: {where}: {error.message[:300]}")
+            print(f"{path}: {where}: {describe(error)}")
             bad += 1
     return 1 if bad else 0
 
