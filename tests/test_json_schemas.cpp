@@ -104,8 +104,11 @@ void expect_float_of(const json& exact, const json& fl, Rounding side, const std
   ASSERT_TRUE(fl.is_number()) << where << ": " << fl.dump();
   const double d = fl.get<double>();
   EXPECT_TRUE(d == down || d == up) << where << ": " << d << " is not a rounding of " << exact.get<std::string>();
-  if (side == Rounding::Up) EXPECT_EQ(d, up) << where << ": an upper bound's float must be rounded up";
-  if (side == Rounding::Down) EXPECT_EQ(d, down) << where << ": a lower bound's float must be rounded down";
+  if (side == Rounding::Up) {
+    EXPECT_EQ(d, up) << where << ": an upper bound's float must be rounded up";
+  } else if (side == Rounding::Down) {
+    EXPECT_EQ(d, down) << where << ": a lower bound's float must be rounded down";
+  }
 }
 
 // Keys whose values are bounds or certified gains: their floats must stay on the safe side
