@@ -3,6 +3,7 @@ project(pbound VERSION 0.9.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+include(GNUInstallDirs)  # make install: bin/, share/man/man1, share/bash-completion, share/pbound (prefix /usr/local)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -82,13 +83,36 @@ pbound_layer(pbound_core
   ${CMAKE_SOURCE_DIR}/src/optimize/*.cpp)
 target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
   Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT nlohmann_json::nlohmann_json fmt::fmt Boost::boost)
-target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
+  PBOUND_INSTALLED_EXAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pbound/examples")
 
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM PBOUND_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/check_main.cpp)
 add_executable(pbound ${PBOUND_CLI_SOURCES})
 target_link_libraries(pbound PRIVATE pbound_core pbound_check CLI11::CLI11)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
+target_compile_definitions(pbound PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+
+# The man page (help2man, from `pbound --help-all` and docs/pbound.h2m) and the bash completion
+# (from the same help), built with pbound and installed by `make install`.
+find_program(HELP2MAN help2man REQUIRED)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/pbound.1
+  COMMAND ${HELP2MAN} --no-info --help-option=--help-all --version-option=--version
+          --name=certified\ bounds\ on\ a\ feedback\ and\ its\ time\ derivatives
+          --include=${CMAKE_SOURCE_DIR}/docs/pbound.h2m --output=${CMAKE_BINARY_DIR}/pbound.1 $<TARGET_FILE:pbound>
+  DEPENDS pbound ${CMAKE_SOURCE_DIR}/docs/pbound.h2m
+  COMMENT "Generating the man page pbound.1 (help2man)")
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/pbound.bash
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/make-bash-completion.sh $<TARGET_FILE:pbound> > ${CMAKE_BINARY_DIR}/pbound.bash
+  DEPENDS pbound ${CMAKE_SOURCE_DIR}/scripts/make-bash-completion.sh
+  COMMENT "Generating the bash completion pbound.bash")
+add_custom_target(pbound_docs ALL DEPENDS ${CMAKE_BINARY_DIR}/pbound.1 ${CMAKE_BINARY_DIR}/pbound.bash)
+
+install(TARGETS pbound pbound-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_BINARY_DIR}/pbound.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_BINARY_DIR}/pbound.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME pbound)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pbound/examples FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pbound/schemas)
 
 enable_testing()
 file(GLOB PBOUND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
@@ -96,14 +120,18 @@ list(APPEND PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/output_files.cpp)  #
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
 target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest GTest::gtest_main)
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
+# The schema tests run tests/validate_json.py with Debian's python3 and python3-jsonschema.
+find_program(PBOUND_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(PBOUND_PYTHON3 python3 REQUIRED)
 target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"
   PBOUND_CHECK_BINARY="$<TARGET_FILE:pbound-check>"
   PBOUND_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures"
-  PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PBOUND_PYTHON3="${PBOUND_PYTHON3}")
 # Logs the tests share (tests/test_support.h shared_proof_log) belong to one build of pbound.
 add_custom_command(TARGET pbound POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-fixtures)
-add_dependencies(pbound_tests pbound pbound-check)
+add_dependencies(pbound_tests pbound pbound-check pbound_docs)  # the tests run the binaries and read the man page
 include(GoogleTest)
 gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
