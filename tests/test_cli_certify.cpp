@@ -52,13 +52,14 @@ TEST(CertifyCli, JsonHasBoundsLambdaMinAndFeedback) {
   EXPECT_EQ(j["bounds"][0]["holds"], true);
   EXPECT_EQ(j["bounds"][1]["holds"], false);
   EXPECT_EQ(j["status"], "NOT_CERTIFIED");
-  EXPECT_TRUE(j.contains("lambda_min") && j.contains("lambda_min_exact") && j.contains("feedback") && j.contains("constants"));
-  // The decimal lambda_min is an upper bound of the exact one, and the exact upper rational is certified.
+  EXPECT_TRUE(j.contains("lambda_min") && j.contains("lambda_min_root") && j.contains("feedback") && j.contains("constants"));
+  // lambda_min (the certified rational) is above the exact root and close to it; its float is above it too.
   pbound::Rational up = pbound::parse_rational(j["lambda_min"].get<std::string>());
-  pbound::Rational hi = pbound::parse_rational(j["lambda_min_exact"]["isolating_interval"][1].get<std::string>());
-  EXPECT_GE(up, pbound::parse_rational(j["lambda_min_exact"]["isolating_interval"][0].get<std::string>()));
+  pbound::Rational hi = pbound::parse_rational(j["lambda_min_root"]["isolating_interval"][1].get<std::string>());
+  EXPECT_GE(up, pbound::parse_rational(j["lambda_min_root"]["isolating_interval"][0].get<std::string>()));
   EXPECT_LT(pbound::Rational(up - hi) / hi, pbound::Rational(1, 1000000000));
-  EXPECT_EQ(j["constants"]["Delta"]["exact"], "25/63");
+  EXPECT_GE(pbound::Rational(j["lambda_min_float"].get<double>()), up);
+  EXPECT_EQ(j["constants"]["Delta"]["value"], "25/63");
 }
 
 TEST(CertifyCli, LambdaOptionOverridesTheSpecAndCertifiesWhenLargeEnough) {
@@ -76,6 +77,10 @@ TEST(CertifyCli, ProofLogIsJsonLinesWithEarlierCitationsAndAMarkdownTwin) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::ifstream in(log);
   std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  auto header = nlohmann::json::parse(line);  // the format's header comes first
+  EXPECT_EQ(header["format"], "pbound-proof-log") << line;
+  EXPECT_EQ(header["version"], 1) << line;
   std::set<std::string> ids;
   int n = 0;
   while (std::getline(in, line)) {
@@ -98,7 +103,7 @@ TEST(CertifyCli, WithoutLambdaItReportsTheSmallestLambda) {
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "CERTIFIED");
   EXPECT_FALSE(j["bounds"][0].contains("holds"));
-  EXPECT_EQ(j["lambda_min"].get<std::string>().substr(0, 7), "17.8294");
+  EXPECT_NEAR(j["lambda_min_float"].get<double>(), 17.8294522095, 1e-9);
 }
 
 TEST(CertifyCli, HermiteAndPiecewiseSaturationsAreAccepted) {
@@ -126,7 +131,7 @@ TEST(CertifyCli, BadInputGetsExitCodeTwoAndOneLineNamingTheField) {
   expect_bad_input("R_count", with(R"(["2", "20", "18"])", R"(["2", "20"])"), "R: needs p + 1 = 3");
   expect_bad_input("R_zero", with(R"("20")", R"("0")"), "R[1]: must be positive");
   expect_bad_input("R_text", with(R"("20")", R"("twenty")"), "R[1]");
-  expect_bad_input("R_float", with(R"("20")", "20.5"), "R[1]: write the number as a string");
+  expect_bad_input("R_negative_number", with(R"("20")", "-20.5"), "R[1]: must be positive");
   expect_bad_input("mu_big", with(R"("2/5")", R"("1/2")"), "mu_max[1]");
   expect_bad_input("mu_chain", with(R"("1/12")", R"("1/10")"), "mu_max[0]");
   expect_bad_input("mu_count", with(R"(["1/12", "2/5"])", R"(["2/5"])"), "mu_max");

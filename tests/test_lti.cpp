@@ -8,6 +8,7 @@
 #include <random>
 
 #include "certify/lti_certificate.h"
+#include "check/hurwitz.h"
 #include "exact/half_plane.h"
 #include "exact/matrix_poly.h"
 #include "numeric/interval.h"
@@ -337,12 +338,13 @@ TEST(LtiCli, CertifiedBetaMaxOfHiddenOscillatorIsConfirmedByMeasure) {
     auto r = run_pbound("measure " + spec + " --json --max-evals 3000", 120);
     ASSERT_EQ(r.exit_code, 0) << r.out;
     auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["beta"], cj["beta_max_lower"]);  // measured at the certified beta_max
+    ASSERT_TRUE(cj.contains("beta_max")) << cert.out;
+    EXPECT_EQ(j["beta"], cj["beta_max"]);  // measured at the certified beta_max
     for (const auto& d : j["derivatives"]) {
-      double found = std::stod(d["sup_found"].get<std::string>());
+      double found = d["sup_found"].get<double>();
       EXPECT_GT(found, 0);
       EXPECT_LE(found, 2.0) << spec;  // R_1
-      EXPECT_LE(found, std::stod(d["certified"].get<std::string>())) << spec;
+      EXPECT_LE(Rational(found), parse_rational(d["certified"].get<std::string>())) << spec;
       EXPECT_EQ(d["witness"].size(), h.b.size() == 3 && spec == path ? 3u : 2u);
     }
   }
@@ -355,7 +357,8 @@ TEST(LtiCli, ShippedExampleReproducesTheTripleIntegratorLambdaMin) {
   ASSERT_EQ(b.exit_code, 0) << b.out;
   auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
   EXPECT_EQ(ja["case"], "integrator_chain");
-  EXPECT_EQ(ja["lambda_min_upper"], jb["lambda_min_upper"]);
+  ASSERT_TRUE(jb.contains("lambda_min")) << b.out;
+  EXPECT_EQ(ja["lambda_min"], jb["lambda_min"]);
   EXPECT_EQ(ja["status"], jb["status"]);
 }
 
@@ -397,4 +400,33 @@ TEST(LtiCli, SystemsOutsideThePaperExitWithCodeTwoAndTheirReason) {
   auto wrong = run_pbound("certify " + write_spec_file("lti_wrong_keys", R"({"system": {"type": "lti", "A": [["0", "5"], ["-5", "0"]], "b": ["0", "1"]}, "p": 1, "R": ["2", "2"], "alpha": "1/2", "lambda": "2"})"), 30);
   EXPECT_EQ(wrong.exit_code, 2) << wrong.out;
   EXPECT_NE(wrong.out.find("lambda: does not apply"), std::string::npos) << wrong.out;
+}
+
+// The checker decides "stable factor Hurwitz" by determinants, the producer by the Routh array:
+// the two agree on random polynomials with known roots (real, complex pairs, on and right of
+// the axis) and on random integer polynomials.
+TEST(HurwitzCheck, TheCheckersDeterminantsAgreeWithTheProducersRouthArray) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> root(-6, 6), deg(1, 7), coef(-9, 9);
+  const pbound::QPoly s = pbound::QPoly::monomial(pbound::Rational(1), 1);
+  int stable = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    pbound::QPoly p = pbound::QPoly::constant(pbound::Rational(1 + trial % 3));
+    if (trial % 2 == 0) {  // from roots: (s - r) or (s^2 - 2 a s + a^2 + b^2)
+      for (int k = deg(rng); k > 0; --k) {
+        const pbound::Rational a = pbound::testing::q(root(rng) - 3, 2), b = pbound::testing::q(root(rng), 3);  // mostly Re < 0
+        p = k % 2 ? p * (s - pbound::QPoly::constant(a)) : p * (s * s - s * (2 * a) + pbound::QPoly::constant(a * a + b * b));
+      }
+    } else {
+      std::vector<pbound::Rational> c;
+      for (int k = deg(rng); k >= 0; --k) c.push_back(pbound::Rational(coef(rng)));
+      if (c.back() == 0) c.back() = 1;
+      p = pbound::QPoly(c);
+    }
+    const bool routh = pbound::is_hurwitz(p);
+    EXPECT_EQ(pbound::check::hurwitz(p), routh) << p.to_string("s");
+    stable += routh;
+  }
+  EXPECT_GT(stable, 40);
+  EXPECT_LT(stable, 360);
 }

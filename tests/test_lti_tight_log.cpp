@@ -9,6 +9,7 @@
 
 #include "check/checker.h"
 #include "exact/rational.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace pbound {
@@ -16,14 +17,7 @@ namespace {
 using namespace pbound::testing;
 using nlohmann::json;
 
-std::vector<Fact> read_log(const std::string& path) {
-  std::vector<Fact> out;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(fact_from_json(json::parse(line)));
-  return out;
-}
+std::vector<Fact> read_log(const std::string& path) { return read_log_file(path); }
 
 std::string log_path(const std::string& name) {
   return ::testing::TempDir() + "/pbound_lti_tight_" + std::to_string(::getpid()) + "_" + name + ".jsonl";
@@ -31,12 +25,8 @@ std::string log_path(const std::string& name) {
 
 // Case 1: the rotated double integrator (r = n = 2, M != I).
 const std::string& chain_log_path() {
-  static const std::string path = [] {
-    std::string p = log_path("chain");
-    RunResult r = run_pbound("certify " + source_path("examples/lti_double_integrator_rotated.json") + " --tight --gap 0.2 --proof-log " + p, 120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return p;
-  }();
+  static const std::string path =
+      shared_proof_log("lti_tight_chain", source_path("examples/lti_double_integrator_rotated.json") + " --tight --gap 0.2");
   return path;
 }
 
@@ -47,10 +37,7 @@ const std::string& skew_log_path() {
     json spec = json::parse(in);
     spec["system"]["type"] = "lti";
     spec.erase("simulation");
-    std::string p = log_path("skew");
-    RunResult r = run_pbound("certify " + write_spec_file("lti_tight_log_skew", spec.dump()) + " --tight --gap 0.2 --proof-log " + p, 120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return p;
+    return shared_proof_log("lti_tight_skew", write_spec_file("lti_tight_log_skew", spec.dump()) + " --tight --gap 0.2");
   }();
   return path;
 }
@@ -59,7 +46,7 @@ const std::string& skew_log_path() {
 RunResult check_written(const std::vector<Fact>& log, const std::string& name) {
   std::string p = log_path(name);
   std::ofstream out(p);
-  for (const Fact& f : log) out << fact_to_json(f).dump() << "\n";
+  write_proof_log(out, log);
   out.close();
   return run_pbound("check " + p, 120);
 }
@@ -117,14 +104,15 @@ TEST(LtiTightLog, ATightSpecThatIsNotTheReducedSystemFailsAtTheLink) {
   EXPECT_EQ(c.failure->id, "lti_link") << c.failure->what;
   EXPECT_NE(c.failure->what.find("not the reduction's F"), std::string::npos) << c.failure->what;
   EXPECT_EQ(check_written(log, "changed_A").exit_code, 1);
-  // Case 1's gains are the certificate's own (the reduction fixes only J_r, e_r): a changed gain
-  // is caught by the cover it no longer encloses.
+  // Case 1's gains are Theorem 1's at the spec's lambda (the reduction fixes only J_r, e_r): a
+  // changed gain is not the checker's derivation.
   std::vector<Fact> log3 = read_log(chain_log_path());
   Fact& chain = log3[index_of(log3, "tight.spec")];
   chain.data["k"][0][0] = exact_string(Rational(parse_rational(chain.data["k"][0][0]) * 2));
   check::CheckResult c3 = check::check_log(log3);
   ASSERT_FALSE(c3.ok);
-  EXPECT_EQ(c3.failure->rule, "tight.leaf") << c3.failure->what;
+  EXPECT_EQ(c3.failure->id, "tight.spec") << c3.failure->what;
+  EXPECT_NE(c3.failure->what.find("not Theorem 1's gain"), std::string::npos) << c3.failure->what;
   // A chain log whose link cites no problem statement links nothing.
   std::vector<Fact> log2 = read_log(chain_log_path());
   log2[index_of(log2, "lti_link")].cites = {"lti_reduction"};

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "proof/format/proof_log.h"
 #include "test_support.h"
 
 using pbound::testing::line_count;
@@ -64,7 +65,7 @@ TEST(SkewCli, JsonCarriesBoundsBetaMaxAndFeedback) {
   EXPECT_TRUE(j["bounds"][0].contains("value"));
   EXPECT_EQ(j["status"], "CERTIFIED");
   EXPECT_TRUE(j.contains("beta_max"));
-  EXPECT_EQ(j["beta_max_exact"]["binding_order"], 1);
+  EXPECT_EQ(j["beta_max_root"]["binding_order"], 1);
   EXPECT_NE(j["feedback"]["formula"].get<std::string>().find("7/20"), std::string::npos);
   auto r2 = run_pbound("certify " + source_path("examples/harmonic_oscillator.json") + " --json --beta 2/5");
   ASSERT_EQ(r2.exit_code, 0) << r2.out;
@@ -77,8 +78,7 @@ TEST(SkewCli, ProofLogHasEveryFactOfTheTwoFrequencyExample) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::ifstream in(log);
   std::set<std::string> ids;
-  std::string line;
-  while (std::getline(in, line)) ids.insert(nlohmann::json::parse(line)["id"].get<std::string>());
+  for (const pbound::Fact& f : pbound::read_proof_log(in)) ids.insert(f.id);
   for (const char* id : {"spec", "controllability", "hemisphere_field", "U[2]", "M[1]", "M[2]", "amplitude", "beta_max", "verdict[2]"})
     EXPECT_TRUE(ids.count(id)) << id;
   std::ifstream md(::testing::TempDir() + "/pbound_skew_log.md");

@@ -10,6 +10,7 @@
 #include "check/checker.h"
 #include "exact/rational.h"
 #include "proof/format/proof_log.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace pbound {
@@ -17,13 +18,8 @@ namespace {
 using namespace pbound::testing;
 
 const std::string& q2_log_path() {
-  static const std::string path = [] {
-    std::string p = ::testing::TempDir() + "/pbound_qlog_" + std::to_string(::getpid()) + ".jsonl";
-    std::string spec = source_path("examples/harmonic_oscillator_alpha_three_quarters.json");
-    RunResult r = run_pbound("certify " + spec + " --tight --gap 0.2 --proof-log " + p, 120);
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-    return p;
-  }();
+  static const std::string path =
+      shared_proof_log("tight_oscillator_q2", source_path("examples/harmonic_oscillator_alpha_three_quarters.json") + " --tight --gap 0.2");
   return path;
 }
 
@@ -39,7 +35,8 @@ Fact& witness_of(std::vector<Fact>& log, int order) {
 }
 
 // The id of the first failing fact, or "" when the log passes.
-std::string first_failure(const std::vector<Fact>& log) {
+std::string first_failure(std::vector<Fact> log) {
+  restate(log);  // a forger rewrites the statements too
   check::CheckResult r = check::check_log(log);
   return r.ok ? "" : r.failure->id;
 }

@@ -6,6 +6,7 @@
 
 #include "check/checker.h"
 #include "check/read_exact.h"
+#include "check/saturation_membership.h"
 
 namespace pbound::check {
 
@@ -77,6 +78,14 @@ const Fact& cited_of(const Fact& f, const Earlier& E, const std::string& id, con
 }
 
 std::string lvl(const std::string& name, int i) { return name + std::to_string(i); }
+
+// The cited chain.saturation fact of level i, whose data must say level i (the id alone could
+// name another level's fact).
+const Fact& saturation_fact(const Fact& f, const Earlier& E, int i) {
+  const Fact& sat = cited_of(f, E, lvl("sigma", i), "chain.saturation");
+  expect(integer(sat.data, "level") == i, "the cited " + lvl("sigma", i) + " is not level " + std::to_string(i));
+  return sat;
+}
 std::string idx(const std::string& name, int i, int j) { return name + "[" + std::to_string(i) + "," + std::to_string(j) + "]"; }
 
 // The 4-tuple of sigma_i from its (already checked) chain.saturation fact.
@@ -246,26 +255,15 @@ void saturation_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n);
   const auto& P = s.sigma[static_cast<std::size_t>(i - 1)];
-  // Structure: pieces contiguous from 0, only the last unbounded.
-  expect(P.front().from == 0, "the first piece must start at 0");
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    bool last = k + 1 == P.size();
-    expect(last == !P[k].to.has_value(), "only the last piece may, and must, reach infinity");
-    if (!last) expect(*P[k].to > P[k].from && P[k + 1].from == *P[k].to, "the pieces must be contiguous and non-empty");
-  }
-  const QPoly& first = P.front().poly;
-  expect(first.degree() == 1 && first.coefficient(0) == 0 && first.coefficient(1) > 0, "the first piece must be alpha r, alpha > 0");
-  const QPoly& tail = P.back().poly;
-  expect(tail.degree() == 0 && tail.coefficient(0) > 0, "the last piece must be a positive constant");
-  std::size_t lin_end = 0, sat_begin = P.size() - 1;
-  while (lin_end + 1 < P.size() && P[lin_end + 1].poly == first) ++lin_end;
-  while (sat_begin > 0 && P[sat_begin - 1].poly == tail) --sat_begin;
+  std::vector<SaturationPieceQ> pieces;
+  for (const auto& pc : P) pieces.push_back({pc.from, pc.to, pc.poly});
+  const SaturationTuple t = decide_membership(pieces, s.p);
   Params d = params_of(f);
-  expect_equal(d.alpha, first.coefficient(1), "alpha");
-  expect_equal(d.sigma_max, tail.coefficient(0), "sigma_max");
-  expect_equal(d.L, *P[lin_end].to, "L");
-  expect_equal(d.S, P[sat_begin].from, "S");
-  // C^p: derivatives 0..p agree at every breakpoint, and the claimed values are those.
+  expect_equal(d.alpha, t.alpha, "alpha");
+  expect_equal(d.sigma_max, t.sigma_max, "sigma_max");
+  expect_equal(d.L, t.L, "L");
+  expect_equal(d.S, t.S, "S");
+  // The claimed derivatives at each breakpoint (equal from both sides: decide_membership).
   const json& bps = field(f.data, "breakpoints");
   expect(bps.is_array() && bps.size() + 1 == P.size(), "one breakpoint per pair of adjacent pieces");
   for (std::size_t k = 0; k + 1 < P.size(); ++k) {
@@ -273,27 +271,22 @@ void saturation_rule(const Fact& f, const Earlier& E) {
     expect_equal(rational(bps[k], "r"), b, "breakpoint " + std::to_string(k + 1));
     auto claimed = rationals(bps[k], "derivatives");
     expect(static_cast<int>(claimed.size()) == s.p + 1, "derivatives 0..p at each breakpoint");
-    for (int o = 0; o <= s.p; ++o) {
-      Rational left = P[k].poly.derivative(o)(b), right = P[k + 1].poly.derivative(o)(b);
-      expect(left == right, "sigma is not C^p at r = " + exact_string(b) + " (order " + std::to_string(o) + ")");
-      expect_equal(claimed[static_cast<std::size_t>(o)], left, "derivative " + std::to_string(o) + " at r = " + exact_string(b));
-    }
+    for (int o = 0; o <= s.p; ++o)
+      expect_equal(claimed[static_cast<std::size_t>(o)], P[k].poly.derivative(o)(b), "derivative " + std::to_string(o) + " at r = " + exact_string(b));
   }
-  // 0 < sigma <= sigma_max on every transition piece, decided again.
+  // The transition pieces, on each of which 0 < sigma <= sigma_max was decided.
   const json& trans = field(f.data, "transition_pieces");
-  expect(trans.is_array() && trans.size() == (sat_begin > lin_end ? sat_begin - lin_end - 1 : 0), "one entry per transition piece");
-  for (std::size_t k = lin_end + 1, t = 0; k < sat_begin; ++k, ++t) {
-    expect_equal(rational(trans[t], "from"), P[k].from, "transition piece start");
-    expect_equal(rational(trans[t], "to"), *P[k].to, "transition piece end");
-    expect(positive_on_half_open(P[k].poly, P[k].from, *P[k].to), "sigma is not positive on a transition piece");
-    expect(nonnegative_on(QPoly::constant(d.sigma_max) - P[k].poly, P[k].from, P[k].to), "sigma exceeds sigma_max on a transition piece");
+  expect(trans.is_array() && trans.size() == t.saturation_begin - t.linear_end - 1, "one entry per transition piece");
+  for (std::size_t k = t.linear_end + 1, m = 0; k < t.saturation_begin; ++k, ++m) {
+    expect_equal(rational(trans[m], "from"), P[k].from, "transition piece start");
+    expect_equal(rational(trans[m], "to"), *P[k].to, "transition piece end");
   }
 }
 
 void sigma_bar_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n), a = order_in(f, "order", 1, s.p);
-  cited_of(f, E, lvl("sigma", i), "chain.saturation");
+  saturation_fact(f, E, i);
   check_scaled(f.data, Rational(1));
   std::vector<Piece> d = s.sigma[static_cast<std::size_t>(i - 1)];
   for (auto& pc : d) pc.poly = pc.poly.derivative(a);
@@ -304,7 +297,7 @@ void mu_params_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n - 1);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", i), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, i));
   Rational mu = rational(f.data, "mu_max");
   expect_equal(mu, s.mu_max[static_cast<std::size_t>(i - 1)], "mu_max");
   Rational L = mu * sp.L * sp.alpha / sp.sigma_max;
@@ -324,7 +317,7 @@ void mu_bar_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n - 1), a = order_in(f, "order", 1, s.p);
   const Fact& mu = cited_of(f, E, lvl("mu", i), "chain.mu_params");
-  Params sp = params_of(cited_of(f, E, lvl("sigma", i), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, i));
   const Fact& bar = cited_of(f, E, lvl("sigma", i) + ".bar" + std::to_string(a), "chain.sigma_bar");
   expect(integer(bar.data, "level") == i && integer(bar.data, "order") == a, "the cited sigma-bar is not (i, a)");
   Rational v = rational(mu.data, "mu_max") / sp.sigma_max * pow_q(sp.L / rational(mu.data, "L"), a) * rational(bar.data, "value");
@@ -335,7 +328,7 @@ void b_mu_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = level_in(f, 1, s.n - 1);
   const Fact& mu = cited_of(f, E, lvl("mu", i), "chain.mu_params");
-  Params sp = params_of(cited_of(f, E, lvl("sigma", i), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, i));
   Rational prev = i == 1 ? Rational(0) : rational(cited_of(f, E, lvl("mu", i - 1), "chain.mu_params").data, "mu_max");
   Rational L_mu = rational(mu.data, "L");
   Rational T = (rational(mu.data, "S") + 2 * prev) * sp.L / L_mu;
@@ -349,7 +342,7 @@ void b_mu_rule(const Fact& f, const Earlier& E) {
 void alpha_tilde_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   expect_equal(rational(f.data, "value"), s.R[0] * sp.L * sp.alpha / sp.sigma_max, "alpha-tilde");
 }
 
@@ -357,7 +350,7 @@ void mu_tilde_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
   const int q = order_in(f, "order", 1, s.p);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   const Fact& bar = cited_of(f, E, lvl("sigma", s.n) + ".bar" + std::to_string(q), "chain.sigma_bar");
   expect(integer(bar.data, "level") == s.n && integer(bar.data, "order") == q, "the cited sigma-bar is not (n, q)");
   expect_equal(rational(f.data, "value"), s.R[0] * rational(bar.data, "value") * pow_q(sp.L, q) / sp.sigma_max, "mu-tilde");
@@ -367,7 +360,7 @@ void b_under_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
   expect(s.n >= 2, "b-under exists for n >= 2");
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   Rational T = sp.S + 2 * s.mu_max[static_cast<std::size_t>(s.n - 2)] * sp.L;
   expect_equal(rational(f.data, "T"), T, "T");
   check_scaled(f.data, Rational(1));
@@ -377,7 +370,7 @@ void b_under_rule(const Fact& f, const Earlier& E) {
 void b_over_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   expect(s.n >= 2, "b-over exists for n >= 2");
-  cited_of(f, E, lvl("sigma", s.n), "chain.saturation");
+  saturation_fact(f, E, s.n);
   check_scaled(f.data, Rational(1));
   check_extremum(s.sigma[static_cast<std::size_t>(s.n - 1)], 1, Kind::Max, f.data, rational(f.data, "value"));
 }
@@ -385,7 +378,7 @@ void b_over_rule(const Fact& f, const Earlier& E) {
 void delta_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  Params sp = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+  Params sp = params_of(saturation_fact(f, E, s.n));
   Rational over = rational(cited_of(f, E, "b_over", "chain.b_over").data, "value");
   Rational under = rational(cited_of(f, E, "b_under", "chain.b_under").data, "value");
   expect_equal(rational(f.data, "value"), (over - under) * sp.L * s.R[0] / sp.sigma_max, "Delta");
@@ -415,7 +408,7 @@ void y_rule(const Fact& f, const Earlier& E) {
     } else {
       Rational Delta = rational(cited_of(f, E, "Delta", "chain.Delta").data, "value");
       Rational at = rational(cited_of(f, E, "alpha_tilde", "chain.alpha_tilde").data, "value");
-      Params spn = params_of(cited_of(f, E, lvl("sigma", s.n), "chain.saturation"));
+      Params spn = params_of(saturation_fact(f, E, s.n));
       Rational mu_top = rational(cited_of(f, E, lvl("mu", s.n - 1), "chain.mu_params").data, "mu_max");
       Rational sum_b = s.mu_max[static_cast<std::size_t>(i - 1)];
       for (int l = i + 1; l <= s.n - 1; ++l) {
@@ -474,7 +467,7 @@ void p_rule(const Fact& f, const Earlier& E) {
 void amplitude_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  cited_of(f, E, lvl("sigma", s.n), "chain.saturation");  // |sigma_n| <= sigma_max, so |mu_n| <= R_0
+  saturation_fact(f, E, s.n);  // |sigma_n| <= sigma_max, so |mu_n| <= R_0
   expect_equal(rational(f.data, "R0"), s.R[0], "R_0");
 }
 
@@ -510,6 +503,9 @@ void lambda_min_rule(const Fact& f, const Earlier& E) {
   interval(f.data, "isolating_interval", root.lo, root.hi);
   expect_equal(root.poly, in_lambda(P[b - 1], bound_for_order(s, b)), "the polynomial in lambda");
   expect(root.lo >= 1 && isolates_one_root(root), "the isolating interval does not isolate one root >= 1");
+  // upper is the smallest certified lambda to the stated precision: within 10^-12 relative of
+  // the root (an inflated upper would still be certified, but not the smallest).
+  expect(upper - root.lo <= upper / Rational(1000000000000), "upper is not within 10^-12 of lambda_min");
   // P_b(1/lambda) - R_b is strictly decreasing in lambda > 0, so the isolated root is the one
   // threshold lambda* of order b: no smaller lambda works, and upper >= lambda* follows from
   // order b holding at upper (checked above). Every other order must hold at lambda*: its own
@@ -553,14 +549,38 @@ RuleCheckers chain_rule_checkers() {
           {"chain.amplitude", amplitude_rule}, {"chain.lambda_min", lambda_min_rule}, {"chain.verdict", verdict_rule}};
 }
 
+ChainGains recursion_chain_gains(const Earlier& E) {
+  const ChainSpec s = spec_of(E);
+  std::vector<SaturationTuple> tuples;
+  for (int i = 1; i <= s.n; ++i) {
+    const Fact& sat = E.get(lvl("sigma", i));
+    expect(sat.rule == "chain.saturation" && integer(sat.data, "level") == i, "the fact " + lvl("sigma", i) + " is not level " +
+                                                                                std::to_string(i) + "'s chain.saturation");
+    Params t = params_of(sat);
+    tuples.push_back({t.sigma_max, t.L, t.S, t.alpha});
+  }
+  Rational lambda;
+  if (s.lambda) {
+    lambda = *s.lambda;
+  } else {
+    const Fact& lm = E.get("lambda_min");
+    expect(lm.rule == "chain.lambda_min", "the fact lambda_min is not a chain.lambda_min");
+    lambda = rational(lm.data, "upper");
+  }
+  return theorem1_gains(tuples, s.mu_max, s.R[0], lambda);
+}
+
 json chain_final_claims(const std::vector<Fact>& facts, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   std::map<int, const Fact*> verdicts;
   const Fact* lm = nullptr;
   bool amplitude = false;
   for (const auto& f : facts) {
-    if (f.rule == "chain.verdict") verdicts[integer(f.data, "order")] = &f;
-    if (f.rule == "chain.lambda_min") lm = &f;
+    if (f.rule == "chain.verdict") expect(verdicts.emplace(integer(f.data, "order"), &f).second, "an order has two verdicts");
+    if (f.rule == "chain.lambda_min") {
+      expect(lm == nullptr, "the log has two lambda_min facts");
+      lm = &f;
+    }
     if (f.rule == "chain.amplitude") amplitude = true;
   }
   expect(lm != nullptr, "the log has no lambda_min");

@@ -9,7 +9,8 @@
 // finish (output_files.h), removes temporary files, prints the line and exits.
 // Memory: RLIMIT_AS (the address space, which bounds the resident memory too); an allocation
 // that fails (operator new, or GMP's, which would otherwise abort) prints the line and exits.
-#include <CLI/CLI.hpp>
+// Shared by pbound and pbound-check (which has no CLI11: add_budget_options is in
+// budget_options.h).
 #include <chrono>
 #include <optional>
 
@@ -20,12 +21,10 @@ struct RunBudget {
   long max_memory_mib = 4096;  // address space
 };
 
-// Adds --max-seconds and --max-memory to `app`. Call before the subcommands are added, which
-// then accept them too (e.g. pbound certify SPEC --max-seconds 10).
-void add_budget_options(CLI::App& app, RunBudget& budget);
-
 // Installs the limits for the rest of the process. Call once, after parsing the options.
-void enforce_run_budget(const RunBudget& budget);
+// `program` prefixes the one line; `before_exit` (may be null) runs first when a limit stops the
+// run (pbound removes its temporary output files there).
+void enforce_run_budget(const RunBudget& budget, const char* program = "pbound", void (*before_exit)() = nullptr);
 
 // The instant the time limit ends the process (set by enforce_run_budget), so that long searches
 // can stop shortly before it and report what they found; nullopt before it is installed.
