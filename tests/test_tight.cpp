@@ -276,7 +276,7 @@ TEST(TightTune, TheTunedBetaIsCertifiedAndAMoreAggressiveOneIsRefutedExactly) {
   ASSERT_EQ(r.status, TightStatus::Certified);
   EXPECT_TRUE(r.bracket_reached);
   EXPECT_GE(r.gain, cert.beta_max.lower);  // at least the hemisphere certificate's beta
-  for (const auto& t : r.orders) EXPECT_EQ(t.status, TightStatus::Certified);
+  for (const auto& t : r.orders) EXPECT_EQ(combined_status(t), TightStatus::Certified);
   ASSERT_TRUE(r.refuted && r.refuting);
   EXPECT_LE(Rational((*r.refuted - r.gain) / r.gain), Rational(1, 100));
   const TightOrder& v = *r.refuting;

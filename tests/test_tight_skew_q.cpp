@@ -251,7 +251,7 @@ TEST(TightSkewQ, TheTunedBetaIsCertifiedAndTheRefutedOneViolatedExactly) {
   const SkewCertificate& cert = three_quarters();
   TightTuneResult r = tune_skew_tight(cert, TightRequest{}, 0.01);
   ASSERT_EQ(r.status, TightStatus::Certified);
-  for (const auto& t : r.orders) EXPECT_EQ(t.status, TightStatus::Certified);
+  for (const auto& t : r.orders) EXPECT_EQ(combined_status(t), TightStatus::Certified);
   EXPECT_GE(r.gain, cert.beta_max.lower);
   ASSERT_TRUE(r.refuted && r.refuting);
   EXPECT_TRUE(r.bracket_reached);

@@ -66,7 +66,7 @@ int print_tuned(const TightTuneResult& r, const TuneOptions& o, const std::strin
             << fmt::format("  (local decay rate {:.4g}: slowest eigenvalue of the linearization at 0)", decay_at(certificate_value)) << "\n";
   if (r.status != TightStatus::Certified) {
     std::cout << "  status: " << status_name(r.status) << " at " << gain << " = " << decimal_string(r.gain, 12)
-              << " (raise --max-boxes or --time-limit)\n";
+              << " (each order below says what would decide it)\n";
     for (const auto& t : r.orders) print_tight_order(std::cout, t);
     return 0;
   }

@@ -69,12 +69,19 @@ std::string value_text(const ExactValue& v) {
 
 nlohmann::json tight_order_json(const TightOrder& t) {
   nlohmann::json j;
+  const Rational upper = combined_upper(t);
   j["order"] = t.order;
-  j["status"] = status_name(t.status);
-  j["upper"] = decimal_string(t.bnb.upper, 10, Rounding::Up);
+  j["status"] = status_name(combined_status(t));
+  j["search_status"] = t.searched ? nlohmann::json(status_name(t.status)) : nlohmann::json(nullptr);
+  j["upper"] = decimal_string(upper, 10, Rounding::Up);
   j["lower"] = decimal_string(t.bnb.lower, 10, Rounding::Down);
-  j["upper_exact"] = exact_string(t.bnb.upper);
+  j["upper_exact"] = exact_string(upper);
   j["lower_exact"] = exact_string(t.bnb.lower);
+  if (t.searched) j["search_upper_exact"] = exact_string(t.bnb.upper);
+  if (t.exact)
+    j["exact_certificate"] = {{"source", t.exact->source}, {"upper", decimal_string(t.exact->upper, 10, Rounding::Up)},
+                              {"upper_exact", exact_string(t.exact->upper)}, {"holds", t.exact->holds}};
+  if (combined_status(t) == TightStatus::Undecided) j["undecided"] = undecided_advice(t);
   std::vector<std::string> w;
   for (const auto& q : t.witness_state) w.push_back(exact_string(q));
   j["witness"] = w;
@@ -93,7 +100,7 @@ nlohmann::json tight_order_json(const TightOrder& t) {
   }
   j["gap"] = fmt::format("{:.4g}", relative_gap(t.bnb.upper, t.bnb.lower));
   j["boxes"] = t.bnb.boxes;
-  j["seconds"] = t.bnb.seconds;
+  j["seconds"] = t.seconds;
   j["gap_reached"] = t.bnb.gap_reached;
   j["budget_hit"] = t.bnb.budget_hit;
   j["time_limit_hit"] = t.bnb.time_hit;
@@ -101,17 +108,63 @@ nlohmann::json tight_order_json(const TightOrder& t) {
 }
 
 void print_tight_order(std::ostream& out, const TightOrder& t) {
+  const TightStatus verdict = combined_status(t);
+  const Rational upper = combined_upper(t);
+  if (!t.searched) {
+    out << fmt::format("  U^({}): {:<10} max |U^({})| <= {}  (R_{} = {}, by the {} certificate; no search needed for the verdict, {:.2f} s)\n",
+                       t.order, status_name(verdict), t.order, decimal_string(upper, 8, Rounding::Up), t.order,
+                       decimal_string(t.R, 8), t.exact->source, t.seconds);
+    return;
+  }
   out << fmt::format("  U^({}): {:<10} max |U^({})| in [{}, {}]  (R_{} = {}, gap {:.3g}, {} boxes, {:.2f} s{})\n", t.order,
-                     status_name(t.status), t.order, decimal_string(t.bnb.lower, 8, Rounding::Down),
-                     decimal_string(t.bnb.upper, 8, Rounding::Up), t.order, decimal_string(t.R, 8),
-                     relative_gap(t.bnb.upper, t.bnb.lower), t.bnb.boxes, t.bnb.seconds,
+                     status_name(verdict), t.order, decimal_string(t.bnb.lower, 8, Rounding::Down),
+                     decimal_string(upper, 8, Rounding::Up), t.order, decimal_string(t.R, 8),
+                     relative_gap(upper, t.bnb.lower), t.bnb.boxes, t.seconds,
                      t.bnb.budget_hit ? ", box budget reached" : t.bnb.time_hit ? ", time limit reached" : "");
+  if (t.exact && t.status != TightStatus::Certified && t.exact->holds)
+    out << "          the " << t.exact->source << " certificate proves max |U^(" << t.order << ")| <= "
+        << decimal_string(t.exact->upper, 10, Rounding::Up) << " <= R_" << t.order
+        << "; the search alone ends " << status_name(t.status) << " with upper " << decimal_string(t.bnb.upper, 8, Rounding::Up) << "\n";
+  else if (t.exact && upper == t.exact->upper && t.exact->upper < t.bnb.upper)
+    out << "          upper bound from the " << t.exact->source << " certificate (the search's own: "
+        << decimal_string(t.bnb.upper, 8, Rounding::Up) << ")\n";
   if (t.witness_state.empty())
     out << "          witness at infinity, hemisphere point (w, tau) = " << exact_list(t.witness_point)
         << ": U^(" << t.order << ") tends to " << value_text(t.bnb.witness_value) << " along that direction\n";
   else
     out << "          witness x = " << exact_list(t.witness_state) << ", exact U^(" << t.order
         << (t.bnb.witness_value.is_rational() ? ") = " : ") ") << value_text(t.bnb.witness_value) << "\n";
+  if (verdict == TightStatus::Undecided) out << "          " << undecided_advice(t) << "\n";
+}
+
+std::string undecided_advice(const TightOrder& t) {
+  const Rational upper = combined_upper(t);
+  const double R = t.R.get_d(), u = upper.get_d(), l = t.bnb.lower.get_d();
+  std::string s = fmt::format("UNDECIDED: {} <= max |U^({})| <= {} straddles R_{} = {}: the proven bound must fall by {:.3g}% to decide.",
+                              decimal_string(t.bnb.lower, 8, Rounding::Down), t.order, decimal_string(upper, 8, Rounding::Up),
+                              t.order, decimal_string(t.R, 8), 100 * (u - R) / u);
+  if (t.upper_at_gap) {  // the refinement towards the verdict ran: its measured progress
+    const double before = t.upper_at_gap->get_d();
+    const long boxes = t.bnb.boxes - t.boxes_at_gap;
+    if (!(before > u) || boxes <= 0)
+      s += fmt::format(" The refinement's {} boxes did not lower it ({}): more boxes do not help at this rate.", boxes,
+                       decimal_string(*t.upper_at_gap, 8, Rounding::Up));
+    else
+      s += fmt::format(" Measured: the refinement's {} boxes lowered it from {:.8g} to {:.8g}; at that rate (a linear "
+                       "extrapolation) R_{} needs about {:.2g} more boxes{}.",
+                       boxes, before, u, t.order, (u - R) / (before - u) * boxes,
+                       t.bnb.time_hit ? " (--time-limit stopped it)" : t.bnb.budget_hit ? " (--max-boxes stopped it)" : "");
+  } else if (t.bnb.time_hit) {
+    s += fmt::format(" The time limit stopped the search after {} boxes (--time-limit).", t.bnb.boxes);
+  } else if (t.bnb.budget_hit) {
+    s += fmt::format(" The box budget stopped the search after {} boxes (--max-boxes).", t.bnb.boxes);
+  }
+  const double margin = (R - l) / R;
+  if (margin < 1e-6)
+    s += fmt::format(" The witnessed value is within {:.2g} (relative) of R_{}: if the sup equals R_{}, no budget proves it; a "
+                     "slightly less aggressive gain (or a larger R_{}) does.",
+                     margin, t.order, t.order, t.order);
+  return s;
 }
 
 void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,

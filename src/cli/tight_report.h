@@ -58,6 +58,12 @@ void write_proof_log(const std::string& path, const ProofLog& log);
 void require_rational_hemisphere(const SkewCertificate& cert);
 
 nlohmann::json tight_order_json(const TightOrder& t);
+// One order's line: the verdict from both proven bounds (combined_status), the enclosure, the
+// order's own wall time, the witness, and for an UNDECIDED order what would decide it.
 void print_tight_order(std::ostream& out, const TightOrder& t);
+// For an UNDECIDED order: how far the proven bound is from R_j, the measured progress of the
+// refinement (when it ran) or the budget that stopped the search, and whether the witness sits
+// at R_j (then no budget can decide it).
+std::string undecided_advice(const TightOrder& t);
 
 }  // namespace pbound

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include "numeric/jets.h"
-#include "certify/lti_certificate.h"
 #include "optimize/certified_loop.h"
 #include "spec/spec.h"
 
@@ -30,65 +29,29 @@ double verified_lower(const ClosedLoop& loop, const OrderResult& r) {
   return d.lo();
 }
 
-void add_orders(Measurement& m, const ClosedLoop& loop, const SearchDomain& dom, const MeasureRequest& req,
+// Searches `search` (the certified coordinates) and re-evaluates each witness, lifted to the
+// spec's coordinates, on the spec's own loop `full`.
+void add_orders(Measurement& m, const CertifiedLoop& c, const SearchDomain& dom, const MeasureRequest& req,
                 std::optional<double> radius) {
-  SearchReport rep = search_sup(loop, dom, req.search);
+  SearchReport rep = search_sup(c.certified_coordinates, dom, req.search);
   m.domain = m.domain.empty() ? rep.domain : m.domain + "; " + rep.domain;
-  for (const auto& o : rep.orders) m.orders.push_back({o, radius, verified_lower(loop, o), std::nullopt});
+  for (auto o : rep.orders) {
+    if (!c.lift.empty() && !o.witness.empty()) {
+      o.witness = lift_state(c, o.witness);
+      double s = 0;
+      for (double v : o.witness) s += v * v;
+      o.witness_norm = std::sqrt(s);
+    }
+    MeasuredOrder mo{o, radius, verified_lower(c.loop, o), std::nullopt};
+    if (c.certified()) mo.certified = c.bound[o.order];
+    m.orders.push_back(mo);
+  }
 }
 
 SearchDomain domain_or_ball(SearchDomain compact, int n, const MeasureRequest& req) {
   if (req.radius) return Ball{n, *req.radius};
   return compact;
 }
-// The search runs on the certified coordinates z = M x, where the sup lives (the chain's box or
-// the compactified R^r): U^(j) depends on the state only through z. Each witness z is lifted to
-// the state x = E z of the original system (M E = I), and the proven lower bound is evaluated
-// on the original closed loop (A, b, nu(x) = nu_c(M x)) at that x.
-void run_lti(const json& spec, const MeasureRequest& req, Measurement& m) {
-  LtiProblem pr = parse_lti_problem(spec);
-  set_lti_gain(pr, req.lambda, req.beta);
-  LtiCertificate cert = lti_certificate(pr);
-  ClosedLoop full = lti_closed_loop(cert);
-  const LtiReduction& R = pr.reduction;
-  ClosedLoop reduced;
-  std::optional<SearchDomain> dom;
-  if (cert.chain) {
-    reduced = chain_closed_loop(cert.chain->feedback, pr.chain->p);
-    std::vector<Rational> S;
-    for (const auto& sp : cert.chain->constants.sigma) S.push_back(sp.S);
-    dom = domain_or_ball(ChainBox(cert.chain->feedback, S), R.r, req);
-    m.gain_name = "lambda";
-    m.gain_value = exact_string(cert.chain->lambda_used);
-  } else {
-    reduced = skew_closed_loop(cert.skew->problem, cert.skew->beta_used);
-    dom = domain_or_ball(Compactified{R.r}, R.r, req);
-    m.gain_name = "beta";
-    m.gain_value = exact_string(cert.skew->beta_used);
-  }
-  m.feedback = full.description;
-  SearchReport rep = search_sup(reduced, *dom, req.search);
-  m.domain = "certified coordinates z = M x (dimension " + std::to_string(R.r) + "): " + rep.domain +
-             "; witnesses lifted to x = E z, verified on the original (A, b)";
-  for (auto o : rep.orders) {
-    if (!o.witness.empty()) {
-      std::vector<double> x(static_cast<std::size_t>(R.n), 0.0);
-      for (int i = 0; i < R.n; ++i)
-        for (int k = 0; k < R.r; ++k) x[i] += R.E[i][k].get_d() * o.witness[k];
-      o.witness = x;
-      double s = 0;
-      for (double v : x) s += v * v;
-      o.witness_norm = std::sqrt(s);
-    }
-    MeasuredOrder mo{o, req.radius, verified_lower(full, o), std::nullopt};
-    if (cert.chain)
-      mo.certified = cert.chain->bounds.P[o.order - 1](Rational(1) / cert.chain->lambda_used);
-    else
-      mo.certified = skew_bound(*cert.skew, o.order, cert.skew->beta_used);
-    m.orders.push_back(mo);
-  }
-}
-
 }  // namespace
 
 Measurement measure_spec(const json& spec, const MeasureRequest& req) {
@@ -98,15 +61,13 @@ Measurement measure_spec(const json& spec, const MeasureRequest& req) {
     throw InputError("--time-limit", "must be a finite number of seconds >= 0");
   if (req.radius && !(*req.radius > 0 && *req.radius <= 1e100))
     throw InputError("--radius", "must be a positive number <= 1e100");
-  if (system_type(spec) == "lti") {
-    Measurement m;
-    m.system_type = "lti";
-    run_lti(spec, req, m);
-    return m;
-  }
   return measure_certified(certified_loop(spec, req.lambda, req.beta), req);
 }
 
+// For lti specs the search runs on the certified coordinates z = M x, where the sup lives (the
+// chain's box or the compactified R^r): U^(j) depends on the state only through z. Each witness
+// z is lifted to the state x = E z of the original system (M E = I), and the proven lower bound
+// is evaluated on the original closed loop (A, b, nu(x) = nu_c(M x)) at that x.
 Measurement measure_certified(const CertifiedLoop& c, const MeasureRequest& req) {
   Measurement m;
   m.system_type = c.system_type;
@@ -114,12 +75,14 @@ Measurement measure_certified(const CertifiedLoop& c, const MeasureRequest& req)
   m.gain_name = c.gain_name;
   m.gain_value = c.gain_value;
   if (c.compact) {
-    add_orders(m, c.loop, domain_or_ball(*c.compact, c.loop.n, req), req, req.radius);
-    for (auto& o : m.orders) o.certified = c.bound[o.found.order];
+    add_orders(m, c, domain_or_ball(*c.compact, c.certified_coordinates.n, req), req, req.radius);
+    if (c.lti)
+      m.domain = "certified coordinates z = M x (dimension " + std::to_string(c.certified_coordinates.n) + "): " + m.domain +
+                 "; witnesses lifted to x = E z, verified on the original (A, b)";
   } else {
     // The failing feedbacks have no compact domain: search balls of growing radius.
     std::vector<double> radii = req.radius ? std::vector<double>{*req.radius} : std::vector<double>{10, 100, 1000};
-    for (double R : radii) add_orders(m, c.loop, Ball{c.loop.n, R}, req, R);
+    for (double R : radii) add_orders(m, c, Ball{c.loop.n, R}, req, R);
   }
   return m;
 }

@@ -1,5 +1,7 @@
 #include "optimize/tight_certify.h"
 
+#include <chrono>
+#include <stdexcept>
 #include <tuple>
 
 #include "optimize/sup_search.h"
@@ -65,23 +67,36 @@ std::vector<std::vector<double>> seeds(const ChainTightObjective& obj, long eval
 namespace {
 using ObjectiveFor = std::function<std::unique_ptr<TightObjective>(int order)>;
 
-// Orders first..last: seeds[j] (may be empty) seeds order j, R[j] is its bound.
+// Orders first..last: seeds[j] (may be empty) seeds order j, R[j] is its bound, exact[j] the
+// exact certificate's bound at the same gain.
 std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int last, const std::vector<Rational>& R,
-                                     const std::vector<std::vector<double>>& seeds, const TightRequest& req) {
+                                     const std::vector<std::vector<double>>& seeds, const std::vector<ExactOrderBound>& exact,
+                                     const TightRequest& req) {
   std::vector<TightOrder> out;
   for (int j = first; j <= last; ++j) {
+    const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<TightObjective> obj = make(j);
     TightOrder t;
     t.order = j;
     t.R = R[j];
+    t.exact = exact.at(j);
+    if (req.decide_only && t.exact->holds && !req.bnb.keep_cover) {  // the verdict is known: no search
+      t.searched = false;
+      t.bnb.upper = t.exact->upper;
+      out.push_back(std::move(t));
+      continue;
+    }
     BnbOptions o = req.bnb;
     if (j < static_cast<int>(seeds.size()) && !seeds[j].empty()) o.seeds.push_back(seeds[j]);
     if (req.shard) std::tie(o.root_lo, o.root_hi) = shard_box(obj->lower(), obj->upper(), *req.shard);
     if (req.decide_only) o.threshold = t.R;
     t.bnb = maximize_abs(*obj, o);
     t.status = verdict(t.bnb, t.R);
-    // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left.
-    if (t.status == TightStatus::Undecided && !req.decide_only && t.bnb.gap_reached) {
+    // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left
+    // (unless the exact certificate already decides it).
+    if (t.status == TightStatus::Undecided && !req.decide_only && t.bnb.gap_reached && !t.exact->holds) {
+      t.upper_at_gap = t.bnb.upper;
+      t.boxes_at_gap = t.bnb.boxes;
       o.threshold = t.R;
       o.max_boxes = std::max(1L, req.bnb.max_boxes - t.bnb.boxes);
       o.seeds.push_back(t.bnb.witness);
@@ -95,6 +110,7 @@ std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int la
     }
     t.witness_state = obj->state(t.bnb.witness);
     if (const auto* sk = dynamic_cast<const SkewTightObjective*>(obj.get())) t.witness_point = sk->hemisphere_point(t.bnb.witness);
+    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.push_back(std::move(t));
     if (req.stop_at_violation && out.back().status == TightStatus::Violated) break;
   }
@@ -108,7 +124,8 @@ std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const C
   for (int j = 1; j <= p; ++j) R[j] = bound_for_order(cert.problem, j);
   std::vector<std::vector<double>> found = seeds(ChainTightObjective(f, S, p, p), req.seed_evals);
   found.insert(found.begin(), std::vector<double>{});  // index by order
-  return tight_orders([&](int j) { return std::make_unique<ChainTightObjective>(f, S, p, j); }, 1, p, R, found, req);
+  return tight_orders([&](int j) { return std::make_unique<ChainTightObjective>(f, S, p, j); }, 1, p, R, found,
+                      chain_exact_bounds(cert, f.lambda), req);
 }
 
 std::vector<TightOrder> tight_skew_orders(const SkewCertificate& cert, const Rational& beta, const TightRequest& req) {
@@ -123,14 +140,28 @@ std::vector<TightOrder> tight_skew_orders(const SkewCertificate& cert, const Rat
       if (!o.witness.empty() && o.order <= p) found[o.order] = hemisphere_point(cert.field, o.witness);
   }
   return tight_orders([&](int j) { return std::make_unique<SkewTightObjective>(cert, beta, j); }, 0, p, cert.problem.R,
-                      found, req);
+                      found, skew_exact_bounds(cert, beta), req);
+}
+
+TightStatus combined_status(const TightOrder& t) {
+  const bool exact_holds = t.exact && t.exact->holds;
+  if (t.status == TightStatus::Violated && exact_holds)  // two proven bounds cannot disagree
+    throw std::logic_error("order " + std::to_string(t.order) + ": an exact witness exceeds R_j although the " + t.exact->source +
+                           " certificate proves the bound");
+  return exact_holds ? TightStatus::Certified : t.status;
+}
+
+Rational combined_upper(const TightOrder& t) {
+  if (!t.searched) return t.exact->upper;
+  return t.exact && t.exact->upper < t.bnb.upper ? t.exact->upper : t.bnb.upper;
 }
 
 TightStatus overall(const std::vector<TightOrder>& orders) {
   bool all = true;
   for (const auto& o : orders) {
-    if (o.status == TightStatus::Violated) return TightStatus::Violated;
-    if (o.status != TightStatus::Certified) all = false;
+    TightStatus s = combined_status(o);
+    if (s == TightStatus::Violated) return TightStatus::Violated;
+    if (s != TightStatus::Certified) all = false;
   }
   return all ? TightStatus::Certified : TightStatus::Undecided;
 }

@@ -14,6 +14,7 @@
 #include "certify/chain_certificate.h"
 #include "certify/skew_certificate.h"
 #include "optimize/branch_and_bound.h"
+#include "optimize/exact_bounds.h"
 #include "optimize/shard.h"
 
 namespace pbound {
@@ -24,11 +25,26 @@ std::string status_name(TightStatus s);  // "CERTIFIED", "VIOLATED", "UNDECIDED"
 struct TightOrder {
   int order = 0;
   Rational R;
-  TightStatus status = TightStatus::Undecided;
+  TightStatus status = TightStatus::Undecided;  // the branch-and-bound's own verdict (what proof logs record)
   BnbResult bnb;
   std::vector<Rational> witness_state;  // original coordinates, exact (empty: a limit at infinity)
   std::vector<Rational> witness_point;  // skew systems: the exact hemisphere point (w, tau)
+  // The exact certificate's bound at the same gain (exact_bounds.h), when the problem has one:
+  // both bounds are proven, so the verdict (combined_status) uses the better one.
+  std::optional<ExactOrderBound> exact;
+  bool searched = true;      // false: decide_only and the exact bound already holds, no search ran
+  double seconds = 0;        // wall time of this order (search and refinement)
+  // Before the refinement towards the verdict (an order at its gap that still straddles R_j):
+  // the proven bound and boxes then, so that the progress the refinement made is measured.
+  std::optional<Rational> upper_at_gap;
+  long boxes_at_gap = 0;
 };
+
+// The verdict from both proven bounds: CERTIFIED when the search's upper bound or the exact
+// certificate's is <= R_j, VIOLATED on an exact witness above R_j, else UNDECIDED.
+TightStatus combined_status(const TightOrder& t);
+// The best proven upper bound: min(search, exact certificate).
+Rational combined_upper(const TightOrder& t);
 
 struct TightRequest {
   BnbOptions bnb;             // gap, budgets, threads, cover recording, shard box
@@ -51,7 +67,7 @@ std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const C
 // here) at gain beta, over the closed hemisphere (optimize/tight_skew.h), against R_j.
 std::vector<TightOrder> tight_skew_orders(const SkewCertificate& cert, const Rational& beta, const TightRequest& req);
 
-// CERTIFIED when all are, VIOLATED when one is, UNDECIDED otherwise.
+// By combined_status: CERTIFIED when all are, VIOLATED when one is, UNDECIDED otherwise.
 TightStatus overall(const std::vector<TightOrder>& orders);
 
 }  // namespace pbound
