@@ -1,4 +1,4 @@
-// pbound simulate SPEC [--x0 a,b,...]... [--t-end T] [--dt D] [--csv FILE] [--json] [--lambda L | --beta B]
+// pbound simulate SPEC [--x0 a,b,...]... [--t-end T] [--dt D] [--csv FILE] [--json] [--lambda L | --beta B] [--tight ...]
 #include <chrono>
 #include <fmt/format.h>
 #include <iostream>
@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/design_file.h"
 #include "cli/output_files.h"
 #include "cli/simulation_text.h"
 #include "optimize/measure_run.h"
@@ -16,9 +17,10 @@ namespace pbound {
 
 namespace {
 struct SimulateOptions {
-  std::string spec_path, lambda, beta, csv;
+  std::string spec_path, csv;
   double t_end = 0;
   bool json = false;
+  CertificateRequest certificate;
   SimulateRequest req;
 };
 
@@ -43,6 +45,7 @@ json simulation_json(const CertifiedLoop& c, const SimulationResult& r) {
   j["system"] = c.system_type;
   j["feedback"] = c.loop.description;
   if (!c.gain_name.empty()) j[c.gain_name] = c.gain_value;
+  if (c.certified()) j["certificate"] = {{"kind", c.certificate}, {"note", c.certificate_note}};
   j["t_end"] = r.t_end;
   j["note"] = "max_abs[j] is the largest |U^(j)| at the recorded times (jets at the integrator's states); "
               "certified[j] is the certificate's bound (rounded up).";
@@ -69,19 +72,20 @@ json simulation_json(const CertifiedLoop& c, const SimulationResult& r) {
 void register_simulate(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Closed-loop trajectories with U, U', ..., U^(p) from the jets");
-  cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
+  cmd->add_option("spec", o->spec_path, "spec or design file (JSON)")->required();
   cmd->add_option("--x0", o->req.x0, "initial state a,b,... (repeat for several; default: the documented set)");
   auto* te = cmd->add_option("--t-end", o->t_end, "horizon (default: the spec's simulation.t_end, else 100)");
   cmd->add_option("--dt", o->req.record_dt, "also record t = dt, 2 dt, ... (dense output); every integrator step is always recorded");
   cmd->add_option("--csv", o->csv, "write run,t,x1..xn,U,U1..Up to FILE");
   cmd->add_flag("--json", o->json, "print one JSON object (the summary; trajectories go to --csv)");
-  auto* lam = cmd->add_option("--lambda", o->lambda, "integrator chains: the gain lambda >= 1");
-  cmd->add_option("--beta", o->beta, "skew-symmetric systems: the gain beta > 0")->excludes(lam);
+  auto* lam = cmd->add_option("--lambda", o->certificate.lambda, "integrator chains: the gain lambda >= 1");
+  cmd->add_option("--beta", o->certificate.beta, "skew-symmetric systems: the gain beta > 0")->excludes(lam);
+  add_tight_options(cmd, o->certificate.tight, false);
   cmd->callback([o, te, &run]() {
     run = [o, te]() {
       if (te->count() > 0) o->req.t_end = o->t_end;
       json spec = load_spec_file(o->spec_path);
-      CertifiedLoop c = certified_loop(spec, o->lambda, o->beta);
+      CertifiedLoop c = certified_for_use(spec, o->spec_path, o->certificate);
       bool tty = isatty(STDERR_FILENO);
       o->req.progress = progress_line(tty);
       SimulationResult r = simulate_spec(spec, c, o->req);

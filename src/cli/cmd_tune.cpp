@@ -11,6 +11,9 @@
 
 #include "certify/skew_certificate.h"
 #include "cli/commands.h"
+#include "cli/design_file.h"
+#include "cli/output_files.h"
+#include "exact/exact_json.h"
 #include "cli/tight_report.h"
 #include "optimize/decay_rate.h"
 #include "optimize/lti_tight.h"
@@ -21,7 +24,7 @@ namespace pbound {
 
 namespace {
 struct TuneOptions {
-  std::string spec_path;
+  std::string spec_path, output;
   bool json = false;
   double bracket = 0.01;
   std::string free;
@@ -124,6 +127,22 @@ int print_mu_tuned(const MuTuneResult& r, const TuneOptions& o, const std::funct
   return 0;
 }
 
+// What was tuned, for the design file (-o).
+struct Tuned {
+  bool certified = false;
+  std::string gain_name;  // "lambda" (chains) or "beta" (skew systems)
+  Rational gain;
+  std::vector<Rational> mu_max;  // --free mu_max
+  std::optional<Rational> refuted;
+  std::optional<TightOrder> refuting;
+  void take(const TightTuneResult& r) {
+    certified = r.status == TightStatus::Certified;
+    gain = r.gain;
+    refuted = r.refuted;
+    refuting = r.refuting;
+  }
+};
+
 // An LTI spec's reduction (docs/lti.md), when the problem came from one: tuned witnesses are
 // mapped to original states, and the decay rate is capped by the stable factor's (a cascade).
 struct Reduced {
@@ -142,11 +161,14 @@ struct Reduced {
   }
 };
 
-int tune_chain(ChainProblem pr, const TuneOptions& o, const Reduced& red) {
+int tune_chain(ChainProblem pr, const TuneOptions& o, const Reduced& red, Tuned& out) {
   pr.lambda.reset();  // tuning chooses lambda
   ChainCertificate cert = chain_certificate(pr);
   const std::string recursion = decimal_string(cert.lambda_min.upper, 12, Rounding::Up);
+  out.gain_name = "lambda";
   if (!o.tight.tight) {
+    out.certified = true;
+    out.gain = cert.lambda_min.upper;
     if (o.json)
       std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "recursion"}, {"lambda", recursion},
                                   {"lambda_exact", exact_string(cert.lambda_min.upper)}}.dump(2)
@@ -159,21 +181,32 @@ int tune_chain(ChainProblem pr, const TuneOptions& o, const Reduced& red) {
   auto decay_mu = [&](const std::vector<Rational>& mu, const Rational& lambda) {
     return red.cap(chain_decay_rate(chain_feedback(pr.sigma, cert.constants.sigma, mu, pr.R[0], lambda)));
   };
-  if (o.free == "mu_max") return print_mu_tuned(red.lift(tune_mu_tight(pr, req, o.bracket, o.candidates)), o, decay_mu);
+  if (o.free == "mu_max") {
+    MuTuneResult r = red.lift(tune_mu_tight(pr, req, o.bracket, o.candidates));
+    out.take(r.best);
+    out.mu_max = r.mu;
+    return print_mu_tuned(r, o, decay_mu);
+  }
   auto decay = [&](const Rational& lambda) { return decay_mu(pr.mu_max, lambda); };
-  return print_tuned(red.lift(tune_chain_tight(cert, req, o.bracket)), o, "lambda", recursion, "recursion_lambda", decay,
-                     cert.lambda_min.upper);
+  TightTuneResult r = red.lift(tune_chain_tight(cert, req, o.bracket));
+  out.take(r);
+  return print_tuned(r, o, "lambda", recursion, "recursion_lambda", decay, cert.lambda_min.upper);
 }
 
-int tune_skew(SkewProblem pr, const TuneOptions& o, const Reduced& red) {
+int tune_skew(SkewProblem pr, const TuneOptions& o, const Reduced& red, Tuned& out) {
   if (!o.free.empty()) throw InputError("--free", "mu_max applies to integrator_chain systems");
   pr.beta.reset();
   SkewCertificate cert = skew_certificate(pr);
+  out.gain_name = "beta";
   std::string beta = decimal_string(cert.beta_max.lower, 12, Rounding::Down);
   auto decay = [&](const Rational& b) { return red.cap(skew_decay_rate(pr, b)); };
-  if (o.tight.tight)
-    return print_tuned(red.lift(tune_skew_tight(cert, tight_request(o.tight), o.bracket)), o, "beta", beta, "hemisphere_beta",
-                       decay, cert.beta_max.lower);
+  if (o.tight.tight) {
+    TightTuneResult r = red.lift(tune_skew_tight(cert, tight_request(o.tight), o.bracket));
+    out.take(r);
+    return print_tuned(r, o, "beta", beta, "hemisphere_beta", decay, cert.beta_max.lower);
+  }
+  out.certified = true;
+  out.gain = cert.beta_max.lower;
   if (o.json)
     std::cout << nlohmann::json{{"status", "CERTIFIED"}, {"method", "hemisphere"}, {"beta", beta},
                                 {"beta_exact", exact_string(cert.beta_max.lower)}}.dump(2)
@@ -184,18 +217,53 @@ int tune_skew(SkewProblem pr, const TuneOptions& o, const Reduced& red) {
 }
 // An lti spec tunes its reduced system: the gain and the bounds are the original system's
 // (docs/lti.md), the witnesses are mapped back to original states.
-int tune_lti(const json& spec, const TuneOptions& o) {
+int tune_lti(const json& spec, const TuneOptions& o, Tuned& out) {
   LtiProblem pr = parse_lti_problem(spec);
   const Reduced red{&pr.reduction};
-  return pr.chain ? tune_chain(*pr.chain, o, red) : tune_skew(*pr.skew, o, red);
+  return pr.chain ? tune_chain(*pr.chain, o, red, out) : tune_skew(*pr.skew, o, red, out);
+}
+
+int tune(const json& spec, const TuneOptions& o, Tuned& out) {
+  std::string type = system_type(spec);
+  if (type == "integrator_chain") return tune_chain(parse_chain_problem(spec), o, {}, out);
+  if (type == "skew_symmetric") return tune_skew(parse_skew_problem(spec), o, {}, out);
+  if (type == "lti") return tune_lti(spec, o, out);
+  throw InputError("system.type", "'" + type + "' has no certificate to tune (integrator_chain, skew_symmetric, lti)");
+}
+
+// The design file: the spec at the tuned gain (and mu^max), certified again there; with
+// --tight the tight certificate at the design's gap (not the tuning's decision-only runs), so
+// that simulate, report and export, which prove it again with the same options, find the same
+// bounds.
+void write_tuned_design(const json& spec, const TuneOptions& o, const Tuned& t) {
+  if (!t.certified) throw InputError("-o", "the tuning found no certified gain, so no design was written");
+  json designed = spec;
+  designed.erase("design");
+  designed[t.gain_name] = exact_string(t.gain);
+  if (!t.mu_max.empty()) designed["mu_max"] = exact_json(t.mu_max);
+  CertifiedLoop c = certified_loop(designed, "", "");
+  DesignExtras x;
+  x.written_by = o.tight.tight ? (o.free.empty() ? "pbound tune --tight" : "pbound tune --tight --free mu_max") : "pbound tune";
+  if (o.tight.tight) {
+    x.tight = tight_request(o.tight);
+    add_tight(c, x.tight);
+    c.certificate_note = "computed at the tuned gain";
+    x.refuted = t.refuted;
+    x.refuting = t.refuting;
+  }
+  x.mu_max = t.mu_max;
+  x.decay_rate = local_decay_rate(c);
+  write_design_file(o.output, design_json(designed, c, x, o.output), {o.spec_path});
+  if (!o.json) std::cout << "design written to " << o.output << " (" << certificate_line(c) << ")\n";
 }
 }  // namespace
 
 void register_tune(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<TuneOptions>();
   auto* cmd = app.add_subcommand("tune", "The most aggressive certified gain (smallest lambda, largest beta)");
-  cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
+  cmd->add_option("spec", o->spec_path, "spec or design file (JSON)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->add_option("-o,--output", o->output, "write a design file: the spec at the tuned gain with its certificate (a spec for every command)");
   cmd->add_option("--bracket", o->bracket, "--tight: relative width of [refuted, certified] (default 0.01)");
   cmd->add_option("--free", o->free, "also choose these parameters (mu_max), with --tight");
   cmd->add_option("--candidates", o->candidates, "--free: designs judged at most (default 12)");
@@ -209,12 +277,12 @@ void register_tune(CLI::App& app, CommandRunner& run) {
       }
       if (o->candidates < 1 || o->candidates > 1000) throw InputError("--candidates", "must be in [1, 1000]");
       if (o->tight.tight) (void)tight_request(o->tight);  // bad options fail before any work
+      if (!o->output.empty()) check_output_paths({{o->output, "", "-o"}}, {o->spec_path});
       json spec = load_spec_file(o->spec_path);
-      std::string type = system_type(spec);
-      if (type == "integrator_chain") return tune_chain(parse_chain_problem(spec), *o, {});
-      if (type == "skew_symmetric") return tune_skew(parse_skew_problem(spec), *o, {});
-      if (type == "lti") return tune_lti(spec, *o);
-      throw InputError("system.type", "'" + type + "' has no certificate to tune (integrator_chain, skew_symmetric, lti)");
+      Tuned tuned;
+      int code = tune(spec, *o, tuned);
+      if (code == 0 && !o->output.empty()) write_tuned_design(spec, *o, tuned);
+      return code;
     };
   });
 }

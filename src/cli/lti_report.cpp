@@ -4,8 +4,6 @@
 
 #include "cli/chain_report.h"
 #include "exact/exact_json.h"
-#include "cli/emit_certificate.h"
-#include "proof/build/lti_facts.h"
 #include "cli/skew_report.h"
 #include "spec/spec.h"
 
@@ -94,14 +92,14 @@ void print_lti_report(std::ostream& out, const LtiCertificate& c) {
   out << "\nFeedback in the original coordinates:\n  " << c.feedback.formula << "\n";
 }
 
-int run_lti_certify(const json& spec, const LtiCertifyOptions& o) {
-  LtiProblem pr = parse_lti_problem(spec);
-  set_lti_gain(pr, o.lambda, o.beta);
-  if (o.paper_min_R) {
-    if (!pr.chain) throw InputError("--paper-min-R", "applies to integrator chains (Case 1) only");
-    pr.chain->against_min_R = true;
-  }
-  return emit_certificate(lti_certificate(pr), o.proof_log, o.json, lti_proof_log, lti_report_json, print_lti_report);
+std::string lti_reduction_note(const LtiCertificate& c) {
+  const LtiReduction& R = c.problem.reduction;
+  const std::string z = c.chain ? "z" : "y";
+  return std::string("These are the bounds of the reduced ") + (c.chain ? "integrator chain" : "skew-symmetric system") + " " + z +
+         " = M x (dimension " + std::to_string(R.r) + " of n = " + std::to_string(R.n) +
+         "); they hold for the original system exactly: U(t) = nu_c(M x(t)) with M x(t) a trajectory of the reduced loop "
+         "whatever the stable part does, and M is onto (docs/lti.md). Witnesses are shown as states x = E " + z + " (M E = I)" +
+         (c.chain ? "." : "; a hemisphere point (w, tau) is the reduced system's, in the metric D.");
 }
 
 }  // namespace pbound

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/design_file.h"
 #include "optimize/measure_run.h"
 
 namespace pbound {
@@ -36,6 +37,7 @@ void print_simulation(std::ostream& out, const CertifiedLoop& c, const Simulatio
   out << "system:   " << c.system_type << "\n";
   out << "feedback: " << c.loop.description << "\n";
   if (!c.gain_name.empty()) out << c.gain_name << " = " << c.gain_value << "\n";
+  out << certificate_line(c) << "\n";
   out << "t in [0, " << r.t_end << "], Dormand-Prince 5(4), tolerances 1e-10; U^(j) from the jets at each recorded state\n";
   const int p = c.loop.p;
   std::string head = fmt::format("{:>4}  {:<36} {:>7}", "run", "x0", "steps");

@@ -1,6 +1,3 @@
-#include "cli/emit_certificate.h"
-#include "spec/gains.h"
-#include "proof/build/skew_facts.h"
 #include "cli/skew_report.h"
 
 #include <fmt/format.h>
@@ -162,12 +159,6 @@ void print_skew_report(std::ostream& out, const SkewCertificate& c) {
                        v.holds ? "holds" : "FAILS");
   }
   out << "\nFeedback (Theorem 2):\n  " << feedback_formula(pr, c.beta_used) << "\n";
-}
-
-int run_skew_certify(const json& spec, const SkewCertifyOptions& o) {
-  SkewProblem pr = parse_skew_problem(spec);
-  apply_gain(pr, {o.lambda, o.beta});
-  return emit_certificate(skew_certificate(pr), o.proof_log, o.json, skew_proof_log, skew_report_json, print_skew_report);
 }
 
 }  // namespace pbound

@@ -14,15 +14,4 @@ nlohmann::json skew_report_json(const SkewCertificate& cert);
 std::string poly_decimal(const QPoly& P, const std::string& var);
 void print_skew_report(std::ostream& out, const SkewCertificate& cert);
 
-// Options of `pbound certify` that a skew-symmetric spec uses.
-struct SkewCertifyOptions {
-  std::string beta;       // --beta (overrides the spec's beta); empty: none
-  std::string lambda;     // --lambda must be empty (it belongs to integrator chains)
-  std::string proof_log;  // --proof-log FILE
-  bool json = false;
-};
-
-// Parses the spec, certifies and prints; returns the exit code. Throws InputError on bad input.
-int run_skew_certify(const nlohmann::json& spec, const SkewCertifyOptions& options);
-
 }  // namespace pbound

@@ -196,15 +196,6 @@ void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrde
   if (!note.empty()) std::cout << "  " << note << "\n";
 }
 
-int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json, const std::string& proof_log) {
-  TightRequest req = tight_request(o);
-  req.bnb.keep_cover = !proof_log.empty();
-  std::vector<TightOrder> orders = tight_chain_orders(cert, cert.feedback, req);
-  if (!proof_log.empty()) write_proof_log(proof_log, tight_chain_log(cert, cert.feedback, req, orders));
-  print_chain_tight(cert, orders, req, o, as_json, chain_report_json(cert), "");
-  return 0;
-}
-
 void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
                       const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note) {
   TightStatus all = overall(orders);
@@ -240,22 +231,6 @@ void require_rational_hemisphere(const SkewCertificate& cert) {
   if (cert.field.q != 1)  // docs/tight-bounds.md, "Limits": not wired through the lti path yet
     throw InputError("--proof-log", "tight proof logs of lti specs reduced to a skew system need 2 alpha - 1 to be an integer (here q = " +
                                         std::to_string(cert.field.q) + ")");
-}
-
-int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
-                           const std::string& proof_log) {
-  SkewProblem pr = parse_skew_problem(spec);
-  if (!beta.empty()) {
-    pr.beta = parse_exact(nlohmann::json(beta), "--beta");
-    if (*pr.beta <= 0) throw InputError("--beta", "must be > 0, got " + beta);
-  }
-  TightRequest req = tight_request(o);
-  req.bnb.keep_cover = !proof_log.empty();
-  SkewCertificate cert = skew_certificate(pr);
-  std::vector<TightOrder> orders = tight_skew_orders(cert, cert.beta_used, req);
-  if (!proof_log.empty()) write_proof_log(proof_log, tight_skew_log(cert, cert.beta_used, req, orders));
-  print_skew_tight(cert, orders, req, o, as_json, skew_report_json(cert), "");
-  return 0;
 }
 
 }  // namespace pbound

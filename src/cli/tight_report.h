@@ -32,24 +32,16 @@ void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard);
 // Throws InputError on a gap outside (0, 1), non-positive budgets, a malformed shard.
 TightRequest tight_request(const TightCliOptions& o);
 
-// `certify --tight` for a chain certificate (at cert.lambda_used): prints text or JSON,
-// writes the proof log when proof_log is not empty. Returns the exit code.
-int run_chain_tight_certify(const ChainCertificate& cert, const TightCliOptions& o, bool as_json,
-                            const std::string& proof_log);
-
-// The rendering of run_chain_tight_certify, for callers that computed the orders themselves
-// (lti specs, Case 1): JSON is `base` with each order merged into base["bounds"] and a "tight"
-// key (with "note" when not empty); text is the verdicts, the recursion's bounds and the note.
+// The rendering of `certify --tight` for a chain certificate (the orders computed at
+// cert.lambda_used, or an lti spec's reduced chain): JSON is `base` with each order merged into
+// base["bounds"] and a "tight" key (with "note" when not empty); text is the verdicts, the
+// recursion's bounds and the note.
 void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
                        const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note);
 
 // Likewise for skew-symmetric certificates (order 0 goes to base["tight"]["amplitude"]).
 void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
                       const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note);
-
-// `certify --tight` for a skew-symmetric spec (at the given beta, else the certificate's).
-int run_skew_tight_certify(const nlohmann::json& spec, const std::string& beta, const TightCliOptions& o, bool as_json,
-                           const std::string& proof_log);
 
 // FILE (JSON lines, for `pbound check`) and FILE.md (for a reader), as the other certificates.
 void write_proof_log(const std::string& path, const ProofLog& log);

@@ -195,5 +195,6 @@ template class JetEvaluator<Rational>;
 template class JetEvaluator<Interval>;
 template class JetEvaluator<Tangent>;
 template class JetEvaluator<IntervalGrad>;
+template class JetEvaluator<Traced>;
 
 }  // namespace pbound

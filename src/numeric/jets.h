@@ -20,7 +20,8 @@
 // each of them is composed with the constant term restricted to its domain, and the results
 // are joined (hull), so the enclosure is rigorous.
 //
-// Scalars (model/scalar_traits.h): double, Rational, Interval, Tangent; instantiated in
+// Scalars (numeric/scalar_traits.h): double, Rational, Interval, Tangent, IntervalGrad, Traced
+// (which records the operations: numeric/tape.h); instantiated in
 // jets.cpp only.
 #include <memory>
 #include <vector>

@@ -1,5 +1,6 @@
 #include "numeric/saturation_jet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -17,6 +18,7 @@ struct SaturationJet<T>::Impl {
     double dlo = 0, dhi = 0;  // outward double enclosure of the domain (for Interval)
     typename ScalarTraits<T>::Key khi{};  // the upper end as a key (point scalars)
     std::vector<T> c;         // coefficients of the polynomial in r
+    std::vector<Rational> exact;  // the same, exact (a recording tape's tables)
     int deg = -1;
   };
   std::vector<Piece> pieces;  // ascending, contiguous, covering the real line
@@ -38,6 +40,7 @@ struct SaturationJet<T>::Impl {
     pc.dhi = hi_inf ? inf : Interval::enclose(hi).hi();
     if constexpr (!ScalarTraits<T>::is_interval) pc.khi = ScalarTraits<T>::key_of(hi);
     for (const Rational& q : c) pc.c.push_back(ScalarTraits<T>::from(q));
+    pc.exact = c;
     pc.deg = static_cast<int>(c.size()) - 1;
     pieces.push_back(std::move(pc));
   }
@@ -78,7 +81,20 @@ SaturationJet<T>& SaturationJet<T>::operator=(SaturationJet&&) noexcept = defaul
 
 template <class T>
 void SaturationJet<T>::compose(const T* f, T* out, T* tmp1, T* tmp2, int len) const {
-  if constexpr (ScalarTraits<T>::is_interval) {
+  if constexpr (std::is_same_v<T, Traced>) {
+    // The tape selects the piece at run time and reads its coefficients from a table.
+    Tape& tape = TapeScope::active();
+    TapeSaturation ts;
+    for (const auto& pc : impl_->pieces) {
+      ts.pieces.push_back({pc.lo_inf, pc.hi_inf, pc.lo, pc.hi, pc.exact});
+      ts.degree = std::max(ts.degree, pc.deg);
+    }
+    const int piece = tape.piece(tape.saturation(ts), f[0].id());
+    std::vector<T> c;
+    for (int i = 0; i <= ts.degree; ++i) c.push_back(Traced::node(tape.coefficient(piece, i)));
+    (void)tmp2;
+    series_poly(c.data(), ts.degree, f, out, tmp1, len);
+  } else if constexpr (ScalarTraits<T>::is_interval) {
     // Every piece the enclosure of f(0) meets, with f(0) restricted to that piece; joined.
     bool any = false;
     std::vector<T> g(f, f + len);
@@ -126,5 +142,6 @@ template class SaturationJet<Rational>;
 template class SaturationJet<Interval>;
 template class SaturationJet<Tangent>;
 template class SaturationJet<IntervalGrad>;
+template class SaturationJet<Traced>;
 
 }  // namespace pbound

@@ -3,7 +3,8 @@
 //   from(q)        the rational constant q as a T (an enclosure for Interval);
 //   key(t)         an ordered value used to choose a polynomial piece (point types only);
 //   pow_neg(g, a)  g^(-a) for g >= 1 and rational a > 0 (the constant term of G^(-alpha)).
-// Scalar types: double (search), Rational (exact tests), Interval (rigorous), Tangent (gradients).
+// Scalar types: double (search), Rational (exact tests), Interval (rigorous), Tangent (gradients),
+// Traced (records the operations for code generation: numeric/tape.h).
 #include <cmath>
 #include <stdexcept>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "numeric/interval.h"
 #include "numeric/interval_grad.h"
 #include "numeric/tangent.h"
+#include "numeric/tape.h"
 
 namespace pbound {
 
@@ -97,6 +99,19 @@ struct ScalarTraits<IntervalGrad> {
     o.v = r;
     return o;
   }
+};
+
+// Records instead of computing; saturations compose through the tape's piece op
+// (numeric/saturation_jet.cpp), so key() is never used.
+template <>
+struct ScalarTraits<Traced> {
+  using Key = int;
+  static constexpr bool is_interval = false;
+  static Traced from(const Rational& q) { return Traced::constant(q); }
+  static Key key(const Traced&) { return 0; }
+  static Key key_of(const Rational&) { return 0; }
+  static Traced pow_neg(const Traced& g, const Rational& a) { return Traced::node(TapeScope::active().pow_neg(g.id(), a)); }
+  static double to_double(const Traced&) { throw std::logic_error("a traced value has no number"); }
 };
 
 }  // namespace pbound

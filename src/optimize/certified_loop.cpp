@@ -113,18 +113,22 @@ void add_proven_bound(CertifiedLoop& c, int j, const Rational& upper, const Rati
   }
 }
 
-void add_tight(CertifiedLoop& c, const TightRequest& req) {
+std::vector<TightOrder> tight_orders_of(const CertifiedLoop& c, const TightRequest& req) {
   if (!c.certified()) throw InputError("--tight", "'" + c.system_type + "' has no certificate, so no tight bounds");
-  if (c.lti)
-    c.tight = lti_tight_orders(*c.lti, req);
-  else if (c.chain)
-    c.tight = tight_chain_orders(*c.chain, c.chain->feedback, req);
-  else
-    c.tight = tight_skew_orders(*c.skew, c.skew->beta_used, req);
-  for (const TightOrder& t : c.tight)
+  if (c.lti) return lti_reduced_orders(*c.lti, req);
+  if (c.chain) return tight_chain_orders(*c.chain, c.chain->feedback, req);
+  return tight_skew_orders(*c.skew, c.skew->beta_used, req);
+}
+
+void set_tight(CertifiedLoop& c, std::vector<TightOrder> orders) {
+  if (c.lti) lift_witnesses(c.lti->problem.reduction, orders);
+  for (const TightOrder& t : orders)
     if (t.searched) add_proven_bound(c, t.order, t.bnb.upper, t.bnb.lower, "tight");
+  c.tight = std::move(orders);
   c.certificate = "tight";
 }
+
+void add_tight(CertifiedLoop& c, const TightRequest& req) { set_tight(c, tight_orders_of(c, req)); }
 
 double local_decay_rate(const CertifiedLoop& c) {
   double rate = 0;

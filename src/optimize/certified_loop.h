@@ -67,6 +67,11 @@ CertifiedLoop certified_loop(const nlohmann::json& spec, const std::string& lamb
 // and takes, order by order, the better of it and the exact certificate. Throws InputError for
 // loops without a certificate.
 void add_tight(CertifiedLoop& c, const TightRequest& req);
+// The two halves of add_tight, for callers that write proof logs in between: the orders with
+// witnesses in the certified coordinates (what tight proof facts record), then taking them
+// (witnesses lifted to the spec's coordinates).
+std::vector<TightOrder> tight_orders_of(const CertifiedLoop& c, const TightRequest& req);
+void set_tight(CertifiedLoop& c, std::vector<TightOrder> orders);
 
 // Takes a proven bound for order j from elsewhere (a checked proof log): kept when better.
 void add_proven_bound(CertifiedLoop& c, int j, const Rational& upper, const Rational& lower, const std::string& source);

@@ -1,5 +1,7 @@
 #include "spec/failing_feedbacks.h"
 
+#include "spec/units.h"
+
 namespace pbound {
 
 namespace {
@@ -31,11 +33,12 @@ std::vector<Saturation> saturations(const json& spec, std::size_t count, int p) 
 void check_system(const json& spec, const std::set<std::string>& top) {
   reject_unknown_keys(spec, top, "");
   reject_unknown_keys(require(spec, "system", ""), {"type"}, "system");
+  parse_units(spec, 2);
 }
 }  // namespace
 
 ClosedLoop parse_ssy_double_integrator(const json& spec) {
-  check_system(spec, {"system", "p", "a", "b", "c", "d", "saturation", "name", "comment", "simulation"});
+  check_system(spec, {"system", "p", "a", "b", "c", "d", "saturation", "name", "comment", "simulation", "units"});
   ClosedLoop c;
   c.n = 2;
   c.p = order(spec);
@@ -50,7 +53,7 @@ ClosedLoop parse_ssy_double_integrator(const json& spec) {
 }
 
 ClosedLoop parse_oscillator_saturated(const json& spec) {
-  check_system(spec, {"system", "p", "omega", "saturation", "name", "comment", "simulation"});
+  check_system(spec, {"system", "p", "omega", "saturation", "name", "comment", "simulation", "units"});
   ClosedLoop c;
   c.n = 2;
   c.p = order(spec);

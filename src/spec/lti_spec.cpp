@@ -1,5 +1,8 @@
 #include "spec/spec.h"
 
+#include "spec/design_spec.h"
+#include "spec/units.h"
+
 namespace pbound {
 
 namespace {
@@ -14,12 +17,14 @@ void reject_keys_of_other_case(const json& spec, const std::set<std::string>& ke
 }  // namespace
 
 LtiProblem parse_lti_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "metric_scale", "name", "comment", "simulation"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "metric_scale", "name", "comment", "simulation", "units", "design"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "A", "b"}, "system");
   RationalMatrix A = parse_square_matrix(require(sys, "A", "system"), "system.A", 16);
   std::vector<Rational> b = parse_exact_list(require(sys, "b", "system"), "system.b");
   if (b.size() != A.size()) throw InputError("system.b", "must have n = " + std::to_string(A.size()) + " entries");
+  parse_units(spec, static_cast<int>(A.size()));  // the plant's states
+  parse_design(spec);
   LtiProblem pr;
   pr.reduction = lti_reduce(A, b);
   const LtiReduction& R = pr.reduction;
@@ -29,6 +34,8 @@ LtiProblem parse_lti_problem(const json& spec) {
                               "saturation, which takes saturation/lambda, not alpha/beta");
     json chain = spec;
     chain["system"] = {{"type", "integrator_chain"}, {"n", R.r}};
+    chain.erase("units");  // the plant's, checked above
+    chain.erase("design");
     pr.chain = parse_chain_problem(chain);
   } else {
     reject_keys_of_other_case(spec, kChainKeys,

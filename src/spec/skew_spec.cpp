@@ -1,6 +1,9 @@
 #include "exact/linear_algebra.h"
 #include "spec/spec.h"
 
+#include "spec/design_spec.h"
+#include "spec/units.h"
+
 namespace pbound {
 
 RationalMatrix parse_square_matrix(const json& A, const std::string& field, int max_n) {
@@ -35,12 +38,14 @@ void parse_skew_gains(const json& spec, SkewProblem& pr) {
 }
 
 SkewProblem parse_skew_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "alpha", "beta", "name", "comment", "simulation"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "alpha", "beta", "name", "comment", "simulation", "units", "design"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "A", "b"}, "system");
   SkewProblem pr;
   pr.A = parse_square_matrix(require(sys, "A", "system"), "system.A", 32);
   pr.n = static_cast<int>(pr.A.size());
+  parse_units(spec, pr.n);
+  parse_design(spec);
   for (int i = 0; i < pr.n; ++i)
     for (int j = 0; j < pr.n; ++j)
       if (i == j && pr.A[i][i] != 0)

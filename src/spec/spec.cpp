@@ -1,5 +1,8 @@
 #include "spec/spec.h"
 
+#include "spec/design_spec.h"
+#include "spec/units.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -189,11 +192,13 @@ std::vector<Rational> parse_bounds(const json& spec, int p) {
 }
 
 ChainProblem parse_chain_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "name", "comment", "simulation"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "name", "comment", "simulation", "units", "design"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "n"}, "system");
   ChainProblem pr;
   pr.n = parse_int(require(sys, "n", "system"), "system.n", 1, 64);
+  parse_units(spec, pr.n);
+  parse_design(spec);
   pr.p = parse_int(require(spec, "p", ""), "p", 0, 16);
   pr.R = parse_bounds(spec, pr.p);
   const json& sat = require(spec, "saturation", "");
