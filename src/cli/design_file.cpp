@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "cli/output_files.h"
+#include "exact/exact_field.h"
 #include "exact/exact_json.h"
 #include "spec/design_spec.h"
 #include "spec/sha256.h"
@@ -15,21 +16,6 @@ namespace pbound {
 
 namespace {
 namespace fs = std::filesystem;
-
-// The double on the safe side of q (upper bounds up, lower bounds down), so that the float
-// written beside an exact bound is a bound too.
-double directed_double(const Rational& q, bool up) {
-  double d = nearest_double(q);
-  if (!std::isfinite(d)) return d;
-  if (up && Rational(d) < q) d = std::nextafter(d, INFINITY);
-  if (!up && Rational(d) > q) d = std::nextafter(d, -INFINITY);
-  return d;
-}
-
-void put(nlohmann::json& obj, const std::string& key, const Rational& v, int dir = 0) {
-  obj[key] = exact_string(v);
-  obj[key + "_float"] = dir == 0 ? nearest_double(v) : directed_double(v, dir > 0);
-}
 
 std::string exact_name(const CertifiedLoop& c) { return c.chain ? "recursion" : "hemisphere"; }
 
@@ -111,14 +97,14 @@ nlohmann::json design_json(const nlohmann::json& spec, const CertifiedLoop& c, c
   nlohmann::json d;
   d["written_by"] = x.written_by;
   d["certificate"] = c.certificate;
-  put(d, c.gain_name, c.gain);
+  put_exact(d, c.gain_name, c.gain);
   d["orders"] = nlohmann::json::array();
   for (std::size_t j = 0; j < c.orders.size(); ++j) {
     const OrderBound& o = c.orders[j];
     nlohmann::json e = {{"order", j}};
-    put(e, "R", c.R[j]);
-    put(e, "upper", o.upper, +1);
-    if (o.lower) put(e, "lower", round_dyadic(*o.lower, 64, Rounding::Down), -1);  // still a lower bound, and short
+    put_exact(e, "R", c.R[j]);
+    put_exact(e, "upper", o.upper, Rounding::Up);
+    if (o.lower) put_exact(e, "lower", round_dyadic(*o.lower, 64, Rounding::Down), Rounding::Down);  // still a lower bound, and short
     e["source"] = o.source;
     e["status"] = status_name(o.status);
     d["orders"].push_back(e);
@@ -134,8 +120,8 @@ nlohmann::json design_json(const nlohmann::json& spec, const CertifiedLoop& c, c
   }
   if (x.refuted && x.refuting) {
     nlohmann::json r = {{"order", x.refuting->order}};
-    put(r, c.gain_name, *x.refuted);
-    put(r, "lower", round_dyadic(x.refuting->bnb.lower, 64, Rounding::Down), -1);
+    put_exact(r, c.gain_name, *x.refuted);
+    put_exact(r, "lower", round_dyadic(x.refuting->bnb.lower, 64, Rounding::Down), Rounding::Down);
     d["refuted"] = r;
   }
   if (std::isfinite(x.decay_rate)) d["decay_rate"] = x.decay_rate;
