@@ -11,6 +11,7 @@
 #include "exact/exact_json.h"
 #include "spec/design_spec.h"
 #include "spec/sha256.h"
+#include "spec/spec_json.h"
 
 namespace pbound {
 
@@ -90,7 +91,7 @@ CertifiedLoop certified_for_use(const nlohmann::json& spec, const std::string& s
 }
 
 nlohmann::json design_json(const nlohmann::json& spec, const CertifiedLoop& c, const DesignExtras& x, const std::string& design_path) {
-  nlohmann::json out = spec;
+  nlohmann::json out = with_literals_as_strings(spec);  // a number as the user wrote it: "0.1"
   out.erase("design");
   out[c.gain_name] = exact_string(c.gain);
   if (!x.mu_max.empty()) out["mu_max"] = exact_json(x.mu_max);

@@ -64,9 +64,9 @@ std::optional<DesignRecord> parse_design(const json& spec) {
     if (!t.is_object()) throw InputError("design.tight", "must be an object {gap, max_boxes}");
     reject_unknown_keys(t, {"gap", "max_boxes"}, "design.tight");
     if (t.contains("gap")) {
-      if (!t["gap"].is_number()) throw InputError("design.tight.gap", "must be a number in (0, 1)");
-      r.gap = t["gap"].get<double>();
-      if (!(r.gap > 0 && r.gap < 1)) throw InputError("design.tight.gap", "must be in (0, 1)");
+      Rational g = parse_exact(t["gap"], "design.tight.gap");
+      if (!(g > 0 && g < 1)) throw InputError("design.tight.gap", "must be in (0, 1)");
+      r.gap = g.get_d();
     }
     if (t.contains("max_boxes")) {
       if (!t["max_boxes"].is_number_integer() || t["max_boxes"].get<long long>() <= 0)
@@ -92,7 +92,7 @@ std::optional<DesignRecord> parse_design(const json& spec) {
     parse_int(field_of(f, "order", "design.refuted"), "design.refuted.order", 0, p);
     parse_exact(field_of(f, "lower", "design.refuted"), "design.refuted.lower");
   }
-  if (d.contains("decay_rate") && !d["decay_rate"].is_number()) throw InputError("design.decay_rate", "must be a number");
+  if (d.contains("decay_rate")) parse_exact(d["decay_rate"], "design.decay_rate");  // informational
   return r;
 }
 
