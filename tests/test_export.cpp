@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
 std::vector<double> compiled_feedback(const std::string& example, const std::vector<std::vector<double>>& states) {
   fs::path dir = fs::path(::testing::TempDir()) / ("pbound_export_" + example + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  auto r = run_pbound("export " + source_path("examples/" + example + ".json") + " --lang c -o " +
+  auto r = run_pbound("export " + source_path("examples/" + example + ".json") + " --lang c --name pbound -o " +
                           (dir / "controller.h").string(),
                       60);
   EXPECT_EQ(r.exit_code, 0) << r.out;

@@ -4,6 +4,7 @@
 #include <png.h>
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -112,8 +113,9 @@ class ReportFiles : public ::testing::Test {
     dir_ = fs::path(::testing::TempDir()) / ("pbound_report_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     result_ = run_pbound("report " + source_path("examples/triple_integrator.json") + " " +
-                             source_path("examples/harmonic_oscillator.json") + " -o " + dir_.string(),
-                         120);
+                             source_path("examples/harmonic_oscillator.json") + " " + source_path("examples/lti_cart_motor.json") +
+                             " -o " + dir_.string(),
+                         300);
   }
   static void TearDownTestSuite() {
     std::error_code ec;
@@ -143,8 +145,8 @@ TEST_F(ReportFiles, IndexAndFiguresExistAndParse) {
     EXPECT_NE(svg.find("<svg"), std::string::npos);
     EXPECT_EQ(markup_problem(svg, false), "") << (*it)[1];
   }
-  EXPECT_EQ(images, 2u);
-  for (std::string png : {"triple_integrator.png", "harmonic_oscillator.png"}) {
+  EXPECT_EQ(images, 3u);
+  for (std::string png : {"triple_integrator.png", "harmonic_oscillator.png", "lti_cart_motor.png"}) {
     Png p = read_png((dir_ / png).string());
     EXPECT_GT(p.width, 500u) << png;
     EXPECT_GT(ink(p).first, 0.01) << png;
@@ -157,10 +159,15 @@ TEST_F(ReportFiles, ChromiumRendersThePageWithEveryImageLoaded) {
   // A copy of the page with a probe that records, once everything has loaded, how many of the
   // images decoded; --dump-dom prints the page after the load.
   std::string html = read_file(dir_ / "index.html");
+  // It also counts the blocks wider than their box (a long formula must wrap, not overflow).
   std::string probe =
       "<script>window.addEventListener('load', function () { var n = 0, all = document.images.length;"
       " for (var i = 0; i < all; ++i) if (document.images[i].complete && document.images[i].naturalWidth > 0) ++n;"
-      " document.body.setAttribute('data-images', n + '/' + all); });</script>\n</body>";
+      " document.body.setAttribute('data-images', n + '/' + all);"
+      " var wide = 0, blocks = document.querySelectorAll('pre, table');"
+      " for (var k = 0; k < blocks.length; ++k) if (blocks[k].scrollWidth > blocks[k].clientWidth + 1 ||"
+      " blocks[k].getBoundingClientRect().right > document.documentElement.clientWidth + 1) ++wide;"
+      " document.body.setAttribute('data-overflow', String(wide)); });</script>\n</body>";
   html.replace(html.rfind("</body>"), 7, probe);
   std::ofstream(dir_ / "probe.html") << html;
   std::string chromium = "timeout 90 chromium --headless --no-sandbox --disable-gpu --no-first-run "
@@ -169,10 +176,12 @@ TEST_F(ReportFiles, ChromiumRendersThePageWithEveryImageLoaded) {
   int rc = std::system((chromium + "--virtual-time-budget=10000 --dump-dom file://" + (dir_ / "probe.html").string() +
                         " > " + dom_file + " 2>/dev/null").c_str());
   ASSERT_EQ(rc, 0);
-  EXPECT_NE(read_file(dom_file).find("data-images=\"2/2\""), std::string::npos) << "not every image loaded";
+  const std::string dom = read_file(dom_file);
+  EXPECT_NE(dom.find("data-images=\"3/3\""), std::string::npos) << "not every image loaded";
+  EXPECT_NE(dom.find("data-overflow=\"0\""), std::string::npos) << "a block is wider than the page (a formula that does not wrap)";
 
   std::string shot = (dir_ / "screenshot.png").string();
-  rc = std::system((chromium + "--hide-scrollbars --window-size=1200,2400 --screenshot=" + shot + " file://" +
+  rc = std::system((chromium + "--hide-scrollbars --window-size=1200,3600 --screenshot=" + shot + " file://" +
                     (dir_ / "index.html").string() + " >/dev/null 2>&1").c_str());
   ASSERT_EQ(rc, 0);
   Png p = read_png(shot);
@@ -180,6 +189,96 @@ TEST_F(ReportFiles, ChromiumRendersThePageWithEveryImageLoaded) {
   auto [share, colors] = ink(p);
   EXPECT_GT(share, 0.03) << "the rendered page is (nearly) blank";
   EXPECT_GT(colors, 20u);
+}
+
+// The figures' axes as gnuplot draws them (GPVAL_Y_MIN/MAX after each plot, terminal unknown)
+// against the data range of the column each panel plots: no panel may be a flat line.
+TEST_F(ReportFiles, NoPanelsDataSpansUnderFivePercentOfItsAxis) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.out;
+  for (std::string stem : {"triple_integrator", "harmonic_oscillator", "lti_cart_motor"}) {
+    std::string gp = read_file(dir_ / (stem + ".gp"));
+    std::size_t a = gp.find("set multiplot"), b = gp.find("unset multiplot");
+    ASSERT_NE(a, std::string::npos);
+    std::string body = gp.substr(a, b - a), probe = "set terminal unknown\n";
+    std::vector<int> columns;
+    std::istringstream lines(body);
+    std::regex col(R"(using 1:(\d+))");
+    for (std::string line; std::getline(lines, line);) {
+      probe += line + "\n";
+      std::smatch m;
+      if (line.rfind("plot ", 0) == 0 && std::regex_search(line, m, col)) columns.push_back(std::stoi(m[1]));
+      if ((line.rfind("plot ", 0) == 0 || line.rfind("     ", 0) == 0) && line.back() != '\\')
+        probe += "print sprintf('AXIS %.17g %.17g', GPVAL_Y_MIN, GPVAL_Y_MAX)\n";
+    }
+    probe += "unset multiplot\n";
+    std::ofstream(dir_ / "probe.gp") << probe;
+    std::string axes = (dir_ / "axes.txt").string();
+    ASSERT_EQ(std::system(("cd " + dir_.string() + " && gnuplot probe.gp 2> " + axes).c_str()), 0);
+    std::vector<std::pair<double, double>> axis;
+    std::istringstream ax(read_file(axes));
+    for (std::string word; ax >> word;)
+      if (word == "AXIS") {
+        double lo, hi;
+        ax >> lo >> hi;
+        axis.push_back({lo, hi});
+      }
+    ASSERT_EQ(axis.size(), columns.size()) << stem;
+    std::istringstream data(read_file(dir_ / (stem + ".dat")));
+    std::map<int, std::pair<double, double>> range;
+    for (std::string line; std::getline(data, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream ls(line);
+      double v;
+      for (int c = 1; ls >> v; ++c) {
+        auto it = range.emplace(c, std::make_pair(v, v)).first;
+        it->second.first = std::min(it->second.first, v);
+        it->second.second = std::max(it->second.second, v);
+      }
+    }
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const auto [lo, hi] = range.at(columns[k]);
+      const double share = (hi - lo) / (axis[k].second - axis[k].first);
+      EXPECT_GE(share, 0.05) << stem << " panel " << k + 1 << " (column " << columns[k] << "): data [" << lo << ", " << hi
+                             << "] on the axis [" << axis[k].first << ", " << axis[k].second << "]";
+    }
+  }
+}
+
+TEST_F(ReportFiles, GnuplotScriptsReplotAfterTheReportIsMovedAndUnitsLabelTheAxes) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.out;
+  fs::path moved = dir_.string() + "_moved";
+  fs::remove_all(moved);
+  fs::create_directories(moved);
+  for (std::string ext : {".gp", ".dat"}) fs::copy_file(dir_ / ("lti_cart_motor" + ext), moved / ("lti_cart_motor" + ext));
+  const std::string gp = read_file(moved / "lti_cart_motor.gp");
+  EXPECT_EQ(gp.find(dir_.string()), std::string::npos) << "the script names a path of the folder it was written in";
+  ASSERT_EQ(std::system(("cd " + moved.string() + " && gnuplot lti_cart_motor.gp 2>/dev/null").c_str()), 0);
+  EXPECT_GT(read_png((moved / "lti_cart_motor.png").string()).width, 500u);
+  for (std::string label : {"x_1 [m]", "x_3 [N]", "U [N]", "U' [N/s]", "U'' [N/s^2]", "t [s]"})
+    EXPECT_NE(gp.find(label), std::string::npos) << label;
+  fs::remove_all(moved);
+}
+
+TEST_F(ReportFiles, AnLtiSectionShowsThePlantsStatesAndTheReduction) {
+  ASSERT_EQ(result_.exit_code, 0) << result_.out;
+  std::string html = read_file(dir_ / "index.html");
+  EXPECT_NE(html.find("the plant's n = 3 states"), std::string::npos);
+  EXPECT_NE(html.find("Exact reduction"), std::string::npos);
+  EXPECT_NE(html.find("U' [N/s]"), std::string::npos);
+}
+
+TEST(ReportCli, ASlowDesignSaysItsRunsHaveNotConverged) {
+  std::string dir = ::testing::TempDir() + "/pbound_report_slow";
+  auto r = run_pbound("report " + source_path("examples/triple_integrator.json") + " --lambda 893 -o " + dir, 300);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string html = read_file(fs::path(dir) / "index.html");
+  EXPECT_NE(html.find("Not converged by t = 100"), std::string::npos);
+  EXPECT_NE(read_file(fs::path(dir) / "triple_integrator.gp").find("Not converged by t = 100"), std::string::npos);
+  auto s = run_pbound("simulate " + source_path("examples/triple_integrator.json") + " --lambda 893", 120);
+  ASSERT_EQ(s.exit_code, 0) << s.out;
+  EXPECT_EQ(s.out.find("every run within the certified bounds: yes"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("have NOT converged by t_end = 100"), std::string::npos) << s.out;
+  fs::remove_all(dir);
 }
 
 TEST(ReportCli, BadOptionsExitWithCode2AndOneLine) {

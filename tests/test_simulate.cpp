@@ -80,6 +80,7 @@ TEST(Simulate, NoRunExceedsTheCertifiedBound) {
     CertifiedLoop c = example_loop(ex, &spec);
     SimulateRequest req;
     req.record_dt = 0.01;
+    req.t_end = 100;
     SimulationResult r = simulate_spec(spec, c, req);
     EXPECT_EQ(r.runs.size(), 10u) << ex;
     for (const auto& tr : r.runs) {

@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/design_file.h"
 #include "cli/export_c.h"
+#include "cli/option_checks.h"
 #include "cli/output_files.h"
 #include "spec/spec.h"
 #include "spec/units.h"
@@ -50,7 +51,8 @@ void register_export(CLI::App& app, CommandRunner& run) {
   cmd->add_option("spec", o->spec_path, "spec or design file (JSON)")->required();
   cmd->add_option("--lang", o->lang, "target language (c)")->required();
   cmd->add_option("-o,--output", o->output, "the header to write")->required();
-  cmd->add_option("--name", o->name, "C identifier for the guard, macros and functions (default: from the spec's file name)");
+  cmd->add_option("--name", o->name, "C identifier for the guard, macros and functions (default: from the spec's file name)")
+      ->check(non_empty_value());
   cmd->add_flag("--derivatives", o->derivatives, "also NAME_derivatives(x, d): U, U', ..., U^(p) at the state x (for logging)");
   cmd->add_option("--type", o->type, "C scalar type: double (default) or float");
   auto* lam = cmd->add_option("--lambda", o->certificate.lambda, "integrator chains: the gain lambda >= 1 (default: the spec's, else lambda_min)");

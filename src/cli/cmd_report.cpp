@@ -1,4 +1,4 @@
-// pbound report SPEC... -o DIR [--lambda L | --beta B] [--max-evals N] [--seed N]
+// pbound report SPEC... -o DIR [--lambda L | --beta B] [--tight ...] [--max-evals N] [--seed N]
 // Writes DIR/index.html with, per spec: the spec, the feedback law, the certificate, the
 // conservativeness table (certified against measured) and figures (SVG and PNG, by gnuplot).
 #include <filesystem>
@@ -9,10 +9,13 @@
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/design_file.h"
 #include "cli/output_files.h"
 #include "cli/report_html.h"
+#include "optimize/lti_tight.h"
 #include "optimize/tight_tune.h"
 #include "spec/spec.h"
+#include "spec/units.h"
 
 namespace pbound {
 
@@ -21,8 +24,8 @@ namespace fs = std::filesystem;
 
 struct ReportOptions {
   std::vector<std::string> specs;
-  std::string dir, lambda, beta;
-  bool tight = false;
+  std::string dir;
+  CertificateRequest certificate;
   MeasureRequest measure;
 };
 
@@ -37,27 +40,23 @@ ReportSection build_section(const std::string& path, const ReportOptions& o, con
   s.spec_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   s.name = spec.contains("name") && spec["name"].is_string() ? spec["name"].get<std::string>()
                                                               : fs::path(path).filename().string();
-  s.certified = certified_loop(spec, o.lambda, o.beta);
-  s.measured = measure_certified(s.certified, o.measure);
+  s.certified = certified_for_use(spec, path, o.certificate);
+  const CertifiedLoop& c = s.certified;
+  s.units = parse_units(spec, c.loop.n);
+  s.measured = measure_certified(c, o.measure);
   SimulateRequest req;
   req.record_points = kFigurePoints;
-  s.simulation = simulate_spec(spec, s.certified, req);
-  s.figures = write_figures(o.dir, stem, s.certified, s.simulation);
-  if (o.tight) {
-    TightRequest req;  // 1% gap, the default budgets
-    const CertifiedLoop& c = s.certified;
-    try {
-      if (c.chain) {
-        s.tight = tight_chain_orders(*c.chain, c.chain->feedback, req);
-        s.tuned = tune_chain_tight(*c.chain, req, 0.01);
-      } else if (c.skew) {
-        s.tight = tight_skew_orders(*c.skew, c.skew->beta_used, req);
-        s.tuned = tune_skew_tight(*c.skew, req, 0.01);
-      } else {
-        s.tight_note = "No certificate, so no tight bounds.";
-      }
-    } catch (const InputError& e) {  // e.g. a skew system with a non-Euclidean metric
-      s.tight_note = std::string("Not available for this system: ") + e.what();
+  s.simulation = simulate_spec(spec, c, req);
+  s.figures = write_figures(o.dir, stem, c, s.simulation, s.units);
+  s.tight = c.tight;
+  if (o.certificate.tight.tight) {
+    if (!c.certified()) {
+      s.tight_note = "No certificate, so no tight bounds.";
+    } else {  // and the gain tuned on tight certificates (of the reduced system for lti specs)
+      TightRequest tr = tight_request(o.certificate.tight);
+      TightTuneResult r = c.chain ? tune_chain_tight(*c.chain, tr, 0.01) : tune_skew_tight(*c.skew, tr, 0.01);
+      if (c.lti) lift_witnesses(c.lti->problem.reduction, r);
+      s.tuned = std::move(r);
     }
   }
   return s;
@@ -80,19 +79,21 @@ std::vector<std::string> figure_stems(const std::vector<std::string>& specs) {
 void register_report(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<ReportOptions>();
   auto* cmd = app.add_subcommand("report", "Write an HTML report with the certificate, measured sups and figures");
-  cmd->add_option("spec", o->specs, "spec files (JSON), one section each")->required();
+  cmd->add_option("spec", o->specs, "spec or design files (JSON), one section each")->required();
   cmd->add_option("-o,--output", o->dir, "folder for index.html and the figures (created)")->required();
-  auto* lam = cmd->add_option("--lambda", o->lambda, "integrator chains: the gain lambda >= 1");
-  cmd->add_option("--beta", o->beta, "skew-symmetric systems: the gain beta > 0")->excludes(lam);
-  cmd->add_flag("--tight", o->tight, "add the tight bounds and the tuned gain (needs tight certificates)");
+  auto* lam = cmd->add_option("--lambda", o->certificate.lambda, "integrator chains: the gain lambda >= 1");
+  cmd->add_option("--beta", o->certificate.beta, "skew-symmetric systems: the gain beta > 0")->excludes(lam);
+  add_tight_options(cmd, o->certificate.tight, false);  // --tight: the tight bounds, and the gain tuned on them
   o->measure.search.max_evals = 10000;
   o->measure.search.starts = 3;
   cmd->add_option("--max-evals", o->measure.search.max_evals, "jet evaluations per order for the measured sups (default 10000)");
   cmd->add_option("--seed", o->measure.search.seed, "seed of the search's random polish starts (default 1)");
   cmd->callback([o, &run]() {
     run = [o]() {
-      if (o->specs.size() > 1 && (!o->lambda.empty() || !o->beta.empty()))
-        throw InputError(o->lambda.empty() ? "--beta" : "--lambda", "applies to a report of one spec only");
+      const CertificateRequest& g = o->certificate;
+      if (o->specs.size() > 1 && (!g.lambda.empty() || !g.beta.empty()))
+        throw InputError(g.lambda.empty() ? "--beta" : "--lambda", "applies to a report of one spec only");
+      if (g.tight.tight) (void)tight_request(g.tight);  // bad options fail before any work
       if (o->measure.search.max_evals < 100 || o->measure.search.max_evals > 100000000)
         throw InputError("--max-evals", "must be in [100, 1e8]");
       std::error_code ec;

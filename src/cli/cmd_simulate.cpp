@@ -1,5 +1,6 @@
 // pbound simulate SPEC [--x0 a,b,...]... [--t-end T] [--dt D] [--csv FILE] [--json] [--lambda L | --beta B] [--tight ...]
 #include <chrono>
+#include <cmath>
 #include <fmt/format.h>
 #include <iostream>
 #include <memory>
@@ -54,6 +55,9 @@ json simulation_json(const CertifiedLoop& c, const SimulationResult& r) {
     for (const Rational& b : c.bound) j["certified"].push_back(decimal_up(b, 10));
     j["within_certified_bounds"] = within_certified_bounds(r, c);
   }
+  j["converged"] = r.converged;
+  j["measured_decay_rate"] = std::isfinite(r.measured_decay_rate) ? json(r.measured_decay_rate) : json(nullptr);
+  j["horizon_chosen"] = r.horizon_chosen;
   j["runs"] = json::array();
   for (const auto& tr : r.runs) {
     json t;

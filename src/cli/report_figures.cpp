@@ -17,6 +17,9 @@ namespace fs = std::filesystem;
 
 // Points per run in a figure, about (plus the peaks of the signals).
 constexpr double kFigureResolution = 2000;
+// A band +-R_j is drawn on the signal's axis when R_j is at most this many times the signal's
+// largest magnitude; beyond, the axis follows the signal and the key says where R_j is.
+constexpr double kBandOnAxis = 4;
 
 // True when some signal has a local maximum of its magnitude at recorded time m.
 bool at_a_peak(const Trajectory& tr, std::size_t m) {
@@ -53,17 +56,29 @@ std::string data_text(const SimulationResult& sim, double spacing) {
 // gnuplot's enhanced-text label of signal j: U, U', U'', U^{(3)}.
 std::string signal_label(int j) { return j <= 3 ? signal_name(j) : fmt::format("U^{{({})}}", j); }
 
-std::string quoted(const std::string& path) {
+std::string gnuplot_string(const std::string& path) {
   std::string s = "'";
   for (char ch : path) s += ch == '\'' ? std::string("''") : std::string(1, ch);
   return s + "'";
 }
 
-// One panel: every run in grey, the highlighted one in black, optional +-bound lines.
+// The largest |U^(j)| over every run's recorded times.
+double signal_peak(const SimulationResult& sim, int j) {
+  double m = 0;
+  for (const auto& tr : sim.runs)
+    for (std::size_t k = 0; k < tr.size(); ++k)
+      if (std::isfinite(tr.signal(k, j))) m = std::max(m, std::fabs(tr.signal(k, j)));
+  return m;
+}
+
+// One panel: every run in grey, the highlighted one in black; `extra` adds curves (the band),
+// `title` goes above the panel (where it hides no data, unlike a key).
 std::string panel(const std::string& data, int column, const std::string& ylabel, const SimulationResult& sim,
-                  const std::string& bound_title, double bound) {
+                  const std::string& range, const std::vector<std::string>& extra, const std::string& title) {
   std::string s = fmt::format("set ylabel \"{}\"\n", ylabel);
-  s += bound_title.empty() ? "unset key\n" : "set key top right opaque box lc rgb '#cccccc'\n";
+  s += range.empty() ? "set autoscale y\n" : "set yrange " + range + "\n";
+  s += title.empty() ? "unset title\n" : "set title \"" + title + "\" font ',10' textcolor rgb '#c0392b'\n";
+  s += "unset key\n";
   std::size_t first_grey = sim.first_is_highlight ? 1 : 0;
   std::vector<std::string> parts;
   if (first_grey < sim.runs.size())
@@ -71,40 +86,59 @@ std::string panel(const std::string& data, int column, const std::string& ylabel
                                 first_grey, sim.runs.size() - 1, data, column));
   if (sim.first_is_highlight)
     parts.push_back(fmt::format("{} index 0 using 1:{} with lines lc rgb 'black' lw 2 notitle", data, column));
-  if (!bound_title.empty()) {
-    parts.push_back(fmt::format("{:.10g} with lines lc rgb '#c0392b' dt 2 lw 1.5 title \"{}\"", bound, bound_title));
-    parts.push_back(fmt::format("{:.10g} with lines lc rgb '#c0392b' dt 2 lw 1.5 notitle", -bound));
-  }
+  parts.insert(parts.end(), extra.begin(), extra.end());
   s += "plot ";
   for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? ", \\\n     " : "") + parts[i];
   return s + "\n";
 }
 
-std::string script_body(const std::string& data, const CertifiedLoop& c, const SimulationResult& sim) {
+// A derivative panel: the axis follows the signal; +-R_j is drawn (dashed) when it is on that
+// scale, else the panel's title says how far below it the signal stays.
+std::string signal_panel(const std::string& data, int column, int j, const CertifiedLoop& c, const SimulationResult& sim,
+                         const Units& units) {
+  const double peak = signal_peak(sim, j);
+  const std::string unit = units.signal(j), label = signal_label(j) + (unit.empty() ? "" : " " + unit);
+  if (c.R.empty()) return panel(data, column, label, sim, "", {}, "");
+  const double R = c.R[j].get_d();
+  const std::string Rtext = exact_string(c.R[j]);
+  std::vector<std::string> band;
+  std::string title;
+  double half;
+  if (peak > 0 && R > kBandOnAxis * peak) {
+    half = 1.08 * peak;
+    title = fmt::format("±R_{} = {} is off this axis: max |{}| = {:.3g} R_{}", j, Rtext, signal_label(j), peak / R, j);
+  } else {
+    half = 1.08 * std::max(peak, R);
+    title = fmt::format("dashed: ±R_{} = {}", j, Rtext);
+    band.push_back(fmt::format("{:.10g} with lines lc rgb '#c0392b' dt 2 lw 1.5 notitle", R));
+    band.push_back(fmt::format("{:.10g} with lines lc rgb '#c0392b' dt 2 lw 1.5 notitle", -R));
+  }
+  return panel(data, column, label, sim, fmt::format("[{:.10g}:{:.10g}]", -half, half), band, title);
+}
+
+std::string script_body(const std::string& data, const CertifiedLoop& c, const SimulationResult& sim, const Units& units,
+                        const std::string& title) {
   const int n = c.loop.n, p = c.loop.p;
   const int rows = std::max(n, p + 1);
-  std::string s = fmt::format("set multiplot layout {},2 columnsfirst\n", rows);
-  s += "set grid lc rgb '#e0e0e0'\nset xlabel 't'\n";
+  std::string s = fmt::format("set multiplot layout {},2 columnsfirst{}\n", rows,
+                              title.empty() ? "" : " title \"" + title + "\" font ',11' textcolor rgb '#b03a2e'");
+  s += fmt::format("set grid lc rgb '#e0e0e0'\nset xlabel 't{}'\nset xrange [0:{:.10g}]\n", units.t.empty() ? "" : " [" + units.t + "]",
+                   sim.t_end);
   s += "set lmargin 12\nset samples 2\n";  // the bound lines are constants: two samples suffice
-  for (int i = 0; i < n; ++i) s += panel(data, 2 + i, fmt::format("x_{}", i + 1), sim, "", 0);
+  for (int i = 0; i < n; ++i)
+    s += panel(data, 2 + i, fmt::format("x_{}{}", i + 1, units.state(i).empty() ? "" : " " + units.state(i)), sim, "", {}, "");
   for (int i = n; i < rows; ++i) s += "set multiplot next\n";
-  for (int j = 0; j <= p; ++j) {
-    std::string title;
-    double bound = 0;
-    if (!c.R.empty()) {
-      title = fmt::format("±R_{} = {}", j, exact_string(c.R[j]));
-      bound = c.R[j].get_d();
-    }
-    s += panel(data, 2 + n + j, signal_label(j), sim, title, bound);
-  }
+  for (int j = 0; j <= p; ++j) s += signal_panel(data, 2 + n + j, j, c, sim, units);
   return s + "unset multiplot\n";
 }
 
-void run_gnuplot(const std::string& script_path) {
-  std::string cmd = "gnuplot " + quoted(script_path) + " 2>&1";
+void run_gnuplot(const fs::path& dir, const std::string& script) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     throw std::runtime_error("gnuplot is not installed (scripts/install-deps.sh installs gnuplot-nox)");
-  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + script_path);
+  // The script names its files relative to the report folder, so it runs there (and so does a
+  // reader re-plotting a moved report).
+  std::string cmd = "cd " + gnuplot_string(dir.string()) + " && gnuplot " + gnuplot_string(script) + " 2>&1";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("gnuplot failed on " + (dir / script).string());
 }
 
 void check_output(const fs::path& path) {
@@ -114,28 +148,33 @@ void check_output(const fs::path& path) {
 }
 }  // namespace
 
-FigureFiles write_figures(const std::string& dir, const std::string& stem, const CertifiedLoop& c,
-                          const SimulationResult& sim) {
+std::string convergence_note(const SimulationResult& sim) {
+  if (sim.converged) return "";
+  return fmt::format("Not converged by t = {:g}: |x| decays at the measured rate {:.3g} over the second half{}", sim.t_end,
+                     sim.measured_decay_rate, sim.measured_decay_rate < 0 ? " (it grows)" : "");
+}
+
+FigureFiles write_figures(const std::string& dir, const std::string& stem, const CertifiedLoop& c, const SimulationResult& sim,
+                          const Units& units) {
   FigureFiles f{stem + ".svg", stem + ".png", stem + ".dat", stem + ".gp"};
   fs::path d = fs::absolute(dir);
   write_files_atomically({{(d / f.data).string(), data_text(sim, sim.t_end / kFigureResolution), "-o"}});
   const int rows = std::max(c.loop.n, c.loop.p + 1);
-  const int width = 1100, height = 230 * rows + 40;
-  std::string data = quoted((d / f.data).string());
-  std::string body = script_body(data, c, sim);
+  const int width = 1100, height = 250 * rows + 40 + (sim.converged ? 0 : 30);
+  std::string body = script_body(gnuplot_string(f.data), c, sim, units, convergence_note(sim));
   for (const fs::path& out : {d / f.svg, d / f.png}) {
     std::error_code ec;
     fs::remove(out, ec);  // a stale figure must not pass the check below
   }
-  std::string script = "# gnuplot script written by pbound report: gnuplot " + f.script + "\n";
+  std::string script = "# gnuplot script written by pbound report; re-plot with: cd <this folder> && gnuplot " + f.script + "\n";
   script += fmt::format("set terminal svg size {},{} dynamic enhanced font 'DejaVu Sans,12' background rgb 'white'\n",
                         width, height);
-  script += "set output " + quoted((d / f.svg).string()) + "\n" + body;
+  script += "set output " + gnuplot_string(f.svg) + "\n" + body;
   script += fmt::format("set terminal pngcairo size {},{} enhanced font 'DejaVu Sans,10' background rgb 'white'\n",
                         width, height);
-  script += "set output " + quoted((d / f.png).string()) + "\n" + body + "set output\n";
+  script += "set output " + gnuplot_string(f.png) + "\n" + body + "set output\n";
   write_files_atomically({{(d / f.script).string(), script, "-o"}});
-  run_gnuplot((d / f.script).string());
+  run_gnuplot(d, f.script);
   check_output(d / f.svg);
   check_output(d / f.png);
   return f;

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "cli/chain_report.h"
+#include "cli/design_file.h"
+#include "cli/lti_report.h"
 #include "cli/simulation_text.h"
 #include "cli/skew_report.h"
 
@@ -26,7 +28,7 @@ std::string html_escape(const std::string& s) {
 namespace {
 const char* kStyle = R"(body{font-family:"DejaVu Sans",sans-serif;max-width:1150px;margin:2em auto;padding:0 1em;color:#222}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
-pre{background:#f6f6f6;padding:.7em;overflow-x:auto;font-size:.85em}
+pre{background:#f6f6f6;padding:.7em;font-size:.85em;white-space:pre-wrap;overflow-wrap:anywhere}
 table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ccc;padding:.25em .6em;text-align:right}
 th{background:#f0f0f0}td.l,th.l{text-align:left}img{max-width:100%;border:1px solid #ddd}
 .note{color:#555;font-size:.9em})";
@@ -35,7 +37,8 @@ std::string pre(const std::string& s) { return "<pre>" + html_escape(s) + "</pre
 
 std::string certificate_text(const CertifiedLoop& c) {
   std::ostringstream out;
-  if (c.chain) print_chain_report(out, *c.chain);
+  if (c.lti) print_lti_report(out, *c.lti);
+  else if (c.chain) print_chain_report(out, *c.chain);
   else if (c.skew) print_skew_report(out, *c.skew);
   return out.str();
 }
@@ -63,10 +66,16 @@ std::string certificate_summary(const CertifiedLoop& c) {
     for (std::size_t j = 0; j < c.skew->M.size(); ++j)
       row(fmt::format("M_{}(beta)", j + 1), poly_decimal(c.skew->M[j], "beta"));
   }
-  for (std::size_t j = 0; j < c.bound.size(); ++j)
+  if (c.lti)
+    row("system", "lti: the plant's n = " + std::to_string(c.loop.n) + " states, reduced exactly to dimension " +
+                      std::to_string(c.lti->problem.reduction.r) + " (docs/lti.md); the feedback reads the plant's states");
+  row("bounds from", certificate_line(c));
+  for (std::size_t j = 0; j < c.orders.size(); ++j) {
+    const OrderBound& o = c.orders[j];
     row(fmt::format("order {}: certified &le; R_{}", j, j),
-        decimal_up(c.bound[j], 10) + (c.bound[j] <= c.R[j] ? " <= " : " > ") + exact_string(c.R[j]) +
-            (c.bound[j] <= c.R[j] ? "  holds" : "  NOT certified at this gain"));
+        decimal_up(o.upper, 10) + (o.upper <= c.R[j] ? " <= " : " > ") + exact_string(c.R[j]) + " (" + o.source + ")" +
+            (o.holds ? "  holds" : o.status == TightStatus::Violated ? "  VIOLATED (a witness exceeds R_j)" : "  not proven at this gain"));
+  }
   return h + "</table>\n";
 }
 
@@ -85,7 +94,8 @@ std::string conservativeness_table(const ReportSection& s) {
     const MeasuredOrder* m = nullptr;
     for (const auto& o : s.measured.orders)
       if (o.found.order == j && (!m || o.found.sup_found > m->found.sup_found)) m = &o;
-    h += "<tr><td class=l>" + html_escape(signal_name(j)) + "</td>";
+    const std::string unit = s.units.signal(j);
+    h += "<tr><td class=l>" + html_escape(signal_name(j) + (unit.empty() ? "" : " " + unit)) + "</td>";
     if (!c.R.empty()) h += "<td>" + exact_string(c.R[j]) + "</td><td>" + decimal_up(c.bound[j], 8) + "</td>";
     std::string where = m && m->radius ? " (|x| &le; " + decimal(*m->radius, 6) + ")" : "";
     h += "<td>" + (m ? decimal_down(m->verified_lower, 8) + where : std::string("-")) + "</td>";
@@ -170,8 +180,16 @@ std::string section_html(const ReportSection& s, std::size_t index) {
   h += fmt::format("<h3>Simulation</h3>\n<p>{} runs on [0, {:g}], Dormand-Prince 5(4) with tolerances 1e-10, "
                    "U<sup>(j)</sup> from the jets at the recorded states. ",
                    s.simulation.runs.size(), s.simulation.t_end);
-  h += s.simulation.first_is_highlight ? "The first run (the spec's x0) is drawn in black, the others in grey.</p>\n"
-                                       : "Every run is drawn in grey.</p>\n";
+  h += s.simulation.first_is_highlight ? "The first run (the spec's x0) is drawn in black, the others in grey. "
+                                       : "Every run is drawn in grey. ";
+  h += s.simulation.horizon_chosen ? "The horizon was chosen from the loop's decay. " : "";
+  h += "Each signal's axis follows the signal; the band &plusmn;R<sub>j</sub> is drawn where it is on that scale.</p>\n";
+  if (!s.simulation.converged)
+    h += "<p><b>" + html_escape(convergence_note(s.simulation)) +
+         ".</b> The figure does not show the whole transient: what it shows says nothing about later times "
+         "(give a longer <code>simulation.t_end</code>).</p>\n";
+  else if (!c.bound.empty())
+    h += "<p>Every run converged (|x(t_end)| &le; 10<sup>-3</sup> |x0|); " + html_escape(bounds_verdict_text(s.simulation, c)) + ".</p>\n";
   h += "<p><img src=\"" + s.figures.svg + "\" alt=\"trajectories of " + html_escape(s.name) + "\"></p>\n";
   h += "<p class=note>Also as <a href=\"" + s.figures.png + "\">PNG</a>; data <a href=\"" + s.figures.data +
        "\">" + s.figures.data + "</a>, gnuplot script <a href=\"" + s.figures.script + "\">" + s.figures.script +

@@ -11,6 +11,7 @@
 #include "optimize/measure_run.h"
 #include "optimize/simulate_spec.h"
 #include "optimize/tight_tune.h"
+#include "spec/units.h"
 
 namespace pbound {
 
@@ -19,6 +20,7 @@ struct ReportSection {
   std::string spec_text;  // the spec file's text
   std::string name;       // the spec's "name", or its file name
   CertifiedLoop certified;
+  Units units;
   Measurement measured;
   SimulationResult simulation;
   FigureFiles figures;

@@ -38,7 +38,8 @@ void print_simulation(std::ostream& out, const CertifiedLoop& c, const Simulatio
   out << "feedback: " << c.loop.description << "\n";
   if (!c.gain_name.empty()) out << c.gain_name << " = " << c.gain_value << "\n";
   out << certificate_line(c) << "\n";
-  out << "t in [0, " << r.t_end << "], Dormand-Prince 5(4), tolerances 1e-10; U^(j) from the jets at each recorded state\n";
+  out << "t in [0, " << r.t_end << "]" << (r.horizon_chosen ? " (chosen from the loop's decay)" : "")
+      << ", Dormand-Prince 5(4), tolerances 1e-10; U^(j) from the jets at each recorded state\n";
   const int p = c.loop.p;
   std::string head = fmt::format("{:>4}  {:<36} {:>7}", "run", "x0", "steps");
   for (int j = 0; j <= p; ++j) head += fmt::format(" {:>12}", "max|" + signal_name(j) + "|");
@@ -59,8 +60,7 @@ void print_simulation(std::ostream& out, const CertifiedLoop& c, const Simulatio
     line += tr.finite ? fmt::format(" {:>12.3g}", tr.final_distance) : fmt::format(" {:>12}", "(overflow)");
     out << line << "\n";
   }
-  if (!c.bound.empty())
-    out << "\nevery run within the certified bounds: " << (within_certified_bounds(r, c) ? "yes" : "NO") << "\n";
+  if (!c.bound.empty()) out << "\n" << bounds_verdict_text(r, c) << "\n";
 }
 
 }  // namespace pbound
