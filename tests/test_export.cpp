@@ -18,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::run_pbound;
+using testing::random_states;
 using testing::source_path;
 
 const char* kDriver = R"(#include <stdio.h>
@@ -67,21 +68,6 @@ std::vector<double> compiled_feedback(const std::string& example, const std::vec
   std::error_code ec;
   fs::remove_all(dir, ec);
   return u;
-}
-
-// States at several scales (10^-3 .. 10^3 per coordinate, random signs), so that the
-// saturations are met in their linear zone, their transitions and their saturated zone.
-std::vector<std::vector<double>> random_states(int n, std::size_t count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), decade(-3.0, 3.0);
-  std::vector<std::vector<double>> xs;
-  for (std::size_t k = 0; k < count; ++k) {
-    double scale = std::pow(10.0, decade(rng));
-    std::vector<double> x(n);
-    for (double& v : x) v = scale * unit(rng);
-    xs.push_back(x);
-  }
-  return xs;
 }
 
 TEST(ExportC, TheCompiledChainControllerIsTheExactFeedbackTo1e12) {

@@ -25,19 +25,8 @@ using testing::source_path;
 
 const std::string kCompile = "gcc -std=c99 -Wall -Wextra -pedantic -Werror -O2";
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch(const std::string& name) {
-  fs::path dir = fs::path(::testing::TempDir()) / ("pbound_fw_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+std::string read_text(const fs::path& p) { return testing::read_text_file(p.string()); }
+fs::path scratch(const std::string& name) { return testing::scratch_dir("fw_" + name); }
 
 // A driver reading states (one per line) and printing, per state, u then d[0..p].
 std::string driver(const std::string& name, const std::string& type) {
@@ -51,19 +40,6 @@ std::string driver(const std::string& name, const std::string& type) {
          "    for (i = 0; i < " + N + "_N; ++i) { double v; if (fscanf(in, \"%lf\", &v) != 1) return i == 0 ? 0 : 4; x[i] = (" + type + ")v; }\n"
          "    printf(\"%.17g\", (double)" + name + "_feedback(x));\n    " + name + "_derivatives(x, d);\n"
          "    for (i = 0; i <= " + N + "_P; ++i) printf(\" %.17g\", (double)d[i]);\n    printf(\"\\n\");\n  }\n}\n";
-}
-
-std::vector<std::vector<double>> random_states(int n, std::size_t count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), decade(-3.0, 3.0);
-  std::vector<std::vector<double>> xs;
-  for (std::size_t k = 0; k < count; ++k) {
-    double scale = std::pow(10.0, decade(rng));
-    std::vector<double> x(n);
-    for (double& v : x) v = static_cast<float>(scale * unit(rng));  // exact in float and double
-    xs.push_back(x);
-  }
-  return xs;
 }
 
 // Exports `spec` with --derivatives under `name`, compiles the driver, runs it on the states:
@@ -106,7 +82,7 @@ std::vector<std::vector<double>> compiled_rows(const std::string& spec, const st
 void expect_compiled_derivatives_match(const std::string& example, const std::string& type, double rel) {
   const std::string spec = source_path("examples/" + example + ".json");
   CertifiedLoop c = certified_loop(load_spec_file(spec), "", "");
-  auto states = random_states(c.loop.n, 2000, 3);
+  auto states = testing::random_states(c.loop.n, 2000, 3, true);
   auto rows = compiled_rows(spec, "fw_" + example, type, states);
   ASSERT_EQ(rows.size(), states.size()) << example;
   JetEvaluator<Interval> jet(c.loop, c.loop.p);

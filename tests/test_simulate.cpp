@@ -121,6 +121,47 @@ TEST(Simulate, TheDefaultSetStartsWithTheSpecsStateThenScaledCopies) {
   EXPECT_EQ(r.runs[0].t.back(), 1.0);
 }
 
+// An lti spec simulates the plant itself: x' = A x + b nu_c(M x) in the plant's coordinates. Its
+// certified coordinates z = M x then follow the reduced loop (a chain or skew system) from
+// M x0, integrated independently here, and the signals are the same functions of time.
+TEST(Simulate, AnLtiRunIsThePlantsAndItsCertifiedCoordinatesFollowTheReducedLoop) {
+  for (std::string ex : {"lti_double_integrator_rotated", "lti_oscillator_rotated", "lti_cart_motor"}) {
+    json spec;
+    CertifiedLoop c = example_loop(ex, &spec);
+    ASSERT_TRUE(c.lti) << ex;
+    ASSERT_EQ(c.loop.A, c.lti->problem.reduction.A) << "the plant's own A";
+    const RationalMatrix& M = c.lti->problem.reduction.M;
+    SimulateRequest req;
+    req.t_end = 10;
+    req.record_dt = 0.5;
+    SimulationResult plant = simulate_spec(spec, c, req);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Trajectory& tr = plant.runs[k];
+      std::vector<double> z0(M.size(), 0.0);
+      for (std::size_t r = 0; r < M.size(); ++r)
+        for (int i = 0; i < tr.n; ++i) z0[r] += M[r][i].get_d() * tr.x0[i];
+      SimulationOptions o;
+      o.t_end = 10;
+      o.record_dt = 0.5;
+      Trajectory reduced = simulate(c.certified_coordinates, {z0}, o).at(0);
+      std::size_t matched = 0;
+      for (std::size_t a = 0, b = 0; a < tr.size() && b < reduced.size();) {
+        if (tr.t[a] < reduced.t[b]) { ++a; continue; }
+        if (reduced.t[b] < tr.t[a]) { ++b; continue; }
+        for (std::size_t r = 0; r < M.size(); ++r) {
+          double z = 0;
+          for (int i = 0; i < tr.n; ++i) z += M[r][i].get_d() * tr.state(a, i);
+          EXPECT_NEAR(z, reduced.state(b, static_cast<int>(r)), 1e-6 * (1 + std::fabs(z))) << ex << " t = " << tr.t[a];
+        }
+        for (int j = 0; j <= c.loop.p; ++j)
+          EXPECT_NEAR(tr.signal(a, j), reduced.signal(b, j), 1e-6 * (1 + std::fabs(tr.signal(a, j)))) << ex << " order " << j;
+        ++matched, ++a, ++b;
+      }
+      EXPECT_GE(matched, 20u) << ex;  // the grid t = 0.5, 1, ..., 10 and t = 0
+    }
+  }
+}
+
 TEST(SimulateCli, CsvHasAHeaderAndOneRowPerRecordedTime) {
   std::string csv = ::testing::TempDir() + "/pbound_sim_" + std::to_string(::getpid()) + ".csv";
   auto r = run_pbound("simulate " + source_path("examples/triple_integrator.json") +

@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 #include "exact/rational.h"
@@ -62,5 +65,33 @@ inline std::string write_spec_file(const std::string& name, const std::string& t
 inline int line_count(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 inline std::string source_path(const std::string& rel) { return std::string(PBOUND_SOURCE_DIR) + "/" + rel; }
+
+inline std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// An empty folder of the test temporary directory, unique to this process.
+inline std::string scratch_dir(const std::string& name) {
+  std::string dir = ::testing::TempDir() + "/pbound_" + name + "_" + std::to_string(::getpid());
+  std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
+  return dir;
+}
+
+// Random states at several scales (10^-3 .. 10^3 per coordinate, random signs), so that the
+// saturations are met in their linear zone, their transitions and their saturated zone.
+// With float_exact, every entry is a float (the same state for float and double code).
+inline std::vector<std::vector<double>> random_states(int n, std::size_t count, unsigned seed, bool float_exact = false) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), decade(-3.0, 3.0);
+  std::vector<std::vector<double>> xs;
+  for (std::size_t k = 0; k < count; ++k) {
+    double scale = std::pow(10.0, decade(rng));
+    std::vector<double> x(n);
+    for (double& v : x) v = float_exact ? static_cast<float>(scale * unit(rng)) : scale * unit(rng);
+    xs.push_back(x);
+  }
+  return xs;
+}
 
 }  // namespace pbound::testing

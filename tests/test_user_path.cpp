@@ -23,12 +23,7 @@ namespace fs = std::filesystem;
 using testing::run_pbound;
 using testing::source_path;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& p) { return testing::read_text_file(p.string()); }
 
 TEST(UserPath, PlantToTunedDesignToReportToTwoHeadersInOneProgram) {
   fs::path dir = fs::path(::testing::TempDir()) / ("pbound_user_path_" + std::to_string(::getpid()));
