@@ -34,6 +34,7 @@ struct SkewTight {
 // Validates a tight.skew.spec fact's data and derives the polynomials from it.
 SkewTight derive(const json& data) {
   SkewTight t;
+  expect(field(data, "system") == "skew_symmetric", "not a skew_symmetric system");
   t.s = read_skew_spec(data);
   const SkewSpec& s = t.s;
   expect(static_cast<int>(s.R.size()) == s.p + 1, "R must have p + 1 entries (orders 0..p)");
@@ -43,6 +44,8 @@ SkewTight derive(const json& data) {
   // The domain box [-1, 1]^n x [0, 1] and the emptiness test are for the Euclidean hemisphere.
   expect(s.metric.empty(), "tight bounds are checked for the Euclidean norm only (no metric)");
   expect_skew_symmetric(s);  // x'Ax = 0: what makes the loop the polynomial field
+  // Theorem 2's other hypothesis (the closed loop is GAS): (A, b) controllable.
+  expect(rank(kalman_matrix(s.A, s.b)) == s.n, "(A, b) is not controllable (Theorem 2)");
   t.beta = *s.beta;
   exponents_of(s, t.m, t.q);
   expect(integer(data, "q") == t.q && integer(data, "m") == t.m, "q or m differs from 2 alpha - 1 = m/q");

@@ -1,5 +1,6 @@
 // pbound check PROOF.jsonl... [--json]: re-derive every fact of proof logs with the independent
 // checker (src/check/). Exit 0: every log OK; 1: a fact fails; 2: a file is unreadable or malformed.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "check/checker.h"
 #include "check/tight_cover.h"
 #include "cli/commands.h"
+#include "exact/feedback_text.h"
 #include "exact/input_error.h"
 #include "proof/format/proof_log.h"
 #include "proof/format/rules.h"
@@ -26,20 +28,50 @@ int print_rules() {
     for (std::size_t k = t.find('|'); k != std::string::npos; k = t.find('|', k + 2)) t.replace(k, 1, "\\|");
     return t;
   };
-  std::cout << "| rule id | paper / docs | what a fact claims | the data it carries |\n|---|---|---|---|\n";
+  std::cout << "| rule id | paper / docs | what a fact claims | the data it carries | its statement |\n|---|---|---|---|---|\n";
   for (const auto& r : rule_table())
-    std::cout << "| `" << r.id << "` | " << cell(r.reference) << " | " << cell(r.claim) << " | " << cell(r.data) << " |\n";
+    std::cout << "| `" << r.id << "` | " << cell(r.reference) << " | " << cell(r.claim) << " | " << cell(fields_text(r)) << " | "
+              << cell(r.statement) << " |\n";
   return 0;
 }
 
+// A proof log is a regular file below kMaxLogBytes (checked before reading: a folder, a device
+// such as /dev/zero or a FIFO is refused, not read until a budget stops it).
+constexpr std::uintmax_t kMaxLogBytes = std::uintmax_t(2) << 30;
+
+// A JSON object with a "system" key is a spec: say so, and how a log is written.
+bool looks_like_spec(const std::string& path) {
+  std::ifstream in(path);
+  try {
+    nlohmann::json j = nlohmann::json::parse(in);
+    return j.is_object() && j.contains("system");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 std::vector<Fact> read_log_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(path, "no such file");
+  if (fs::is_directory(st)) throw InputError(path, "is a folder, not a proof log");
+  if (!fs::is_regular_file(st)) throw InputError(path, "is not a regular file (a device or a pipe), not a proof log");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path, "cannot read the proof log");
+  if (size > kMaxLogBytes) throw InputError(path, "is " + std::to_string(size >> 20) + " MiB, above the 2048 MiB a proof log may have");
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot read the proof log");
+  std::vector<Fact> facts;
   try {
-    return read_proof_log(in);
+    facts = read_proof_log(in);
   } catch (const std::invalid_argument& e) {
+    if (size <= (4u << 20) && looks_like_spec(path))
+      throw InputError(path, "is a spec, not a proof log (write one with: pbound certify " + path + " --proof-log LOG.jsonl)");
     throw InputError(path, std::string("not a proof log: ") + e.what());
   }
+  if (facts.empty()) throw InputError(path, "not a proof log: it holds no fact");
+  return facts;
 }
 
 nlohmann::json result_json(const std::string& path, const check::CheckResult& r) {
@@ -50,7 +82,32 @@ nlohmann::json result_json(const std::string& path, const check::CheckResult& r)
   return j;
 }
 
+std::string claims_summary(const nlohmann::json& c);
+
+std::vector<Rational> rationals_of(const nlohmann::json& v) {
+  std::vector<Rational> out;
+  for (const auto& x : v) out.push_back(parse_rational(x.get<std::string>()));
+  return out;
+}
+std::vector<std::vector<Rational>> matrix_of(const nlohmann::json& v) {
+  std::vector<std::vector<Rational>> out;
+  for (const auto& row : v) out.push_back(rationals_of(row));
+  return out;
+}
+
+// The controller of an LTI log as the checker confirmed it (claims "feedback"), written out.
+std::string feedback_text(const nlohmann::json& fb) {
+  if (fb.at("case") == "integrator_chain") return nested_saturation_text(matrix_of(fb.at("k")), rationals_of(fb.at("a")));
+  return skew_feedback_text(parse_rational(fb.at("beta").get<std::string>()), rationals_of(fb.at("form")), matrix_of(fb.at("M")),
+                            rationals_of(fb.at("D")), parse_rational(fb.at("alpha").get<std::string>()));
+}
+
 std::string claims_text(const nlohmann::json& c) {
+  const std::string controller = c.contains("feedback") ? "; the controller, checked: " + feedback_text(c["feedback"]) : "";
+  return claims_summary(c) + controller;
+}
+
+std::string claims_summary(const nlohmann::json& c) {
   std::string s;
   if (c.contains("orders")) {  // a tight log
     std::string t;
