@@ -154,15 +154,14 @@ void expect_naming_rule(const json& j, const std::string& command, const std::st
 
 // Runs `command` with each variant of options on every example; returns the outputs written.
 // A refusal (exit 2) is allowed only where documented: no certificate for the paper's failing
-// feedbacks; simulate for lti specs where that is not supported.
+// feedbacks.
 std::vector<std::string> outputs_of(const std::string& command, const std::vector<std::string>& variants) {
   std::vector<std::string> files;
   for (const auto& ex : example_names())
     for (std::size_t v = 0; v < variants.size(); ++v) {
       const std::string args = command + " " + source_path("examples/" + ex + ".json") + " " + variants[v] + " --json";
       RunOutput r = run_to_file(args, ex + "." + command + std::to_string(v));
-      const bool may_refuse = (has_no_certificate(ex) && (command == "certify" || command == "tune")) ||
-                              (ex.rfind("lti_", 0) == 0 && command == "simulate");
+      const bool may_refuse = has_no_certificate(ex) && (command == "certify" || command == "tune");
       if (r.exit_code == 2 && may_refuse) continue;
       EXPECT_EQ(r.exit_code, 0) << args;
       if (r.exit_code == 0) files.push_back(r.out_path);
@@ -201,6 +200,20 @@ TEST(JsonSchemas, TuneOutputOfEveryExampleMatchesItsSchemaAndTheNamingRule) {
   ASSERT_EQ(mu.exit_code, 0);
   files.push_back(mu.out_path);
   expect_documented("tune", files);
+}
+
+// Design files are specs: what tune -o and certify -o write matches the spec schema.
+TEST(JsonSchemas, DesignFilesMatchTheSpecSchema) {
+  std::vector<std::string> files;
+  for (auto [args, name] : {std::pair<std::string, std::string>{"tune " + source_path("examples/harmonic_oscillator.json") + " --tight", "osc"},
+                            {"certify " + source_path("examples/triple_integrator.json"), "chain"},
+                            {"certify " + source_path("examples/lti_oscillator_rotated.json") + " --tight --gap 0.05", "lti"}}) {
+    const std::string design = scratch_dir() + "/design_" + name + ".json";
+    RunOutput r = run_to_file(args + " -o " + design, "design_run_" + name);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    files.push_back(design);
+  }
+  expect_valid("spec.schema.json", files);
 }
 
 TEST(JsonSchemas, MeasureOutputOfEveryExampleMatchesItsSchemaAndTheNamingRule) {

@@ -73,6 +73,8 @@ int run_certify(const CertifyOptions& o) {
   if (!o.proof_log.empty()) outputs = {{o.proof_log, "", "--proof-log"}, {markdown_path_for(o.proof_log), "", "--proof-log"}};
   if (!o.output.empty()) outputs.push_back({o.output, "", "-o"});
   if (!outputs.empty()) check_output_paths(outputs, {o.spec_path});  // a bad output path is refused before the work
+  if (!o.output.empty() && !o.tight.shard.empty())
+    throw InputError("-o", "a shard's bounds hold on its slab only, so they make no design; write it from a whole-domain run");
   json spec = load_spec_file(o.spec_path);
   const std::string type = system_type(spec);
   if (type == "ssy_double_integrator" || type == "oscillator_saturated")
