@@ -150,8 +150,11 @@ void check_output(const fs::path& path) {
 
 std::string convergence_note(const SimulationResult& sim) {
   if (sim.converged) return "";
-  return fmt::format("Not converged by t = {:g}: |x| decays at the measured rate {:.3g} over the second half{}", sim.t_end,
-                     sim.measured_decay_rate, sim.measured_decay_rate < 0 ? " (it grows)" : "");
+  if (!(sim.measured_decay_rate > 0))
+    return fmt::format("Not converged by t = {:g}: |x| grows (measured decay rate {:.3g} over the second half)", sim.t_end,
+                       sim.measured_decay_rate);
+  return fmt::format("Not converged by t = {:g}: |x| decays at the measured rate {:.3g} over the second half", sim.t_end,
+                     sim.measured_decay_rate);
 }
 
 FigureFiles write_figures(const std::string& dir, const std::string& stem, const CertifiedLoop& c, const SimulationResult& sim,
