@@ -1,5 +1,7 @@
 #include "optimize/tight_certify.h"
 
+#include <chrono>
+#include <stdexcept>
 #include <tuple>
 
 #include "optimize/sup_search.h"
@@ -67,15 +69,25 @@ using ObjectiveFor = std::function<std::unique_ptr<TightObjective>(int order)>;
 
 constexpr long kShardWarmUpBoxes = 3000;
 
-// Orders first..last: seeds[j] (may be empty) seeds order j, R[j] is its bound.
+// Orders first..last: seeds[j] (may be empty) seeds order j, R[j] is its bound, exact[j] the
+// exact certificate's bound at the same gain.
 std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int last, const std::vector<Rational>& R,
-                                     const std::vector<std::vector<double>>& seeds, const TightRequest& req) {
+                                     const std::vector<std::vector<double>>& seeds, const std::vector<ExactOrderBound>& exact,
+                                     const TightRequest& req) {
   std::vector<TightOrder> out;
   for (int j = first; j <= last; ++j) {
+    const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<TightObjective> obj = make(j);
     TightOrder t;
     t.order = j;
     t.R = R[j];
+    t.exact = exact.at(j);
+    if (req.decide_only && t.exact->holds && !req.bnb.keep_cover) {  // the verdict is known: no search
+      t.searched = false;
+      t.bnb.upper = t.exact->upper;
+      out.push_back(std::move(t));
+      continue;
+    }
     BnbOptions o = req.bnb;
     long warm_boxes = 0;
     double warm_seconds = 0;
@@ -100,8 +112,11 @@ std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int la
     t.bnb.boxes += warm_boxes;  // the order's work includes its warm-up
     t.bnb.seconds += warm_seconds;
     t.status = verdict(t.bnb, t.R);
-    // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left.
-    if (t.status == TightStatus::Undecided && !req.decide_only && t.bnb.gap_reached) {
+    // At the gap the bound may still straddle R_j: refine towards the verdict with the budget left
+    // (unless the exact certificate already decides it).
+    if (t.status == TightStatus::Undecided && !req.decide_only && t.bnb.gap_reached && !t.exact->holds) {
+      t.upper_at_gap = t.bnb.upper;
+      t.boxes_at_gap = t.bnb.boxes;
       o.threshold = t.R;
       o.max_boxes = std::max(1L, req.bnb.max_boxes - t.bnb.boxes);
       o.seeds.push_back(t.bnb.witness);
@@ -115,6 +130,7 @@ std::vector<TightOrder> tight_orders(const ObjectiveFor& make, int first, int la
     }
     t.witness_state = obj->state(t.bnb.witness);
     if (const auto* sk = dynamic_cast<const SkewTightObjective*>(obj.get())) t.witness_point = sk->hemisphere_point(t.bnb.witness);
+    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.push_back(std::move(t));
     if (req.stop_at_violation && out.back().status == TightStatus::Violated) break;
   }
@@ -128,7 +144,8 @@ std::vector<TightOrder> tight_chain_orders(const ChainCertificate& cert, const C
   for (int j = 1; j <= p; ++j) R[j] = bound_for_order(cert.problem, j);
   std::vector<std::vector<double>> found = seeds(ChainTightObjective(f, S, p, p), req.seed_evals);
   found.insert(found.begin(), std::vector<double>{});  // index by order
-  return tight_orders([&](int j) { return std::make_unique<ChainTightObjective>(f, S, p, j); }, 1, p, R, found, req);
+  return tight_orders([&](int j) { return std::make_unique<ChainTightObjective>(f, S, p, j); }, 1, p, R, found,
+                      chain_exact_bounds(cert, f.lambda), req);
 }
 
 std::vector<TightOrder> tight_skew_orders(const SkewCertificate& cert, const Rational& beta, const TightRequest& req) {
@@ -143,14 +160,28 @@ std::vector<TightOrder> tight_skew_orders(const SkewCertificate& cert, const Rat
       if (!o.witness.empty() && o.order <= p) found[o.order] = hemisphere_point(cert.field, o.witness);
   }
   return tight_orders([&](int j) { return std::make_unique<SkewTightObjective>(cert, beta, j); }, 0, p, cert.problem.R,
-                      found, req);
+                      found, skew_exact_bounds(cert, beta), req);
+}
+
+TightStatus combined_status(const TightOrder& t) {
+  const bool exact_holds = t.exact && t.exact->holds;
+  if (t.status == TightStatus::Violated && exact_holds)  // two proven bounds cannot disagree
+    throw std::logic_error("order " + std::to_string(t.order) + ": an exact witness exceeds R_j although the " + t.exact->source +
+                           " certificate proves the bound");
+  return exact_holds ? TightStatus::Certified : t.status;
+}
+
+Rational combined_upper(const TightOrder& t) {
+  if (!t.searched) return t.exact->upper;
+  return t.exact && t.exact->upper < t.bnb.upper ? t.exact->upper : t.bnb.upper;
 }
 
 TightStatus overall(const std::vector<TightOrder>& orders) {
   bool all = true;
   for (const auto& o : orders) {
-    if (o.status == TightStatus::Violated) return TightStatus::Violated;
-    if (o.status != TightStatus::Certified) all = false;
+    TightStatus s = combined_status(o);
+    if (s == TightStatus::Violated) return TightStatus::Violated;
+    if (s != TightStatus::Certified) all = false;
   }
   return all ? TightStatus::Certified : TightStatus::Undecided;
 }
