@@ -17,26 +17,18 @@
 #include "optimize/tight_chain.h"
 #include "proof/build/tight_facts.h"
 #include "spec/examples.h"
+#include "forge.h"
 #include "test_support.h"
 
 namespace pbound {
 namespace {
 using namespace pbound::testing;
 
-std::vector<Fact> read_log(const std::string& path) {
-  std::vector<Fact> out;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(fact_from_json(nlohmann::json::parse(line)));
-  return out;
-}
-
 std::vector<Fact> certified_log(const std::string& name, const std::string& args) {
   std::string path = ::testing::TempDir() + "/pbound_kinds_" + name + "_" + std::to_string(::getpid()) + ".jsonl";
   RunResult r = run_pbound("certify " + args + " --tight --quiet --proof-log " + path, 300);
   EXPECT_EQ(r.exit_code, 0) << r.out;
-  return read_log(path);
+  return read_log_file(path);
 }
 
 // The paper's triple integrator at lambda = 6.5 to a 1% gap: leaves of both kinds and a mirror.
@@ -61,7 +53,8 @@ const check::CheckChain& chain() {
 }
 
 // The first failing fact of a log, or "" when it passes.
-std::string failing_fact(const std::vector<Fact>& log) {
+std::string failing_fact(std::vector<Fact> log) {
+  restate(log);  // a forger rewrites the statements too: the log fails only at its mathematics
   check::CheckResult r = check::check_log(log);
   return r.ok ? std::string() : r.failure->id + ": " + r.failure->what;
 }

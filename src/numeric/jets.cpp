@@ -254,5 +254,6 @@ template class JetEvaluator<Interval>;
 template class JetEvaluator<Tangent>;
 template class JetEvaluator<IntervalGrad>;
 template class JetEvaluator<TaylorModel2>;
+template class JetEvaluator<Traced>;
 
 }  // namespace pbound

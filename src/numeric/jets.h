@@ -22,7 +22,8 @@
 // joined (hull), so the enclosure is rigorous (at any time one piece applies, and its
 // coefficients lie in the hull).
 //
-// Scalars (model/scalar_traits.h): double, Rational, Interval, Tangent; instantiated in
+// Scalars (numeric/scalar_traits.h): double, Rational, Interval, Tangent, IntervalGrad, Traced
+// (which records the operations: numeric/tape.h); instantiated in
 // jets.cpp only.
 #include <memory>
 #include <vector>

@@ -1,5 +1,6 @@
 #include "numeric/saturation_jet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -16,6 +17,7 @@ struct SaturationJet<T>::Impl {
     double dlo = 0, dhi = 0;  // outward double enclosure of the domain (for Interval)
     typename ScalarTraits<T>::Key khi{};  // the upper end as a key (point scalars)
     std::vector<T> c;         // coefficients of the polynomial in r
+    std::vector<Rational> exact;  // the same, exact (a recording tape's tables)
     int deg = -1;
   };
   std::vector<Piece> pieces;  // ascending, contiguous, covering the real line
@@ -37,6 +39,7 @@ struct SaturationJet<T>::Impl {
     pc.dhi = hi_inf ? inf : Interval::enclose(hi).hi();
     if constexpr (!ScalarTraits<T>::is_interval) pc.khi = ScalarTraits<T>::key_of(hi);
     for (const Rational& q : c) pc.c.push_back(ScalarTraits<T>::from(q));
+    pc.exact = c;
     pc.deg = static_cast<int>(c.size()) - 1;
     pieces.push_back(std::move(pc));
   }
@@ -107,7 +110,23 @@ void expand(const Piece& pc, const T& m, const T& u, T* d, int count) {
 template <class T>
 void SaturationJet<T>::taylor_coefficients(const T& r, T* d, int count, bool coordinate) const {
   using Tr = ScalarTraits<T>;
-  if constexpr (Tr::is_interval) {
+  if constexpr (std::is_same_v<T, Traced>) {
+    // The tape selects the piece at run time and reads its coefficients from a table; the
+    // Taylor shift to r is recorded like any arithmetic.
+    (void)coordinate;
+    Tape& tape = TapeScope::active();
+    TapeSaturation ts;
+    for (const auto& pc : impl_->pieces) {
+      ts.pieces.push_back({pc.lo_inf, pc.hi_inf, pc.lo, pc.hi, pc.exact});
+      ts.degree = std::max(ts.degree, pc.deg);
+    }
+    const int piece = tape.piece(tape.saturation(ts), r.id());
+    std::vector<T> c;
+    for (int i = 0; i <= ts.degree; ++i) c.push_back(Traced::node(tape.coefficient(piece, i)));
+    for (int i = 0; i < ts.degree; ++i)
+      for (int k = ts.degree - 1; k >= i; --k) c[k] += r * c[k + 1];
+    for (int k = 0; k < count; ++k) d[k] = k <= ts.degree ? c[k] : T(0);
+  } else if constexpr (Tr::is_interval) {
     // Every piece the enclosure of r meets, with r restricted to that piece; joined. Each is
     // expanded at the midpoint m of its part of the range (a centered form: the powers of the
     // small, centered r - m, where plain Horner on the wide r would multiply its width by
@@ -181,5 +200,6 @@ template class SaturationJet<Interval>;
 template class SaturationJet<Tangent>;
 template class SaturationJet<IntervalGrad>;
 template class SaturationJet<TaylorModel2>;
+template class SaturationJet<Traced>;
 
 }  // namespace pbound

@@ -187,7 +187,7 @@ const std::vector<RuleInfo>& rule_table() {
       {"tight.leaf", "docs/tight-bounds.md", "U^(j) over the leaf box lies in the enclosure",
        fields({"order:int", "lo:rational[]", "hi:rational[]", "enclosure:interval"}), "U^($order) over the leaf's box lies in its enclosure",
        "tight.spec",
-       "0 <= order <= p; lo <= hi; the claimed enclosure contains the checker's own enclosure of U^(order) over the box (its jets on outward-rounded dyadic intervals: mean-value forms at Baumann's centers and on monotone faces, the natural extension; docs/tight-bounds.md)."},
+       "0 <= order <= p; lo <= hi; the claimed enclosure contains the checker's own enclosure of U^(order) over the box (its jets on outward-rounded dyadic intervals: mean-value forms at Baumann's centers and on monotone faces, the natural extension; where these do not fit in the claim and every saturation argument stays in one polynomial piece over the box, intersected with the range of the checker's second-order dyadic Taylor model; docs/tight-bounds.md)."},
       {"tight.witness", "docs/tight-bounds.md", "U^(j) at an exact state (a lower bound on the sup)",
        fields({"order:int", "w:rational[]", "x:rational[]", "value:rational"}), "U^($order) = $dec(value) at the witness state, exactly",
        "tight.spec",
@@ -198,7 +198,7 @@ const std::vector<RuleInfo>& rule_table() {
        fields({"order:int", "tree:list", "upper:rational", "lower:rational", "R:rational", "status:string"}),
        "max |U^($order)| over the log's box is in [$dec(lower), $dec(upper)]: $status against R_$order = $R",
        "tight.domain, the tree's leaves (tight.leaf, in preorder), one tight.witness of the same order",
-       "the tree (\"L\" or [coordinate, split point] in preorder) replayed from the domain fact's [lo, hi] with every split point strictly inside its box has exactly the cited leaves, in order, as its leaf boxes, all of this order; upper = max over them of |enclosure|; lower = |witness value|; lower <= upper; R = R_order; status CERTIFIED if upper <= R, VIOLATED if lower > R, else UNDECIDED."},
+       "the tree (\"L\" or [coordinate, split point] in preorder) replayed from the domain fact's [lo, hi] with every split point strictly inside its box has exactly the cited leaves, in order, as its leaf boxes, all of this order; chain logs only: the root's lower child may be \"M\" (a mirror leaf, no fact cited), accepted when the root splits at 0, the domain is symmetric about 0 (lo = -hi) and every saturation of tight.spec is odd (its pieces on r < 0 mirror those on r > 0, sigma(0) = 0), since U^(order) is then odd; upper = max over them of |enclosure|; lower = |witness value|; lower <= upper; R = R_order; status CERTIFIED if upper <= R, VIOLATED if lower > R, else UNDECIDED."},
       // Tight certificates of skew-symmetric systems (docs/tight-bounds.md): over the closed hemisphere.
       {"tight.skew.spec", "Theorem 2 feedback, input",
        "the closed loop x' = A x + b nu(x), nu = -beta b'x / (1 + |x|^2)^alpha, with the orders 0..p and R_j to bound tightly",
