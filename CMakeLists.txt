@@ -133,7 +133,29 @@ target_compile_definitions(pbound_tests PRIVATE
 add_custom_command(TARGET pbound POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-fixtures)
 add_dependencies(pbound_tests pbound pbound-check pbound_docs)  # the tests run the binaries and read the man page
 include(GoogleTest)
-gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Labels (ctest -L unit, ctest -L cli): "cli" for the suites of the test files that run the
+# built programs (run_pbound, the binaries' paths, the shared proof logs), "unit" for the rest.
+set(PBOUND_CLI_SUITES "")
+foreach(src ${PBOUND_TEST_SOURCES})
+  if(NOT src MATCHES "/tests/[^/]+\\.cpp$")
+    continue()
+  endif()
+  file(READ ${src} text)
+  if(NOT text MATCHES "run_pbound|run_check|PBOUND_BINARY|PBOUND_CHECK_BINARY|shared_proof_log|std::system")
+    continue()
+  endif()
+  string(REGEX MATCHALL "\nTEST(_F|_P)?\\([A-Za-z0-9_]+," heads "${text}")
+  foreach(h ${heads})
+    string(REGEX REPLACE ".*\\(([A-Za-z0-9_]+),.*" "\\1" suite "${h}")
+    list(APPEND PBOUND_CLI_SUITES "${suite}.*")
+  endforeach()
+endforeach()
+list(REMOVE_DUPLICATES PBOUND_CLI_SUITES)
+list(JOIN PBOUND_CLI_SUITES ":" PBOUND_CLI_FILTER)
+gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${PBOUND_CLI_FILTER}"
+                     PROPERTIES TIMEOUT 600 LABELS cli)
+gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${PBOUND_CLI_FILTER}"
+                     PROPERTIES TIMEOUT 600 LABELS unit)
 
 file(GLOB PBOUND_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cpp)
 if(PBOUND_BENCH_SOURCES)

@@ -29,12 +29,12 @@ run() {
   python3 - "$DIR" <<'PY'
 import json, sys
 d = sys.argv[1]
-secs, kb = open(d + "/time").read().split()[:2]
+secs, kb = open(d + "/time").read().strip().splitlines()[-1].split()[:2]  # after "Command exited with ..."
 try:
     j = json.load(open(d + "/out.json"))
 except Exception:
     err = open(d + "/err").read().strip().splitlines()
-    print(f"{secs} s, {int(kb)/1024:.0f} MiB, no result ({err[-1][:80] if err else 'no output'})")
+    print(f"{secs} s, {int(kb)/1024:.0f} MiB, no result ({err[-1][:100] if err else 'no output'})")
     sys.exit()
 if "bounds" in j:  # certify
     boxes = sum(b.get("boxes", 0) for b in j["bounds"])

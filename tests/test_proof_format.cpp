@@ -206,8 +206,12 @@ TEST(ProofFormat, TheCheckerGivesEachGoldenLogItsStoredOutcome) {
   for (const auto& [name, want] : expected.items()) {
     RunResult r = run_pbound("check --json " + (golden_dir() / (name + ".jsonl")).string(), 120);
     EXPECT_EQ(r.exit_code, want["exit_code"].get<int>()) << name << ": " << r.out;
-    if (want["exit_code"] == 1) EXPECT_EQ(json::parse(r.out)["failure"]["id"], want["fails_at"]) << name << ": " << r.out;
-    if (want["exit_code"] == 2) EXPECT_EQ(line_count(r.out), 1) << name << ": " << r.out;
+    if (want["exit_code"] == 1) {
+      EXPECT_EQ(json::parse(r.out)["failure"]["id"], want["fails_at"]) << name << ": " << r.out;
+    }
+    if (want["exit_code"] == 2) {
+      EXPECT_EQ(line_count(r.out), 1) << name << ": " << r.out;
+    }
   }
 }
 

@@ -26,7 +26,7 @@ const TightRules& chain_tight_rules() {
 }
 const TightRules& skew_tight_rules() {
   static const TightRules r{"tight_skew", "tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
-                            "tight.skew.bound", true, 0};
+                            "tight.skew.bound", true, 0, nullptr};
   return r;
 }
 const TightRules* tight_rules_for_spec(const std::string& spec_rule) {
