@@ -96,6 +96,30 @@ std::vector<DG> variables(const std::vector<DInterval>& box) {
 }
 
 namespace {
+// C(k, t) as a dyadic interval: in 64-bit integers while they suffice (C(k + 1, t) =
+// C(k, t) (k + 1) / (k + 1 - t) divides exactly), else in rationals.
+class Binomials {
+ public:
+  explicit Binomials(int t) : t_(t) {}
+  DInterval value() const { return exact_ ? DInterval::from(small_) : DInterval::from(big_); }
+  void next(int k) {  // C(k, t) -> C(k + 1, t)
+    std::int64_t up = 0;
+    if (exact_ && !__builtin_mul_overflow(small_, static_cast<std::int64_t>(k + 1), &up)) {
+      small_ = up / (k + 1 - t_);
+      return;
+    }
+    if (exact_) big_ = Rational(static_cast<long>(small_));
+    exact_ = false;
+    big_ = big_ * (k + 1) / (k + 1 - t_);
+  }
+
+ private:
+  int t_;
+  bool exact_ = true;
+  std::int64_t small_ = 1;
+  Rational big_;
+};
+
 // The piece's dyadic coefficients expanded at the point m (a Taylor shift).
 std::vector<DInterval> shifted(const CheckPiece& pc, const DInterval& m) {
   std::vector<DInterval> cs = pc.cd;
@@ -112,13 +136,13 @@ std::vector<S> expand(const std::vector<DInterval>& e, const S& u, int count) {
   const int deg = static_cast<int>(e.size()) - 1;
   std::vector<S> pw(deg + 1, konst<S>(1));
   for (int k = 1; k <= deg; ++k) pw[k] = pw[k - 1] * u;
-  std::vector<S> d(count, konst<S>(0));
+  std::vector<S> d(count, zero<S>());
   for (int t = 0; t < count; ++t) {
-    S s = konst<S>(0);
-    Rational binom = 1;  // C(k, t)
+    S s = zero<S>();
+    Binomials binom(t);  // C(k, t)
     for (int k = t; k <= deg; ++k) {
-      s = s + konst<S>(0, DInterval::from(binom) * e[k]) * pw[k - t];
-      binom = binom * (k + 1) / (k + 1 - t);
+      s = s + konst<S>(zero<Rational>(), binom.value() * e[k]) * pw[k - t];
+      binom.next(k);
     }
     d[t] = s;
   }
@@ -176,10 +200,10 @@ std::vector<DTaylor> taylor_model(const CheckPiece& piece, int index, int n, con
   std::vector<DTaylor> d;
   for (int t = 0; t < count; ++t) {
     std::vector<DInterval> q;
-    Rational binom = 1;
+    Binomials binom(t);  // C(k, t)
     for (int k = t; k <= deg; ++k) {
-      q.push_back(DInterval::from(binom) * e[k]);
-      binom = binom * (k + 1) / (k + 1 - t);
+      q.push_back(binom.value() * e[k]);
+      binom.next(k);
     }
     d.push_back(DTaylor::univariate(index, n, DInterval::point(half), q, deg - t));
   }

@@ -54,6 +54,13 @@ S konst(const Rational& q) {
   return konst<S>(q, DInterval::from(q));
 }
 
+// 0 as S, made once (no rational conversion per use).
+template <class S>
+const S& zero() {
+  static const S z = konst<S>(Rational(0));
+  return z;
+}
+
 // d[m] = sigma^(m)(w) / m!, m < count, for the saturation of one level at its argument w.
 template <class S>
 using SigmaTaylor = std::function<std::vector<S>(int level, const S& w, int count)>;
@@ -76,20 +83,20 @@ S chain_jet(const CheckChain& c, int j, const std::vector<S>& w, const SigmaTayl
   const int n = c.n, len = j + 1;
   std::vector<std::vector<S>> d(n);
   for (int i = 0; i < n; ++i) d[i] = sigma_at(i, w[i], len);
-  r.assign(n, konst<S>(0));
+  r.assign(n, zero<S>());
   for (int i = 0; i < n; ++i) {
     r[i] = w[i];
     if (i > 0) r[i] = r[i] - konst<S>(c.a[i - 1], c.a_d[i - 1]) * d[i - 1][0];
   }
-  std::vector<std::vector<S>> X(len, std::vector<S>(n, konst<S>(0)));
+  std::vector<std::vector<S>> X(len, std::vector<S>(n, zero<S>()));
   X[0] = r;
   // Per level: its argument's coefficients, and those of the powers of its non-constant part
   // (pw[i][m][t] = [(g - w_i)^m]_t).
-  std::vector<std::vector<S>> g(n, std::vector<S>(len, konst<S>(0)));
-  std::vector<std::vector<std::vector<S>>> pw(n, std::vector<std::vector<S>>(len, std::vector<S>(len, konst<S>(0))));
-  S U = konst<S>(0);
+  std::vector<std::vector<S>> g(n, std::vector<S>(len, zero<S>()));
+  std::vector<std::vector<std::vector<S>>> pw(n, std::vector<std::vector<S>>(len, std::vector<S>(len, zero<S>())));
+  S U = zero<S>();
   for (int k = 0; k <= j; ++k) {
-    S inner = konst<S>(0);
+    S inner = zero<S>();
     for (int i = 0; i < n; ++i) {
       S s = d[i][0];
       if (k == 0) {

@@ -56,6 +56,8 @@ Dyadic Dyadic::from(const Rational& q, Dir d) {
   return normalize(v, -k, d);
 }
 
+Dyadic Dyadic::from(std::int64_t v, Dir d) { return normalize(v, 0, d); }
+
 Rational Dyadic::exact() const {
   Rational r = Rational(static_cast<long>(m));
   if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(e));

@@ -18,6 +18,7 @@ struct Dyadic {
   std::int64_t m = 0;  // 0, or 2^61 <= |m| < 2^62 (normalized)
   int e = 0;
   static Dyadic from(const Rational& q, Dir d);  // rounded in direction d (exact for doubles)
+  static Dyadic from(std::int64_t v, Dir d);     // rounded in direction d (exact when |v| < 2^62)
   Rational exact() const;
 };
 Dyadic add(const Dyadic& a, const Dyadic& b, Dir d);
@@ -29,6 +30,7 @@ struct DInterval {
   Dyadic lo, hi;
   static DInterval point(const Dyadic& x) { return {x, x}; }
   static DInterval from(const Rational& q) { return {Dyadic::from(q, Dir::Down), Dyadic::from(q, Dir::Up)}; }
+  static DInterval from(std::int64_t v) { return {Dyadic::from(v, Dir::Down), Dyadic::from(v, Dir::Up)}; }
 };
 DInterval operator+(const DInterval& a, const DInterval& b);
 DInterval operator-(const DInterval& a, const DInterval& b);
