@@ -1,4 +1,4 @@
-// Speed of the tight certificates (issue 8's target: the paper's triple integrator at
+// Speed of the tight certificates (target: the paper's triple integrator at
 // lambda = 6.5, both orders to a 1% gap, in under 10 s on this 2-core machine), with the
 // boxes per second as a counter; and the oscillator's tight bounds at the paper's beta.
 #include <benchmark/benchmark.h>

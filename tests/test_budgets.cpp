@@ -1,4 +1,4 @@
-// Bounded time and memory for every input (issue 10): each reproducer family ends within its
+// Bounded time and memory for every input: each reproducer family ends within its
 // budget with exit code 2 and one line (or a correct result), never a hang, an abort or
 // megabytes of stderr. Every child process runs under a wall-clock and a memory cap.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Output files (issue 10): written completely or not at all, never over an input, every write
+// Output files: written completely or not at all, never over an input, every write
 // checked; a failed write is exit code 1 (2 for an unusable path) with one line, and leaves an
 // earlier file at that path intact. The same for stdout.
 #include <gtest/gtest.h>
@@ -111,7 +111,7 @@ TEST(OutputFiles, AFailedWriteLeavesTheEarlierFilesIntactAndNoTemporaryFile) {
   EXPECT_EQ(entries(d), 2);
 }
 
-// The reproducers of issue 10 through the command line.
+// The reproducers of these properties through the command line.
 TEST(OutputFiles, ProofLogToADeviceOrOverTheSpecIsExitCodeTwoWithOneLine) {
   std::string d = fresh_dir("cli");
   std::string spec = d + "/spec.json";

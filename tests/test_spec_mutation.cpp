@@ -1,4 +1,4 @@
-// The mutation test of issue 10 (a property test standing in for a fuzzer): specs derived from
+// The mutation test (a property test standing in for a fuzzer): specs derived from
 // the corpus (tests/corpus/*.json) by deterministic random edits must each be accepted, or be
 // refused with InputError and a single line; no other exception, no crash, no hang. A sample
 // of them also runs through the binary, under a wall-clock and memory cap, where the only

@@ -1,4 +1,4 @@
-// Strict specs and options (issue 10): duplicate keys, control characters and huge values in
+// Strict specs and options: duplicate keys, control characters and huge values in
 // echoed input, empty option values, out-of-range seeds and oversized files are each refused
 // with exit code 2 and exactly one line.
 #include <gtest/gtest.h>
