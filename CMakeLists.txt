@@ -86,12 +86,24 @@ target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
 target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   PBOUND_INSTALLED_EXAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pbound/examples")
 
+# Optional: the branch-and-bound across the ranks of an MPI job (src/distributed/). Without
+# MPI the build, and pbound, are as they would be without this block.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  pbound_layer(pbound_distributed ${CMAKE_SOURCE_DIR}/src/distributed/*.cpp)
+  target_link_libraries(pbound_distributed PUBLIC pbound_core MPI::MPI_CXX)
+endif()
+
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM PBOUND_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/check_main.cpp)
 add_executable(pbound ${PBOUND_CLI_SOURCES})
 target_link_libraries(pbound PRIVATE pbound_core pbound_check CLI11::CLI11)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+if(MPI_CXX_FOUND)
+  target_link_libraries(pbound PRIVATE pbound_distributed)
+  target_compile_definitions(pbound PRIVATE PBOUND_WITH_MPI)
+endif()
 
 # The man page (help2man, from `pbound --help-all` and docs/pbound.h2m) and the bash completion
 # (from the same help), built with pbound and installed by `make install`.

@@ -8,8 +8,16 @@
 #include "cli/unknown_arguments.h"
 #include "cli/version.h"
 #include "exact/input_error.h"
+#ifdef PBOUND_WITH_MPI
+#include "distributed/mpi_session.h"
+#endif
 
-int main(int argc, char** argv) {
+namespace {
+// Under MPI the other ranks' time budget runs this much longer than rank 0's, so that rank 0,
+// which reports, is the one that stops at the budget.
+constexpr double kOtherRanksExtraSeconds = 30;
+
+int run_pbound(int argc, char** argv, bool coordinator) {
   CLI::App app{"pbound: global stabilization with certified bounds on the feedback and its derivatives", "pbound"};
   app.require_subcommand(1);
   app.formatter(std::make_shared<pbound::HelpFormatter>());  // before the subcommands, which share it
@@ -52,6 +60,7 @@ int main(int argc, char** argv) {
     std::cerr << "pbound: error: " << pbound::echo_input(e.what(), 1000) << "\n";
     return 2;
   }
+  if (!coordinator) budget.max_seconds += kOtherRanksExtraSeconds;
   pbound::enforce_run_budget(budget, "pbound", pbound::abandon_pending_output);
   try {
     int code = run ? run() : 2;
@@ -67,4 +76,14 @@ int main(int argc, char** argv) {
     std::cerr << "pbound: internal error: " << pbound::echo_input(e.what(), 1000) << "\n";
     return 1;
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+#ifdef PBOUND_WITH_MPI
+  pbound::MpiSession mpi(argc, argv, pbound::abandon_pending_output);
+  return mpi.run([&] { return run_pbound(argc, argv, mpi.coordinator()); });
+#else
+  return run_pbound(argc, argv, true);
+#endif
 }

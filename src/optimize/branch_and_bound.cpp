@@ -1,5 +1,7 @@
 #include "optimize/branch_and_bound.h"
 
+#include "optimize/box_farm.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,11 +46,7 @@ struct Later {  // max-heap on the upper bound, ties by node id (deterministic)
   bool operator()(const Open& a, const Open& b) const { return a.up != b.up ? a.up < b.up : a.node > b.node; }
 };
 
-struct Child {
-  std::vector<double> lo, hi, mid;
-  Interval enc, at_mid;
-  std::vector<double> smear;
-};
+using Child = BoxEvaluation;
 
 std::vector<double> midpoint(const std::vector<double>& lo, const std::vector<double>& hi) {
   std::vector<double> m(lo.size());
@@ -121,15 +119,20 @@ bool mirror_symmetric(const std::vector<double>& lo, const std::vector<double>& 
   return true;
 }
 
-// Evaluates every child with one evaluator per thread; child i goes to thread i % threads.
-void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluator>>& ev) {
+// Evaluates every child: across the processes of the farm when there is one, else with one
+// evaluator per thread (child i goes to thread i % threads).
+void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluator>>& ev, double level) {
+  for (auto& e : ev) e->enough_below(level);
+  if (BoxFarm* farm = box_farm(); farm && farm->active()) {
+    farm->evaluate(kids, level, *ev[0]);
+    return;
+  }
   int T = static_cast<int>(ev.size());
   std::vector<std::exception_ptr> errors(T);
   auto work = [&](int t) {
     try {
       for (std::size_t i = t; i < kids.size(); i += T) {
-        kids[i].enc = ev[t]->enclose(kids[i].lo, kids[i].hi, &kids[i].at_mid);
-        if (!ev[t]->last_smear(kids[i].smear)) kids[i].smear.clear();
+        evaluate_box(kids[i], *ev[t]);
       }
     } catch (...) {
       errors[t] = std::current_exception();
@@ -148,7 +151,18 @@ void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluat
 }
 }  // namespace
 
-BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
+namespace {
+// Aborts the other processes' part of a search that this process leaves by an exception.
+struct FarmSearch {
+  BoxFarm* farm;
+  bool done = false;
+  ~FarmSearch() {
+    if (farm && !done) farm->abandon();
+  }
+};
+
+// The search itself, up to the witness's exact value.
+BnbResult search(const TightObjective& obj, const BnbOptions& o) {
   auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const int n = obj.dim();
@@ -163,7 +177,12 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
   for (int i = 0; i < n; ++i) scale[i] = res.domain_hi[i] > res.domain_lo[i] ? res.domain_hi[i] - res.domain_lo[i] : 1.0;
 
 
-  int T = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  BoxFarm* farm = box_farm();
+  if (farm && !farm->active()) farm = nullptr;
+  FarmSearch in_farm{farm};
+  if (farm) farm->begin(res.root_lo, res.root_hi);
+  // With a farm, each process evaluates with one thread (a rank per core).
+  int T = farm ? 1 : o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::unique_ptr<TightEvaluator>> ev;
   for (int t = 0; t < T; ++t) ev.push_back(obj.evaluator());
 
@@ -224,12 +243,11 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       root[0].lo[k] = 0;
       node = 2;
     }
-    root[0].mid = midpoint(root[0].lo, root[0].hi);
-    evaluate(root, ev);
-    root[0].enc = with_slack(root[0].enc);
+    evaluate(root, ev, -1);
+    root[0].enclosure = with_slack(root[0].enclosure);
     res.boxes = 1;
-    offer(root[0].at_mid, root[0].mid);
-    open.push({abs_upper(root[0].enc), node, root[0].lo, root[0].hi, root[0].enc, root[0].smear});
+    offer(root[0].at_mid, midpoint(root[0].lo, root[0].hi));
+    open.push({abs_upper(root[0].enclosure), node, root[0].lo, root[0].hi, root[0].enclosure, root[0].smear});
   }
 
   while (!open.empty()) {
@@ -276,23 +294,20 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
       res.tree[b.node] = {d, m, left};
       res.tree.push_back({});
       res.tree.push_back({});
-      Child lo{b.lo, b.hi, {}, {}, {}, {}}, hi{b.lo, b.hi, {}, {}, {}, {}};
+      Child lo{b.lo, b.hi, {}, {}, {}}, hi{b.lo, b.hi, {}, {}, {}};
       lo.hi[d] = m;
       hi.lo[d] = m;
-      lo.mid = midpoint(lo.lo, lo.hi);
-      hi.mid = midpoint(hi.lo, hi.hi);
       kids.push_back(std::move(lo));
       kids.push_back(std::move(hi));
       parents.push_back(std::move(b));
     }
-    for (auto& e : ev) e->enough_below(decide ? std::max(best, R) : best);
-    evaluate(kids, ev);
-    for (Child& c : kids) c.enc = with_slack(c.enc);
+    evaluate(kids, ev, decide ? std::max(best, R) : best);
+    for (Child& c : kids) c.enclosure = with_slack(c.enclosure);
     res.boxes += static_cast<long>(kids.size());
-    for (const Child& c : kids) offer(c.at_mid, c.mid);
+    for (const Child& c : kids) offer(c.at_mid, midpoint(c.lo, c.hi));
     for (std::size_t i = 0; i < kids.size(); ++i) {
       long node = res.tree[parents[i / 2].node].left + static_cast<long>(i % 2);
-      Open b{abs_upper(kids[i].enc), node, std::move(kids[i].lo), std::move(kids[i].hi), kids[i].enc,
+      Open b{abs_upper(kids[i].enclosure), node, std::move(kids[i].lo), std::move(kids[i].hi), kids[i].enclosure,
              std::move(kids[i].smear)};
       if (b.up <= std::max(best, outside) || (decide && b.up <= R))
         close(std::move(b));
@@ -311,10 +326,26 @@ BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
     std::sort(res.leaves.begin(), res.leaves.end(), [](const BnbLeaf& a, const BnbLeaf& b) { return a.node < b.node; });
   res.upper = Rational(U);
   res.witness = best_at;
-  res.witness_value = obj.exact(best_at);
+  res.seconds = elapsed();
+  if (farm) {
+    farm->publish(res);
+    in_farm.done = true;
+  }
+  return res;
+}
+}  // namespace
+
+BnbResult maximize_abs(const TightObjective& obj, const BnbOptions& o) {
+  BnbResult res;
+  if (BoxFarm* farm = box_farm(); farm && farm->active() && !farm->coordinator()) {
+    std::vector<double> lo = o.root_lo.empty() ? obj.lower() : o.root_lo, hi = o.root_hi.empty() ? obj.upper() : o.root_hi;
+    res = farm->serve(obj, lo, hi);
+  } else {
+    res = search(obj, o);
+  }
+  res.witness_value = obj.exact(res.witness);
   res.lower = res.witness_value.abs_lower();  // |F(witness)| itself when rational
   if (res.lower > res.upper) throw std::logic_error("branch-and-bound: exact witness value above the proven bound");
-  res.seconds = elapsed();
   return res;
 }
 
