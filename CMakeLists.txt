@@ -129,6 +129,9 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/schemas/ DESTINATION ${CMAKE_INSTALL_
 enable_testing()
 file(GLOB PBOUND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 list(APPEND PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/output_files.cpp)  # tests/test_output_files.cpp
+if(NOT MPI_CXX_FOUND OR NOT MPIEXEC_EXECUTABLE)
+  list(REMOVE_ITEM PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/test_mpi_search.cpp)  # runs pbound under mpirun
+endif()
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
 target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest GTest::gtest_main)
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
@@ -140,7 +143,8 @@ target_compile_definitions(pbound_tests PRIVATE
   PBOUND_CHECK_BINARY="$<TARGET_FILE:pbound-check>"
   PBOUND_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures"
   PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PBOUND_PYTHON3="${PBOUND_PYTHON3}")
+  PBOUND_PYTHON3="${PBOUND_PYTHON3}"
+  PBOUND_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 # Logs the tests share (tests/test_support.h shared_proof_log) belong to one build of pbound.
 add_custom_command(TARGET pbound POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-fixtures)
 add_dependencies(pbound_tests pbound pbound-check pbound_docs)  # the tests run the binaries and read the man page

@@ -7,7 +7,8 @@ packages=(g++ cmake make pkg-config ccache
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core chromium libpng-dev  # report figures; report and PNG checks in the tests
   python3 python3-jsonschema  # the tests validate specs and --json output against docs/schemas
-  help2man)  # the man page, made from pbound --help-all
+  help2man  # the man page, made from pbound --help-all
+  libopenmpi-dev openmpi-bin)  # optional: the branch-and-bound across MPI ranks (mpirun)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -34,7 +34,8 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"proof/format", {"exact"}},
       {"proof/build", {"exact", "certify", "numeric", "spec", "optimize", "proof/format"}},
       {"check", {"exact", "proof/format"}},
-      {"cli", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check"}},
+      {"distributed", {"exact", "certify", "numeric", "spec", "optimize"}},
+      {"cli", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check", "distributed"}},
   };
   return a;
 }
