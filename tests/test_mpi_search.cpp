@@ -1,8 +1,9 @@
 // The branch-and-bound across the ranks of an MPI job (src/distributed/), run through mpirun:
-// the batches and the merge order are a single process's, so a run on any number of ranks
-// gives the single process's result (all but the timings) and the same proof log, which the
-// checker accepts; a tampered leaf of it is rejected; bad input and a dead rank end the job
-// with one line. Built only when CMake finds MPI.
+// the batches and the merge order do not depend on the number of ranks, so 2 and 3 ranks give
+// the same result (all but the timings) and the same proof log, which the checker accepts; the
+// brackets agree with a single process's (each lower bound below the other's upper bound, the
+// same verdicts); a tampered leaf is rejected; bad input and a dead rank end the job with one
+// line. Built only when CMake finds MPI.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <regex>
 #include <sstream>
 
+#include "exact/rational.h"
 #include "test_support.h"
 
 namespace pbound {
@@ -57,35 +59,58 @@ nlohmann::json without_times(nlohmann::json j) {
   return j;
 }
 
-void expect_same_result_on_ranks(const std::string& args, int ranks) {
-  RunResult single = run_pbound(args + " --json");
-  ASSERT_EQ(single.exit_code, 0) << single.out;
-  RunResult mpi = run_mpi(ranks, args + " --json");
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.out;
-  EXPECT_EQ(without_times(nlohmann::json::parse(mpi.out)), without_times(nlohmann::json::parse(single.out))) << args;
+nlohmann::json json_of(const RunResult& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+}
+
+Rational rational_at(const nlohmann::json& j, const char* key) { return parse_rational(j.at(key).get<std::string>()); }
+
+// `certify --tight ARGS` on 2 and 3 ranks: the same result; against one process, per order
+// the same verdict and brackets that overlap.
+void expect_ranks_agree(const std::string& args) {
+  const nlohmann::json single = json_of(run_pbound(args + " --json"));
+  const nlohmann::json two = json_of(run_mpi(2, args + " --json")), three = json_of(run_mpi(3, args + " --json"));
+  ASSERT_FALSE(two.empty() || three.empty() || single.empty());
+  EXPECT_EQ(without_times(two), without_times(three)) << args;
+  ASSERT_EQ(two["bounds"].size(), single["bounds"].size());
+  for (std::size_t i = 0; i < single["bounds"].size(); ++i) {
+    const nlohmann::json &m = two["bounds"][i], &s = single["bounds"][i];
+    EXPECT_EQ(m["status"], s["status"]) << args << " order " << s["order"];
+    EXPECT_LE(rational_at(m, "lower"), rational_at(s, "upper")) << args << " order " << s["order"];
+    EXPECT_LE(rational_at(s, "lower"), rational_at(m, "upper")) << args << " order " << s["order"];
+  }
 }
 
 const std::string kPaper = source_path("examples/triple_integrator.json");
 
-TEST(MpiSearch, ThreeRanksGiveTheSingleProcessBoundsWitnessesAndBoxCounts) {
-  expect_same_result_on_ranks("certify " + kPaper + " --tight", 3);
+TEST(MpiSearch, TwoAndThreeRanksGiveOneResultWhoseBracketsAgreeWithOneProcess) {
+  expect_ranks_agree("certify " + kPaper + " --tight");
 }
 
-TEST(MpiSearch, ARunStoppedByTheBoxBudgetGivesTheSingleProcessBracketOnThreeRanks) {
-  expect_same_result_on_ranks("certify " + kPaper + " --tight --gap 0.0001 --max-boxes 700", 3);
+TEST(MpiSearch, ARunStoppedByTheBoxBudgetGivesOneBracketOnTwoAndThreeRanks) {
+  expect_ranks_agree("certify " + kPaper + " --tight --gap 0.0001 --max-boxes 700");
 }
 
-TEST(MpiSearch, TuneTightGivesTheSingleProcessBracketOnTwoRanks) {
-  expect_same_result_on_ranks("tune " + kPaper + " --tight", 2);
+// The tuned lambda on 2 ranks is certified, and each run's certified lambda lies above the
+// other's refuted one (smaller lambda is more aggressive).
+TEST(MpiSearch, TuneTightOnTwoRanksBracketsTheSameLambdaAsOneProcess) {
+  const nlohmann::json single = json_of(run_pbound("tune " + kPaper + " --tight --json"));
+  const nlohmann::json mpi = json_of(run_mpi(2, "tune " + kPaper + " --tight --json"));
+  ASSERT_FALSE(single.empty() || mpi.empty());
+  EXPECT_EQ(mpi["status"], "CERTIFIED");
+  EXPECT_LT(rational_at(single["refuted"], "lambda"), rational_at(mpi, "lambda"));
+  EXPECT_LT(rational_at(mpi["refuted"], "lambda"), rational_at(single, "lambda"));
 }
 
-TEST(MpiSearch, TheThreeRankProofLogIsTheSingleProcessLogAndTheCheckerAcceptsIt) {
-  const std::string single = temp_path("single.jsonl"), mpi = temp_path("three.jsonl");
-  ASSERT_EQ(run_pbound("certify " + kPaper + " --tight --proof-log " + single).exit_code, 0);
-  RunResult r = run_mpi(3, "certify " + kPaper + " --tight --proof-log " + mpi);
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_EQ(read_file(mpi), read_file(single));
-  RunResult check = run_pbound("check " + mpi);
+TEST(MpiSearch, TwoAndThreeRanksWriteTheSameProofLogAndTheCheckerAcceptsIt) {
+  const std::string two = temp_path("two.jsonl"), three = temp_path("three.jsonl");
+  RunResult r2 = run_mpi(2, "certify " + kPaper + " --tight --proof-log " + two);
+  ASSERT_EQ(r2.exit_code, 0) << r2.out;
+  RunResult r3 = run_mpi(3, "certify " + kPaper + " --tight --proof-log " + three);
+  ASSERT_EQ(r3.exit_code, 0) << r3.out;
+  EXPECT_EQ(read_file(three), read_file(two));
+  RunResult check = run_pbound("check " + three);
   EXPECT_EQ(check.exit_code, 0) << check.out;
   EXPECT_NE(check.out.find("OK"), std::string::npos) << check.out;
 }

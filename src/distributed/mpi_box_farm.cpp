@@ -3,10 +3,13 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <deque>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "optimize/branch_and_bound.h"
 
@@ -15,17 +18,31 @@ namespace pbound {
 namespace {
 enum Tag { kBegin = 1, kWork, kResult, kEnd, kStop };
 
-// Boxes per chunk: small enough that the last chunks of a batch finish together, large
-// enough that a message carries several boxes (benchmarks/mpi_balance.sh measures it).
-constexpr int kChunk = 4;
+// Leaves per batch (2 boxes each): 8 times a single process's, so that a batch's messages
+// cost little against its work even when ranks share cores (benchmarks/mpi_balance.sh).
+constexpr int kBatchLeaves = 512;
+// A chunk is 1 / (2 ranks) of the boxes not yet handed out, and at least kMinChunk boxes.
+constexpr std::size_t kMinChunk = 4;
 
 void send(const std::vector<double>& data, int to, Tag tag) {
   MPI_Send(data.data(), static_cast<int>(data.size()), MPI_DOUBLE, to, tag, MPI_COMM_WORLD);
 }
 
-// Receives the next message from `from` (MPI_ANY_SOURCE allowed) with one of its tags.
+// Waits for a message from `from` with `tag` (MPI_ANY_SOURCE, MPI_ANY_TAG allowed): spins
+// briefly, then sleeps 50 us between polls, so that a waiting rank leaves its core to the
+// ranks that work when they share cores.
+void wait_for(int from, int tag, MPI_Status& status) {
+  for (int spins = 0;; ++spins) {
+    int flag = 0;
+    MPI_Iprobe(from, tag, MPI_COMM_WORLD, &flag, &status);
+    if (flag) return;
+    if (spins > 200) std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+}
+
+// Receives the next message from `from` with `tag` (MPI_ANY_SOURCE, MPI_ANY_TAG allowed).
 std::vector<double> receive(int from, int tag, MPI_Status& status) {
-  MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
+  wait_for(from, tag, status);
   int count = 0;
   MPI_Get_count(&status, MPI_DOUBLE, &count);
   std::vector<double> data(count);
@@ -117,11 +134,24 @@ void MpiBoxFarm::begin(const std::vector<double>& root_lo, const std::vector<dou
   for (int r = 1; r < size_; ++r) send(box, r, kBegin);
 }
 
+int MpiBoxFarm::batch_leaves() const { return kBatchLeaves; }
+
 void MpiBoxFarm::evaluate(std::vector<BoxEvaluation>& boxes, double level, TightEvaluator& own) {
-  const int chunks = static_cast<int>((boxes.size() + kChunk - 1) / kChunk);
-  auto first = [&](int c) { return static_cast<std::size_t>(c) * kChunk; };
-  auto last = [&](int c) { return std::min(boxes.size(), first(c) + kChunk); };
+  // Chunk c is boxes [starts[c], starts[c + 1]).
+  std::vector<std::size_t> starts{0};
+  while (starts.back() < boxes.size()) {
+    const std::size_t left = boxes.size() - starts.back();
+    starts.push_back(starts.back() + std::min(left, std::max(kMinChunk, left / (2 * static_cast<std::size_t>(size_)))));
+  }
+  const int chunks = static_cast<int>(starts.size()) - 1;
+  auto first = [&](int c) { return starts[c]; };
+  auto last = [&](int c) { return starts[c + 1]; };
   int next = 0, done = 0;
+  // Work goes out with MPI_Isend: a large chunk is sent only once the rank receives it, and
+  // that rank may itself be sending a result to rank 0 (blocking sends both ways would wait
+  // for each other). The messages live until every send completed.
+  std::deque<std::vector<double>> sent;
+  std::vector<MPI_Request> sending;
   auto hand_out = [&](int to) {
     if (next >= chunks) return;
     std::vector<double> msg{static_cast<double>(next), level};
@@ -130,7 +160,9 @@ void MpiBoxFarm::evaluate(std::vector<BoxEvaluation>& boxes, double level, Tight
       put(msg, boxes[i].hi);
     }
     boxes_per_rank_[to] += static_cast<long>(last(next) - first(next));
-    send(msg, to, kWork);
+    sent.push_back(std::move(msg));
+    sending.emplace_back();
+    MPI_Isend(sent.back().data(), static_cast<int>(sent.back().size()), MPI_DOUBLE, to, kWork, MPI_COMM_WORLD, &sending.back());
     ++next;
   };
   auto take_result = [&](const std::vector<double>& msg, int from) {
@@ -171,6 +203,8 @@ void MpiBoxFarm::evaluate(std::vector<BoxEvaluation>& boxes, double level, Tight
     std::vector<double> msg = receive(MPI_ANY_SOURCE, kResult, st);
     take_result(msg, st.MPI_SOURCE);
   }
+  // Every chunk was answered, so every send has been received.
+  MPI_Waitall(static_cast<int>(sending.size()), sending.data(), MPI_STATUSES_IGNORE);
 }
 
 void MpiBoxFarm::publish(const BnbResult& result) {
@@ -198,6 +232,8 @@ BnbResult MpiBoxFarm::serve(const TightObjective& obj, const std::vector<double>
     throw std::logic_error("MPI: rank " + std::to_string(rank_) + " is not at the search rank 0 started (the ranks diverged)");
   std::unique_ptr<TightEvaluator> ev = obj.evaluator();
   int chunks_done = 0;
+  std::vector<double> result;
+  MPI_Request result_sent = MPI_REQUEST_NULL;
   for (;;) {
     msg = receive(0, MPI_ANY_TAG, st);
     if (st.MPI_TAG == kStop) stopped();
@@ -215,8 +251,13 @@ BnbResult MpiBoxFarm::serve(const TightObjective& obj, const std::vector<double>
       put(out, b.smear);
     }
     if (++chunks_done == die_after_chunks_) std::raise(SIGKILL);
-    send(out, 0, kResult);
+    // Sent with MPI_Isend, completed while this rank waits for its next message: a blocking
+    // send of a large result would spin until rank 0 takes it, on a core rank 0 may need.
+    MPI_Wait(&result_sent, MPI_STATUS_IGNORE);
+    result = std::move(out);
+    MPI_Isend(result.data(), static_cast<int>(result.size()), MPI_DOUBLE, 0, kResult, MPI_COMM_WORLD, &result_sent);
   }
+  MPI_Wait(&result_sent, MPI_STATUS_IGNORE);
   long size = 0;
   MPI_Bcast(&size, 1, MPI_LONG, 0, MPI_COMM_WORLD);
   std::vector<double> data(size);

@@ -7,8 +7,11 @@
 //   result  r -> 0  [chunk id, per box: enclosure, at_mid, smear size, smear]
 //   end     0 -> r  the search is over; its result follows (MPI_Bcast)
 //   stop    0 -> r  the command is over (or rank 0 left a search): r stops
-// A batch's boxes are cut into chunks handed out dynamically, two in flight per rank; rank 0
-// takes chunks too and evaluates them one box at a time, answering the other ranks in between.
+// A batch's boxes are cut into chunks handed out dynamically (guided: each chunk a share of
+// what is left, so that a batch needs few messages and its last chunks are small), two in
+// flight per rank; rank 0 takes chunks too and evaluates them one box at a time, answering
+// the other ranks in between. A rank waiting for a message polls, and sleeps between polls
+// once a short spin found nothing (ranks may share cores with others).
 #include <vector>
 
 #include "optimize/box_farm.h"
@@ -23,6 +26,7 @@ class MpiBoxFarm : public BoxFarm {
   MpiBoxFarm(int rank, int size);
   bool active() const override { return active_; }
   bool coordinator() const override { return rank_ == 0; }
+  int batch_leaves() const override;
   void begin(const std::vector<double>& root_lo, const std::vector<double>& root_hi) override;
   void evaluate(std::vector<BoxEvaluation>& boxes, double level, TightEvaluator& own) override;
   void publish(const BnbResult& result) override;

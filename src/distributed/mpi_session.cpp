@@ -96,7 +96,7 @@ int MpiSession::run(const std::function<int()>& command) {
     return 0;  // rank 0 ended the command (and reports how)
   }
   if (rank_ != 0) return 0;
-  if (std::getenv("PBOUND_MPI_STATS")) {
+  if (std::getenv("PBOUND_MPI_STATS") && size_ > 1) {
     const std::vector<long>& b = farm_->boxes_per_rank();
     const double mean = std::accumulate(b.begin(), b.end(), 0.0) / static_cast<double>(b.size());
     std::string line = "pbound: mpi: " + std::to_string(size_) + " ranks, boxes evaluated per rank:";

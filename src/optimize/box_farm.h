@@ -4,10 +4,12 @@
 // boxes of each batch out to every process, itself included; the others only evaluate boxes.
 // Every process builds the same objectives from the same command line and makes the same
 // calls to maximize_abs, and every search's result is sent from the coordinator to all, so
-// that all processes take the same path through a command. The batches and the order in which
-// results are merged are those of a single process, so the cover, the bounds and the witness
-// do not depend on the number of processes (only a time limit makes a run depend on the
-// machine). No result from another process is trusted: a proof log's every leaf is re-checked.
+// that all processes take the same path through a command. The batches (batch_leaves(), the
+// same for any number of processes, larger than a single process's so that a batch's
+// messages cost little against its work) and the order in which results are merged do not
+// depend on the number of processes, so neither do the cover, the bounds and the witness (only
+// a time limit makes a run depend on the machine). No result from another process is trusted:
+// a proof log's every leaf is re-checked.
 #include <vector>
 
 #include "numeric/interval.h"
@@ -33,6 +35,8 @@ class BoxFarm {
   // False once the other processes are gone (then the coordinator searches alone).
   virtual bool active() const = 0;
   virtual bool coordinator() const = 0;
+  // Open leaves bisected per batch (a single process bisects 64).
+  virtual int batch_leaves() const = 0;
 
   // Coordinator: a search over [root_lo, root_hi] starts.
   virtual void begin(const std::vector<double>& root_lo, const std::vector<double>& root_hi) = 0;

@@ -183,6 +183,7 @@ BnbResult search(const TightObjective& obj, const BnbOptions& o) {
   if (farm) farm->begin(res.root_lo, res.root_hi);
   // With a farm, each process evaluates with one thread (a rank per core).
   int T = farm ? 1 : o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int batch = farm ? farm->batch_leaves() : kBatch;
   std::vector<std::unique_ptr<TightEvaluator>> ev;
   for (int t = 0; t < T; ++t) ev.push_back(obj.evaluator());
 
@@ -280,7 +281,7 @@ BnbResult search(const TightObjective& obj, const BnbOptions& o) {
     }
     std::vector<Open> parents;
     std::vector<Child> kids;
-    while (!open.empty() && static_cast<int>(parents.size()) < kBatch) {
+    while (!open.empty() && static_cast<int>(parents.size()) < batch) {
       Open b = open.top();
       open.pop();
       int d = bisection_coordinate(b, scale);
