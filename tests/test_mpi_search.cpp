@@ -95,8 +95,8 @@ TEST(MpiSearch, ARunStoppedByTheBoxBudgetGivesOneBracketOnTwoAndThreeRanks) {
 // The tuned lambda on 2 ranks is certified, and each run's certified lambda lies above the
 // other's refuted one (smaller lambda is more aggressive).
 TEST(MpiSearch, TuneTightOnTwoRanksBracketsTheSameLambdaAsOneProcess) {
-  const nlohmann::json single = json_of(run_pbound("tune " + kPaper + " --tight --json"));
-  const nlohmann::json mpi = json_of(run_mpi(2, "tune " + kPaper + " --tight --json"));
+  const nlohmann::json single = json_of(run_pbound("tune " + kPaper + " --tight --bracket 0.05 --json"));
+  const nlohmann::json mpi = json_of(run_mpi(2, "tune " + kPaper + " --tight --bracket 0.05 --json"));
   ASSERT_FALSE(single.empty() || mpi.empty());
   EXPECT_EQ(mpi["status"], "CERTIFIED");
   EXPECT_LT(rational_at(single["refuted"], "lambda"), rational_at(mpi, "lambda"));
