@@ -86,12 +86,24 @@ target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
 target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   PBOUND_INSTALLED_EXAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pbound/examples")
 
+# Optional: the branch-and-bound across the ranks of an MPI job (src/distributed/). Without
+# MPI the build, and pbound, are as they would be without this block.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  pbound_layer(pbound_distributed ${CMAKE_SOURCE_DIR}/src/distributed/*.cpp)
+  target_link_libraries(pbound_distributed PUBLIC pbound_core MPI::MPI_CXX)
+endif()
+
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM PBOUND_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/check_main.cpp)
 add_executable(pbound ${PBOUND_CLI_SOURCES})
 target_link_libraries(pbound PRIVATE pbound_core pbound_check CLI11::CLI11)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+if(MPI_CXX_FOUND)
+  target_link_libraries(pbound PRIVATE pbound_distributed)
+  target_compile_definitions(pbound PRIVATE PBOUND_WITH_MPI)
+endif()
 
 # The man page (help2man, from `pbound --help-all` and docs/pbound.h2m) and the bash completion
 # (from the same help), built with pbound and installed by `make install`.
@@ -117,6 +129,9 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/schemas/ DESTINATION ${CMAKE_INSTALL_
 enable_testing()
 file(GLOB PBOUND_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 list(APPEND PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/output_files.cpp)  # tests/test_output_files.cpp
+if(NOT MPI_CXX_FOUND OR NOT MPIEXEC_EXECUTABLE)
+  list(REMOVE_ITEM PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/test_mpi_search.cpp)  # runs pbound under mpirun
+endif()
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
 target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest GTest::gtest_main)
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
@@ -128,7 +143,8 @@ target_compile_definitions(pbound_tests PRIVATE
   PBOUND_CHECK_BINARY="$<TARGET_FILE:pbound-check>"
   PBOUND_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures"
   PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PBOUND_PYTHON3="${PBOUND_PYTHON3}")
+  PBOUND_PYTHON3="${PBOUND_PYTHON3}"
+  PBOUND_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 # Logs the tests share (tests/test_support.h shared_proof_log) belong to one build of pbound.
 add_custom_command(TARGET pbound POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-fixtures)
 add_dependencies(pbound_tests pbound pbound-check pbound_docs)  # the tests run the binaries and read the man page
