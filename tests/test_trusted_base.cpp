@@ -72,8 +72,12 @@ TEST(TrustedBase, PboundCheckGivesEveryGoldenLogItsStoredOutcome) {
     while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
     const int status = pclose(pipe);
     EXPECT_EQ(WEXITSTATUS(status), want["exit_code"].get<int>()) << name << ": " << out;
-    if (want["exit_code"] == 1) EXPECT_EQ(nlohmann::json::parse(out)["failure"]["id"], want["fails_at"]) << name;
-    if (want["exit_code"] == 2) EXPECT_EQ(line_count(out), 1) << name << ": " << out;
+    if (want["exit_code"] == 1) {
+      EXPECT_EQ(nlohmann::json::parse(out)["failure"]["id"], want["fails_at"]) << name;
+    }
+    if (want["exit_code"] == 2) {
+      EXPECT_EQ(line_count(out), 1) << name << ": " << out;
+    }
   }
 }
 
