@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/certify_run.h"
 #include "cli/chain_report.h"
 #include "cli/commands.h"
 #include "cli/design_file.h"
@@ -11,10 +12,6 @@
 #include "cli/skew_report.h"
 #include "cli/tight_report.h"
 #include "optimize/certified_loop.h"
-#include "proof/build/chain_facts.h"
-#include "proof/build/lti_facts.h"
-#include "proof/build/skew_facts.h"
-#include "proof/build/tight_facts.h"
 #include "spec/spec.h"
 
 namespace pbound {
@@ -27,45 +24,10 @@ struct CertifyOptions {
   TightCliOptions tight;
 };
 
-// The paper's min-R variant is a spec key: setting it here also records it in a design file.
-void apply_paper_min_R(json& spec, const std::string& type) {
-  if (type == "skew_symmetric") throw InputError("--paper-min-R", "applies to integrator_chain systems only");
-  if (type == "lti") {
-    LtiProblem pr = parse_lti_problem(spec);
-    if (!pr.chain) throw InputError("--paper-min-R", "applies to integrator chains (Case 1) only");
-  }
-  spec["against_min_R"] = true;
-}
-
-ProofLog exact_proof_log(const CertifiedLoop& c) {
-  if (c.lti) return lti_proof_log(*c.lti);
-  return c.chain ? chain_proof_log(*c.chain) : skew_proof_log(*c.skew);
-}
-
-// What the tight facts of an lti spec cannot state is refused before the search
-// (docs/tight-bounds.md, "Limits").
-void require_tight_log_support(const CertifiedLoop& c) {
-  if (!c.lti || !c.skew) return;
-  if (!c.skew->problem.metric.empty())
-    throw InputError("--proof-log", "with --tight is not supported for lti specs reduced in a metric D != I (the tight skew facts and checker use the Euclidean hemisphere)");
-  require_rational_hemisphere(*c.skew);
-}
-
-// The tight proof facts are of the certified coordinates (witnesses not lifted yet).
-ProofLog tight_proof_log(const CertifiedLoop& c, const TightRequest& req, const std::vector<TightOrder>& orders) {
-  if (c.lti) return lti_tight_proof_log(*c.lti, req, orders);
-  return c.chain ? tight_chain_log(*c.chain, c.chain->feedback, req, orders) : tight_skew_log(*c.skew, c.skew->beta_used, req, orders);
-}
-
-void print_exact(const CertifiedLoop& c, bool as_json) {
-  if (as_json)
-    std::cout << (c.lti ? lti_report_json(*c.lti) : c.chain ? chain_report_json(*c.chain) : skew_report_json(*c.skew)).dump(2) << "\n";
-  else if (c.lti)
-    print_lti_report(std::cout, *c.lti);
-  else if (c.chain)
-    print_chain_report(std::cout, *c.chain);
-  else
-    print_skew_report(std::cout, *c.skew);
+void print_exact_text(const CertifiedLoop& c) {
+  if (c.lti) print_lti_report(std::cout, *c.lti);
+  else if (c.chain) print_chain_report(std::cout, *c.chain);
+  else print_skew_report(std::cout, *c.skew);
 }
 
 int run_certify(const CertifyOptions& o) {
@@ -76,35 +38,19 @@ int run_certify(const CertifyOptions& o) {
   if (!o.output.empty() && !o.tight.shard.empty())
     throw InputError("-o", "a shard's bounds hold on its slab only, so they make no design; write it from a whole-domain run");
   json spec = load_spec_file(o.spec_path);
-  const std::string type = system_type(spec);
-  if (type == "ssy_double_integrator" || type == "oscillator_saturated")
-    throw InputError("system.type", "'" + echo_input(type) + "' has no certificate: the paper shows this feedback is not " +
-                                        "p-bounded for p >= 1 (Remark 1, Section 2.3); see pbound measure --radius");
-  if (o.paper_min_R) apply_paper_min_R(spec, type);
-  if (o.tight.tight) (void)tight_request(o.tight);  // bad options fail before any work
-  CertifiedLoop c = certified_loop(spec, o.lambda, o.beta);
-  TightRequest req;
-  if (o.tight.tight) {
-    req = tight_request(o.tight);
-    req.bnb.keep_cover = !o.proof_log.empty();
-    if (!o.proof_log.empty()) require_tight_log_support(c);
-    std::vector<TightOrder> orders = tight_orders_of(c, req);
-    if (!o.proof_log.empty()) write_proof_log(o.proof_log, tight_proof_log(c, req, orders));
-    set_tight(c, std::move(orders));
-    c.certificate_note = "computed now (--tight)";
-    const json base = c.lti ? lti_report_json(*c.lti) : c.chain ? chain_report_json(*c.chain) : skew_report_json(*c.skew);
-    const std::string note = c.lti ? lti_reduction_note(*c.lti) : "";
-    if (c.chain) print_chain_tight(*c.chain, c.tight, req, o.tight, o.json, base, note);
-    else print_skew_tight(*c.skew, c.tight, req, o.tight, o.json, base, note);
-  } else {
-    if (!o.proof_log.empty()) write_proof_log(o.proof_log, exact_proof_log(c));
-    print_exact(c, o.json);
-  }
+  CertifySettings settings{o.lambda, o.beta, o.proof_log, o.paper_min_R, std::nullopt};
+  if (o.tight.tight) settings.tight = tight_request(o.tight);  // bad options fail before any work
+  Certification cert = certify_spec(spec, settings);
+  const CertifiedLoop& c = cert.loop;
+  if (o.json) std::cout << cert.report.dump(2) << "\n";
+  else if (!o.tight.tight) print_exact_text(c);
+  else if (c.chain) print_chain_tight(*c.chain, c.tight, *settings.tight, false, cert.report, cert.note);
+  else print_skew_tight(*c.skew, c.tight, *settings.tight, false, cert.report, cert.note);
   if (!o.output.empty()) {
     DesignExtras x;
     x.written_by = o.tight.tight ? "pbound certify --tight" : "pbound certify";
     x.proof_log = o.proof_log;
-    x.tight = req;
+    if (settings.tight) x.tight = *settings.tight;
     x.decay_rate = local_decay_rate(c);
     write_design_file(o.output, design_json(spec, c, x, o.output), {o.spec_path});
     if (!o.json) std::cout << "design written to " << o.output << "\n";

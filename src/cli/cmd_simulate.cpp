@@ -10,7 +10,6 @@
 #include "cli/design_file.h"
 #include "cli/output_files.h"
 #include "cli/simulation_text.h"
-#include "exact/exact_field.h"
 #include "optimize/measure_run.h"
 #include "optimize/simulate_spec.h"
 #include "spec/spec.h"
@@ -42,35 +41,6 @@ std::function<void(std::size_t, std::size_t, double)> progress_line(bool tty) {
   };
 }
 
-json simulation_json(const CertifiedLoop& c, const SimulationResult& r) {
-  json j;
-  j["system"] = c.system_type;
-  j["feedback"] = c.loop.description;
-  if (!c.gain_name.empty()) put_exact(j, c.gain_name, c.gain);
-  if (c.certified()) j["certificate"] = {{"kind", c.certificate}, {"note", c.certificate_note}};
-  j["t_end"] = r.t_end;
-  j["note"] = "max_abs[j] is the largest |U^(j)| at the recorded times (jets at the integrator's states); "
-              "certified[j] is the certificate's bound.";
-  if (!c.bound.empty()) {
-    put_exact(j, "certified", c.bound, Rounding::Up);
-    j["within_certified_bounds"] = within_certified_bounds(r, c);
-  }
-  j["converged"] = r.converged;
-  j["measured_decay_rate"] = std::isfinite(r.measured_decay_rate) ? json(r.measured_decay_rate) : json(nullptr);
-  j["horizon_chosen"] = r.horizon_chosen;
-  j["runs"] = json::array();
-  for (const auto& tr : r.runs) {
-    json t;
-    t["x0"] = tr.x0;
-    t["max_abs"] = tr.max_abs;
-    t["final_distance"] = tr.finite ? json(tr.final_distance) : json(nullptr);  // null: the run overflowed
-    t["steps"] = tr.steps;
-    t["recorded_times"] = tr.size();
-    t["finite"] = tr.finite;
-    j["runs"].push_back(t);
-  }
-  return j;
-}
 }  // namespace
 
 void register_simulate(CLI::App& app, CommandRunner& run) {

@@ -1,8 +1,10 @@
 #include "cli/simulation_text.h"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include "cli/design_file.h"
+#include "exact/exact_field.h"
 #include "optimize/measure_run.h"
 
 namespace pbound {
@@ -63,4 +65,33 @@ void print_simulation(std::ostream& out, const CertifiedLoop& c, const Simulatio
   if (!c.bound.empty()) out << "\n" << bounds_verdict_text(r, c) << "\n";
 }
 
+nlohmann::json simulation_json(const CertifiedLoop& c, const SimulationResult& r) {
+  nlohmann::json j;
+  j["system"] = c.system_type;
+  j["feedback"] = c.loop.description;
+  if (!c.gain_name.empty()) put_exact(j, c.gain_name, c.gain);
+  if (c.certified()) j["certificate"] = {{"kind", c.certificate}, {"note", c.certificate_note}};
+  j["t_end"] = r.t_end;
+  j["note"] = "max_abs[j] is the largest |U^(j)| at the recorded times (jets at the integrator's states); "
+              "certified[j] is the certificate's bound.";
+  if (!c.bound.empty()) {
+    put_exact(j, "certified", c.bound, Rounding::Up);
+    j["within_certified_bounds"] = within_certified_bounds(r, c);
+  }
+  j["converged"] = r.converged;
+  j["measured_decay_rate"] = std::isfinite(r.measured_decay_rate) ? nlohmann::json(r.measured_decay_rate) : nlohmann::json(nullptr);
+  j["horizon_chosen"] = r.horizon_chosen;
+  j["runs"] = nlohmann::json::array();
+  for (const auto& tr : r.runs) {
+    nlohmann::json t;
+    t["x0"] = tr.x0;
+    t["max_abs"] = tr.max_abs;
+    t["final_distance"] = tr.finite ? nlohmann::json(tr.final_distance) : nlohmann::json(nullptr);  // null: the run overflowed
+    t["steps"] = tr.steps;
+    t["recorded_times"] = tr.size();
+    t["finite"] = tr.finite;
+    j["runs"].push_back(t);
+  }
+  return j;
+}
 }  // namespace pbound

@@ -182,24 +182,29 @@ std::string undecided_advice(const TightOrder& t) {
   return s;
 }
 
+nlohmann::json chain_tight_json(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                                nlohmann::json base, const std::string& note) {
+  nlohmann::json& j = base;
+  for (const auto& t : orders) {
+    nlohmann::json& b = j["bounds"][t.order - 1];
+    nlohmann::json tj = tight_order_json(t);
+    for (auto& [k, v] : tj.items()) b[k] = v;
+  }
+  j["tight"] = {{"status", status_name(overall(orders))},
+                {"gap_target", req.bnb.gap},
+                {"domain", req.shard ? shard_text(*req.shard) : "ChainBox (docs/where-the-sup-lives.md)"}};
+  put_exact(j["tight"], "lambda", cert.lambda_used);
+  if (!note.empty()) j["tight"]["note"] = note;
+  return base;
+}
+
 void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
-                       const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note) {
-  TightStatus all = overall(orders);
+                       bool as_json, nlohmann::json base, const std::string& note) {
   if (as_json) {
-    nlohmann::json& j = base;
-    for (const auto& t : orders) {
-      nlohmann::json& b = j["bounds"][t.order - 1];
-      nlohmann::json tj = tight_order_json(t);
-      for (auto& [k, v] : tj.items()) b[k] = v;
-    }
-    j["tight"] = {{"status", status_name(all)},
-                  {"gap_target", o.gap},
-                  {"domain", req.shard ? shard_text(*req.shard) : "ChainBox (docs/where-the-sup-lives.md)"}};
-    put_exact(j["tight"], "lambda", cert.lambda_used);
-    if (!note.empty()) j["tight"]["note"] = note;
-    std::cout << j.dump(2) << "\n";
+    std::cout << chain_tight_json(cert, orders, req, std::move(base), note).dump(2) << "\n";
     return;
   }
+  TightStatus all = overall(orders);
   std::cout << fmt::format("Tight bounds (interval branch-and-bound over the ChainBox{}), lambda = {}:\n",
                            req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.lambda_used, 12));
   for (const auto& t : orders) print_tight_order(std::cout, t);
@@ -211,30 +216,35 @@ void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrde
   if (!note.empty()) std::cout << "  " << note << "\n";
 }
 
-void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
-                      const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note) {
-  TightStatus all = overall(orders);
-  if (as_json) {
-    nlohmann::json& j = base;
-    nlohmann::json amplitude;
-    for (const auto& t : orders) {
-      if (t.order == 0) {
-        amplitude = tight_order_json(t);
-        continue;
-      }
-      nlohmann::json& b = j["bounds"][t.order - 1];
-      nlohmann::json tj = tight_order_json(t);
-      for (auto& [k, v] : tj.items()) b[k] = v;
+nlohmann::json skew_tight_json(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                               nlohmann::json base, const std::string& note) {
+  nlohmann::json& j = base;
+  nlohmann::json amplitude;
+  for (const auto& t : orders) {
+    if (t.order == 0) {
+      amplitude = tight_order_json(t);
+      continue;
     }
-    j["tight"] = {{"status", status_name(all)},
-                  {"gap_target", o.gap},
-                  {"amplitude", amplitude},
-                  {"domain", req.shard ? shard_text(*req.shard) : "closed hemisphere (docs/tight-bounds.md)"}};
-    put_exact(j["tight"], "beta", cert.beta_used);
-    if (!note.empty()) j["tight"]["note"] = note;
-    std::cout << j.dump(2) << "\n";
+    nlohmann::json& b = j["bounds"][t.order - 1];
+    nlohmann::json tj = tight_order_json(t);
+    for (auto& [k, v] : tj.items()) b[k] = v;
+  }
+  j["tight"] = {{"status", status_name(overall(orders))},
+                {"gap_target", req.bnb.gap},
+                {"amplitude", amplitude},
+                {"domain", req.shard ? shard_text(*req.shard) : "closed hemisphere (docs/tight-bounds.md)"}};
+  put_exact(j["tight"], "beta", cert.beta_used);
+  if (!note.empty()) j["tight"]["note"] = note;
+  return base;
+}
+
+void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                      bool as_json, nlohmann::json base, const std::string& note) {
+  if (as_json) {
+    std::cout << skew_tight_json(cert, orders, req, std::move(base), note).dump(2) << "\n";
     return;
   }
+  TightStatus all = overall(orders);
   std::cout << fmt::format("Tight bounds (interval branch-and-bound over the closed hemisphere{}), beta = {}:\n",
                            req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.beta_used, 12));
   for (const auto& t : orders) print_tight_order(std::cout, t);

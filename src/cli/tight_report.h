@@ -35,16 +35,20 @@ void add_tight_options(CLI::App* cmd, TightCliOptions& o, bool with_shard);
 // was found is reported, and prints a progress line to stderr every few seconds unless quiet.
 TightRequest tight_request(const TightCliOptions& o);
 
-// The rendering of `certify --tight` for a chain certificate (the orders computed at
-// cert.lambda_used, or an lti spec's reduced chain): JSON is `base` with each order merged into
-// base["bounds"] and a "tight" key (with "note" when not empty); text is the verdicts, the
-// recursion's bounds and the note.
-void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
-                       const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note);
-
+// `certify --tight --json` for a chain certificate (the orders computed at cert.lambda_used, or
+// an lti spec's reduced chain): `base` with each order merged into base["bounds"] and a "tight"
+// key (with "note" when not empty).
+nlohmann::json chain_tight_json(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                                nlohmann::json base, const std::string& note);
 // Likewise for skew-symmetric certificates (order 0 goes to base["tight"]["amplitude"]).
+nlohmann::json skew_tight_json(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                               nlohmann::json base, const std::string& note);
+// The rendering of `certify --tight`: the JSON above, or as text the verdicts, (chains) the
+// recursion's bounds, and the note.
+void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
+                       bool as_json, nlohmann::json base, const std::string& note);
 void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>& orders, const TightRequest& req,
-                      const TightCliOptions& o, bool as_json, nlohmann::json base, const std::string& note);
+                      bool as_json, nlohmann::json base, const std::string& note);
 
 // FILE (JSON lines, for `pbound check`) and FILE.md (for a reader), as the other certificates.
 void write_proof_log(const std::string& path, const ProofLog& log);

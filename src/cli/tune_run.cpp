@@ -1,0 +1,180 @@
+#include "cli/tune_run.h"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+#include "certify/skew_certificate.h"
+#include "cli/tight_report.h"
+#include "exact/exact_field.h"
+#include "optimize/decay_rate.h"
+#include "optimize/lti_tight.h"
+#include "spec/spec.h"
+
+namespace pbound {
+
+void Tuned::take(const TightTuneResult& r) {
+  certified = r.status == TightStatus::Certified;
+  gain = r.gain;
+  refuted = r.refuted;
+  refuting = r.refuting;
+}
+
+void check_tune_settings(const TuneSettings& s) {
+  if (!(s.bracket > 0 && s.bracket < 1)) throw InputError("--bracket", fmt::format("must be in (0, 1), got {}", s.bracket));
+  if (s.free_mu_max && !s.tight) throw InputError("--free", "needs --tight (each design is judged by tight certificates)");
+  if (s.candidates < 1 || s.candidates > 1000) throw InputError("--candidates", "must be in [1, 1000]");
+}
+
+namespace {
+nlohmann::json refuted_json(const TightTuneResult& r, const std::string& gain) {
+  if (!r.refuted) return nullptr;
+  nlohmann::json j = tight_order_json(*r.refuting);
+  put_exact(j, gain, *r.refuted);
+  return j;
+}
+
+// The side on which a gain's float stays certified: lambda above lambda_min, beta below beta_max.
+Rounding safe_side(const std::string& gain) { return gain == "lambda" ? Rounding::Up : Rounding::Down; }
+
+nlohmann::json tight_tuned_json(const TuneOutcome& t, double bracket) {
+  const TightTuneResult& r = *t.tight;
+  const std::string& gain = t.tuned.gain_name;
+  nlohmann::json j = {{"status", status_name(r.status)},
+                      {"method", "tight"},
+                      {"at_floor", r.at_floor},
+                      {"bracket", bracket},
+                      {"bracket_reached", r.bracket_reached},
+                      {"stopped_by_budget", r.stopped_by_budget},
+                      {"refuted", refuted_json(r, gain)},
+                      {"steps", r.steps},
+                      {"seconds", r.seconds},
+                      {"decay_rate", t.decay_rate},
+                      {t.certificate_name + "_decay_rate", t.other_decay_rate}};
+  put_exact(j, gain, r.gain, safe_side(gain));
+  put_exact(j, t.certificate_name, t.certificate_gain, safe_side(gain));
+  j["orders"] = nlohmann::json::array();
+  for (const auto& o : r.orders) j["orders"].push_back(tight_order_json(o));
+  return j;
+}
+
+nlohmann::json mu_tuned_json(const TuneOutcome& t) {
+  const MuTuneResult& r = *t.mu;
+  // A lambda is shown only where it is certified (null otherwise, as its float).
+  auto put_lambda = [](nlohmann::json& j, const std::string& key, const TightTuneResult& x) {
+    if (x.status == TightStatus::Certified) {
+      put_exact(j, key, x.gain, Rounding::Up);
+    } else {
+      j[key] = nullptr;
+      j[key + kFloatSuffix] = nullptr;
+    }
+  };
+  nlohmann::json j = {{"status", status_name(r.best.status)},
+                      {"candidates", r.candidates},
+                      {"refuted", refuted_json(r.best, "lambda")},
+                      {"decay_rate", t.decay_rate},
+                      {"spec_decay_rate", t.other_decay_rate}};
+  put_lambda(j, "lambda", r.best);
+  put_lambda(j, "spec_lambda", r.at_spec);
+  put_exact(j, "mu_max", r.mu);
+  put_exact(j, "spec_mu_max", r.spec_mu);
+  j["orders"] = nlohmann::json::array();
+  for (const auto& o : r.best.orders) j["orders"].push_back(tight_order_json(o));
+  return j;
+}
+
+// The exact certificate's gain alone (no tight settings).
+nlohmann::json exact_tuned_json(const Tuned& t, const std::string& method) {
+  nlohmann::json j = {{"status", "CERTIFIED"}, {"method", method}};
+  put_exact(j, t.gain_name, t.gain, safe_side(t.gain_name));
+  return j;
+}
+
+// An LTI spec's reduction (docs/lti.md), when the problem came from one: tuned witnesses are
+// mapped to original states, and the decay rate is capped by the stable factor's (a cascade).
+struct Reduced {
+  const LtiReduction* reduction = nullptr;
+  double cap(double rate) const { return reduction ? std::min(rate, polynomial_decay_rate(reduction->stable)) : rate; }
+  TightTuneResult lift(TightTuneResult r) const {
+    if (reduction) lift_witnesses(*reduction, r);
+    return r;
+  }
+  MuTuneResult lift(MuTuneResult r) const {
+    if (reduction) {
+      lift_witnesses(*reduction, r.best);
+      lift_witnesses(*reduction, r.at_spec);
+    }
+    return r;
+  }
+};
+
+TuneOutcome tune_chain(ChainProblem pr, const TuneSettings& s, const Reduced& red) {
+  pr.lambda.reset();  // tuning chooses lambda
+  ChainCertificate cert = chain_certificate(pr);
+  TuneOutcome out;
+  out.tuned.gain_name = "lambda";
+  out.certificate_name = "recursion_lambda";
+  out.certificate_gain = cert.lambda_min.upper;
+  if (!s.tight) {
+    out.tuned.certified = true;
+    out.tuned.gain = cert.lambda_min.upper;
+    out.report = exact_tuned_json(out.tuned, "recursion");
+    return out;
+  }
+  auto decay_mu = [&](const std::vector<Rational>& mu, const Rational& lambda) {
+    return red.cap(chain_decay_rate(chain_feedback(pr.sigma, cert.constants.sigma, mu, pr.R[0], lambda)));
+  };
+  if (s.free_mu_max) {
+    out.mu = red.lift(tune_mu_tight(pr, *s.tight, s.bracket, s.candidates));
+    out.tuned.take(out.mu->best);
+    out.tuned.mu_max = out.mu->mu;
+    out.decay_rate = decay_mu(out.mu->mu, out.mu->best.gain);
+    out.other_decay_rate = decay_mu(out.mu->spec_mu, out.mu->at_spec.gain);
+    out.report = mu_tuned_json(out);
+    return out;
+  }
+  out.tight = red.lift(tune_chain_tight(cert, *s.tight, s.bracket));
+  out.tuned.take(*out.tight);
+  out.decay_rate = decay_mu(pr.mu_max, out.tight->gain);
+  out.other_decay_rate = decay_mu(pr.mu_max, cert.lambda_min.upper);
+  out.report = tight_tuned_json(out, s.bracket);
+  return out;
+}
+
+TuneOutcome tune_skew(SkewProblem pr, const TuneSettings& s, const Reduced& red) {
+  if (s.free_mu_max) throw InputError("--free", "mu_max applies to integrator_chain systems");
+  pr.beta.reset();
+  SkewCertificate cert = skew_certificate(pr);
+  TuneOutcome out;
+  out.tuned.gain_name = "beta";
+  out.certificate_name = "hemisphere_beta";
+  out.certificate_gain = cert.beta_max.lower;
+  if (!s.tight) {
+    out.tuned.certified = true;
+    out.tuned.gain = cert.beta_max.lower;
+    out.report = exact_tuned_json(out.tuned, "hemisphere");
+    return out;
+  }
+  out.tight = red.lift(tune_skew_tight(cert, *s.tight, s.bracket));
+  out.tuned.take(*out.tight);
+  out.decay_rate = red.cap(skew_decay_rate(pr, out.tight->gain));
+  out.other_decay_rate = red.cap(skew_decay_rate(pr, cert.beta_max.lower));
+  out.report = tight_tuned_json(out, s.bracket);
+  return out;
+}
+}  // namespace
+
+TuneOutcome tune_spec(const nlohmann::json& spec, const TuneSettings& s) {
+  std::string type = system_type(spec);
+  if (type == "integrator_chain") return tune_chain(parse_chain_problem(spec), s, {});
+  if (type == "skew_symmetric") return tune_skew(parse_skew_problem(spec), s, {});
+  if (type == "lti") {
+    // An lti spec tunes its reduced system: the gain and the bounds are the original system's
+    // (docs/lti.md), the witnesses are mapped back to original states.
+    LtiProblem pr = parse_lti_problem(spec);
+    const Reduced red{&pr.reduction};
+    return pr.chain ? tune_chain(*pr.chain, s, red) : tune_skew(*pr.skew, s, red);
+  }
+  throw InputError("system.type", "'" + type + "' has no certificate to tune (integrator_chain, skew_symmetric, lti)");
+}
+
+}  // namespace pbound
