@@ -34,6 +34,7 @@ find_library(MPFR_LIB mpfr REQUIRED)  # directed-rounding rational powers (model
 function(pbound_layer name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${ARGN})
   add_library(${name} STATIC ${srcs})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   # -frounding-math: CGAL's interval filters switch the rounding mode (pbound's own Interval
   # does not: numeric/widened_rounding.h).
@@ -50,6 +51,7 @@ foreach(f ${PBOUND_EXACT_CORE})
   list(APPEND PBOUND_EXACT_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/exact/${f}.cpp)
 endforeach()
 add_library(pbound_exact_core STATIC ${PBOUND_EXACT_CORE_SOURCES})
+set_target_properties(pbound_exact_core PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
 target_include_directories(pbound_exact_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(pbound_exact_core PRIVATE -Wall -Wextra)
 target_link_libraries(pbound_exact_core PUBLIC ${GMPXX_LIB} ${GMP_LIB})
@@ -86,10 +88,20 @@ target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
 target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
   PBOUND_INSTALLED_EXAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pbound/examples")
 
+# The front ends: the CLI's commands (main.cpp, cmd_*.cpp) over pbound_frontend, the reports
+# and the commands' shared computations (certify_run.h, ...), which the Python module links too.
 file(GLOB PBOUND_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 list(REMOVE_ITEM PBOUND_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/check_main.cpp)
-add_executable(pbound ${PBOUND_CLI_SOURCES})
-target_link_libraries(pbound PRIVATE pbound_core pbound_check CLI11::CLI11)
+set(PBOUND_COMMAND_SOURCES ${PBOUND_CLI_SOURCES})
+list(FILTER PBOUND_COMMAND_SOURCES INCLUDE REGEX "/(main|cmd_[a-z]+)\\.cpp$")
+list(REMOVE_ITEM PBOUND_CLI_SOURCES ${PBOUND_COMMAND_SOURCES})
+add_library(pbound_frontend STATIC ${PBOUND_CLI_SOURCES})
+set_target_properties(pbound_frontend PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(pbound_frontend PUBLIC pbound_core pbound_check CLI11::CLI11)
+target_compile_options(pbound_frontend PRIVATE -Wall -Wextra)
+target_compile_definitions(pbound_frontend PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+add_executable(pbound ${PBOUND_COMMAND_SOURCES})
+target_link_libraries(pbound PRIVATE pbound_frontend)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
 
@@ -138,7 +150,7 @@ gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 file(GLOB PBOUND_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cpp)
 if(PBOUND_BENCH_SOURCES)
   add_executable(pbound_bench ${PBOUND_BENCH_SOURCES})
-  target_link_libraries(pbound_bench PRIVATE pbound_core pbound_check benchmark::benchmark)
+  target_link_libraries(pbound_bench PRIVATE pbound_frontend benchmark::benchmark)
   target_compile_definitions(pbound_bench PRIVATE
     PBOUND_BINARY="$<TARGET_FILE:pbound>"
     PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -148,3 +160,40 @@ endif()
 # The report tests decode PNG figures and Chromium screenshots (libpng's simplified API).
 find_package(PNG REQUIRED)
 target_link_libraries(pbound_tests PRIVATE PNG::PNG)
+
+# The Python package pbound: the module _pbound (src/python/, over pbound_frontend, the code the
+# CLI runs) and the pure-Python half (python/pbound/), assembled in build/python/pbound, so that
+# PYTHONPATH=build/python python3 -c "import pbound" works; make install puts the package in the
+# site-packages of the Python it was built for.
+set(Python_EXECUTABLE ${PBOUND_PYTHON3})
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(_pbound MODULE ${CMAKE_SOURCE_DIR}/src/python/module.cpp)
+target_link_libraries(_pbound PRIVATE pbound_frontend)
+target_compile_options(_pbound PRIVATE -Wall -Wextra)
+target_compile_definitions(_pbound PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+set_target_properties(_pbound PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/pbound)
+file(GLOB PBOUND_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/pbound/*)
+set(PBOUND_PYTHON_COPIES "")
+foreach(f ${PBOUND_PYTHON_FILES})
+  get_filename_component(name ${f} NAME)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/pbound/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy ${f} ${CMAKE_BINARY_DIR}/python/pbound/${name} DEPENDS ${f})
+  list(APPEND PBOUND_PYTHON_COPIES ${CMAKE_BINARY_DIR}/python/pbound/${name})
+endforeach()
+add_custom_target(pbound_python ALL DEPENDS _pbound ${PBOUND_PYTHON_COPIES})
+execute_process(COMMAND ${PBOUND_PYTHON3} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+  OUTPUT_VARIABLE PBOUND_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(PBOUND_PYTHON_INSTALL_DIR ${PBOUND_PYTHON_SITE} CACHE PATH "where make install puts the Python package pbound")
+install(TARGETS _pbound LIBRARY DESTINATION ${PBOUND_PYTHON_INSTALL_DIR}/pbound)
+install(FILES ${PBOUND_PYTHON_FILES} DESTINATION ${PBOUND_PYTHON_INSTALL_DIR}/pbound)
+
+# The Python tests (tests/python/, pytest) compare the package's results with the CLI's --json.
+file(GLOB PBOUND_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
+foreach(t ${PBOUND_PYTHON_TESTS})
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME python.${name} COMMAND ${PBOUND_PYTHON3} -m pytest -q -p no:cacheprovider ${t})
+  set_tests_properties(python.${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR};MPLBACKEND=Agg")
+endforeach()

@@ -1,7 +1,8 @@
 # make run   : install what is missing, build, reproduce the paper's examples, write build/report/index.html
 # make test  : install what is missing, build, run the whole test suite
-# make install: build, then install pbound, its man page, bash completion, examples and JSON
-#              schemas under PREFIX (default /usr/local; e.g. make install PREFIX=$HOME/.local)
+# make install: build, then install pbound, its man page, bash completion, examples, JSON
+#              schemas under PREFIX (default /usr/local; e.g. make install PREFIX=$HOME/.local), and the
+#              Python package pbound in PBOUND_PYTHON_INSTALL_DIR (default: python3's site-packages)
 BUILD ?= build
 JOBS ?= 2
 PREFIX ?= /usr/local
@@ -30,7 +31,7 @@ bench: build
 
 install: build
 	cmake -S . -B $(BUILD) -DCMAKE_INSTALL_PREFIX=$(PREFIX) > /dev/null
-	cmake --build $(BUILD) -j$(JOBS) --target pbound pbound_docs
+	cmake --build $(BUILD) -j$(JOBS) --target pbound pbound_docs pbound_python
 	cmake --install $(BUILD)
 
 clean:

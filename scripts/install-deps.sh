@@ -7,6 +7,7 @@ packages=(g++ cmake make pkg-config ccache
   libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core chromium libpng-dev  # report figures; report and PNG checks in the tests
   python3 python3-jsonschema  # the tests validate specs and --json output against docs/schemas
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # the Python package, its tests and example
   help2man)  # the man page, made from pbound --help-all
 missing=()
 for p in "${packages[@]}"; do

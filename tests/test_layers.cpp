@@ -35,6 +35,8 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"proof/build", {"exact", "certify", "numeric", "spec", "optimize", "proof/format"}},
       {"check", {"exact", "proof/format"}},
       {"cli", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check"}},
+      // The Python module: a front end beside the CLI, over the CLI's reports and computations.
+      {"python", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check", "cli"}},
   };
   return a;
 }

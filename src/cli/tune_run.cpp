@@ -82,11 +82,18 @@ nlohmann::json mu_tuned_json(const TuneOutcome& t) {
   return j;
 }
 
-// The exact certificate's gain alone (no tight settings).
-nlohmann::json exact_tuned_json(const Tuned& t, const std::string& method) {
-  nlohmann::json j = {{"status", "CERTIFIED"}, {"method", method}};
-  put_exact(j, t.gain_name, t.gain, safe_side(t.gain_name));
-  return j;
+// The exact certificate's result (what tune reports without tight settings): its gain,
+// certified, found by `method`. Tight tuning then replaces the tuned gain.
+TuneOutcome exact_outcome(const std::string& gain_name, const std::string& method, const Rational& gain) {
+  TuneOutcome out;
+  out.tuned.gain_name = gain_name;
+  out.tuned.certified = true;
+  out.tuned.gain = gain;
+  out.certificate_name = method + "_" + gain_name;
+  out.certificate_gain = gain;
+  out.report = {{"status", "CERTIFIED"}, {"method", method}};
+  put_exact(out.report, gain_name, gain, safe_side(gain_name));
+  return out;
 }
 
 // An LTI spec's reduction (docs/lti.md), when the problem came from one: tuned witnesses are
@@ -110,16 +117,8 @@ struct Reduced {
 TuneOutcome tune_chain(ChainProblem pr, const TuneSettings& s, const Reduced& red) {
   pr.lambda.reset();  // tuning chooses lambda
   ChainCertificate cert = chain_certificate(pr);
-  TuneOutcome out;
-  out.tuned.gain_name = "lambda";
-  out.certificate_name = "recursion_lambda";
-  out.certificate_gain = cert.lambda_min.upper;
-  if (!s.tight) {
-    out.tuned.certified = true;
-    out.tuned.gain = cert.lambda_min.upper;
-    out.report = exact_tuned_json(out.tuned, "recursion");
-    return out;
-  }
+  TuneOutcome out = exact_outcome("lambda", "recursion", cert.lambda_min.upper);
+  if (!s.tight) return out;
   auto decay_mu = [&](const std::vector<Rational>& mu, const Rational& lambda) {
     return red.cap(chain_decay_rate(chain_feedback(pr.sigma, cert.constants.sigma, mu, pr.R[0], lambda)));
   };
@@ -144,16 +143,8 @@ TuneOutcome tune_skew(SkewProblem pr, const TuneSettings& s, const Reduced& red)
   if (s.free_mu_max) throw InputError("--free", "mu_max applies to integrator_chain systems");
   pr.beta.reset();
   SkewCertificate cert = skew_certificate(pr);
-  TuneOutcome out;
-  out.tuned.gain_name = "beta";
-  out.certificate_name = "hemisphere_beta";
-  out.certificate_gain = cert.beta_max.lower;
-  if (!s.tight) {
-    out.tuned.certified = true;
-    out.tuned.gain = cert.beta_max.lower;
-    out.report = exact_tuned_json(out.tuned, "hemisphere");
-    return out;
-  }
+  TuneOutcome out = exact_outcome("beta", "hemisphere", cert.beta_max.lower);
+  if (!s.tight) return out;
   out.tight = red.lift(tune_skew_tight(cert, *s.tight, s.bracket));
   out.tuned.take(*out.tight);
   out.decay_rate = red.cap(skew_decay_rate(pr, out.tight->gain));
