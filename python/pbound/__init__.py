@@ -55,8 +55,9 @@ def certify(spec, gain=None, tight=False, gap=0.01, proof_log=None, *, max_boxes
     exact number; None: the spec's gain, else the best certified one. tight: also prove the
     tight bounds by interval branch-and-bound, stopping at a relative gap `gap`, after
     `max_boxes` boxes or `time_limit` seconds (threads: 0 = all cores). proof_log: also write
-    every fact to this file (JSON lines) and its .md, for check(). paper_min_R: chains, every
-    order against min(R_1..R_p) as the paper does. Returns a Certificate.
+    every fact to this file (JSON lines, for check()) and to its .md for a reader (out.jsonl:
+    out.md). paper_min_R: chains, every order against min(R_1..R_p) as the paper does. Returns
+    a Certificate.
     """
     text, path = spec_source(spec)
     out = _pbound.certify(text, path, _gain_text(gain), bool(tight), float(gap), int(max_boxes), _time_limit(time_limit),

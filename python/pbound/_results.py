@@ -100,15 +100,23 @@ class _Gained(Result):
 class Certificate(_Gained):
     """`pbound certify --json` as an object.
 
-    gain_name is "lambda" or "beta", gain its exact value (Fraction), status the verdict at that
-    gain ("CERTIFIED" when every order holds); orders lists the amplitude and each bound; for
+    gain_name is "lambda" or "beta", gain its exact value (Fraction), status the exact
+    certificate's verdict at that gain ("CERTIFIED" when every order holds), verdict the
+    tight one's when tight bounds were computed (else status); orders lists the amplitude and each bound; for
     chains lambda_min (the smallest certified lambda, Fraction rounded up) and lambda_min_root
     (the exact algebraic number); for skew systems beta_max and beta_max_root.
     """
 
     @property
+    def verdict(self):
+        """The verdict at the gain: the tight certificate's (tight["status"], combined with the
+        exact one order by order) when it was computed, else the exact certificate's status."""
+        return self._data["tight"]["status"] if "tight" in self._data else self._data["status"]
+
+    @property
     def certified(self):
-        return self._data.get("status") == "CERTIFIED"
+        """True when every order is proven at the gain (by verdict)."""
+        return self.verdict == "CERTIFIED"
 
     @property
     def orders(self):

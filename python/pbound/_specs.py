@@ -115,8 +115,8 @@ def chain(n, p, R, saturation="paper_quartic", mu_max=None, gain=None, *, name=N
 def skew(A, b, p, R, alpha="1/2", gain=None, *, name=None, simulation=None):
     """x' = A x + b u with A' = -A (Theorem 2) as a spec dict: nu(x) = -beta b'x/(1+|x|^2)^alpha.
 
-    A: n x n, b: n (exact numbers, lists or numpy arrays); alpha >= 1/2; gain: beta (default:
-    the largest certified); name, simulation as in chain.
+    A: n x n, b: n (exact numbers, lists or numpy arrays); p, R: as in chain; alpha >= 1/2;
+    gain: beta (default: the largest certified); name, simulation as in chain.
     """
     spec = {"system": {"type": "skew_symmetric", "A": exact_list(A, "system.A"), "b": exact_list(b, "system.b")},
             "alpha": exact_text(alpha, "alpha")}
@@ -127,7 +127,8 @@ def lti(A, b, p, R, saturation=None, mu_max=None, alpha=None, *, lambda_=None, b
         name=None, simulation=None):
     """Any single-input x' = A x + b u the paper covers (docs/lti.md) as a spec dict.
 
-    The engine reduces it to its critical part: an integrator chain (then saturation, mu_max and
+    A: n x n, b: n (exact numbers, lists or numpy arrays); p, R: as in chain. The engine reduces
+    it to its critical part: an integrator chain (then saturation, mu_max and
     the gain lambda_ apply) or a skew-symmetric system in a metric (alpha, metric_scale and the
     gain beta apply); name, simulation as in chain.
     """
