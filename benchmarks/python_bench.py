@@ -3,8 +3,8 @@
 
 1. Call overhead of pbound.certify on the paper's triple integrator: the median time of the
    Python call beside the median time of the same work in C++ (pbound_bench's
-   BM_CertifySpecJsonTripleIntegrator: read the spec, certify, write the --json text), run one
-   after the other in this process's run.
+   BM_CertifySpecJsonTripleIntegrator: read the spec, certify, write the --json text),
+   alternated three times.
 2. pbound.feedback on 10^6 states of the paper's example: u alone and (U, U', U''), beside a
    pure-NumPy evaluation of the same nested saturation (u alone), with the ratio and the
    largest relative difference of the two u's.
@@ -65,9 +65,11 @@ def main():
     load = os.getloadavg()
     print(f"load average at start: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} ({os.cpu_count()} cores)")
     pbound.certify(SPEC)  # warm up
-    py_ms = 1000 * median_seconds(lambda: pbound.certify(SPEC), 31)
-    cpp_ms = cpp_certify_ms()
-    print(f"certify (triple integrator): Python {py_ms:.3f} ms, C++ {cpp_ms:.3f} ms (medians), overhead {py_ms - cpp_ms:.3f} ms")
+    rounds = []
+    for _ in range(3):  # alternated, so that both see the same load
+        rounds.append((1000 * median_seconds(lambda: pbound.certify(SPEC), 31), cpp_certify_ms()))
+    for py_ms, cpp_ms in rounds:
+        print(f"certify (triple integrator): Python {py_ms:.3f} ms, C++ {cpp_ms:.3f} ms (medians), difference {py_ms - cpp_ms:+.3f} ms")
 
     f = pbound.feedback(SPEC)
     cert = pbound.certify(SPEC)
