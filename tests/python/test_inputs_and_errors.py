@@ -119,3 +119,10 @@ def test_ctrl_c_interrupts_a_tight_search():
                            max_boxes=10**9, time_limit=300, threads=1)
     finally:
         timer.cancel()
+
+
+def test_check_of_a_missing_log_raises_the_cli_message(tmp_path):
+    missing = tmp_path / "missing.jsonl"
+    with pytest.raises(pbound.InputError) as e:
+        pbound.check(missing)
+    assert str(e.value) == cli_error("check", missing)
