@@ -123,7 +123,7 @@ add_custom_target(pbound_docs ALL DEPENDS ${CMAKE_BINARY_DIR}/pbound.1 ${CMAKE_B
 install(TARGETS pbound pbound-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_BINARY_DIR}/pbound.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${CMAKE_BINARY_DIR}/pbound.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME pbound)
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pbound/examples FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pbound/examples FILES_MATCHING PATTERN "*.json" PATTERN "*.py")
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/schemas/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pbound/schemas)
 
 enable_testing()
@@ -183,9 +183,13 @@ foreach(f ${PBOUND_PYTHON_FILES})
   list(APPEND PBOUND_PYTHON_COPIES ${CMAKE_BINARY_DIR}/python/pbound/${name})
 endforeach()
 add_custom_target(pbound_python ALL DEPENDS _pbound ${PBOUND_PYTHON_COPIES})
-execute_process(COMMAND ${PBOUND_PYTHON3} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+# The site-packages folder relative to the install prefix (Debian: lib/python3.X/dist-packages,
+# which Debian's python3 reads under /usr/local), so that an install under another prefix stays
+# under it.
+execute_process(COMMAND ${PBOUND_PYTHON3} -c
+  "import os, sys, sysconfig; p = sysconfig.get_path('platlib'); print(os.path.relpath(p, '/usr/local' if p.startswith('/usr/local/') else sys.prefix))"
   OUTPUT_VARIABLE PBOUND_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(PBOUND_PYTHON_INSTALL_DIR ${PBOUND_PYTHON_SITE} CACHE PATH "where make install puts the Python package pbound")
+set(PBOUND_PYTHON_INSTALL_DIR ${PBOUND_PYTHON_SITE} CACHE PATH "where make install puts the Python package pbound, relative to the prefix")
 install(TARGETS _pbound LIBRARY DESTINATION ${PBOUND_PYTHON_INSTALL_DIR}/pbound)
 install(FILES ${PBOUND_PYTHON_FILES} DESTINATION ${PBOUND_PYTHON_INSTALL_DIR}/pbound)
 
