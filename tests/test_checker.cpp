@@ -52,6 +52,7 @@ std::string plus_one(const std::string& q) { return exact_string(parse_rational(
 TEST(Checker, AcceptsTheLogOfEveryShippedExampleWithACertificate) {
   int checked = 0;
   for (const auto& e : std::filesystem::directory_iterator(examples_dir())) {
+    if (e.path().extension() != ".json") continue;  // the specs (examples/python/ holds scripts)
     json spec = load_spec_file(e.path().string());
     std::string type = system_type(spec);
     std::vector<Fact> facts;
