@@ -36,6 +36,8 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"check", {"exact", "proof/format"}},
       {"distributed", {"exact", "certify", "numeric", "spec", "optimize"}},
       {"cli", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check", "distributed"}},
+      // The Python module: a front end beside the CLI, over the CLI's reports and computations.
+      {"python", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check", "cli"}},
   };
   return a;
 }
