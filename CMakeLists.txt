@@ -81,7 +81,7 @@ pbound_layer(pbound_core
   ${CMAKE_SOURCE_DIR}/src/certify/*.cpp
   ${CMAKE_SOURCE_DIR}/src/numeric/*.cpp
   ${CMAKE_SOURCE_DIR}/src/spec/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/proof/build/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/proof/emit/*.cpp
   ${CMAKE_SOURCE_DIR}/src/optimize/*.cpp)
 target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
   Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT nlohmann_json::nlohmann_json fmt::fmt Boost::boost)

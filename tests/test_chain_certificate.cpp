@@ -9,7 +9,7 @@
 
 #include "numeric/jets.h"
 #include "spec/examples.h"
-#include "proof/build/chain_facts.h"
+#include "proof/emit/chain_facts.h"
 #include "spec/spec.h"
 #include "test_support.h"
 

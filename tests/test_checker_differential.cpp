@@ -13,7 +13,7 @@
 #include "numeric/interval.h"
 #include "numeric/jets.h"
 #include "optimize/tight_certify.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/tight_facts.h"
 #include "test_support.h"
 
 namespace pbound {

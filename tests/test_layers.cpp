@@ -18,7 +18,7 @@ namespace {
 
 // The layer of a path below src/ ("proof/format/fact.h" -> "proof/format").
 std::string layer_of(const std::string& rel) {
-  for (const char* two : {"proof/format", "proof/build"})
+  for (const char* two : {"proof/format", "proof/emit"})
     if (rel.rfind(two, 0) == 0) return two;
   return rel.substr(0, rel.find('/'));
 }
@@ -32,12 +32,12 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"spec", {"exact", "certify", "numeric"}},
       {"optimize", {"exact", "certify", "numeric", "spec"}},
       {"proof/format", {"exact"}},
-      {"proof/build", {"exact", "certify", "numeric", "spec", "optimize", "proof/format"}},
+      {"proof/emit", {"exact", "certify", "numeric", "spec", "optimize", "proof/format"}},
       {"check", {"exact", "proof/format"}},
       {"distributed", {"exact", "certify", "numeric", "spec", "optimize"}},
-      {"cli", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check", "distributed"}},
+      {"cli", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/emit", "check", "distributed"}},
       // The Python module: a front end beside the CLI, over the CLI's reports and computations.
-      {"python", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/build", "check", "cli"}},
+      {"python", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/emit", "check", "cli"}},
   };
   return a;
 }

@@ -1,4 +1,4 @@
-// Proof logs of `certify LTI_SPEC --tight` (proof/build/lti_facts.h, lti_tight_proof_log): the
+// Proof logs of `certify LTI_SPEC --tight` (proof/emit/lti_facts.h, lti_tight_proof_log): the
 // LTI prefix (lti.spec, lti.reduction) then the reduced system's tight facts, linked by lti.link.
 // An honest log passes `pbound check` with claims reduced_from lti; a changed transform, or a
 // tight spec that is not the reduction's system, fails at the fact that carries it; the cases

@@ -10,7 +10,7 @@
 #include "check/checker.h"
 #include "check/tight_cover.h"
 #include "optimize/tight_certify.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/tight_facts.h"
 #include "spec/examples.h"
 #include "test_support.h"
 

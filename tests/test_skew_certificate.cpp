@@ -13,7 +13,7 @@
 #include "certify/sphere_sup.h"
 #include "skew_series.h"
 #include "spec/examples.h"
-#include "proof/build/skew_facts.h"
+#include "proof/emit/skew_facts.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -15,7 +15,7 @@
 #include "check/dyadic_interval.h"
 #include "certify/chain_certificate.h"
 #include "optimize/tight_chain.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/tight_facts.h"
 #include "spec/examples.h"
 #include "forge.h"
 #include "test_support.h"

@@ -22,7 +22,7 @@
 #include "check/checker.h"
 #include "check/dyadic_taylor.h"
 #include "optimize/tight_certify.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/tight_facts.h"
 #include "spec/spec.h"
 #include "forge.h"
 #include "test_support.h"

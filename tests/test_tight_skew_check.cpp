@@ -13,7 +13,7 @@
 #include "check/checker.h"
 #include "check/hemisphere_enclosure.h"
 #include "optimize/tight_certify.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/tight_facts.h"
 #include "proof/format/proof_log.h"
 #include "spec/examples.h"
 #include "spec/spec.h"

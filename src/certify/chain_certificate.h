@@ -2,7 +2,7 @@
 // Theorem 1 (integrator chains) made exact: the constants of Section 3.1, the bound
 // polynomials of Assertion 2 in s = 1/lambda, the smallest certified lambda, and the
 // nested-saturation feedback in the original coordinates. Each phase is a pure function
-// returning a plain struct; proof/build/chain_facts.h turns a certificate into a proof log.
+// returning a plain struct; proof/emit/chain_facts.h turns a certificate into a proof log.
 #include <optional>
 #include <string>
 #include <vector>

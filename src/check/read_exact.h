@@ -1,5 +1,5 @@
 #pragma once
-// Reading exact values back from proof-log JSON (the forms of proof/build/json_exact.h). Every
+// Reading exact values back from proof-log JSON (the forms of proof/emit/json_exact.h). Every
 // reader throws check::Mismatch naming the field when the value is missing or malformed, so a
 // damaged log fails at the fact that carries the damage.
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Checkers of the "tight.*" rules (proof/build/tight_facts.h): every leaf of a branch-and-bound
+// Checkers of the "tight.*" rules (proof/emit/tight_facts.h): every leaf of a branch-and-bound
 // cover is re-enclosed with the checker's own arithmetic (check/chain_jets.h on
 // check/dyadic_interval.h: 62-bit integer mantissas rounded outward by integer shifts), the
 // witness is re-evaluated in exact rationals, and the cover is replayed as a bisection tree

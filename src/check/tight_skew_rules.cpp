@@ -1,4 +1,4 @@
-// Checkers of the "tight.skew.*" rules (proof/build/tight_facts.h): tight bounds of a
+// Checkers of the "tight.skew.*" rules (proof/emit/tight_facts.h): tight bounds of a
 // skew-symmetric system (Theorem 2) over the closed hemisphere (docs/tight-bounds.md). The
 // checker derives the hemisphere field and U^(0..p) = P_j(w, tau) again from the spec's A, b,
 // alpha, beta (check/skew_field.h, the code that checks the recursion's skew logs), re-encloses

@@ -4,10 +4,10 @@
 #include "cli/lti_report.h"
 #include "cli/skew_report.h"
 #include "cli/tight_report.h"
-#include "proof/build/chain_facts.h"
-#include "proof/build/lti_facts.h"
-#include "proof/build/skew_facts.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/chain_facts.h"
+#include "proof/emit/lti_facts.h"
+#include "proof/emit/skew_facts.h"
+#include "proof/emit/tight_facts.h"
 #include "spec/spec.h"
 
 namespace pbound {

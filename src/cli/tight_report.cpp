@@ -13,7 +13,7 @@
 #include "exact/exact_field.h"
 #include "exact/input_error.h"
 #include "optimize/shard.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/tight_facts.h"
 
 namespace pbound {
 

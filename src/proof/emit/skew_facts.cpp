@@ -1,8 +1,8 @@
-#include "proof/build/skew_facts.h"
+#include "proof/emit/skew_facts.h"
 
 #include "certify/sphere_sup.h"
 #include "exact/linear_algebra.h"
-#include "proof/build/json_exact.h"
+#include "proof/emit/json_exact.h"
 
 namespace pbound {
 

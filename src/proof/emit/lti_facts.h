@@ -13,7 +13,7 @@ namespace pbound {
 ProofLog lti_proof_log(const LtiCertificate& cert);
 
 // The tight certificate of an LTI spec (docs/lti.md, "Tight bounds"): the same lti.spec and
-// lti.reduction facts, then the reduced system's tight facts (proof/build/tight_facts.h), its
+// lti.reduction facts, then the reduced system's tight facts (proof/emit/tight_facts.h), its
 // tight.spec / tight.skew.spec linked to the reduction by lti.link. orders: the reduced
 // system's, witnesses in its coordinates z (optimize/lti_tight.h, lti_reduced_orders), run with
 // keep_cover. Precondition for Case 2: D = I (no metric), as tight_skew_facts requires.

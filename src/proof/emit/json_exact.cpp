@@ -1,4 +1,4 @@
-#include "proof/build/json_exact.h"
+#include "proof/emit/json_exact.h"
 
 namespace pbound {
 

@@ -1,9 +1,9 @@
-#include "proof/build/lti_facts.h"
+#include "proof/emit/lti_facts.h"
 
 #include "exact/exact_json.h"
-#include "proof/build/chain_facts.h"
-#include "proof/build/skew_facts.h"
-#include "proof/build/tight_facts.h"
+#include "proof/emit/chain_facts.h"
+#include "proof/emit/skew_facts.h"
+#include "proof/emit/tight_facts.h"
 
 namespace pbound {
 

@@ -1,6 +1,6 @@
-#include "proof/build/chain_facts.h"
+#include "proof/emit/chain_facts.h"
 
-#include "proof/build/json_exact.h"
+#include "proof/emit/json_exact.h"
 
 namespace pbound {
 

@@ -1,4 +1,4 @@
-#include "proof/build/tight_facts.h"
+#include "proof/emit/tight_facts.h"
 
 #include "proof/format/proof_log.h"
 
