@@ -22,6 +22,7 @@
 #include "spec/nearest_name.h"
 #include "test_support.h"
 
+using pbound::testing::run_command;
 using pbound::testing::line_count;
 using pbound::testing::RunResult;
 using pbound::testing::run_pbound;
@@ -53,15 +54,7 @@ std::set<std::string> long_options_in(const std::string& help) {
 }
 
 // stdout and stderr of a shell command.
-std::string shell_output(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return out;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, p)) out += buf;
-  pclose(p);
-  return out;
-}
+std::string shell_output(const std::string& cmd) { return run_command(cmd + " 2>&1").out; }
 
 // Runs the generated completion for the words typed so far (the last one being completed), as
 // bash does on TAB: COMP_WORDS and COMP_CWORD set, then the function complete -p names.

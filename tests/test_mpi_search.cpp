@@ -25,16 +25,7 @@ using namespace pbound::testing;
 RunResult run_mpi(int ranks, const std::string& args, const std::string& env = "") {
   const std::string launcher = "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + env + " timeout 120 " +
                                std::string(PBOUND_MPIEXEC) + " --oversubscribe --quiet -np " + std::to_string(ranks) + " ";
-  std::string cmd = launcher + PBOUND_BINARY + " " + args + " 2>&1";
-  RunResult r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return run_command(launcher + PBOUND_BINARY + " " + args + " 2>&1");
 }
 
 std::string temp_path(const std::string& name) {

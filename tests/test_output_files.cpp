@@ -45,17 +45,7 @@ int entries(const std::string& dir) {  // files in dir, temporary ones included
   return n;
 }
 // Runs a shell command line; stdout and stderr as the command redirects them.
-RunResult run_shell(const std::string& cmd) {
-  RunResult r{-1, ""};
-  FILE* pipe = popen(("timeout 60 bash -c '" + cmd + "'").c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+RunResult run_shell(const std::string& cmd) { return pbound::testing::run_command("timeout 60 bash -c '" + cmd + "'"); }
 // In a child process: a file size limit of 4 KiB, then a 100 kB write: exit 0 when it threw
 // OutputError with a one-line message.
 [[noreturn]] void write_beyond_the_file_size_limit(const std::string& d) {

@@ -36,6 +36,21 @@ struct RunResult {
   std::string out;  // stdout and stderr, merged
 };
 
+// Runs a shell command line: its exit code (-1 when it did not exit normally) and its stdout
+// (stderr too where the command redirects it), keeping at most max_output bytes.
+inline RunResult run_command(const std::string& cmd, std::size_t max_output = std::string::npos) {
+  RunResult r{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    if (r.out.size() < max_output) r.out.append(buf.data(), n);
+  int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
 // Runs the pbound binary with the given arguments (a shell-quoted string). With a timeout, the
 // run is stopped after that many seconds (exit code 124: a hang fails the test instead of
 // blocking the suite); with a memory cap (KiB), allocation beyond it fails.
@@ -44,16 +59,7 @@ inline RunResult run_pbound(const std::string& args, int timeout_seconds = 0, lo
   if (memory_kb > 0) cmd += "ulimit -v " + std::to_string(memory_kb) + "; ";
   if (timeout_seconds > 0) cmd += "timeout " + std::to_string(timeout_seconds) + " ";
   cmd += std::string(PBOUND_BINARY) + " " + args + " 2>&1";
-  RunResult r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
-    if (r.out.size() < 65536) r.out.append(buf.data(), n);
-  int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return run_command(cmd, 65536);
 }
 
 // Writes a spec file into the test temporary directory and returns its path.

@@ -16,16 +16,7 @@
 namespace {
 using namespace pbound::testing;
 
-std::string output_of(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return out;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  pclose(pipe);
-  return out;
-}
+std::string output_of(const std::string& command) { return run_command(command + " 2>&1").out; }
 
 const char* kForbidden[] = {"CGAL", "boost", "mpfr", "eigen3", "nlopt", "coin", "CLI/"};
 
@@ -64,14 +55,9 @@ TEST(TrustedBase, PboundCheckGivesEveryGoldenLogItsStoredOutcome) {
   ASSERT_GE(expected.size(), 30u);
   for (const auto& [name, want] : expected.items()) {
     const std::string path = source_path("tests/data/golden/" + name + ".jsonl");
-    std::string out;
-    FILE* pipe = popen((std::string(PBOUND_CHECK_BINARY) + " --json " + path + " 2>&1").c_str(), "r");
-    ASSERT_TRUE(pipe);
-    std::array<char, 4096> buf{};
-    std::size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-    const int status = pclose(pipe);
-    EXPECT_EQ(WEXITSTATUS(status), want["exit_code"].get<int>()) << name << ": " << out;
+    const RunResult r = run_command(std::string(PBOUND_CHECK_BINARY) + " --json " + path + " 2>&1");
+    const std::string& out = r.out;
+    EXPECT_EQ(r.exit_code, want["exit_code"].get<int>()) << name << ": " << out;
     if (want["exit_code"] == 1) {
       EXPECT_EQ(nlohmann::json::parse(out)["failure"]["id"], want["fails_at"]) << name;
     }
