@@ -33,6 +33,40 @@ RationalMatrix chain_coordinates(const RationalMatrix& A2, const std::vector<Rat
   }
   return T;
 }
+
+// z = M x = T Pi x, and a right inverse E of M (a state with given coordinates).
+void finish_coordinates(LtiReduction& R) {
+  R.M = multiply(R.T, R.Pi);
+  RationalMatrix MT = transpose(R.M);
+  R.E = multiply(MT, inverse(multiply(R.M, MT)));
+  require_identity(multiply(R.M, R.E) == identity_matrix(R.r), "M E = I");
+}
+
+// Case 2's frame from an invariant form given in coordinates w, x2 = basis w: Qw = L D L',
+// y = L' w = T x2 with T = L' basis^-1, and Q = basis^-T Qw basis^-1 the form of x2. False
+// when Qw is not positive definite; every identity of the frame is checked exactly.
+bool set_skew_frame(LtiReduction& R, const RationalMatrix& basis, const RationalMatrix& Qw) {
+  const int r = R.r;
+  LdlFactor f = ldl_factor(Qw);
+  if (f.D.empty()) return false;
+  RationalMatrix DLt = transpose(f.L);
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < r; ++j) DLt[i][j] *= f.D[i];
+  require_identity(multiply(f.L, DLt) == Qw, "L D L' = Q");
+  const RationalMatrix basis_inv = inverse(basis);
+  R.Q = multiply(multiply(transpose(basis_inv), Qw), basis_inv);
+  RationalMatrix lyap = multiply(transpose(R.A2), R.Q), QA = multiply(R.Q, R.A2);
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < r; ++j) require_identity(lyap[i][j] + QA[i][j] == 0, "A2'Q + Q A2 = 0");
+  R.D = f.D;
+  R.T = multiply(transpose(f.L), basis_inv);
+  R.F = multiply(multiply(R.T, R.A2), inverse(R.T));
+  R.g = multiply(R.T, R.B2);
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < r; ++j) require_identity(R.D[i] * R.F[i][j] == -R.D[j] * R.F[j][i], "F'D + D F = 0");
+  finish_coordinates(R);
+  return true;
+}
 }  // namespace
 
 LdlFactor ldl_factor(const RationalMatrix& Q) {
@@ -150,32 +184,43 @@ LtiReduction lti_reduce(const RationalMatrix& A, const std::vector<Rational>& b)
     R.F = J;
     R.g = multiply(R.T, R.B2);
     require_identity(R.g == er, "T B2 = e_r");
+    finish_coordinates(R);
   } else {
     R.kind = LtiCase::SkewSymmetric;
-    R.Q = invariant_quadratic_form(R.A2);
-    RationalMatrix A2T = transpose(R.A2);
-    RationalMatrix lyap = multiply(A2T, R.Q);
-    RationalMatrix QA = multiply(R.Q, R.A2);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < r; ++j) require_identity(lyap[i][j] + QA[i][j] == 0, "A2'Q + Q A2 = 0");
-    LdlFactor f = ldl_factor(R.Q);
-    require_identity(!f.D.empty(), "Q positive definite (every LDL' pivot > 0)");
-    RationalMatrix DLt = transpose(f.L);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < r; ++j) DLt[i][j] *= f.D[i];
-    require_identity(multiply(f.L, DLt) == R.Q, "L D L' = Q");
-    R.D = f.D;
-    R.T = transpose(f.L);
-    R.F = multiply(multiply(R.T, R.A2), inverse(R.T));
-    R.g = multiply(R.T, R.B2);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < r; ++j) require_identity(R.D[i] * R.F[i][j] == -R.D[j] * R.F[j][i], "F'D + D F = 0");
+    R.frequencies = (h0.degree() / 2) + k;
+    // The default frame: the canonical invariant form of the given coordinates (a bug if not > 0).
+    if (!set_skew_frame(R, identity_matrix(r), invariant_quadratic_form(R.A2)))
+      throw std::logic_error("lti_reduce: the canonical invariant form is not positive definite");
   }
-  R.M = multiply(R.T, R.Pi);
-  RationalMatrix MT = transpose(R.M);
-  R.E = multiply(MT, inverse(multiply(R.M, MT)));
-  require_identity(multiply(R.M, R.E) == identity_matrix(r), "M E = I");
   return R;
+}
+
+int invariant_form_dimension(const LtiReduction& R) { return R.kind == LtiCase::SkewSymmetric ? R.frequencies : 0; }
+
+RationalMatrix krylov_invariant_form(const LtiReduction& R, const std::vector<Rational>& theta) {
+  if (static_cast<int>(theta.size()) != R.frequencies)
+    throw InputError("invariant_form", "needs " + std::to_string(R.frequencies) + " entries (one per frequency of the critical part), got " +
+                                           std::to_string(theta.size()));
+  const RationalMatrix K = kalman_matrix(R.A2, R.B2);
+  const RationalMatrix Aw = multiply(multiply(inverse(K), R.A2), K);  // companion matrix of critical(s)
+  const RationalMatrix Aw2 = multiply(Aw, Aw);
+  const int r = R.r;
+  RationalMatrix f(static_cast<std::size_t>(r), std::vector<Rational>(static_cast<std::size_t>(r)));
+  RationalMatrix power = identity_matrix(r);
+  for (const Rational& t : theta) {
+    for (int i = 0; i < r; ++i)
+      for (int j = 0; j < r; ++j) f[i][j] += t * power[i][j];
+    power = multiply(power, Aw2);
+  }
+  return multiply(invariant_quadratic_form(Aw), f);
+}
+
+void use_invariant_form(LtiReduction& R, const std::vector<Rational>& theta) {
+  if (R.kind != LtiCase::SkewSymmetric)
+    throw InputError("invariant_form", "does not apply: every critical eigenvalue of A is zero (Case 1)");
+  if (!set_skew_frame(R, kalman_matrix(R.A2, R.B2), krylov_invariant_form(R, theta)))
+    throw InputError("invariant_form", "gives a form that is not positive definite (an LDL' pivot is <= 0): every "
+                                       "frequency needs theta_0 + theta_1 (-w^2) + theta_2 w^4 + ... > 0");
 }
 
 }  // namespace pbound

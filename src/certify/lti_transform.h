@@ -39,6 +39,7 @@ struct LtiReduction {
   RationalMatrix Q;             // Case 2: Q > 0 with A2'Q + Q A2 = 0 (x2'Q x2 = |T x2|_D^2)
   std::vector<Rational> D;      // Case 2: the diagonal metric of the certified coordinates
   RationalMatrix E;             // n x r right inverse of M (M E = I): a state with given coordinates
+  int frequencies = 0;          // Case 2: the distinct |omega| of the critical eigenvalues (0 included)
 };
 
 // Throws InputError("system", ...) for systems outside the paper: an eigenvalue with Re > 0,
@@ -50,6 +51,21 @@ LtiReduction lti_reduce(const RationalMatrix& A, const std::vector<Rational>& b)
 // Q > 0 with A'Q + Q A = 0 for A with simple eigenvalues on the imaginary axis: the projection
 // of I onto ker(Q -> A'Q + QA) along its range (docs/lti.md: the time average of e^{A't}e^{At}).
 RationalMatrix invariant_quadratic_form(const RationalMatrix& A);
+
+// Case 2: the whole family of invariant forms, in coordinates that do not depend on how the
+// plant was written. In the Krylov coordinates w (x2 = K w, K = [B2, A2 B2, ..., A2^(r-1) B2]),
+// A_w = K^-1 A2 K is the companion matrix of critical(s), and the invariant forms of A_w are
+//   Q_w(theta) = Q0_w (theta_0 I + theta_1 A_w^2 + ... + theta_{m-1} A_w^(2(m-1))),
+// Q0_w = invariant_quadratic_form(A_w), m = frequencies (docs/lti.md: a positive scale per
+// frequency; Q_w(theta) > 0 iff theta_0 - theta_1 w^2 + theta_2 w^4 ... > 0 at every frequency w).
+// Same critical(s), same theta: the same certified system (F, g, D), whatever the coordinates.
+int invariant_form_dimension(const LtiReduction& R);  // m (0 in Case 1)
+// Q_w(theta). Throws InputError("invariant_form", ...) unless theta has m entries.
+RationalMatrix krylov_invariant_form(const LtiReduction& R, const std::vector<Rational>& theta);
+// Re-frames a Case 2 reduction on Q_w(theta): y = L' w with Q_w = L D L', so T = L' K^-1,
+// Q = K^-T Q_w K^-1, and F, g, M, E follow (every identity checked exactly). Throws
+// InputError("invariant_form", ...) in Case 1 or when Q_w(theta) is not positive definite.
+void use_invariant_form(LtiReduction& R, const std::vector<Rational>& theta);
 
 // Q = L D L' with L unit lower triangular; empty D when Q is not positive definite.
 struct LdlFactor {

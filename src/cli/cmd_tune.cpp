@@ -22,7 +22,7 @@ namespace {
 struct TuneOptions {
   std::string spec_path, output;
   bool json = false;
-  std::string free;
+  std::string free, objective = "decay";
   TuneSettings settings;
   TightCliOptions tight;
 };
@@ -84,8 +84,40 @@ void print_mu_tuned(const TuneOutcome& out) {
   for (const auto& t : r.best.orders) print_tight_order(std::cout, t);
 }
 
+std::string decay_text(const DecayEnclosure& d) {
+  return "[" + decimal_string(d.lower, 8, Rounding::Down) + ", " + decimal_string(d.upper, 8, Rounding::Up) + "]";
+}
+
+void print_form_tuned(const TuneOutcome& out) {
+  const FormTuneResult& r = *out.form;
+  std::cout << "Tuning beta and the invariant form by the local decay rate, on "
+            << (out.certificate_name == "tight" ? "tight certificates" : "the hemisphere certificate") << " (" << r.designs
+            << " designs judged, " << fmt::format("{:.1f}", r.seconds) << " s)\n";
+  std::cout << fmt::format("  best decay rate of the family's linearizations: {:.6g}", r.family_optimum)
+            << (r.capped ? " (the stable part's rate: the critical part is made at least as fast with the smallest gain)" : "")
+            << "\n";
+  if (r.stopped_by_budget) std::cout << "  stopped at the time budget (--max-seconds): the bracket so far\n";
+  if (r.status != TightStatus::Certified) {
+    std::cout << "  status: " << status_name(r.status) << ": no design at that decay rate was certified\n";
+    for (const auto& t : r.orders) print_tight_order(std::cout, t);
+    return;
+  }
+  std::cout << "  certified beta: " << decimal_string(r.beta, 12, Rounding::Down) << " = " << exact_string(r.beta) << "\n";
+  std::cout << "  invariant_form: " << mu_text(r.theta) << "\n";
+  std::cout << "  local decay rate in " << decay_text(r.decay) << " (exact enclosure: slowest eigenvalue of the linearization at 0)\n";
+  for (const auto& t : r.orders) print_tight_order(std::cout, t);
+  for (const auto& v : r.verdicts)
+    std::cout << "  order " << v.order << ": bound " << decimal_string(v.value, 8, Rounding::Up) << " <= R = " << exact_string(v.R) << "\n";
+  if (r.refuted) {
+    std::cout << "  " << (r.refuting ? "refuted" : "not certified") << " at beta = " << decimal_string(*r.refuted, 12)
+              << " (the same linearization)\n";
+    if (r.refuting) print_tight_order(std::cout, *r.refuting);
+  }
+}
+
 void print_tune(const TuneOutcome& out) {
-  if (out.mu) print_mu_tuned(out);
+  if (out.form) print_form_tuned(out);
+  else if (out.mu) print_mu_tuned(out);
   else if (out.tight) print_tuned(out);
   else if (out.tuned.gain_name == "lambda")
     std::cout << "smallest lambda certified by the recursion (Assertion 2): " << decimal_string(out.tuned.gain, 12, Rounding::Up) << "\n";
@@ -103,6 +135,10 @@ void write_tuned_design(const json& spec, const TuneOptions& o, const Tuned& t) 
   designed.erase("design");
   designed[t.gain_name] = exact_string(t.gain);
   if (!t.mu_max.empty()) designed["mu_max"] = exact_json(t.mu_max);
+  if (!t.invariant_form.empty()) {
+    designed.erase("metric_scale");
+    designed["invariant_form"] = exact_json(t.invariant_form);
+  }
   CertifiedLoop c = certified_loop(designed, "", "");
   DesignExtras x;
   x.written_by = o.tight.tight ? (o.free.empty() ? "pbound tune --tight" : "pbound tune --tight --free mu_max") : "pbound tune";
@@ -129,11 +165,17 @@ void register_tune(CLI::App& app, CommandRunner& run) {
   cmd->add_option("--bracket", o->settings.bracket, "with --tight, the relative width of [refuted, certified] (default 0.01)");
   cmd->add_option("--free", o->free, "also choose these parameters (mu_max), with --tight");
   cmd->add_option("--candidates", o->settings.candidates, "with --free, the designs judged at most (default 12)");
+  cmd->add_option("--objective", o->objective,
+                  "decay (default: the largest local decay rate; Case 2 lti plants over beta and every invariant form) or "
+                  "gain (the paper's: smallest lambda, largest beta)");
   add_tight_options(cmd, o->tight, false);
   cmd->callback([o, &run]() {
     run = [o]() {
       if (!o->free.empty() && o->free != "mu_max") throw InputError("--free", "unknown parameter '" + o->free + "' (mu_max)");
       o->settings.free_mu_max = !o->free.empty();
+      if (o->objective != "decay" && o->objective != "gain")
+        throw InputError("--objective", "unknown objective '" + o->objective + "' (decay, gain)");
+      o->settings.objective = o->objective == "decay" ? TuneObjective::DecayRate : TuneObjective::Gain;
       o->settings.tight.reset();
       if (o->tight.tight) o->settings.tight = tight_request(o->tight);  // bad options fail before any work
       check_tune_settings(o->settings);

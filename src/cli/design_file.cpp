@@ -133,7 +133,7 @@ nlohmann::json design_json(const nlohmann::json& spec, const CertifiedLoop& c, c
 // A spec's keys in the order a reader expects (the rest alphabetically, the design block last).
 nlohmann::ordered_json readable(const nlohmann::json& spec) {
   static const char* first[] = {"name", "comment", "system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R",
-                                "alpha", "beta", "metric_scale", "units", "simulation"};
+                                "alpha", "beta", "metric_scale", "invariant_form", "units", "simulation"};
   nlohmann::ordered_json out;
   for (const char* k : first)
     if (spec.contains(k)) out[k] = spec[k];

@@ -152,6 +152,60 @@ TuneOutcome tune_skew(SkewProblem pr, const TuneSettings& s, const Reduced& red)
   out.report = tight_tuned_json(out, s.bracket);
   return out;
 }
+
+// A Case 2 plant by decay rate: the invariant form and beta (optimize/form_tune.h).
+nlohmann::json decay_json(const DecayEnclosure& d) {
+  nlohmann::json j;
+  put_exact(j, "lower", d.lower, Rounding::Down);
+  put_exact(j, "upper", d.upper, Rounding::Up);
+  return j;
+}
+
+TuneOutcome tune_form(const LtiProblem& pr, const TuneSettings& s) {
+  if (s.free_mu_max) throw InputError("--free", "mu_max applies to integrator chains");
+  TuneOutcome out;
+  out.form = tune_invariant_form(pr, s.tight, s.bracket);
+  const FormTuneResult& f = *out.form;
+  out.tuned.gain_name = "beta";
+  out.tuned.certified = f.status == TightStatus::Certified;
+  out.tuned.gain = f.beta;
+  out.tuned.invariant_form = f.theta;
+  out.tuned.refuted = f.refuted;
+  out.tuned.refuting = f.refuting;
+  out.certificate_name = s.tight ? "tight" : "hemisphere";
+  out.decay_rate = f.decay.lower.get_d();
+  nlohmann::json j = {{"status", status_name(f.status)},
+                      {"objective", "decay_rate"},
+                      {"method", out.certificate_name},
+                      {"family_decay_rate", f.family_optimum},
+                      {"capped_by_stable_part", f.capped},
+                      {"designs", f.designs},
+                      {"stopped_by_budget", f.stopped_by_budget},
+                      {"seconds", f.seconds}};
+  put_exact(j, "gamma", f.gamma);
+  if (f.status == TightStatus::Certified) {
+    put_exact(j, "beta", f.beta, Rounding::Down);
+    put_exact(j, "invariant_form", f.theta);
+    j["decay_rate"] = decay_json(f.decay);
+  }
+  nlohmann::json refuted = nullptr;
+  if (f.refuted) {
+    refuted = f.refuting ? tight_order_json(*f.refuting) : nlohmann::json::object();
+    put_exact(refuted, "beta", *f.refuted);
+    refuted["violated"] = f.refuting.has_value();
+  }
+  j["not_certified"] = refuted;
+  j["orders"] = nlohmann::json::array();
+  for (const auto& o : f.orders) j["orders"].push_back(tight_order_json(o));
+  for (const auto& v : f.verdicts) {
+    nlohmann::json o = {{"order", v.order}, {"holds", v.holds}};
+    put_exact(o, "bound", v.value, Rounding::Up);
+    put_exact(o, "R", v.R);
+    j["orders"].push_back(o);
+  }
+  out.report = j;
+  return out;
+}
 }  // namespace
 
 TuneOutcome tune_spec(const nlohmann::json& spec, const TuneSettings& s) {
@@ -162,6 +216,7 @@ TuneOutcome tune_spec(const nlohmann::json& spec, const TuneSettings& s) {
     // An lti spec tunes its reduced system: the gain and the bounds are the original system's
     // (docs/lti.md), the witnesses are mapped back to original states.
     LtiProblem pr = parse_lti_problem(spec);
+    if (pr.skew && s.objective == TuneObjective::DecayRate) return tune_form(pr, s);
     const Reduced red{&pr.reduction};
     return pr.chain ? tune_chain(*pr.chain, s, red) : tune_skew(*pr.skew, s, red);
   }

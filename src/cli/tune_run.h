@@ -8,12 +8,18 @@
 #include <string>
 #include <vector>
 
+#include "optimize/form_tune.h"
 #include "optimize/tight_mu_tune.h"
 #include "optimize/tight_tune.h"
 
 namespace pbound {
 
+// What tune maximizes: the closed loop's local decay rate (Case 2 lti plants: over beta and the
+// whole invariant-form family), or the gain itself (the paper's: smallest lambda, largest beta).
+enum class TuneObjective { DecayRate, Gain };
+
 struct TuneSettings {
+  TuneObjective objective = TuneObjective::DecayRate;
   std::optional<TightRequest> tight;  // bracket the gain by tight certificates
   double bracket = 0.01;              // with tight: the relative width of [refuted, certified]
   bool free_mu_max = false;           // with tight, chains: also choose mu_1^max..mu_{n-1}^max
@@ -30,6 +36,7 @@ struct Tuned {
   std::string gain_name;  // "lambda" (chains) or "beta" (skew systems)
   Rational gain;
   std::vector<Rational> mu_max;  // free_mu_max
+  std::vector<Rational> invariant_form;  // Case 2 by decay rate: the design's theta
   std::optional<Rational> refuted;
   std::optional<TightOrder> refuting;
   void take(const TightTuneResult& r);
@@ -41,6 +48,7 @@ struct TuneOutcome {
   Rational certificate_gain;     // the exact certificate's gain (lambda_min, beta_max)
   std::optional<TightTuneResult> tight;
   std::optional<MuTuneResult> mu;  // free_mu_max
+  std::optional<FormTuneResult> form;  // Case 2 lti plants by decay rate
   // Local decay rates (optimize/decay_rate.h): tight, at the tuned gain and at the exact
   // certificate's; free_mu_max, at the best design and at the spec's mu^max.
   double decay_rate = 0, other_decay_rate = 0;

@@ -1,7 +1,11 @@
 #include "optimize/decay_rate.h"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <limits>
+
+#include "exact/half_plane.h"
+#include "exact/matrix_poly.h"
 
 namespace pbound {
 
@@ -12,9 +16,20 @@ double decay(const Eigen::MatrixXd& M) {
   for (int i = 0; i < M.rows(); ++i) worst = std::max(worst, es.eigenvalues()[i].real());
   return -worst;
 }
+
+Eigen::MatrixXd to_double(const RationalMatrix& A) {
+  const int n = static_cast<int>(A.size());
+  Eigen::MatrixXd M(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) M(i, j) = A[i][j].get_d();
+  return M;
+}
+
+// Every root of p has Re < -a.
+bool decays_faster_than(const QPoly& p, const Rational& a) { return is_hurwitz(p.compose_affine(Rational(1), -a)); }
 }  // namespace
 
-double chain_decay_rate(const ChainFeedback& f) {
+RationalMatrix chain_linearization(const ChainFeedback& f) {
   // Near 0 each sigma_i(r) = alpha_i r, so the argument of level i is linear in x:
   // g_1 = k_1, g_i = k_i + a_{i-1} alpha_{i-1} g_{i-1}, and nu = -a_n alpha_n g_n' x.
   const int n = f.n;
@@ -28,21 +43,45 @@ double chain_decay_rate(const ChainFeedback& f) {
     g = next;
   }
   Rational out = -f.a.back() * f.sigma.back().pieces().front().poly.coefficient(1);
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i + 1 < n; ++i) M(i, i + 1) = 1;
-  for (int j = 0; j < n; ++j) M(n - 1, j) += Rational(out * g[static_cast<std::size_t>(j)]).get_d();
-  return decay(M);
+  RationalMatrix M(static_cast<std::size_t>(n), std::vector<Rational>(static_cast<std::size_t>(n)));
+  for (int i = 0; i + 1 < n; ++i) M[i][i + 1] = 1;
+  for (int j = 0; j < n; ++j) M[n - 1][j] += out * g[static_cast<std::size_t>(j)];
+  return M;
 }
 
-double skew_decay_rate(const SkewProblem& pr, const Rational& beta) {
-  const int n = pr.n;
-  Eigen::MatrixXd M(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      Rational d = pr.metric.empty() ? Rational(1) : pr.metric[static_cast<std::size_t>(j)];
-      M(i, j) = Rational(pr.A[i][j] - beta * pr.b[i] * d * pr.b[j]).get_d();
-    }
-  return decay(M);
+RationalMatrix skew_linearization(const SkewProblem& pr, const Rational& beta) {
+  RationalMatrix M = pr.A;
+  for (int i = 0; i < pr.n; ++i)
+    for (int j = 0; j < pr.n; ++j) M[i][j] -= beta * pr.b[i] * metric_weight(pr.metric, j) * pr.b[j];
+  return M;
+}
+
+double chain_decay_rate(const ChainFeedback& f) { return decay(to_double(chain_linearization(f))); }
+
+double skew_decay_rate(const SkewProblem& pr, const Rational& beta) { return decay(to_double(skew_linearization(pr, beta))); }
+
+DecayEnclosure polynomial_decay_enclosure(const QPoly& p, double rel_width) {
+  const double guess = polynomial_decay_rate(p);
+  const Rational tiny = Rational(1) / Rational(mpz_class(1) << 40);
+  const double scale = std::max(std::fabs(guess), 1e-12);
+  Rational step = round_dyadic(Rational(scale * 1e-7), 60, Rounding::Up);
+  const Rational centre = round_dyadic(Rational(guess), 60, Rounding::Nearest);
+  Rational lo = centre - step, hi = centre + step;
+  for (Rational s = step; !decays_faster_than(p, lo); s *= 2) lo -= s;  // Re < -lo for every root
+  for (Rational s = step; decays_faster_than(p, hi); s *= 2) hi += s;   // some root has Re >= -hi
+  const Rational width(rel_width);
+  while (true) {
+    Rational mag = abs(hi) > tiny ? abs(hi) : tiny;
+    if (Rational(hi - lo) <= width * mag) break;
+    Rational mid = round_dyadic(Rational((lo + hi) / 2), 80, Rounding::Nearest);
+    if (!(lo < mid && mid < hi)) break;
+    (decays_faster_than(p, mid) ? lo : hi) = mid;
+  }
+  return {lo, hi};
+}
+
+DecayEnclosure decay_rate_enclosure(const RationalMatrix& M, double rel_width) {
+  return polynomial_decay_enclosure(characteristic_polynomial(M), rel_width);
 }
 
 double polynomial_decay_rate(const QPoly& p) {

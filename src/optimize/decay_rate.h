@@ -1,12 +1,28 @@
 #pragma once
 // What a gain buys: the local decay rate of the closed loop, -max Re(eig) of its linearization
-// at the origin (every saturation in its linear zone). Floating point (Eigen), for display
-// beside a tuned design only: it is not part of any certificate.
+// at the origin (every saturation in its linear zone). The double versions (Eigen) steer the
+// tuning; decay_rate_enclosure brackets the value a design claims, exactly.
 #include "certify/chain_feedback.h"
 #include "certify/skew_problem.h"
+#include "exact/linear_algebra.h"
 #include "exact/poly.h"
 
 namespace pbound {
+
+// The linearizations at 0, exact: chains x' = (J + e_n g') x, g the gradient of nu at 0;
+// skew systems x' = (A - beta b (D b)') x.
+RationalMatrix chain_linearization(const ChainFeedback& f);
+RationalMatrix skew_linearization(const SkewProblem& problem, const Rational& beta);
+
+// lower < -max Re(root of p) <= upper, with upper - lower <= rel_width * max(|upper|, 2^-40):
+// p(s - a) is Hurwitz exactly when every root has Re < -a (Routh, exact), so each end is
+// decided exactly; the ends are dyadic. Precondition: degree(p) >= 1, rel_width > 0.
+struct DecayEnclosure {
+  Rational lower, upper;
+};
+DecayEnclosure polynomial_decay_enclosure(const QPoly& p, double rel_width = 1e-9);
+// The same for the eigenvalues of M (its characteristic polynomial).
+DecayEnclosure decay_rate_enclosure(const RationalMatrix& M, double rel_width = 1e-9);
 
 // Chains: x' = J x + e_n g'x with g the gradient of nu at 0 (exact, then eigenvalues in double).
 double chain_decay_rate(const ChainFeedback& f);

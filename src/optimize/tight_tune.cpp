@@ -36,18 +36,17 @@ const TightOrder* violated_order(const std::vector<TightOrder>& orders) {
     if (o.status == TightStatus::Violated) return &o;
   return nullptr;
 }
-// Tuning needs verdicts only: each order stops at its verdict, and the orders after a VIOLATED
-// one are skipped.
+
+// The run's overall deadline has passed: the bisection stops with what it has proven.
+bool out_of_time(const TightRequest& req) { return req.bnb.deadline && std::chrono::steady_clock::now() >= *req.bnb.deadline; }
+}  // namespace
+
 TightRequest decision_request(const TightRequest& request) {
   TightRequest req = request;
   req.decide_only = true;
   req.stop_at_violation = true;
   return req;
 }
-
-// The run's overall deadline has passed: the bisection stops with what it has proven.
-bool out_of_time(const TightRequest& req) { return req.bnb.deadline && std::chrono::steady_clock::now() >= *req.bnb.deadline; }
-}  // namespace
 
 TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& request, double bracket) {
   auto start = std::chrono::steady_clock::now();

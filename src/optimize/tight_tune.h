@@ -26,6 +26,10 @@ struct TightTuneResult {
   double seconds = 0;
 };
 
+// Tuning needs verdicts only: each order stops at its verdict, and the orders after a VIOLATED
+// one are skipped.
+TightRequest decision_request(const TightRequest& request);
+
 // bracket: relative width (refuted >= lambda (1 - bracket)).
 TightTuneResult tune_chain_tight(const ChainCertificate& cert, const TightRequest& req, double bracket);
 

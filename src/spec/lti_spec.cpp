@@ -7,7 +7,7 @@ namespace pbound {
 
 namespace {
 const std::set<std::string> kChainKeys = {"saturation", "mu_max", "lambda", "against_min_R"};
-const std::set<std::string> kSkewKeys = {"alpha", "beta", "metric_scale"};
+const std::set<std::string> kSkewKeys = {"alpha", "beta", "metric_scale", "invariant_form"};
 
 // A key of the other case is a mistake worth naming: the case follows from A, not from the spec.
 void reject_keys_of_other_case(const json& spec, const std::set<std::string>& keys, const std::string& why) {
@@ -17,7 +17,7 @@ void reject_keys_of_other_case(const json& spec, const std::set<std::string>& ke
 }  // namespace
 
 LtiProblem parse_lti_problem(const json& spec) {
-  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "metric_scale", "name", "comment", "simulation", "units", "design"}, "");
+  reject_unknown_keys(spec, {"system", "p", "R", "saturation", "mu_max", "lambda", "against_min_R", "alpha", "beta", "metric_scale", "invariant_form", "name", "comment", "simulation", "units", "design"}, "");
   const json& sys = require(spec, "system", "");
   reject_unknown_keys(sys, {"type", "A", "b"}, "system");
   RationalMatrix A = parse_square_matrix(require(sys, "A", "system"), "system.A", 16);
@@ -41,7 +41,15 @@ LtiProblem parse_lti_problem(const json& spec) {
     reject_keys_of_other_case(spec, kChainKeys,
                               "the critical eigenvalues of A are simple and imaginary (Case 2): the feedback is Theorem "
                               "2's -beta b'x/(1+|x|^2)^alpha, which takes alpha/beta, not saturation/lambda");
-    // Any c Q with c > 0 is an invariant form too: the user may rescale the metric (a gain).
+    // The invariant form: the whole family in coordinate-free (Krylov) coordinates, or the
+    // canonical form of the given coordinates, which any c > 0 may rescale.
+    if (spec.contains("invariant_form")) {
+      if (spec.contains("metric_scale"))
+        throw InputError("metric_scale", "does not apply with invariant_form (its theta_0 is the scale)");
+      const json& theta = spec["invariant_form"];
+      if (!theta.is_array()) throw InputError("invariant_form", "must be a list of exact numbers (theta_0, theta_1, ...)");
+      use_invariant_form(pr.reduction, parse_exact_list(theta, "invariant_form"));
+    }
     if (spec.contains("metric_scale")) {
       Rational c = parse_exact(spec["metric_scale"], "metric_scale");
       if (c <= 0) throw InputError("metric_scale", "must be positive, got " + exact_string(c));
