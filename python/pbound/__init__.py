@@ -66,15 +66,16 @@ def certify(spec, gain=None, tight=False, gap=0.01, proof_log=None, *, max_boxes
 
 
 def tune(spec, tight=False, gap=0.01, bracket=0.01, *, free_mu_max=False, candidates=12, max_boxes=4000000,
-         time_limit=None, threads=0):
-    """The most aggressive certified gain (`pbound tune SPEC --json`): the smallest lambda
-    (chains) or the largest beta (skew systems) of the exact certificate; with tight, bracketed
+         time_limit=None, threads=0, objective="decay"):
+    """The best certified design (`pbound tune SPEC --json`). objective "decay": the largest
+    local decay rate (Case 2 lti plants over beta and every invariant form); "gain": the smallest
+    lambda (chains) or the largest beta (skew systems) of the exact certificate; with tight, bracketed
     by tight certificates to a relative width `bracket` (gap, max_boxes, time_limit, threads as
     in certify); free_mu_max (with tight, chains) also chooses mu^max among `candidates` designs.
     Returns a Tuning."""
     text, path = spec_source(spec)
     out = _pbound.tune(text, path, bool(tight), float(gap), int(max_boxes), _time_limit(time_limit), int(threads),
-                       float(bracket), bool(free_mu_max), int(candidates))
+                       float(bracket), bool(free_mu_max), int(candidates), str(objective))
     return Tuning(_json.loads(out))
 
 

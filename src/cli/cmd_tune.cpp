@@ -74,7 +74,7 @@ void print_mu_tuned(const TuneOutcome& out) {
   auto lam = [](const TightTuneResult& t) {
     return t.status == TightStatus::Certified ? decimal_string(t.gain, 12, Rounding::Up) : std::string("none");
   };
-  std::cout << "Tuning mu^max and lambda on tight certificates (" << r.candidates << " designs judged)\n";
+  std::cout << "Tuning mu^max and lambda on " << (out.report.value("method", "tight") == "tight" ? "tight certificates" : "the recursion (Assertion 2)") << ", by " << (out.report.value("objective", "") == "gain" ? "lambda" : "the local decay rate") << " (" << r.candidates << " designs judged)\n";
   std::cout << "  spec's mu^max " << mu_text(r.spec_mu) << ": lambda = " << lam(r.at_spec)
             << fmt::format("  (local decay rate {:.4g})", out.other_decay_rate) << "\n";
   std::cout << "  best mu^max   " << mu_text(r.mu) << ": lambda = " << lam(r.best)
@@ -121,6 +121,9 @@ void print_tune(const TuneOutcome& out) {
   else if (out.tight) print_tuned(out);
   else if (out.tuned.gain_name == "lambda")
     std::cout << "smallest lambda certified by the recursion (Assertion 2): " << decimal_string(out.tuned.gain, 12, Rounding::Up) << "\n";
+  else if (out.report.contains("decay_optimal"))
+    std::cout << "beta with the largest local decay rate, below the hemisphere certificate's largest (Theorem 2): "
+              << decimal_string(out.tuned.gain, 12, Rounding::Down) << "  (certified: every smaller beta is)\n";
   else
     std::cout << "largest beta certified by the hemisphere certificate (Theorem 2): " << decimal_string(out.tuned.gain, 12, Rounding::Down) << "\n";
 }
@@ -163,7 +166,7 @@ void register_tune(CLI::App& app, CommandRunner& run) {
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("-o,--output", o->output, "write a design file: the spec at the tuned gain with its certificate (a spec for every command)");
   cmd->add_option("--bracket", o->settings.bracket, "with --tight, the relative width of [refuted, certified] (default 0.01)");
-  cmd->add_option("--free", o->free, "also choose these parameters (mu_max), with --tight");
+  cmd->add_option("--free", o->free, "also choose these parameters (mu_max: chains), by the objective");
   cmd->add_option("--candidates", o->settings.candidates, "with --free, the designs judged at most (default 12)");
   cmd->add_option("--objective", o->objective,
                   "decay (default: the largest local decay rate; Case 2 lti plants over beta and every invariant form) or "

@@ -1,6 +1,7 @@
 #include "cli/tune_run.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 #include "certify/skew_certificate.h"
@@ -21,7 +22,6 @@ void Tuned::take(const TightTuneResult& r) {
 
 void check_tune_settings(const TuneSettings& s) {
   if (!(s.bracket > 0 && s.bracket < 1)) throw InputError("--bracket", fmt::format("must be in (0, 1), got {}", s.bracket));
-  if (s.free_mu_max && !s.tight) throw InputError("--free", "needs --tight (each design is judged by tight certificates)");
   if (s.candidates < 1 || s.candidates > 1000) throw InputError("--candidates", "must be in [1, 1000]");
 }
 
@@ -118,19 +118,33 @@ TuneOutcome tune_chain(ChainProblem pr, const TuneSettings& s, const Reduced& re
   pr.lambda.reset();  // tuning chooses lambda
   ChainCertificate cert = chain_certificate(pr);
   TuneOutcome out = exact_outcome("lambda", "recursion", cert.lambda_min.upper);
-  if (!s.tight) return out;
   auto decay_mu = [&](const std::vector<Rational>& mu, const Rational& lambda) {
     return red.cap(chain_decay_rate(chain_feedback(pr.sigma, cert.constants.sigma, mu, pr.R[0], lambda)));
   };
   if (s.free_mu_max) {
-    out.mu = red.lift(tune_mu_tight(pr, *s.tight, s.bracket, s.candidates));
+    // Each design's lambda: tight tuning, or the recursion's lambda_min (Assertion 2).
+    const MuJudge judge = [&](const ChainProblem& p) {
+      if (s.tight) return tune_chain_tight(chain_certificate(p), *s.tight, s.bracket);
+      TightTuneResult r;
+      r.status = TightStatus::Certified;
+      r.gain = chain_certificate(p).lambda_min.upper;
+      r.steps = 1;
+      return r;
+    };
+    const MuScore score = [&](const ChainProblem& p, const TightTuneResult& r) {
+      return s.objective == TuneObjective::DecayRate ? decay_mu(p.mu_max, r.gain) : -r.gain.get_d();
+    };
+    out.mu = red.lift(tune_mu(pr, judge, score, s.candidates));
     out.tuned.take(out.mu->best);
     out.tuned.mu_max = out.mu->mu;
     out.decay_rate = decay_mu(out.mu->mu, out.mu->best.gain);
     out.other_decay_rate = decay_mu(out.mu->spec_mu, out.mu->at_spec.gain);
     out.report = mu_tuned_json(out);
+    out.report["method"] = s.tight ? "tight" : "recursion";
+    out.report["objective"] = s.objective == TuneObjective::DecayRate ? "decay_rate" : "gain";
     return out;
   }
+  if (!s.tight) return out;
   out.tight = red.lift(tune_chain_tight(cert, *s.tight, s.bracket));
   out.tuned.take(*out.tight);
   out.decay_rate = decay_mu(pr.mu_max, out.tight->gain);
@@ -139,13 +153,52 @@ TuneOutcome tune_chain(ChainProblem pr, const TuneSettings& s, const Reduced& re
   return out;
 }
 
+// The decay objective on a fixed form: past critical damping a larger beta makes the loop
+// slower, so the best beta in (0, gain] (a scan in log beta, then golden section) when it is
+// below gain, rounded down. The caller decides whether a certificate holds there.
+std::optional<Rational> decay_optimal_below(const SkewProblem& pr, const Rational& gain) {
+  const double g = gain.get_d();
+  auto rate = [&](double lb) { return skew_decay_rate(pr, round_dyadic(Rational(g * std::exp2(lb)), 40, Rounding::Down)); };
+  double best_lb = 0, best = rate(0);
+  for (double lb = -30; lb < 0; lb += 0.25)
+    if (double r = rate(lb); r > best * (1 + 1e-12)) best = r, best_lb = lb;
+  if (best_lb == 0) return std::nullopt;
+  double a = best_lb - 0.25, b = std::min(0.0, best_lb + 0.25);
+  const double phi = (std::sqrt(5.0) - 1) / 2;
+  for (int k = 0; k < 60; ++k) {
+    double c = b - phi * (b - a), d = a + phi * (b - a);
+    (rate(c) > rate(d) ? b : a) = rate(c) > rate(d) ? d : c;
+  }
+  const double lb = (a + b) / 2;
+  if (lb >= -1e-9) return std::nullopt;
+  return round_dyadic(Rational(g * std::exp2(lb)), 40, Rounding::Down);
+}
+
 TuneOutcome tune_skew(SkewProblem pr, const TuneSettings& s, const Reduced& red) {
   if (s.free_mu_max) throw InputError("--free", "mu_max applies to integrator_chain systems");
   pr.beta.reset();
   SkewCertificate cert = skew_certificate(pr);
+  const bool by_decay = s.objective == TuneObjective::DecayRate;
   TuneOutcome out = exact_outcome("beta", "hemisphere", cert.beta_max.lower);
-  if (!s.tight) return out;
+  if (!s.tight) {
+    // Every beta <= beta_max is certified: M_j has nonnegative coefficients, c0 beta grows.
+    if (auto b = by_decay ? decay_optimal_below(pr, cert.beta_max.lower) : std::nullopt) {
+      out.tuned.gain = *b;
+      put_exact(out.report, "beta", *b, Rounding::Down);
+      out.report["decay_optimal"] = true;
+    }
+    return out;
+  }
   out.tight = red.lift(tune_skew_tight(cert, *s.tight, s.bracket));
+  if (auto b = by_decay && out.tight->status == TightStatus::Certified ? decay_optimal_below(pr, out.tight->gain) : std::nullopt) {
+    // The certified set need not be an interval: the decay-optimal beta is judged on its own.
+    std::vector<TightOrder> orders = tight_skew_orders(cert, *b, decision_request(*s.tight));
+    if (overall(orders) == TightStatus::Certified) {
+      if (red.reduction) lift_witnesses(*red.reduction, orders);
+      out.tight->gain = *b;
+      out.tight->orders = std::move(orders);
+    }
+  }
   out.tuned.take(*out.tight);
   out.decay_rate = red.cap(skew_decay_rate(pr, out.tight->gain));
   out.other_decay_rate = red.cap(skew_decay_rate(pr, cert.beta_max.lower));
@@ -191,7 +244,7 @@ TuneOutcome tune_form(const LtiProblem& pr, const TuneSettings& s) {
   nlohmann::json refuted = nullptr;
   if (f.refuted) {
     refuted = f.refuting ? tight_order_json(*f.refuting) : nlohmann::json::object();
-    put_exact(refuted, "beta", *f.refuted);
+    put_exact(refuted, "beta", *f.refuted, Rounding::Down);
     refuted["violated"] = f.refuting.has_value();
   }
   j["not_certified"] = refuted;

@@ -22,12 +22,11 @@ struct TuneSettings {
   TuneObjective objective = TuneObjective::DecayRate;
   std::optional<TightRequest> tight;  // bracket the gain by tight certificates
   double bracket = 0.01;              // with tight: the relative width of [refuted, certified]
-  bool free_mu_max = false;           // with tight, chains: also choose mu_1^max..mu_{n-1}^max
+  bool free_mu_max = false;           // chains: also choose mu_1^max..mu_{n-1}^max (by the objective)
   int candidates = 12;                // with free_mu_max: the designs judged at most
 };
 
-// Throws InputError (naming the CLI's options) on a bracket outside (0, 1), free_mu_max
-// without tight, candidates outside [1, 1000].
+// Throws InputError (naming the CLI's options) on a bracket outside (0, 1), candidates outside [1, 1000].
 void check_tune_settings(const TuneSettings& s);
 
 // What was tuned, for a design file.

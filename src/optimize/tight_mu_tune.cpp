@@ -30,27 +30,29 @@ std::vector<double> t_of(const std::vector<Rational>& mu, const std::vector<Satu
 struct Search {
   const ChainProblem& problem;
   const std::vector<SaturationParams>& sp;
-  const TightRequest& req;
-  double bracket;
-  int max_candidates;
+  const MuJudge& tune;
+  const MuScore& score;
   MuTuneResult& out;
   bool have_best = false;
+  double best_score = 0;
 
-  // The tuned lambda for the design t (a large value when nothing was certified).
+  // Minus the score of the design t (a large value when nothing was certified).
   double judge(const std::vector<double>& t) {
     ++out.candidates;
     ChainProblem pr = problem;
     pr.mu_max = mu_of(t, sp);
     pr.mu_max_defaulted = false;
     pr.lambda.reset();
-    TightTuneResult r = tune_chain_tight(chain_certificate(pr), req, bracket);
+    TightTuneResult r = tune(pr);
     if (r.status != TightStatus::Certified) return 1e30;
-    if (!have_best || r.gain < out.best.gain) {
+    const double v = score(pr, r);
+    if (!have_best || v > best_score) {
       out.best = r;
       out.mu = pr.mu_max;
+      best_score = v;
       have_best = true;
     }
-    return r.gain.get_d();
+    return -v;
   }
 };
 
@@ -60,18 +62,21 @@ double objective(unsigned n, const double* t, double*, void* data) {
 }
 }  // namespace
 
-MuTuneResult tune_mu_tight(const ChainProblem& problem, const TightRequest& req, double bracket, int max_candidates) {
+MuTuneResult tune_mu(const ChainProblem& problem, const MuJudge& judge, const MuScore& score, int max_candidates) {
   MuTuneResult out;
   ChainCertificate base = chain_certificate(problem);
   const std::vector<SaturationParams>& sp = base.constants.sigma;
   out.spec_mu = problem.mu_max;
-  out.at_spec = tune_chain_tight(base, req, bracket);
+  ChainProblem at_spec = problem;
+  at_spec.lambda.reset();
+  out.at_spec = judge(at_spec);
   out.candidates = 1;
   out.best = out.at_spec;
   out.mu = out.spec_mu;
   const int dim = static_cast<int>(sp.size()) - 1;
   if (dim < 1) return out;
-  Search s{problem, sp, req, bracket, max_candidates, out, out.at_spec.status == TightStatus::Certified};
+  const bool certified = out.at_spec.status == TightStatus::Certified;
+  Search s{problem, sp, judge, score, out, certified, certified ? score(at_spec, out.at_spec) : 0.0};
   nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(dim));
   opt.set_lower_bounds(std::vector<double>(dim, 0.02));
   opt.set_upper_bounds(std::vector<double>(dim, 0.98));
@@ -88,6 +93,12 @@ MuTuneResult tune_mu_tight(const ChainProblem& problem, const TightRequest& req,
     // the search stopped on its own tolerance: what it found stands
   }
   return out;
+}
+
+MuTuneResult tune_mu_tight(const ChainProblem& problem, const TightRequest& req, double bracket, int max_candidates) {
+  return tune_mu(
+      problem, [&](const ChainProblem& pr) { return tune_chain_tight(chain_certificate(pr), req, bracket); },
+      [](const ChainProblem&, const TightTuneResult& r) { return -r.gain.get_d(); }, max_candidates);
 }
 
 }  // namespace pbound

@@ -95,9 +95,11 @@ std::string run_certify(const std::string& text, const std::string& path, const 
 }
 
 std::string run_tune(const std::string& text, const std::string& path, bool tight, double gap, long max_boxes, double time_limit,
-                 int threads, double bracket, bool free_mu_max, int candidates) {
+                 int threads, double bracket, bool free_mu_max, int candidates, const std::string& objective) {
   py::gil_scoped_release nogil;
   TuneSettings s;
+  if (objective != "decay" && objective != "gain") throw InputError("objective", "unknown objective '" + objective + "' (decay, gain)");
+  s.objective = objective == "decay" ? TuneObjective::DecayRate : TuneObjective::Gain;
   if (tight) s.tight = tight_settings(gap, max_boxes, time_limit, threads);
   s.bracket = bracket;
   s.free_mu_max = free_mu_max;

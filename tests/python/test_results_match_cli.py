@@ -20,7 +20,7 @@ def test_certify_is_the_cli_json_from_a_path_and_from_a_dict(path):
 
 @pytest.mark.parametrize("path", CERTIFIABLE, ids=ids)
 def test_tune_is_the_cli_json(path):
-    assert pbound.tune(str(path)).to_dict() == cli_json("tune", path)
+    assert without_times(pbound.tune(str(path)).to_dict()) == without_times(cli_json("tune", path))
 
 
 @pytest.mark.parametrize("name", sorted(FAILING_FEEDBACKS))
