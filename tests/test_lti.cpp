@@ -15,6 +15,7 @@
 #include "numeric/jets.h"
 #include "spec/examples.h"
 #include "spec/spec.h"
+#include "lti_fixtures.h"
 #include "test_support.h"
 
 using namespace pbound;
@@ -23,56 +24,9 @@ using pbound::testing::random_rational;
 using pbound::testing::run_pbound;
 using pbound::testing::source_path;
 using pbound::testing::write_spec_file;
+using namespace pbound::testing::lti;
 
 namespace {
-RationalMatrix mat(std::initializer_list<std::initializer_list<long>> rows) {
-  RationalMatrix M;
-  for (auto r : rows) {
-    std::vector<Rational> row;
-    for (long x : r) row.push_back(q(x));
-    M.push_back(row);
-  }
-  return M;
-}
-std::vector<Rational> vec(std::initializer_list<long> v) {
-  std::vector<Rational> out;
-  for (long x : v) out.push_back(q(x));
-  return out;
-}
-
-// A random invertible integer matrix with entries in [-3, 3].
-RationalMatrix random_invertible(std::mt19937& rng, int n) {
-  std::uniform_int_distribution<long> d(-3, 3);
-  for (;;) {
-    RationalMatrix P(static_cast<std::size_t>(n), std::vector<Rational>(static_cast<std::size_t>(n)));
-    for (auto& row : P)
-      for (auto& x : row) x = q(d(rng));
-    if (rank(P) == n) return P;
-  }
-}
-
-struct Hidden {
-  RationalMatrix A;
-  std::vector<Rational> b;
-};
-// x = P xi: A = P Ab P^-1, b = P bb.
-Hidden hide(const RationalMatrix& Ab, const std::vector<Rational>& bb, const RationalMatrix& P) {
-  return {multiply(multiply(P, Ab), inverse(P)), multiply(P, bb)};
-}
-
-nlohmann::json rat_json(const std::vector<Rational>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& x : v) a.push_back(exact_string(x));
-  return a;
-}
-// An lti spec: the given (A, b) and the other keys of `base` (a chain or skew example).
-nlohmann::json lti_spec(const Hidden& h, nlohmann::json base) {
-  nlohmann::json A = nlohmann::json::array();
-  for (const auto& row : h.A) A.push_back(rat_json(row));
-  base["system"] = {{"type", "lti"}, {"A", A}, {"b", rat_json(h.b)}};
-  return base;
-}
-
 // The triple integrator plus a Hurwitz block (eigenvalues -1 +- 2i) driven by the chain and u.
 Hidden chain_with_hurwitz_block() {
   return {mat({{0, 1, 0, 0, 0}, {0, 0, 1, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, 1, -1, 2}, {1, 0, 0, -2, -1}}), vec({0, 0, 1, 1, 0})};
