@@ -9,15 +9,15 @@
 
 namespace pbound {
 
-namespace {
-double decay(const Eigen::MatrixXd& M) {
+double spectral_decay(const Eigen::MatrixXd& M) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
+  if (es.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
   double worst = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < M.rows(); ++i) worst = std::max(worst, es.eigenvalues()[i].real());
   return -worst;
 }
 
-Eigen::MatrixXd to_double(const RationalMatrix& A) {
+Eigen::MatrixXd to_eigen(const RationalMatrix& A) {
   const int n = static_cast<int>(A.size());
   Eigen::MatrixXd M(n, n);
   for (int i = 0; i < n; ++i)
@@ -25,6 +25,7 @@ Eigen::MatrixXd to_double(const RationalMatrix& A) {
   return M;
 }
 
+namespace {
 // Every root of p has Re < -a.
 bool decays_faster_than(const QPoly& p, const Rational& a) { return is_hurwitz(p.compose_affine(Rational(1), -a)); }
 }  // namespace
@@ -56,9 +57,9 @@ RationalMatrix skew_linearization(const SkewProblem& pr, const Rational& beta) {
   return M;
 }
 
-double chain_decay_rate(const ChainFeedback& f) { return decay(to_double(chain_linearization(f))); }
+double chain_decay_rate(const ChainFeedback& f) { return spectral_decay(to_eigen(chain_linearization(f))); }
 
-double skew_decay_rate(const SkewProblem& pr, const Rational& beta) { return decay(to_double(skew_linearization(pr, beta))); }
+double skew_decay_rate(const SkewProblem& pr, const Rational& beta) { return spectral_decay(to_eigen(skew_linearization(pr, beta))); }
 
 DecayEnclosure polynomial_decay_enclosure(const QPoly& p, double rel_width) {
   const double guess = polynomial_decay_rate(p);
@@ -91,7 +92,7 @@ double polynomial_decay_rate(const QPoly& p) {
   const Rational lead = p.coefficient(d);
   for (int i = 0; i + 1 < d; ++i) C(i + 1, i) = 1;
   for (int i = 0; i < d; ++i) C(i, d - 1) = Rational(-p.coefficient(i) / lead).get_d();
-  return decay(C);
+  return spectral_decay(C);
 }
 
 }  // namespace pbound

@@ -2,12 +2,18 @@
 // What a gain buys: the local decay rate of the closed loop, -max Re(eig) of its linearization
 // at the origin (every saturation in its linear zone). The double versions (Eigen) steer the
 // tuning; decay_rate_enclosure brackets the value a design claims, exactly.
+#include <Eigen/Core>
+
 #include "certify/chain_feedback.h"
 #include "certify/skew_problem.h"
 #include "exact/linear_algebra.h"
 #include "exact/poly.h"
 
 namespace pbound {
+
+// -max Re(eig(M)) in double (-inf when Eigen fails), and a rational matrix in double.
+double spectral_decay(const Eigen::MatrixXd& M);
+Eigen::MatrixXd to_eigen(const RationalMatrix& A);
 
 // The linearizations at 0, exact: chains x' = (J + e_n g') x, g the gradient of nu at 0;
 // skew systems x' = (A - beta b (D b)') x.

@@ -31,21 +31,6 @@ SkewProblem framed_skew_problem(const LtiProblem& problem, const std::vector<Rat
 }
 
 namespace {
-Eigen::MatrixXd to_double(const RationalMatrix& A) {
-  Eigen::MatrixXd M(A.size(), A.size());
-  for (std::size_t i = 0; i < A.size(); ++i)
-    for (std::size_t j = 0; j < A.size(); ++j) M(i, j) = A[i][j].get_d();
-  return M;
-}
-
-double spectral_decay(const Eigen::MatrixXd& M) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(M, false);
-  if (es.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
-  double worst = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < M.rows(); ++i) worst = std::max(worst, es.eigenvalues()[i].real());
-  return -worst;
-}
-
 // The linear stage, in double on the Krylov frame: the loop w' = (A_w - e1 e1'Q_w(gamma)) w,
 // gamma from one log-scale per frequency: f(-omega_k^2) = e^(u_k), f(s) = sum_i gamma_i s^i.
 struct LinearStage {
@@ -57,11 +42,11 @@ struct LinearStage {
 
   LinearStage(const LtiReduction& R, double stable_cap) : r(R.r), m(R.frequencies), cap(stable_cap) {
     const RationalMatrix K = kalman_matrix(R.A2, R.B2);
-    Aw = to_double(multiply(multiply(inverse(K), R.A2), K));
+    Aw = to_eigen(multiply(multiply(inverse(K), R.A2), K));
     for (int i = 0; i < m; ++i) {
       std::vector<Rational> e(static_cast<std::size_t>(m));
       e[static_cast<std::size_t>(i)] = 1;
-      basis.push_back(to_double(krylov_invariant_form(R, e)));
+      basis.push_back(to_eigen(krylov_invariant_form(R, e)));
     }
     // The frequencies: |Im| of A_w's eigenvalues, one per conjugate pair (0 for the zero mode).
     Eigen::EigenSolver<Eigen::MatrixXd> es(Aw, false);
