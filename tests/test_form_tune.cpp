@@ -205,3 +205,34 @@ TEST(FormTuneCli, BadInvariantFormsAndObjectivesExitTwoWithOneLine) {
     EXPECT_NE(r.out.find(c.names), std::string::npos) << r.out;
   }
 }
+
+// Case 1: the triple integrator with a Hurwitz block behind three random frames; tune by decay
+// rate with the mu^max free (the recursion's lambda_min per design) picks the same mu^max and
+// lambda, and so the same rate, in every frame.
+TEST(FormTuneCli, HiddenChainInThreeFramesGetsTheSameMuLambdaAndDecayRate) {
+  nlohmann::json keys = nlohmann::json::parse(std::ifstream(source_path("examples/triple_integrator.json")));
+  keys.erase("system");
+  keys.erase("lambda");
+  keys.erase("simulation");
+  const Hidden chain{mat({{0, 1, 0, 0, 0}, {0, 0, 1, 0, 0}, {0, 0, 0, 0, 0}, {0, 0, 1, -1, 2}, {1, 0, 0, -2, -1}}),
+                     vec({0, 0, 1, 1, 0})};
+  std::mt19937 rng(13);
+  std::optional<nlohmann::json> first;
+  for (int frame = 0; frame < 3; ++frame) {
+    Hidden h = frame == 0 ? chain : hide(chain.A, chain.b, random_invertible(rng, 5));
+    const std::string spec = write_spec_file("form_chain_" + std::to_string(frame) + ".json", lti_spec(h, keys).dump());
+    auto r = run_pbound("tune " + spec + " --free mu_max --json", 120);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["status"], "CERTIFIED") << r.out;
+    EXPECT_EQ(j["objective"], "decay_rate");
+    EXPECT_GE(j["decay_rate"].get<double>(), j["spec_decay_rate"].get<double>()) << r.out;
+    if (!first) {
+      first = j;
+    } else {
+      EXPECT_EQ(j["lambda"], (*first)["lambda"]) << "frame " << frame;
+      EXPECT_EQ(j["mu_max"], (*first)["mu_max"]) << "frame " << frame;
+      EXPECT_EQ(j["decay_rate"], (*first)["decay_rate"]) << "frame " << frame;
+    }
+  }
+}
