@@ -1,7 +1,9 @@
-// pbound tune SPEC [--tight [--gap G] [--bracket B] [--max-boxes N] [--time-limit S]] [--json]
-// Chains: the smallest certified lambda; skew-symmetric systems: the largest certified beta.
-// Without --tight, the recursion's (Assertion 2) or the hemisphere certificate's value, as
-// `certify` gives it; with --tight, a bracket [refuted, certified] from tight certificates.
+// pbound tune SPEC [--objective decay|gain] [--free mu_max] [--tight [--gap G] [--bracket B] ...] [--json]
+// The best certified design: by default the largest local decay rate (Case 2 lti plants over
+// beta and every invariant form, optimize/form_tune.h), else the most aggressive gain (chains:
+// the smallest certified lambda; skew-symmetric systems: the largest certified beta). Without
+// --tight, the recursion's (Assertion 2) or the hemisphere certificate's value, as `certify`
+// gives it; with --tight, a bracket [refuted, certified] from tight certificates.
 #include <cmath>
 #include <fmt/format.h>
 #include <iostream>
@@ -161,7 +163,7 @@ void write_tuned_design(const json& spec, const TuneOptions& o, const Tuned& t) 
 
 void register_tune(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<TuneOptions>();
-  auto* cmd = app.add_subcommand("tune", "The most aggressive certified gain (smallest lambda, largest beta)");
+  auto* cmd = app.add_subcommand("tune", "The best certified design: largest local decay rate, or the most aggressive gain (--objective gain)");
   cmd->add_option("spec", o->spec_path, "spec or design file (JSON)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("-o,--output", o->output, "write a design file: the spec at the tuned gain with its certificate (a spec for every command)");

@@ -93,28 +93,40 @@ double nlopt_rate(unsigned n, const double* u, double*, void* data) {
   return std::isfinite(v) ? v : -1e300;
 }
 
-// The best gamma of the family (double): a scan of the common scale, then a local search.
+// The best gamma of the family (double): a scan of the common scale, then a local search from
+// each of the three best scan points (the rate is not concave in the scales).
 std::vector<double> best_gamma(const LinearStage& L, double& best) {
   const int m = L.m;
-  std::vector<double> u(static_cast<std::size_t>(m), 0.0);
+  std::vector<std::pair<double, double>> scan;  // (rate, common scale)
+  for (double s = -20; s <= 20; s += 0.25) scan.emplace_back(L.rate_u(std::vector<double>(static_cast<std::size_t>(m), s)), s);
+  std::sort(scan.begin(), scan.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<double> starts;
+  for (const auto& [r, s] : scan) {
+    bool near = false;
+    for (double t : starts) near = near || std::fabs(t - s) < 1;
+    if (!near && std::isfinite(r)) starts.push_back(s);
+    if (starts.size() == 3) break;
+  }
+  if (starts.empty()) starts.push_back(0);
   best = -std::numeric_limits<double>::infinity();
-  for (double s = -20; s <= 20; s += 0.25) {
-    std::vector<double> v(static_cast<std::size_t>(m), s);
-    double r = L.rate_u(v);
-    if (r > best) best = r, u = v;
+  std::vector<double> u(static_cast<std::size_t>(m), starts[0]);
+  for (double s0 : starts) {
+    const std::vector<double> start(static_cast<std::size_t>(m), s0);
+    std::vector<double> x = start;
+    nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(m));
+    opt.set_max_objective(nlopt_rate, const_cast<LinearStage*>(&L));
+    opt.set_maxeval(400 * m);
+    opt.set_xtol_abs(1e-9);
+    opt.set_initial_step(0.2);
+    double f = 0;
+    try {
+      opt.optimize(x, f);
+    } catch (const std::exception&) {
+      // roundoff or a flat objective: the point reached stands if it is better
+    }
+    if (L.rate_u(x) < L.rate_u(start)) x = start;
+    if (double r = L.rate_u(x); r > best) best = r, u = x;
   }
-  nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(m));
-  opt.set_max_objective(nlopt_rate, const_cast<LinearStage*>(&L));
-  opt.set_maxeval(400 * m);
-  opt.set_xtol_abs(1e-9);
-  opt.set_initial_step(0.2);
-  double f = best;
-  try {
-    opt.optimize(u, f);
-  } catch (const std::exception&) {
-    // roundoff or a flat objective: the best point seen stands
-  }
-  if (f > best) best = f;
   std::vector<double> gamma = L.gamma_of(u);
   // When the stable factor's rate binds, many gains reach it: take the smallest along the ray.
   if (std::isfinite(L.cap) && best >= L.cap * (1 - 1e-9)) {
