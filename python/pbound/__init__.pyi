@@ -78,7 +78,7 @@ def skew(A: Matrix, b: Vector, p: int, R: Vector, alpha: Number = ..., gain: Opt
          name: Optional[str] = ..., simulation: Optional[Dict[str, Any]] = ...) -> Dict[str, Any]: ...
 def lti(A: Matrix, b: Vector, p: int, R: Vector, saturation: Optional[Saturation] = ..., mu_max: Optional[Vector] = ...,
         alpha: Optional[Number] = ..., *, lambda_: Optional[Number] = ..., beta: Optional[Number] = ...,
-        metric_scale: Optional[Number] = ..., name: Optional[str] = ...,
+        metric_scale: Optional[Number] = ..., invariant_form: Optional[Vector] = ..., name: Optional[str] = ...,
         simulation: Optional[Dict[str, Any]] = ...) -> Dict[str, Any]: ...
 
 def certify(spec: Spec, gain: Optional[Number] = ..., tight: bool = ..., gap: float = ...,

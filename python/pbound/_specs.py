@@ -124,13 +124,14 @@ def skew(A, b, p, R, alpha="1/2", gain=None, *, name=None, simulation=None):
 
 
 def lti(A, b, p, R, saturation=None, mu_max=None, alpha=None, *, lambda_=None, beta=None, metric_scale=None,
-        name=None, simulation=None):
+        invariant_form=None, name=None, simulation=None):
     """Any single-input x' = A x + b u the paper covers (docs/lti.md) as a spec dict.
 
     A: n x n, b: n (exact numbers, lists or numpy arrays); p, R: as in chain. The engine reduces
     it to its critical part: an integrator chain (then saturation, mu_max and
-    the gain lambda_ apply) or a skew-symmetric system in a metric (alpha, metric_scale and the
-    gain beta apply); name, simulation as in chain.
+    the gain lambda_ apply) or a skew-symmetric system in a metric (alpha, metric_scale or
+    invariant_form, the coordinate-free form tune chooses, and the gain beta apply); name,
+    simulation as in chain.
     """
     spec = {"system": {"type": "lti", "A": exact_list(A, "system.A"), "b": exact_list(b, "system.b")}}
     if saturation is not None:
@@ -141,6 +142,8 @@ def lti(A, b, p, R, saturation=None, mu_max=None, alpha=None, *, lambda_=None, b
         spec["alpha"] = exact_text(alpha, "alpha")
     if metric_scale is not None:
         spec["metric_scale"] = exact_text(metric_scale, "metric_scale")
+    if invariant_form is not None:
+        spec["invariant_form"] = exact_list(invariant_form, "invariant_form")
     if beta is not None:
         spec["beta"] = exact_text(beta, "beta")
     return _common(spec, p, R, "lambda", lambda_, name, simulation)

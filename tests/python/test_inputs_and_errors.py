@@ -126,3 +126,22 @@ def test_check_of_a_missing_log_raises_the_cli_message(tmp_path):
     with pytest.raises(pbound.InputError) as e:
         pbound.check(missing)
     assert str(e.value) == cli_error("check", missing)
+
+
+def test_a_design_tuned_by_decay_rate_certifies_again_through_the_lti_builder(tmp_path):
+    path = SOURCE_DIR / "examples" / "lti_oscillator_stable_mode_rotated.json"
+    spec = example("lti_oscillator_stable_mode_rotated.json")
+    tuned = pbound.tune(path).to_dict()
+    assert tuned["objective"] == "decay_rate" and tuned["status"] == "CERTIFIED"
+    built = pbound.lti(spec["system"]["A"], spec["system"]["b"], spec["p"], spec["R"], alpha=spec["alpha"],
+                       invariant_form=tuned["invariant_form"], beta=tuned["beta"])
+    cert = pbound.certify(built).to_dict()
+    written = tmp_path / "design.json"
+    written.write_text(json.dumps(built))
+    assert cert == cli_json("certify", written)
+    assert cert["status"] == "CERTIFIED"
+    gain = pbound.tune(path, objective="gain").to_dict()
+    assert gain == cli_json("tune", path, "--objective", "gain")
+    with pytest.raises(pbound.InputError) as e:
+        pbound.tune(path, objective="fastest")
+    assert "objective" in str(e.value)
