@@ -80,7 +80,8 @@ target_compile_definitions(pbound-check PRIVATE PBOUND_VERSION="${PROJECT_VERSIO
 pbound_layer(pbound_core
   ${CMAKE_SOURCE_DIR}/src/certify/*.cpp
   ${CMAKE_SOURCE_DIR}/src/numeric/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/spec/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/input/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/catalog/*.cpp
   ${CMAKE_SOURCE_DIR}/src/proof/emit/*.cpp
   ${CMAKE_SOURCE_DIR}/src/optimize/*.cpp)
 target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "certify/chain_certificate.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 
 using namespace pbound;
 

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "cli/certify_run.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 using namespace pbound;
 

@@ -2,10 +2,10 @@
 // the paper triple integrator's sups of |U'| and |U''| with `pbound measure`'s default budget.
 #include <benchmark/benchmark.h>
 
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "certify/chain_certificate.h"
 #include "numeric/jets.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "optimize/sup_search.h"
 
 using namespace pbound;

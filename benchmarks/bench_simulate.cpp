@@ -4,7 +4,7 @@
 
 #include "optimize/certified_loop.h"
 #include "optimize/simulate_spec.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 using namespace pbound;
 

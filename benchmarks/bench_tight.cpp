@@ -6,7 +6,7 @@
 #include "certify/chain_certificate.h"
 #include "certify/skew_certificate.h"
 #include "optimize/tight_certify.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 
 using namespace pbound;
 

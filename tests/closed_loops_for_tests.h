@@ -3,7 +3,7 @@
 // measure tests.
 #include "certify/chain_feedback.h"
 #include "numeric/closed_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound::testing {

@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "numeric/jets.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "proof/emit/chain_facts.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "certify/chain_certificate.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -14,8 +14,8 @@
 #include "check/sturm.h"
 #include "proof/emit/chain_facts.h"
 #include "proof/emit/skew_facts.h"
-#include "spec/examples.h"
-#include "spec/spec.h"
+#include "catalog/examples.h"
+#include "input/spec.h"
 #include "forge.h"
 #include "test_support.h"
 

@@ -19,7 +19,7 @@
 #include <set>
 #include <sstream>
 
-#include "spec/nearest_name.h"
+#include "input/nearest_name.h"
 #include "test_support.h"
 
 using pbound::testing::run_command;

@@ -10,7 +10,7 @@
 #include "optimize/certified_loop.h"
 #include "optimize/lti_tight.h"
 #include "optimize/tight_tune.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -3,7 +3,7 @@
 
 #include "certify/chain_certificate.h"
 #include "optimize/decay_rate.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "test_support.h"
 
 using pbound::testing::q;

@@ -10,11 +10,11 @@
 #include <sstream>
 
 #include "optimize/certified_loop.h"
-#include "spec/design_spec.h"
-#include "spec/sha256.h"
-#include "spec/spec.h"
-#include "spec/spec_json.h"
-#include "spec/units.h"
+#include "input/design_spec.h"
+#include "input/sha256.h"
+#include "input/spec.h"
+#include "input/spec_json.h"
+#include "input/units.h"
 #include "test_support.h"
 
 namespace pbound {

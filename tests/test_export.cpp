@@ -10,7 +10,7 @@
 
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -13,7 +13,7 @@
 #include "numeric/interval.h"
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -16,8 +16,8 @@
 #include "proof/emit/chain_facts.h"
 #include "proof/emit/lti_facts.h"
 #include "proof/emit/tight_facts.h"
-#include "spec/examples.h"
-#include "spec/spec.h"
+#include "catalog/examples.h"
+#include "input/spec.h"
 #include "forge.h"
 #include "test_support.h"
 

@@ -29,15 +29,16 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"exact", {}},
       {"certify", {"exact"}},
       {"numeric", {"exact", "certify"}},
-      {"spec", {"exact", "certify", "numeric"}},
-      {"optimize", {"exact", "certify", "numeric", "spec"}},
+      {"input", {"exact", "certify"}},
+      {"catalog", {"exact", "certify", "numeric", "input"}},
+      {"optimize", {"exact", "certify", "numeric", "input", "catalog"}},
       {"proof/format", {"exact"}},
-      {"proof/emit", {"exact", "certify", "numeric", "spec", "optimize", "proof/format"}},
+      {"proof/emit", {"exact", "certify", "numeric", "input", "catalog", "optimize", "proof/format"}},
       {"check", {"exact", "proof/format"}},
-      {"distributed", {"exact", "certify", "numeric", "spec", "optimize"}},
-      {"cli", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/emit", "check", "distributed"}},
+      {"distributed", {"exact", "certify", "numeric", "input", "catalog", "optimize"}},
+      {"cli", {"exact", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "distributed"}},
       // The Python module: a front end beside the CLI, over the CLI's reports and computations.
-      {"python", {"exact", "certify", "numeric", "spec", "optimize", "proof/format", "proof/emit", "check", "cli"}},
+      {"python", {"exact", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "cli"}},
   };
   return a;
 }

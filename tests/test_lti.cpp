@@ -13,8 +13,8 @@
 #include "exact/matrix_poly.h"
 #include "numeric/interval.h"
 #include "numeric/jets.h"
-#include "spec/examples.h"
-#include "spec/spec.h"
+#include "catalog/examples.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -17,7 +17,7 @@
 #include "optimize/lti_tight.h"
 #include "optimize/tight_certify.h"
 #include "optimize/tight_skew.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -7,7 +7,7 @@
 
 #include "certify/chain_certificate.h"
 #include "closed_loops_for_tests.h"
-#include "spec/failing_feedbacks.h"
+#include "catalog/failing_feedbacks.h"
 #include "numeric/jets.h"
 #include "optimize/sup_search.h"
 

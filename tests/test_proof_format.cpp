@@ -20,8 +20,8 @@
 #include "proof/emit/chain_facts.h"
 #include "proof/emit/lti_facts.h"
 #include "proof/emit/skew_facts.h"
-#include "spec/examples.h"
-#include "spec/spec.h"
+#include "catalog/examples.h"
+#include "input/spec.h"
 #include "forge.h"
 #include "test_support.h"
 

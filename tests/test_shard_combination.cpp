@@ -11,7 +11,7 @@
 #include "check/tight_cover.h"
 #include "optimize/tight_certify.h"
 #include "proof/emit/tight_facts.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -9,7 +9,7 @@
 
 #include "optimize/certified_loop.h"
 #include "optimize/simulate_spec.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -12,7 +12,7 @@
 #include "certify/skew_certificate.h"
 #include "certify/sphere_sup.h"
 #include "skew_series.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "proof/emit/skew_facts.h"
 #include "test_support.h"
 

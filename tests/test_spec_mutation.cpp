@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "spec/failing_feedbacks.h"
-#include "spec/spec.h"
+#include "catalog/failing_feedbacks.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -1,10 +1,10 @@
-// JSON numbers in specs are read exactly from their decimal text (spec/spec_json.h), never
+// JSON numbers in specs are read exactly from their decimal text (input/spec_json.h), never
 // through a double; integer fields take any literal whose value is an integer.
 #include <gtest/gtest.h>
 
 #include "exact/input_error.h"
-#include "spec/spec.h"
-#include "spec/spec_json.h"
+#include "input/spec.h"
+#include "input/spec_json.h"
 #include "test_support.h"
 
 using namespace pbound;

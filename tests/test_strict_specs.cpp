@@ -7,7 +7,7 @@
 #include <string>
 
 #include "exact/input_error.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -8,7 +8,7 @@
 #include "numeric/jets.h"
 #include "numeric/tape.h"
 #include "optimize/certified_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -15,7 +15,7 @@
 #include "optimize/tight_skew.h"
 #include "optimize/tight_tune.h"
 #include "certify/skew_certificate.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -16,7 +16,7 @@
 #include "certify/chain_certificate.h"
 #include "optimize/tight_chain.h"
 #include "proof/emit/tight_facts.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "forge.h"
 #include "test_support.h"
 

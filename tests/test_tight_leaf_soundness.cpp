@@ -23,7 +23,7 @@
 #include "check/dyadic_taylor.h"
 #include "optimize/tight_certify.h"
 #include "proof/emit/tight_facts.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "forge.h"
 #include "test_support.h"
 

@@ -15,8 +15,8 @@
 #include "optimize/tight_certify.h"
 #include "proof/emit/tight_facts.h"
 #include "proof/format/proof_log.h"
-#include "spec/examples.h"
-#include "spec/spec.h"
+#include "catalog/examples.h"
+#include "input/spec.h"
 #include "forge.h"
 #include "test_support.h"
 

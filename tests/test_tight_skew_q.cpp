@@ -17,7 +17,7 @@
 #include "optimize/tight_certify.h"
 #include "optimize/tight_skew.h"
 #include "optimize/tight_tune.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -16,8 +16,8 @@
 #include "optimize/branch_and_bound.h"
 #include "optimize/tight_certify.h"
 #include "optimize/tight_chain.h"
-#include "spec/examples.h"
-#include "spec/spec.h"
+#include "catalog/examples.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -12,8 +12,8 @@
 #include "numeric/interval.h"
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
-#include "spec/design_spec.h"
-#include "spec/spec.h"
+#include "input/design_spec.h"
+#include "input/spec.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -13,7 +13,7 @@
 
 namespace pbound {
 
-// A validated integrator-chain problem (built by spec/).
+// A validated integrator-chain problem (built by input/).
 struct ChainProblem {
   int n = 0, p = 0;
   std::vector<Rational> R;        // R_0..R_p, all > 0

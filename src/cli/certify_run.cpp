@@ -8,7 +8,7 @@
 #include "proof/emit/lti_facts.h"
 #include "proof/emit/skew_facts.h"
 #include "proof/emit/tight_facts.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

@@ -12,7 +12,7 @@
 #include "cli/skew_report.h"
 #include "cli/tight_report.h"
 #include "optimize/certified_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

@@ -7,8 +7,8 @@
 #include "cli/export_c.h"
 #include "cli/option_checks.h"
 #include "cli/output_files.h"
-#include "spec/spec.h"
-#include "spec/units.h"
+#include "input/spec.h"
+#include "input/units.h"
 
 namespace pbound {
 

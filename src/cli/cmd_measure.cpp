@@ -5,7 +5,7 @@
 #include "cli/commands.h"
 #include "cli/option_checks.h"
 #include "optimize/measure_run.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

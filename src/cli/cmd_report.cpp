@@ -14,8 +14,8 @@
 #include "cli/report_html.h"
 #include "optimize/lti_tight.h"
 #include "optimize/tight_tune.h"
-#include "spec/spec.h"
-#include "spec/units.h"
+#include "input/spec.h"
+#include "input/units.h"
 
 namespace pbound {
 

@@ -12,7 +12,7 @@
 #include "cli/simulation_text.h"
 #include "optimize/measure_run.h"
 #include "optimize/simulate_spec.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

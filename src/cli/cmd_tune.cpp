@@ -14,7 +14,7 @@
 #include "cli/tune_run.h"
 #include "exact/exact_field.h"
 #include "exact/exact_json.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

@@ -9,9 +9,9 @@
 #include "cli/output_files.h"
 #include "exact/exact_field.h"
 #include "exact/exact_json.h"
-#include "spec/design_spec.h"
-#include "spec/sha256.h"
-#include "spec/spec_json.h"
+#include "input/design_spec.h"
+#include "input/sha256.h"
+#include "input/spec_json.h"
 
 namespace pbound {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Design files (spec/design_spec.h): writing them (`tune -o`, `certify -o`) and choosing the
+// Design files (input/design_spec.h): writing them (`tune -o`, `certify -o`) and choosing the
 // certificate a command shows (`simulate`, `report`, `export`).
 //
 // A design file is a spec (every command takes it) whose gain is the designed one, plus the

@@ -11,7 +11,7 @@
 #include "exact/input_error.h"
 #include "numeric/tape.h"
 #include "optimize/measure_run.h"
-#include "spec/spec_json.h"
+#include "input/spec_json.h"
 
 namespace pbound {
 

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "optimize/certified_loop.h"
-#include "spec/units.h"
+#include "input/units.h"
 
 namespace pbound {
 

@@ -5,7 +5,7 @@
 #include "cli/chain_report.h"
 #include "exact/exact_field.h"
 #include "cli/skew_report.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

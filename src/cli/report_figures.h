@@ -12,7 +12,7 @@
 
 #include "optimize/certified_loop.h"
 #include "optimize/simulate_spec.h"
-#include "spec/units.h"
+#include "input/units.h"
 
 namespace pbound {
 

@@ -11,7 +11,7 @@
 #include "optimize/measure_run.h"
 #include "optimize/simulate_spec.h"
 #include "optimize/tight_tune.h"
-#include "spec/units.h"
+#include "input/units.h"
 
 namespace pbound {
 

@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "certify/chain_certificate.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "cli/reproduce.h"
 
 namespace pbound {

@@ -4,7 +4,7 @@
 #include "exact/nth_root.h"
 #include "certify/skew_certificate.h"
 #include "cli/reproduce.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 
 namespace pbound {
 

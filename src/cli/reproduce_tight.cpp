@@ -11,7 +11,7 @@
 #include "optimize/decay_rate.h"
 #include "optimize/tight_mu_tune.h"
 #include "optimize/tight_tune.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 
 namespace pbound {
 

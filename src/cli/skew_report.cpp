@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "exact/exact_field.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

@@ -7,7 +7,7 @@
 
 #include "cli/chain_report.h"
 #include "cli/skew_report.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "cli/output_files.h"
 #include "cli/run_budget.h"
 #include "exact/exact_field.h"

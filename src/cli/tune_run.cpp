@@ -8,7 +8,7 @@
 #include "exact/exact_field.h"
 #include "optimize/decay_rate.h"
 #include "optimize/lti_tight.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

@@ -1,7 +1,7 @@
 #include "cli/unknown_arguments.h"
 
 #include "exact/input_error.h"
-#include "spec/nearest_name.h"
+#include "input/nearest_name.h"
 
 namespace pbound {
 

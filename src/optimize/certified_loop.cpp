@@ -5,9 +5,9 @@
 #include "optimize/decay_rate.h"
 #include "optimize/exact_bounds.h"
 #include "optimize/lti_tight.h"
-#include "spec/failing_feedbacks.h"
-#include "spec/gains.h"
-#include "spec/spec.h"
+#include "catalog/failing_feedbacks.h"
+#include "input/gains.h"
+#include "input/spec.h"
 
 namespace pbound {
 

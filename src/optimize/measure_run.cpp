@@ -6,7 +6,7 @@
 #include "exact/exact_field.h"
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

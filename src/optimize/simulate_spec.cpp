@@ -4,7 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "spec/simulation_spec.h"
+#include "input/simulation_spec.h"
 
 namespace pbound {
 

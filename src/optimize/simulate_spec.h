@@ -1,6 +1,6 @@
 #pragma once
 // `pbound simulate` for a spec: the certified closed loop (optimize/certified_loop.h), the
-// initial conditions (--x0, else the default set of spec/simulation_spec.h) and the runs.
+// initial conditions (--x0, else the default set of input/simulation_spec.h) and the runs.
 #include <optional>
 #include <string>
 #include <vector>

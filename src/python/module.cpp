@@ -30,9 +30,9 @@
 #include "numeric/jets.h"
 #include "optimize/measure_run.h"
 #include "optimize/simulate_spec.h"
-#include "spec/spec.h"
-#include "spec/spec_json.h"
-#include "spec/units.h"
+#include "input/spec.h"
+#include "input/spec_json.h"
+#include "input/units.h"
 
 namespace py = pybind11;
 using nlohmann::json;

@@ -1,4 +1,4 @@
-#include "spec/sha256.h"
+#include "input/sha256.h"
 
 #include <array>
 #include <cstdint>

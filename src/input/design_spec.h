@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

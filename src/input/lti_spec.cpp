@@ -1,7 +1,7 @@
-#include "spec/spec.h"
+#include "input/spec.h"
 
-#include "spec/design_spec.h"
-#include "spec/units.h"
+#include "input/design_spec.h"
+#include "input/units.h"
 
 namespace pbound {
 

@@ -1,4 +1,4 @@
-#include "spec/simulation_spec.h"
+#include "input/simulation_spec.h"
 
 #include <cmath>
 #include <random>

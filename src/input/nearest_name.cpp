@@ -1,4 +1,4 @@
-#include "spec/nearest_name.h"
+#include "input/nearest_name.h"
 
 #include <algorithm>
 

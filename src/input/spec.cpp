@@ -1,9 +1,9 @@
-#include "spec/spec.h"
+#include "input/spec.h"
 
-#include "spec/design_spec.h"
-#include "spec/nearest_name.h"
-#include "spec/spec_json.h"
-#include "spec/units.h"
+#include "input/design_spec.h"
+#include "input/nearest_name.h"
+#include "input/spec_json.h"
+#include "input/units.h"
 
 #include <algorithm>
 #include <fstream>

@@ -11,7 +11,7 @@
 // Numbers are exact; a, b, c, d, omega > 0; 1 <= p <= 8; each sigma must be in S(p).
 // Throws InputError naming the field.
 #include "numeric/closed_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

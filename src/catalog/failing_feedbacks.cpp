@@ -1,6 +1,6 @@
-#include "spec/failing_feedbacks.h"
+#include "catalog/failing_feedbacks.h"
 
-#include "spec/units.h"
+#include "input/units.h"
 
 namespace pbound {
 

@@ -1,4 +1,4 @@
-#include "spec/examples.h"
+#include "catalog/examples.h"
 
 #include <cstdlib>
 #include <filesystem>

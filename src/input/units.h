@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

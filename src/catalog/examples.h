@@ -5,7 +5,7 @@
 
 #include "certify/chain_certificate.h"
 #include "certify/skew_problem.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

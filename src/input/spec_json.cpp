@@ -1,4 +1,4 @@
-#include "spec/spec_json.h"
+#include "input/spec_json.h"
 
 #include <set>
 #include <vector>

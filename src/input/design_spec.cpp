@@ -1,4 +1,4 @@
-#include "spec/design_spec.h"
+#include "input/design_spec.h"
 
 namespace pbound {
 

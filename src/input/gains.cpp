@@ -1,6 +1,6 @@
-#include "spec/gains.h"
+#include "input/gains.h"
 
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

@@ -1,4 +1,4 @@
-#include "spec/units.h"
+#include "input/units.h"
 
 namespace pbound {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Spec files (JSON) -> validated problems. Every number is exact: a JSON number, read from its
-// decimal text (0.1 is 1/10, 1e-3 is 1/1000; spec/spec_json.h), or a string holding an
+// decimal text (0.1 is 1/10, 1e-3 is 1/1000; input/spec_json.h), or a string holding an
 // integer, a fraction ("1/12") or a decimal ("6.5" is 13/2). Any problem with the input throws
 // InputError naming the field; an unknown key or type also names the nearest known one.
 #include <nlohmann/json.hpp>
