@@ -26,7 +26,7 @@ find_package(benchmark REQUIRED)
 find_package(Boost REQUIRED)
 find_library(GMPXX_LIB gmpxx REQUIRED)
 find_library(GMP_LIB gmp REQUIRED)
-find_library(MPFR_LIB mpfr REQUIRED)  # directed-rounding rational powers (model/interval.cpp)
+find_library(MPFR_LIB mpfr REQUIRED)  # directed-rounding powers and roots (interval/interval.cpp, interval_root.cpp)
 
 # One library per layer (README, Layout). Each layer links only the layers below it, so a
 # forbidden dependency fails at link time; tests/test_layers.cpp also checks the includes.
@@ -37,7 +37,7 @@ function(pbound_layer name)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   # -frounding-math: CGAL's interval filters switch the rounding mode (pbound's own Interval
-  # does not: numeric/widened_rounding.h).
+  # does not: interval/widened_rounding.h).
   target_compile_options(${name} PRIVATE -Wall -Wextra -frounding-math)
 endfunction()
 
@@ -78,6 +78,7 @@ target_compile_options(pbound-check PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound-check PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
 
 pbound_layer(pbound_core
+  ${CMAKE_SOURCE_DIR}/src/interval/*.cpp
   ${CMAKE_SOURCE_DIR}/src/certify/*.cpp
   ${CMAKE_SOURCE_DIR}/src/numeric/*.cpp
   ${CMAKE_SOURCE_DIR}/src/input/*.cpp

@@ -10,7 +10,7 @@
 #include "certify/chain_certificate.h"
 #include "certify/skew_certificate.h"
 #include "check/checker.h"
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "numeric/jets.h"
 #include "optimize/tight_certify.h"
 #include "proof/emit/tight_facts.h"

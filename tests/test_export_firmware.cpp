@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
 #include "input/spec.h"

@@ -12,7 +12,7 @@
 
 #include "certify/chain_certificate.h"
 #include "closed_loops_for_tests.h"
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "numeric/jets.h"
 #include "optimize/search_domain.h"
 #include "optimize/sup_search.h"

@@ -1,4 +1,4 @@
-// Contract of numeric/interval.h: every operation's result contains the exact result for every
+// Contract of interval/interval.h: every operation's result contains the exact result for every
 // choice of reals in the operands. Checked against exact rationals on random operands drawn
 // across magnitudes (including subnormals, zeros, huge values and infinite ends), at the ends
 // of the operand intervals, where the extremes of + - * / are attained.
@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "numeric/interval.h"
+#include "interval/interval.h"
 
 using namespace pbound;
 

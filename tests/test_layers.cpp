@@ -27,18 +27,19 @@ std::string layer_of(const std::string& rel) {
 const std::map<std::string, std::set<std::string>>& allowed() {
   static const std::map<std::string, std::set<std::string>> a = {
       {"exact", {}},
-      {"certify", {"exact"}},
-      {"numeric", {"exact", "certify"}},
-      {"input", {"exact", "certify"}},
-      {"catalog", {"exact", "certify", "numeric", "input"}},
-      {"optimize", {"exact", "certify", "numeric", "input", "catalog"}},
+      {"interval", {"exact"}},
+      {"certify", {"exact", "interval"}},
+      {"numeric", {"exact", "interval", "certify"}},
+      {"input", {"exact", "interval", "certify"}},
+      {"catalog", {"exact", "interval", "certify", "numeric", "input"}},
+      {"optimize", {"exact", "interval", "certify", "numeric", "input", "catalog"}},
       {"proof/format", {"exact"}},
-      {"proof/emit", {"exact", "certify", "numeric", "input", "catalog", "optimize", "proof/format"}},
+      {"proof/emit", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize", "proof/format"}},
       {"check", {"exact", "proof/format"}},
-      {"distributed", {"exact", "certify", "numeric", "input", "catalog", "optimize"}},
-      {"cli", {"exact", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "distributed"}},
+      {"distributed", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize"}},
+      {"cli", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "distributed"}},
       // The Python module: a front end beside the CLI, over the CLI's reports and computations.
-      {"python", {"exact", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "cli"}},
+      {"python", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "cli"}},
   };
   return a;
 }

@@ -11,7 +11,7 @@
 #include "check/hurwitz.h"
 #include "exact/half_plane.h"
 #include "exact/matrix_poly.h"
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "numeric/jets.h"
 #include "catalog/examples.h"
 #include "input/spec.h"

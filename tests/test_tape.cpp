@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "numeric/jets.h"
 #include "numeric/tape.h"
 #include "optimize/certified_loop.h"

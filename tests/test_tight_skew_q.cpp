@@ -11,7 +11,7 @@
 #include <random>
 
 #include "certify/skew_certificate.h"
-#include "numeric/interval_root.h"
+#include "interval/interval_root.h"
 #include "numeric/jets.h"
 #include "optimize/measure_run.h"
 #include "optimize/tight_certify.h"

@@ -1,4 +1,4 @@
-// Second-order Taylor models (numeric/taylor_model.h) and the structure the tight chain search
+// Second-order Taylor models (interval/taylor_model.h) and the structure the tight chain search
 // uses (optimize/tight_chain.h): the model stands for the function at every point of its box
 // (exact rational evaluation), its remainder shrinks like the cube of the box width, the chain
 // models contain F_j in exact rationals on boxes in one piece per level, the pieces are chosen
@@ -12,7 +12,7 @@
 #include <random>
 
 #include "certify/chain_certificate.h"
-#include "numeric/taylor_model.h"
+#include "interval/taylor_model.h"
 #include "optimize/branch_and_bound.h"
 #include "optimize/tight_certify.h"
 #include "optimize/tight_chain.h"

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
 #include "input/design_spec.h"

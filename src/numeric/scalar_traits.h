@@ -11,10 +11,10 @@
 
 #include "exact/nth_root.h"
 #include "exact/rational.h"
-#include "numeric/interval.h"
-#include "numeric/interval_grad.h"
+#include "interval/interval.h"
+#include "interval/interval_grad.h"
 #include "numeric/tangent.h"
-#include "numeric/taylor_model.h"
+#include "interval/taylor_model.h"
 #include "numeric/tape.h"
 
 namespace pbound {

@@ -12,7 +12,7 @@
 // a proof log's every leaf is re-checked.
 #include <vector>
 
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "optimize/tight_objective.h"
 
 namespace pbound {

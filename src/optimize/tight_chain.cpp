@@ -130,7 +130,7 @@ class ChainTightEvaluator : public TightEvaluator {
     return true;
   }
 
-  // A second-order Taylor model of F_j over the box (numeric/taylor_model.h), the variables
+  // A second-order Taylor model of F_j over the box (interval/taylor_model.h), the variables
   // w_i = c_i + h_i t_i, t_i in [-1, 1], covering the box. Precondition: in_one_piece.
   TaylorModel2 model_over(const std::vector<double>& lo, const std::vector<double>& hi) {
     std::vector<TaylorModel2> w(n_), x(n_);

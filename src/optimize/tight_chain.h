@@ -7,7 +7,7 @@
 // Enclosure over a box W (centered / mean-value form, first order with interval gradients):
 //   F(W) is contained in F(c) + sum_i G_i (W_i - c_i)  for every c in W, G = grad F(W),
 // with F(c) from interval jets at the point and G from the jets run on IntervalGrad with w_i
-// seeded by e_i (numeric/interval_grad.h). Two refinements, both valid for any box:
+// seeded by e_i (interval/interval_grad.h). Two refinements, both valid for any box:
 //  * faces: where G_i excludes 0, F is monotone in w_i over the box, so its max lies on the
 //    face w_i = hi_i (G_i > 0) or lo_i (G_i < 0) and its min on the opposite one; the upper
 //    end is taken from the form over the upper face (the gradient recomputed there, narrower),
@@ -28,7 +28,7 @@
 
 #include "certify/chain_feedback.h"
 #include "numeric/closed_loop.h"
-#include "numeric/taylor_model.h"
+#include "interval/taylor_model.h"
 #include "optimize/search_domain.h"
 #include "optimize/tight_objective.h"
 

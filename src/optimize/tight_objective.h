@@ -11,7 +11,7 @@
 
 #include "exact/exact_value.h"
 #include "exact/rational.h"
-#include "numeric/interval.h"
+#include "interval/interval.h"
 
 namespace pbound {
 

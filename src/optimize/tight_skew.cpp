@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "exact/input_error.h"
-#include "numeric/interval_root.h"
+#include "interval/interval_root.h"
 
 namespace pbound {
 

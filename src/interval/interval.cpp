@@ -1,4 +1,4 @@
-#include "numeric/interval.h"
+#include "interval/interval.h"
 
 #include <mpfr.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // An interval value with an interval gradient: forward-mode differentiation on rigorous
-// intervals (numeric/interval.h, outward rounding). Running the jets on IntervalGrad over a box
+// intervals (interval/interval.h, outward rounding). Running the jets on IntervalGrad over a box
 // of saturation arguments, each argument seeded with its unit vector, encloses both F_j and
 // its gradient over the whole box; the mean-value form F(c) + grad F(box) . (box - c) then
 // encloses F_j with an overestimation that shrinks like the square of the box width
@@ -15,7 +15,7 @@
 #include <array>
 #include <stdexcept>
 
-#include "numeric/interval.h"
+#include "interval/interval.h"
 
 namespace pbound {
 

@@ -14,8 +14,8 @@
 #include <array>
 #include <stdexcept>
 
-#include "numeric/interval.h"
-#include "numeric/widened_rounding.h"
+#include "interval/interval.h"
+#include "interval/widened_rounding.h"
 
 namespace pbound {
 

@@ -2,7 +2,7 @@
 // A rigorous interval of doubles: every operation returns an interval that contains the exact
 // real result for every choice of reals in the operands (outward rounding).
 //
-// It wraps boost::numeric::interval with the WidenedRounding policy (numeric/widened_rounding.h):
+// It wraps boost::numeric::interval with the WidenedRounding policy (interval/widened_rounding.h):
 // each end is computed in round-to-nearest and moved one double outward, so no operation
 // switches the FPU's rounding mode and the operations can be inlined (a compiler folding them
 // at compile time rounds to nearest too, as the policy assumes).
@@ -18,7 +18,7 @@
 #include <boost/numeric/interval/arith.hpp>
 
 #include "exact/rational.h"
-#include "numeric/widened_rounding.h"
+#include "interval/widened_rounding.h"
 
 namespace pbound {
 

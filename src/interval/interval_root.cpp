@@ -1,4 +1,4 @@
-#include "numeric/interval_root.h"
+#include "interval/interval_root.h"
 
 #include <cmath>
 #include <mpfr.h>
