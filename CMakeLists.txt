@@ -79,6 +79,7 @@ target_compile_definitions(pbound-check PRIVATE PBOUND_VERSION="${PROJECT_VERSIO
 
 pbound_layer(pbound_core
   ${CMAKE_SOURCE_DIR}/src/interval/*.cpp
+  ${CMAKE_SOURCE_DIR}/src/json/*.cpp
   ${CMAKE_SOURCE_DIR}/src/certify/*.cpp
   ${CMAKE_SOURCE_DIR}/src/numeric/*.cpp
   ${CMAKE_SOURCE_DIR}/src/input/*.cpp

@@ -14,7 +14,7 @@
 #include <set>
 #include <sstream>
 
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "test_support.h"
 
 using nlohmann::json;

@@ -28,18 +28,19 @@ const std::map<std::string, std::set<std::string>>& allowed() {
   static const std::map<std::string, std::set<std::string>> a = {
       {"exact", {}},
       {"interval", {"exact"}},
+      {"json", {"exact"}},
       {"certify", {"exact", "interval"}},
       {"numeric", {"exact", "interval", "certify"}},
       {"input", {"exact", "interval", "certify"}},
       {"catalog", {"exact", "interval", "certify", "numeric", "input"}},
-      {"optimize", {"exact", "interval", "certify", "numeric", "input", "catalog"}},
+      {"optimize", {"exact", "interval", "json", "certify", "numeric", "input", "catalog"}},
       {"proof/format", {"exact"}},
-      {"proof/emit", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize", "proof/format"}},
+      {"proof/emit", {"exact", "interval", "json", "certify", "numeric", "input", "catalog", "optimize", "proof/format"}},
       {"check", {"exact", "proof/format"}},
-      {"distributed", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize"}},
-      {"cli", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "distributed"}},
+      {"distributed", {"exact", "interval", "json", "certify", "numeric", "input", "catalog", "optimize"}},
+      {"cli", {"exact", "interval", "json", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "distributed"}},
       // The Python module: a front end beside the CLI, over the CLI's reports and computations.
-      {"python", {"exact", "interval", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "cli"}},
+      {"python", {"exact", "interval", "json", "certify", "numeric", "input", "catalog", "optimize", "proof/format", "proof/emit", "check", "cli"}},
   };
   return a;
 }

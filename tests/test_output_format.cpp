@@ -1,4 +1,4 @@
-// The output naming rule (exact/exact_field.h, docs/output-format.md): the exact string is the
+// The output naming rule (json/exact_field.h, docs/output-format.md): the exact string is the
 // value itself, and the float beside it is on the bound's safe side.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <limits>
 #include <random>
 
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "test_support.h"
 
 using namespace pbound;

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 
 namespace pbound {
 

@@ -12,8 +12,8 @@
 #include "cli/output_files.h"
 #include "cli/tight_report.h"
 #include "cli/tune_run.h"
-#include "exact/exact_field.h"
-#include "exact/exact_json.h"
+#include "json/exact_field.h"
+#include "json/exact_json.h"
 #include "input/spec.h"
 
 namespace pbound {

@@ -7,8 +7,8 @@
 #include <iterator>
 
 #include "cli/output_files.h"
-#include "exact/exact_field.h"
-#include "exact/exact_json.h"
+#include "json/exact_field.h"
+#include "json/exact_json.h"
 #include "input/design_spec.h"
 #include "input/sha256.h"
 #include "input/spec_json.h"

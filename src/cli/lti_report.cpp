@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli/chain_report.h"
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "cli/skew_report.h"
 #include "input/spec.h"
 

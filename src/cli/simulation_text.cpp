@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli/design_file.h"
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "optimize/measure_run.h"
 
 namespace pbound {

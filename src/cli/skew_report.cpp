@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "input/spec.h"
 
 namespace pbound {

@@ -10,7 +10,7 @@
 #include "input/spec.h"
 #include "cli/output_files.h"
 #include "cli/run_budget.h"
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "exact/input_error.h"
 #include "optimize/shard.h"
 #include "proof/emit/tight_facts.h"

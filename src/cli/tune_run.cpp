@@ -5,7 +5,7 @@
 
 #include "certify/skew_certificate.h"
 #include "cli/tight_report.h"
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "optimize/decay_rate.h"
 #include "optimize/lti_tight.h"
 #include "input/spec.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
 #include "input/spec.h"

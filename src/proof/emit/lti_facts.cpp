@@ -1,6 +1,6 @@
 #include "proof/emit/lti_facts.h"
 
-#include "exact/exact_json.h"
+#include "json/exact_json.h"
 #include "proof/emit/chain_facts.h"
 #include "proof/emit/skew_facts.h"
 #include "proof/emit/tight_facts.h"

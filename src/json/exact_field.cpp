@@ -1,4 +1,4 @@
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 
 #include <cmath>
 
