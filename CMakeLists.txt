@@ -28,23 +28,34 @@ find_library(GMPXX_LIB gmpxx REQUIRED)
 find_library(GMP_LIB gmp REQUIRED)
 find_library(MPFR_LIB mpfr REQUIRED)  # directed-rounding powers and roots (interval/interval.cpp, interval_root.cpp)
 
-# One library per layer (README, Layout). Each layer links only the layers below it, so a
-# forbidden dependency fails at link time; tests/test_layers.cpp also checks the includes.
-# Adding a file needs no edit here. CGAL is confined to exact/real_roots.cpp.
-function(pbound_layer name)
-  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${ARGN})
+# One library per layer, one layer per folder of src/ (README, Layout). Each library links only
+# the layers below it, as the table in tests/test_layers.cpp allows; that test checks the
+# includes, and the links recorded here (build/layer-links.txt, written below). Each layer is
+# also linked alone into a shared library with no undefined symbol (pbound_link_checks), so a
+# call into a layer it does not link fails the build. Adding a file needs no edit here. CGAL
+# is confined to exact/real_roots.cpp.
+function(pbound_record_layer target folder)  # for layer-links.txt
+  set_property(GLOBAL APPEND PROPERTY PBOUND_LAYER_TARGETS "${target}=${folder}")
+endfunction()
+# pbound_layer(name folder [sources...]): the folder's *.cpp unless sources are given.
+function(pbound_layer name folder)
+  set(srcs ${ARGN})
+  if(NOT srcs)
+    file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${folder}/*.cpp)
+  endif()
   add_library(${name} STATIC ${srcs})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module too
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   # -frounding-math: CGAL's interval filters switch the rounding mode (pbound's own Interval
   # does not: interval/widened_rounding.h).
   target_compile_options(${name} PRIVATE -Wall -Wextra -frounding-math)
+  pbound_record_layer(${name} ${folder})
 endfunction()
 
-# The exact core: GMP rationals, polynomials, the linear algebra and sparse multivariate
-# polynomials the checker needs, and the text of feedback laws. GMP only: no CGAL, no MPFR
-# (tests/test_trusted_base.cpp compiles the checker's sources and checks that no header of
-# those libraries is read).
+# exact/, in two libraries. The exact core: GMP rationals, polynomials, the linear algebra and
+# sparse multivariate polynomials the checker needs, and the text of feedback laws. GMP only:
+# no CGAL, no MPFR (tests/test_trusted_base.cpp compiles the checker's sources and checks that
+# no header of those libraries is read).
 set(PBOUND_EXACT_CORE rational poly linear_algebra mpoly feedback_text)
 set(PBOUND_EXACT_CORE_SOURCES "")
 foreach(f ${PBOUND_EXACT_CORE})
@@ -55,20 +66,57 @@ set_target_properties(pbound_exact_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(pbound_exact_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(pbound_exact_core PRIVATE -Wall -Wextra)
 target_link_libraries(pbound_exact_core PUBLIC ${GMPXX_LIB} ${GMP_LIB})
-
+pbound_record_layer(pbound_exact_core exact)
+# The rest of exact/: root isolation (CGAL), algebraic numbers, extrema, half planes, ...
 file(GLOB PBOUND_EXACT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/exact/*.cpp)
 list(REMOVE_ITEM PBOUND_EXACT_SOURCES ${PBOUND_EXACT_CORE_SOURCES})
-pbound_layer(pbound_exact ${PBOUND_EXACT_SOURCES})
+pbound_layer(pbound_exact exact ${PBOUND_EXACT_SOURCES})
 target_link_libraries(pbound_exact PUBLIC pbound_exact_core CGAL::CGAL ${MPFR_LIB} ${GMPXX_LIB} ${GMP_LIB})
 
+# Outward-rounded intervals over doubles (Boost.Interval, MPFR for powers and roots), interval
+# gradients and Taylor models.
+pbound_layer(pbound_interval interval)
+target_link_libraries(pbound_interval PUBLIC pbound_exact_core ${MPFR_LIB} Boost::boost)
+
+# Exact values in JSON output: "p/q" strings with a double beside them (docs/output-format.md).
+pbound_layer(pbound_json json)
+target_link_libraries(pbound_json PUBLIC pbound_exact nlohmann_json::nlohmann_json)
+
+# The paper's certificates.
+pbound_layer(pbound_certify certify)
+target_link_libraries(pbound_certify PUBLIC pbound_interval pbound_exact)
+
+# Jets, closed loops, the simulator (Boost.Odeint), the recording scalar.
+pbound_layer(pbound_numeric numeric)
+target_link_libraries(pbound_numeric PUBLIC pbound_certify pbound_interval Boost::boost)
+
+# Specs (JSON) to validated problems.
+pbound_layer(pbound_input input)
+target_link_libraries(pbound_input PUBLIC pbound_certify nlohmann_json::nlohmann_json)
+
+# The examples shipped in examples/ and the feedbacks that fail the paper's premises.
+pbound_layer(pbound_catalog catalog)
+target_link_libraries(pbound_catalog PUBLIC pbound_input pbound_numeric)
+target_compile_definitions(pbound_catalog PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
+  PBOUND_INSTALLED_EXAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pbound/examples")
+
+# Searches and tight certificates (Eigen, NLopt, Ipopt).
+pbound_layer(pbound_optimize optimize)
+target_link_libraries(pbound_optimize PUBLIC pbound_catalog pbound_json
+  Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT fmt::fmt)
+
 # The proof format (facts, rule table, reading and writing logs): no certificate code.
-pbound_layer(pbound_proof ${CMAKE_SOURCE_DIR}/src/proof/format/*.cpp)
-target_link_libraries(pbound_proof PUBLIC pbound_exact_core nlohmann_json::nlohmann_json)
-target_compile_definitions(pbound_proof PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")  # the producer named in a log's header
+pbound_layer(pbound_proof_format proof/format)
+target_link_libraries(pbound_proof_format PUBLIC pbound_exact_core nlohmann_json::nlohmann_json)
+target_compile_definitions(pbound_proof_format PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")  # the producer named in a log's header
+
+# The producer's side of the proof format: the facts of each certificate.
+pbound_layer(pbound_proof_emit proof/emit)
+target_link_libraries(pbound_proof_emit PUBLIC pbound_optimize pbound_proof_format fmt::fmt)
 
 # The independent checker: exact/ and the proof format only, never certify/.
-pbound_layer(pbound_check ${CMAKE_SOURCE_DIR}/src/check/*.cpp)
-target_link_libraries(pbound_check PUBLIC pbound_proof pbound_exact_core)
+pbound_layer(pbound_check check)
+target_link_libraries(pbound_check PUBLIC pbound_proof_format pbound_exact_core)
 
 # pbound-check: the checker as a program of its own (the code `pbound check` runs), linked
 # from the checker, the proof format and the exact core only.
@@ -76,27 +124,19 @@ add_executable(pbound-check ${CMAKE_SOURCE_DIR}/src/cli/check_main.cpp ${CMAKE_S
 target_link_libraries(pbound-check PRIVATE pbound_check Threads::Threads)
 target_compile_options(pbound-check PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound-check PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+pbound_record_layer(pbound-check cli)
 
-pbound_layer(pbound_core
-  ${CMAKE_SOURCE_DIR}/src/interval/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/json/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/certify/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/numeric/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/input/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/catalog/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/proof/emit/*.cpp
-  ${CMAKE_SOURCE_DIR}/src/optimize/*.cpp)
-target_link_libraries(pbound_core PUBLIC pbound_proof pbound_exact
-  Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT nlohmann_json::nlohmann_json fmt::fmt Boost::boost)
-target_compile_definitions(pbound_core PRIVATE PBOUND_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
-  PBOUND_INSTALLED_EXAMPLES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pbound/examples")
+# Every layer below the front ends, for the tests.
+add_library(pbound_core INTERFACE)
+target_link_libraries(pbound_core INTERFACE pbound_proof_emit pbound_check)
+pbound_record_layer(pbound_core -)  # in no layer: no layer may link it
 
 # Optional: the branch-and-bound across the ranks of an MPI job (src/distributed/). Without
 # MPI the build, and pbound, are as they would be without this block.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  pbound_layer(pbound_distributed ${CMAKE_SOURCE_DIR}/src/distributed/*.cpp)
-  target_link_libraries(pbound_distributed PUBLIC pbound_core MPI::MPI_CXX)
+  pbound_layer(pbound_distributed distributed)
+  target_link_libraries(pbound_distributed PUBLIC pbound_optimize MPI::MPI_CXX)
 endif()
 
 # The front ends: the CLI's commands (main.cpp, cmd_*.cpp) over pbound_frontend, the reports
@@ -108,9 +148,10 @@ list(FILTER PBOUND_COMMAND_SOURCES INCLUDE REGEX "/(main|cmd_[a-z]+)\\.cpp$")
 list(REMOVE_ITEM PBOUND_CLI_SOURCES ${PBOUND_COMMAND_SOURCES})
 add_library(pbound_frontend STATIC ${PBOUND_CLI_SOURCES})
 set_target_properties(pbound_frontend PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(pbound_frontend PUBLIC pbound_core pbound_check CLI11::CLI11)
+target_link_libraries(pbound_frontend PUBLIC pbound_proof_emit pbound_check CLI11::CLI11 fmt::fmt)
 target_compile_options(pbound_frontend PRIVATE -Wall -Wextra)
 target_compile_definitions(pbound_frontend PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
+pbound_record_layer(pbound_frontend cli)
 add_executable(pbound ${PBOUND_COMMAND_SOURCES})
 target_link_libraries(pbound PRIVATE pbound_frontend)
 target_compile_options(pbound PRIVATE -Wall -Wextra)
@@ -119,6 +160,7 @@ if(MPI_CXX_FOUND)
   target_link_libraries(pbound PRIVATE pbound_distributed)
   target_compile_definitions(pbound PRIVATE PBOUND_WITH_MPI)
 endif()
+pbound_record_layer(pbound cli)
 
 # The man page (help2man, from `pbound --help-all` and docs/pbound.h2m) and the bash completion
 # (from the same help), built with pbound and installed by `make install`.
@@ -148,7 +190,7 @@ if(NOT MPI_CXX_FOUND OR NOT MPIEXEC_EXECUTABLE)
   list(REMOVE_ITEM PBOUND_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/test_mpi_search.cpp)  # runs pbound under mpirun
 endif()
 add_executable(pbound_tests ${PBOUND_TEST_SOURCES})
-target_link_libraries(pbound_tests PRIVATE pbound_core pbound_check GTest::gtest GTest::gtest_main)
+target_link_libraries(pbound_tests PRIVATE pbound_core GTest::gtest GTest::gtest_main)
 target_compile_options(pbound_tests PRIVATE -Wall -Wextra)
 # The schema tests run tests/validate_json.py with Debian's python3 and python3-jsonschema.
 find_program(PBOUND_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -157,6 +199,7 @@ target_compile_definitions(pbound_tests PRIVATE
   PBOUND_BINARY="$<TARGET_FILE:pbound>"
   PBOUND_CHECK_BINARY="$<TARGET_FILE:pbound-check>"
   PBOUND_FIXTURE_DIR="${CMAKE_BINARY_DIR}/test-fixtures"
+  PBOUND_LAYER_LINKS="${CMAKE_BINARY_DIR}/layer-links.txt"
   PBOUND_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PBOUND_PYTHON3="${PBOUND_PYTHON3}"
   PBOUND_MPIEXEC="${MPIEXEC_EXECUTABLE}")
@@ -215,6 +258,7 @@ target_link_libraries(_pbound PRIVATE pbound_frontend)
 target_compile_options(_pbound PRIVATE -Wall -Wextra)
 target_compile_definitions(_pbound PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")
 set_target_properties(_pbound PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/pbound)
+pbound_record_layer(_pbound python)
 file(GLOB PBOUND_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/pbound/*)
 set(PBOUND_PYTHON_COPIES "")
 foreach(f ${PBOUND_PYTHON_FILES})
@@ -242,3 +286,27 @@ foreach(t ${PBOUND_PYTHON_TESTS})
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR};MPLBACKEND=Agg")
 endforeach()
+
+# The layers' links, one line per target: "target folder link;link;..." (the direct links as
+# target_link_libraries gave them), read by tests/test_layers.cpp. And each layer's library
+# linked alone, all of it (whole archive), into a shared library that may leave no symbol
+# undefined: a call into a layer the library does not link is an undefined symbol there.
+get_property(PBOUND_LAYER_TARGETS GLOBAL PROPERTY PBOUND_LAYER_TARGETS)
+set(PBOUND_LAYER_LINKS "")
+add_custom_target(pbound_link_checks ALL)
+file(WRITE ${CMAKE_BINARY_DIR}/link_check.cpp "// A shared library made of one layer's whole archive (CMakeLists.txt, pbound_link_checks).\n")
+foreach(entry ${PBOUND_LAYER_TARGETS})
+  string(REPLACE "=" ";" pair "${entry}")
+  list(GET pair 0 target)
+  list(GET pair 1 folder)
+  string(APPEND PBOUND_LAYER_LINKS "${target} ${folder} $<TARGET_PROPERTY:${target},LINK_LIBRARIES>\n")
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "STATIC_LIBRARY")
+    add_library(${target}_link_check SHARED EXCLUDE_FROM_ALL ${CMAKE_BINARY_DIR}/link_check.cpp)
+    target_link_libraries(${target}_link_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${target}>")
+    target_link_options(${target}_link_check PRIVATE -Wl,--no-undefined)
+    add_dependencies(pbound_link_checks ${target}_link_check)
+  endif()
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layer-links.txt CONTENT "${PBOUND_LAYER_LINKS}")
+add_dependencies(pbound_tests pbound_link_checks)

@@ -1,6 +1,8 @@
-// The layout's rule (README, Layout): each folder of src/ is one layer and includes only the
-// layers below it. The checker (src/check/) must never see certificate code, and the exact
-// algebra (src/exact/) nothing of the project but itself.
+// The layout's rule (README, Layout): each folder of src/ is one layer, built as its own
+// library, that includes and links only the layers below it (the table allowed() below, the one
+// statement of the rule). The checker (src/check/) must never see certificate code, and the
+// exact algebra (src/exact/) nothing of the project but itself, and of other libraries only
+// GMP, CGAL and MPFR.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,9 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "test_support.h"
 
@@ -45,6 +49,38 @@ const std::map<std::string, std::set<std::string>>& allowed() {
   return a;
 }
 
+// The libraries exact/ may use (header names and library files start so).
+bool is_exact_third_party(const std::string& name) {
+  for (const char* p : {"gmp", "libgmp", "mpfr", "libmpfr", "CGAL"})
+    if (name.rfind(p, 0) == 0) return true;
+  return false;
+}
+
+// One target of the build as CMake records it (build/layer-links.txt): its folder below src/
+// ("-" for a target in no layer) and its direct links, targets and library files.
+struct LinkedTarget {
+  std::string name, layer;
+  std::vector<std::string> links;
+};
+
+std::vector<LinkedTarget> linked_targets() {
+  std::ifstream in(PBOUND_LAYER_LINKS);
+  EXPECT_TRUE(in) << "cannot read " << PBOUND_LAYER_LINKS;
+  std::vector<LinkedTarget> targets;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    LinkedTarget t;
+    std::string links;
+    fields >> t.name >> t.layer >> links;
+    std::istringstream items(links);
+    for (std::string item; std::getline(items, item, ';');)
+      if (!item.empty()) t.links.push_back(item);
+    targets.push_back(t);
+  }
+  return targets;
+}
+
 }  // namespace
 
 TEST(Layers, EveryIncludeOfTheProjectPointsToTheSameOrALowerLayer) {
@@ -70,4 +106,66 @@ TEST(Layers, EveryIncludeOfTheProjectPointsToTheSameOrALowerLayer) {
     }
   }
   EXPECT_GT(files, 40);
+}
+
+TEST(Layers, NoFileOfExactIncludesAnotherLibraryThanGmpCgalAndMpfr) {
+  const fs::path exact = pbound::testing::source_path("src/exact");
+  // <vector>, <cmath>: the standard library's headers have neither a folder nor an extension.
+  const std::regex inc(R"re(^\s*#\s*include\s*<([^>]+)>)re");
+  int includes = 0;
+  for (const auto& e : fs::directory_iterator(exact)) {
+    std::ifstream in(e.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      std::smatch m;
+      if (!std::regex_search(line, m, inc)) continue;
+      const std::string header = m[1];
+      ++includes;
+      const bool standard = header.find('/') == std::string::npos && header.find('.') == std::string::npos;
+      EXPECT_TRUE(standard || is_exact_third_party(header)) << e.path().filename().string() << " includes <" << header << ">";
+    }
+  }
+  EXPECT_GT(includes, 20);
+}
+
+TEST(Layers, EveryLibraryLinksOnlyTheLayersItMayInclude) {
+  const auto targets = linked_targets();
+  std::map<std::string, std::string> layer_of_target;
+  for (const auto& t : targets) layer_of_target[t.name] = t.layer;
+  for (const auto& t : targets) {
+    if (t.layer == "-") continue;
+    ASSERT_TRUE(allowed().count(t.layer)) << t.name << " is built from " << t.layer << ", which is not a layer";
+    for (const auto& link : t.links) {
+      const auto to = layer_of_target.find(link);
+      if (to == layer_of_target.end()) continue;  // another library (GMP, nlohmann-json, ...)
+      EXPECT_TRUE(to->second == t.layer || allowed().at(t.layer).count(to->second))
+          << t.name << " (layer " << t.layer << ") links " << link << " (layer " << to->second << ")";
+    }
+  }
+}
+
+TEST(Layers, EveryLayerIsBuiltAsALibraryOfItsOwn) {
+  std::set<std::string> built;
+  for (const auto& t : linked_targets()) built.insert(t.layer);
+  for (const auto& [layer, below] : allowed()) {
+    if (layer == "distributed") continue;  // built only with MPI
+    EXPECT_TRUE(built.count(layer)) << "no target is built from src/" << layer;
+  }
+}
+
+TEST(Layers, TheExactLibrariesLinkNoOtherLibraryThanGmpCgalAndMpfr) {
+  const auto targets = linked_targets();
+  std::set<std::string> project;
+  for (const auto& t : targets) project.insert(t.name);
+  int exact_libraries = 0;
+  for (const auto& t : targets) {
+    if (t.layer != "exact") continue;
+    ++exact_libraries;
+    for (const auto& link : t.links) {
+      if (project.count(link)) continue;
+      const std::string file = fs::path(link).filename().string();
+      EXPECT_TRUE(is_exact_third_party(file)) << t.name << " links " << link;
+    }
+  }
+  EXPECT_GE(exact_libraries, 2);  // the exact core (the checker's) and the rest
 }
