@@ -207,8 +207,22 @@ target_compile_definitions(pbound_tests PRIVATE
 add_custom_command(TARGET pbound POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-fixtures)
 add_dependencies(pbound_tests pbound pbound-check pbound_docs)  # the tests run the binaries and read the man page
 include(GoogleTest)
-# Labels (ctest -L unit, ctest -L cli): "cli" for the suites of the test files that run the
-# built programs (run_pbound, the binaries' paths, the shared proof logs), "unit" for the rest.
+# Labels (ctest -L unit, -L cli, -L python, -LE slow): "cli" for the suites of the test files
+# that run the built programs (run_pbound, the binaries' paths, the shared proof logs), "unit"
+# for the rest, "python" for the pytest files; "slow" besides for the tests below, each of
+# which takes 5 s or more (ctest -j1 --timing, Release, this project's 2-core machine).
+set(PBOUND_SLOW_TESTS
+  JsonSchemas.TuneOutputOfEveryExampleMatchesItsSchemaAndTheNamingRule
+  SpecMutation.EveryMutatedSpecIsAcceptedOrRefusedWithOneLineInProcess
+  ReportFiles.ChromiumRendersThePageWithEveryImageLoaded
+  ChainEdgeCases.AcceptedChainSpecFinishesOrIsRefusedInReasonableTime
+  Budgets.SkewSystemWithFractionalAlphaEndsWithinItsTimeBudget
+  Budgets.ExpansionThatOutgrowsTheMemoryBudgetStopsWithOneLine
+  MpiSearch.TuneTightOnTwoRanksBracketsTheSameLambdaAsOneProcess
+  ShardCombination.EverySlabOfTheTripleIntegratorCertifiesAndTheSlabsCombine
+  TrustedBase.NoSourceOfPboundCheckReadsAHeaderOfTheProducersLibraries
+  UserPath.PlantToTunedDesignToReportToTwoHeadersInOneProgram
+  python.test_results_match_cli)
 set(PBOUND_CLI_SUITES "")
 foreach(src ${PBOUND_TEST_SOURCES})
   if(NOT src MATCHES "/tests/[^/]+\\.cpp$")
@@ -226,10 +240,42 @@ foreach(src ${PBOUND_TEST_SOURCES})
 endforeach()
 list(REMOVE_DUPLICATES PBOUND_CLI_SUITES)
 list(JOIN PBOUND_CLI_SUITES ":" PBOUND_CLI_FILTER)
-gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${PBOUND_CLI_FILTER}"
+set(PBOUND_SLOW_CLI "")
+set(PBOUND_SLOW_UNIT "")
+foreach(t ${PBOUND_SLOW_TESTS})
+  string(REGEX REPLACE "\\..*" ".*" suite "${t}")
+  if(t MATCHES "^python\\.")
+    continue()
+  elseif(suite IN_LIST PBOUND_CLI_SUITES)
+    list(APPEND PBOUND_SLOW_CLI ${t})
+  else()
+    list(APPEND PBOUND_SLOW_UNIT ${t})
+  endif()
+endforeach()
+list(JOIN PBOUND_SLOW_CLI ":" PBOUND_SLOW_CLI_FILTER)
+list(JOIN PBOUND_SLOW_UNIT ":" PBOUND_SLOW_UNIT_FILTER)
+# One discovery per label set (a discovery gives all its tests the same labels).
+gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${PBOUND_CLI_FILTER}-${PBOUND_SLOW_CLI_FILTER}"
                      PROPERTIES TIMEOUT 600 LABELS cli)
-gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${PBOUND_CLI_FILTER}"
+gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${PBOUND_CLI_FILTER}:${PBOUND_SLOW_UNIT_FILTER}"
                      PROPERTIES TIMEOUT 600 LABELS unit)
+# The slow ones keep their label and get "slow" too, set after discovery by slow-labels.cmake
+# (a list value cannot pass through gtest_discover_tests' PROPERTIES).
+foreach(label CLI UNIT)
+  if(PBOUND_SLOW_${label}_FILTER)  # an empty filter would take every test
+    gtest_discover_tests(pbound_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${PBOUND_SLOW_${label}_FILTER}"
+                         TEST_LIST PBOUND_SLOW_${label}_TESTS PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
+file(WRITE ${CMAKE_BINARY_DIR}/slow-labels.cmake [=[
+foreach(label cli unit)
+  string(TOUPPER ${label} upper)
+  if(PBOUND_SLOW_${upper}_TESTS)
+    set_tests_properties(${PBOUND_SLOW_${upper}_TESTS} PROPERTIES LABELS "${label};slow")
+  endif()
+endforeach()
+]=])
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_BINARY_DIR}/slow-labels.cmake)
 
 file(GLOB PBOUND_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*.cpp)
 if(PBOUND_BENCH_SOURCES)
@@ -283,7 +329,11 @@ file(GLOB PBOUND_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python
 foreach(t ${PBOUND_PYTHON_TESTS})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME python.${name} COMMAND ${PBOUND_PYTHON3} -m pytest -q -p no:cacheprovider ${t})
-  set_tests_properties(python.${name} PROPERTIES TIMEOUT 600 ENVIRONMENT
+  set(labels python)
+  if(python.${name} IN_LIST PBOUND_SLOW_TESTS)
+    list(APPEND labels slow)
+  endif()
+  set_tests_properties(python.${name} PROPERTIES TIMEOUT 600 LABELS "${labels}" ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR};MPLBACKEND=Agg")
 endforeach()
 
