@@ -210,7 +210,8 @@ include(GoogleTest)
 # Labels (ctest -L unit, -L cli, -L python, -LE slow): "cli" for the suites of the test files
 # that run the built programs (run_pbound, the binaries' paths, the shared proof logs), "unit"
 # for the rest, "python" for the pytest files; "slow" besides for the tests below, each of
-# which takes 5 s or more (ctest -j1 --timing, Release, this project's 2-core machine).
+# which took 5 s or more in every run alone (ctest -j1 --timing, Release, a 2-core machine);
+# several others take 4 to 6 s, depending on the machine's load.
 set(PBOUND_SLOW_TESTS
   JsonSchemas.TuneOutputOfEveryExampleMatchesItsSchemaAndTheNamingRule
   SpecMutation.EveryMutatedSpecIsAcceptedOrRefusedWithOneLineInProcess
@@ -221,7 +222,6 @@ set(PBOUND_SLOW_TESTS
   MpiSearch.TuneTightOnTwoRanksBracketsTheSameLambdaAsOneProcess
   ShardCombination.EverySlabOfTheTripleIntegratorCertifiesAndTheSlabsCombine
   TrustedBase.NoSourceOfPboundCheckReadsAHeaderOfTheProducersLibraries
-  UserPath.PlantToTunedDesignToReportToTwoHeadersInOneProgram
   python.test_results_match_cli)
 set(PBOUND_CLI_SUITES "")
 foreach(src ${PBOUND_TEST_SOURCES})
