@@ -13,7 +13,7 @@
 #include "exact/matrix_poly.h"
 #include "optimize/decay_rate.h"
 #include "optimize/form_tune.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 #include "lti_fixtures.h"
 #include "test_support.h"
 

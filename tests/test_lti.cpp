@@ -11,10 +11,10 @@
 #include "check/hurwitz.h"
 #include "exact/half_plane.h"
 #include "exact/matrix_poly.h"
-#include "numeric/interval.h"
+#include "interval/interval.h"
 #include "numeric/jets.h"
-#include "spec/examples.h"
-#include "spec/spec.h"
+#include "catalog/examples.h"
+#include "input/spec.h"
 #include "lti_fixtures.h"
 #include "test_support.h"
 

@@ -11,13 +11,13 @@
 #include <random>
 
 #include "certify/skew_certificate.h"
-#include "numeric/interval_root.h"
+#include "interval/interval_root.h"
 #include "numeric/jets.h"
 #include "optimize/measure_run.h"
 #include "optimize/tight_certify.h"
 #include "optimize/tight_skew.h"
 #include "optimize/tight_tune.h"
-#include "spec/examples.h"
+#include "catalog/examples.h"
 #include "test_support.h"
 
 namespace pbound {

@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "cli/chain_report.h"
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "cli/skew_report.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 

@@ -4,8 +4,8 @@
 
 #include <iostream>
 
-#include "exact/exact_field.h"
-#include "spec/spec.h"
+#include "json/exact_field.h"
+#include "input/spec.h"
 
 namespace pbound {
 

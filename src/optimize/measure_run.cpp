@@ -3,10 +3,10 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "exact/exact_field.h"
+#include "json/exact_field.h"
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
-#include "spec/spec.h"
+#include "input/spec.h"
 
 namespace pbound {
 
