@@ -126,7 +126,7 @@ int run_check_command(const CheckOptions& o, std::ostream& out) {
   nlohmann::json all = nlohmann::json::array();
   int code = 0;
   for (std::size_t k = 0; k < logs.size(); ++k) {
-    check::CheckResult r = check::check_log(logs[k]);
+    check::CheckResult r = check::check_log(logs[k], o.threads);
     if (!r.ok) code = 1;
     if (o.json) {
       all.push_back(result_json(o.paths[k], r));

@@ -15,6 +15,7 @@ struct CheckOptions {
   std::vector<std::string> paths;  // (in) the logs
   bool json = false;               // (in) print one JSON object instead of text
   bool rules = false;              // (in) print the rule section of docs/proof-format.md instead
+  int threads = 0;                 // (in) threads for the leaves (0: the machine's cores, at most 8)
 };
 
 int run_check_command(const CheckOptions& options, std::ostream& out);

@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <optional>
 #include <set>
+#include <thread>
 
 #include "check/checker.h"
 #include "proof/format/rules.h"
@@ -50,9 +53,50 @@ const RuleCheckers& all_checkers() {
   }();
   return all;
 }
+
+// A fact's own check (its form, then its rule); the failure text, if any.
+std::optional<std::string> check_fact(const Fact& f, const Earlier& earlier) {
+  auto it = all_checkers().find(f.rule);
+  if (it == all_checkers().end()) return std::string("unknown rule");
+  try {
+    check_form(f);
+    it->second(f, earlier);
+  } catch (const Mismatch& m) {
+    return std::string(m.what());
+  } catch (const std::exception& e) {  // arithmetic on damaged data (division by zero, ...)
+    return std::string("cannot be re-derived: ") + e.what();
+  }
+  return std::nullopt;
+}
+
+// Leaves rest on the problem statement only (no leaf reads another), so a run of them is
+// checked by several threads; the failure reported is the first in the log, as sequentially.
+bool is_leaf(const Fact& f) { return f.rule == "tight.leaf" || f.rule == "tight.skew.leaf"; }
+
+std::optional<std::pair<std::size_t, std::string>> check_leaves(const std::vector<Fact>& facts,
+                                                                 const std::vector<std::size_t>& leaves,
+                                                                 const Earlier& earlier, int threads) {
+  const std::size_t k = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), leaves.size()));
+  std::vector<std::optional<std::pair<std::size_t, std::string>>> first(k);
+  auto work = [&](std::size_t t) {
+    for (std::size_t i = t; i < leaves.size(); i += k) {
+      if (first[t]) return;  // later leaves of this thread cannot fail earlier in the log
+      if (auto what = check_fact(facts[leaves[i]], earlier)) first[t] = {{leaves[i], *what}};
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < k; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  std::optional<std::pair<std::size_t, std::string>> out;
+  for (const auto& f : first)
+    if (f && (!out || f->first < out->first)) out = f;
+  return out;
+}
 }  // namespace
 
-CheckResult check_log(const std::vector<Fact>& facts) {
+CheckResult check_log(const std::vector<Fact>& facts, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
   CheckResult result;
   Earlier earlier;
   std::set<std::string> seen;
@@ -72,27 +116,47 @@ CheckResult check_log(const std::vector<Fact>& facts) {
   else if (facts[spec_at].rule == "tight.skew.spec") final_claims = tight_skew_final_claims;
   else return fail(spec_at + 1, &facts[spec_at], "must state the problem (chain.spec, skew.spec, tight.spec or tight.skew.spec)");
 
+  // Leaves wait in `pending` until the next other fact or the end, then are checked together;
+  // until then only their ids are known (what they claim is read by no fact before the flush).
+  std::vector<std::size_t> pending;
+  auto flush = [&]() -> std::optional<CheckResult> {
+    if (pending.empty()) return std::nullopt;
+    if (auto bad = check_leaves(facts, pending, earlier, threads)) {
+      result.facts = bad->first;  // every leaf before it was re-derived
+      return fail(bad->first + 1, &facts[bad->first], bad->second);
+    }
+    result.facts = pending.back() + 1;
+    pending.clear();
+    return std::nullopt;
+  };
+  // What the format fixes about a fact's place in the log, before its rule is run.
+  auto misplaced = [&](std::size_t i, const Fact& f) -> std::optional<std::string> {
+    if (!seen.insert(f.id).second) return std::string("duplicate fact id");
+    for (const auto& c : f.cites)
+      if (!earlier.has(c)) return "cites " + c + ", which is not an earlier fact";
+    if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec" || f.rule == "tight.spec" || f.rule == "tight.skew.spec"))
+      return std::string("a second problem statement");
+    if (i > 0 && f.rule == "lti.spec") return std::string("a second LTI system");
+    if (all_checkers().find(f.rule) == all_checkers().end()) return std::string("unknown rule");
+    return std::nullopt;
+  };
   for (std::size_t i = 0; i < facts.size(); ++i) {
     const Fact& f = facts[i];
-    if (!seen.insert(f.id).second) return fail(i + 1, &f, "duplicate fact id");
-    for (const auto& c : f.cites)
-      if (!earlier.has(c)) return fail(i + 1, &f, "cites " + c + ", which is not an earlier fact");
-    if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec" || f.rule == "tight.spec" || f.rule == "tight.skew.spec"))
-      return fail(i + 1, &f, "a second problem statement");
-    if (i > 0 && f.rule == "lti.spec") return fail(i + 1, &f, "a second LTI system");
-    auto it = all_checkers().find(f.rule);
-    if (it == all_checkers().end()) return fail(i + 1, &f, "unknown rule");
-    try {
-      check_form(f);
-      it->second(f, earlier);
-    } catch (const Mismatch& m) {
-      return fail(i + 1, &f, m.what());
-    } catch (const std::exception& e) {  // arithmetic on damaged data (division by zero, ...)
-      return fail(i + 1, &f, std::string("cannot be re-derived: ") + e.what());
+    if (!is_leaf(f))
+      if (auto bad = flush()) return *bad;
+    if (auto what = misplaced(i, f)) {
+      if (auto bad = flush()) return *bad;  // an earlier leaf's failure comes first
+      return fail(i + 1, &f, *what);
+    }
+    if (is_leaf(f)) {
+      pending.push_back(i);
+    } else {
+      if (auto what = check_fact(f, earlier)) return fail(i + 1, &f, *what);
+      result.facts = i + 1;
     }
     earlier.add(f);
-    result.facts = i + 1;
   }
+  if (auto bad = flush()) return *bad;
   try {
     result.claims = final_claims(facts, earlier);
     if (lti) {

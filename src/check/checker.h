@@ -76,6 +76,8 @@ struct CheckResult {
 };
 
 // Checks a whole log, facts in order.
-CheckResult check_log(const std::vector<Fact>& facts);
+// threads: for the runs of leaf facts (0: the machine's cores, at most 8); the result is the
+// same for every count.
+CheckResult check_log(const std::vector<Fact>& facts, int threads = 0);
 
 }  // namespace pbound::check

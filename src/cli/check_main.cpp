@@ -1,7 +1,7 @@
 // pbound-check: the independent checker as a program of its own, built from src/check/, the
 // proof format and the exact core only (GMP, nlohmann-json; no CGAL, no MPFR, no Boost, no
 // certificate code). It runs the code `pbound check` runs.
-//   pbound-check [--json] [--max-seconds S] [--max-memory MiB] LOG.jsonl...
+//   pbound-check [--json] [--threads N] [--max-seconds S] [--max-memory MiB] LOG.jsonl...
 //   pbound-check --rules | --version | --help
 // Exit 0: every log OK; 1: a fact fails (or shards do not combine); 2: bad input, one line.
 #include <cstdlib>
@@ -16,7 +16,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: pbound-check [--json] [--max-seconds S] [--max-memory MiB] LOG.jsonl...\n"
+    "usage: pbound-check [--json] [--threads N] [--max-seconds S] [--max-memory MiB] LOG.jsonl...\n"
     "       pbound-check --rules | --version | --help\n"
     "Re-derives every fact of pbound proof logs (docs/proof-format.md). Exit 0: every log OK;\n"
     "1: a fact fails, or tight shards do not combine; 2: a file is not a proof log, or bad options.\n";
@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     }
     if (a == "--json") options.json = true;
     else if (a == "--rules") options.rules = true;
+    else if (a == "--threads") options.threads = static_cast<int>(number_after(i, argc, argv, a, 1, 64));
     else if (a == "--max-seconds") budget.max_seconds = number_after(i, argc, argv, a, 0.001, 1e6);
     else if (a == "--max-memory") budget.max_memory_mib = static_cast<long>(number_after(i, argc, argv, a, 64, 1 << 30));
     else if (!a.empty() && a[0] == '-') refuse("unknown option " + a + " (see pbound-check --help)");

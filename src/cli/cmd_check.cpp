@@ -15,6 +15,8 @@ void register_check(CLI::App& app, CommandRunner& run) {
   cmd->add_option("logs", o->paths, "proof logs (JSON lines) written by certify --proof-log");
   cmd->add_flag("--json", o->json, "print the result as JSON");
   cmd->add_flag("--rules", o->rules, "print the rule table (Markdown) and exit");
+  cmd->add_option("--threads", o->threads, "threads for the leaves of tight logs (default: the machine's cores, at most 8)")
+      ->check(CLI::Range(1, 64));
   cmd->callback([&run, o] { run = [o] { return check::run_check_command(*o, std::cout); }; });
 }
 
