@@ -77,14 +77,18 @@ DInterval BoxPolynomial::enclose(const std::vector<Rational>& lo, const std::vec
   return out;
 }
 
-bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int q) {
+bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int q,
+                       const std::vector<Rational>& metric) {
+  if (!metric.empty() && metric.size() + 1 != lo.size()) throw std::logic_error("checker: the metric has not one weight per w_i");
   Rational smallest = 0, largest = 0;
   for (std::size_t i = 0; i < lo.size(); ++i) {
-    const int k = i + 1 == lo.size() ? 2 * q : 2;  // tau^(2q), w_i^2
+    const bool tau = i + 1 == lo.size();
+    const int k = tau ? 2 * q : 2;  // tau^(2q), D_i w_i^2
+    const Rational weight = tau || metric.empty() ? Rational(1) : metric[i];  // > 0 (read_skew_spec)
     Rational a = 1, b = 1;
     for (int t = 0; t < k; ++t) a *= lo[i], b *= hi[i];
-    smallest += lo[i] <= 0 && hi[i] >= 0 ? Rational(0) : std::min(a, b);
-    largest += std::max(a, b);
+    smallest += lo[i] <= 0 && hi[i] >= 0 ? Rational(0) : weight * std::min(a, b);
+    largest += weight * std::max(a, b);
   }
   return smallest > 1 || largest < 1;
 }

@@ -5,7 +5,7 @@
 // at the box's midpoint c, intersected with the natural interval extension. Even powers of an
 // interval containing 0 start at 0, as in the producer (optimize/tight_skew.h), so that, term by
 // term, the checker's enclosure lies inside the producer's double-precision one.
-// And the exact test that a box holds no point of the hemisphere |w|^2 + tau^(2q) = 1.
+// And the exact test that a box holds no point of the hemisphere |w|_D^2 + tau^(2q) = 1.
 #include <vector>
 
 #include "check/dyadic_interval.h"
@@ -35,8 +35,10 @@ class BoxPolynomial {
   int nv_ = 0, degree_ = 0;
 };
 
-// True when no v in [lo, hi] (variables w_1..w_n, tau) has |w|^2 + tau^(2q) = 1: the exact
-// range of that sum over the box misses 1. Decided in exact rationals.
-bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int q);
+// True when no v in [lo, hi] (variables w_1..w_n, tau) has |w|_D^2 + tau^(2q) = 1, |w|_D^2 =
+// sum D_i w_i^2 (metric: the D_i > 0; empty: D = I): the exact range of that sum over the box
+// misses 1. Decided in exact rationals.
+bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int q,
+                       const std::vector<Rational>& metric = {});
 
 }  // namespace pbound::check

@@ -1,6 +1,5 @@
 // Re-derivation of the LTI reduction (docs/lti.md, the paper's Section 2.1): the facts that make
 // the chain or skew certificate that follows a certificate of the original system x' = A x + b u.
-#include <algorithm>
 #include <optional>
 
 #include "check/checker.h"
@@ -171,12 +170,10 @@ void link_rule(const Fact& f, const Earlier& E) {
     expect(n == r, "the skew system is not of dimension r");
     expect(matrix(spec.data, "A", n, n) == F, "the skew system's A is not the reduction's F");
     expect(rationals(spec.data, "b") == rationals(d, "g"), "the skew system's b is not the reduction's g");
+    // Both skew families read the metric (absent: D = I) and check A'D + DA = 0 in it.
     const std::vector<Rational> D = rationals(d, "D");
-    if (spec.rule == "tight.skew.spec")  // its checker takes the Euclidean norm: the reduction's D must be I
-      expect(std::all_of(D.begin(), D.end(), [](const Rational& w) { return w == 1; }),
-             "the tight skew certificate is Euclidean but the reduction's metric D is not I");
-    else
-      expect(spec.data.contains("metric") && rationals(spec.data, "metric") == D, "the skew system's metric is not D");
+    const std::vector<Rational> metric = spec.data.contains("metric") ? rationals(spec.data, "metric") : std::vector<Rational>(n, Rational(1));
+    expect(metric == D, "the skew system's metric is not the reduction's D");
   }
 }
 

@@ -1,7 +1,9 @@
 // Checkers of the "tight.skew.*" rules (proof/emit/tight_facts.h): tight bounds of a
-// skew-symmetric system (Theorem 2) over the closed hemisphere (docs/tight-bounds.md). The
-// checker derives the hemisphere field and U^(0..p) = P_j(w, tau) again from the spec's A, b,
-// alpha, beta (check/skew_field.h, the code that checks the recursion's skew logs), re-encloses
+// skew-symmetric system (Theorem 2) over the closed hemisphere (docs/tight-bounds.md), in the
+// spec's diagonal metric D when it has one (docs/lti.md: A'D + DA = 0, feedback with b'D x and
+// |x|_D^2, hemisphere |w|_D^2 + tau^(2q) = 1). The checker derives the hemisphere field and
+// U^(0..p) = P_j(w, tau) again from the spec's A, b, metric, alpha, beta (check/skew_field.h,
+// the code that checks the recursion's skew logs), re-encloses
 // P_j over every leaf with its own outward-rounded arithmetic (check/hemisphere_enclosure.h),
 // proves every leaf claimed empty to miss the hemisphere exactly, re-evaluates the witness in
 // exact rationals on the hemisphere (or, for q > 1, proves a rational lower bound on |U^(j)| at
@@ -41,9 +43,7 @@ SkewTight derive(const json& data) {
   for (const auto& r : s.R) expect(r > 0, "every R_j must be positive");
   expect(s.alpha >= Rational(1, 2), "alpha must be >= 1/2");
   expect(s.beta && *s.beta > 0, "beta must be given and positive");
-  // The domain box [-1, 1]^n x [0, 1] and the emptiness test are for the Euclidean hemisphere.
-  expect(s.metric.empty(), "tight bounds are checked for the Euclidean norm only (no metric)");
-  expect_skew_symmetric(s);  // x'Ax = 0: what makes the loop the polynomial field
+  expect_skew_symmetric(s);  // x'DAx = 0 (D the metric, or I): what makes the loop the polynomial field
   // Theorem 2's other hypothesis (the closed loop is GAS): (A, b) controllable.
   expect(rank(kalman_matrix(s.A, s.b)) == s.n, "(A, b) is not controllable (Theorem 2)");
   t.beta = *s.beta;
@@ -77,20 +77,26 @@ std::vector<Rational> point_of(const Fact& f, const char* key, const SkewTight& 
 
 void check_spec(const Fact& f, const Earlier&) { parsed(f.data); }
 
-// docs/tight-bounds.md: every state x is the point w = x s, tau = s^(1/q), s = (1 + |x|^2)^(-1/2),
-// of the hemisphere H: |w|^2 + tau^(2q) = 1, tau in (0, 1]; U^(j)(x) = P_j(w, tau) (the field
+// docs/tight-bounds.md: every state x is the point w = x s, tau = s^(1/q), s = (1 + |x|_D^2)^(-1/2),
+// of the hemisphere H: |w|_D^2 + tau^(2q) = 1, tau in (0, 1]; U^(j)(x) = P_j(w, tau) (the field
 // is derived from the spec, so P_j is the checker's own); tau = 0 is the limit |x| -> infinity.
 // P_j is continuous and the states are dense in the closed H, so sup over states of |U^(j)| is
-// max over H of |P_j|, and H lies in the box [-1, 1]^n x [0, 1].
+// max over H of |P_j|. On H, D_i w_i^2 <= 1, so H lies in the box prod [-c_i, c_i] x [0, 1]
+// whenever c_i^2 D_i >= 1 (exact; c_i = 1 without a metric).
 void check_domain(const Fact& f, const Earlier& e) {
   const SkewTight& t = spec_of(f, e);
   expect(field(f.data, "reduction") == "skew.hemisphere", "unknown domain reduction");
   expect(integer(f.data, "q") == t.q, "the hemisphere's q differs from the spec's");
   const auto N = static_cast<std::size_t>(t.s.n + 1);
-  std::vector<Rational> dlo(N, Rational(-1)), dhi(N, Rational(1));
-  dlo[N - 1] = 0;
-  expect(rationals_of(field(f.data, "domain_lo"), N, f.id) == dlo && rationals_of(field(f.data, "domain_hi"), N, f.id) == dhi,
-         "the domain is not the box [-1, 1]^n x [0, 1]");
+  const std::vector<Rational> dlo = rationals_of(field(f.data, "domain_lo"), N, f.id + " domain_lo");
+  const std::vector<Rational> dhi = rationals_of(field(f.data, "domain_hi"), N, f.id + " domain_hi");
+  for (int i = 0; i < t.s.n; ++i) {
+    const Rational& c = dhi[static_cast<std::size_t>(i)];
+    expect(dlo[static_cast<std::size_t>(i)] == -c, "the domain is not symmetric in w_" + std::to_string(i + 1));
+    expect(c > 0 && c * c * t.s.weight(i) >= 1,
+           "the domain's half-width c in w_" + std::to_string(i + 1) + " has c^2 D_i < 1: it does not hold the hemisphere");
+  }
+  expect(dlo[N - 1] == 0 && dhi[N - 1] == 1, "the domain's tau range is not [0, 1]");
   check_slab(f, t.s.n + 1);
 }
 
@@ -101,7 +107,7 @@ void check_leaf(const Fact& f, const Earlier& e) {
   for (std::size_t i = 0; i < lo.size(); ++i) expect(lo[i] <= hi[i], "empty box");
   std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
   // A box without points of H bounds nothing: any enclosure holds there, once that is proven.
-  if (f.data.value("empty", false) && misses_hemisphere(lo, hi, t.q)) return;
+  if (f.data.value("empty", false) && misses_hemisphere(lo, hi, t.q, t.s.metric)) return;
   DInterval mine = t.P[static_cast<std::size_t>(j)].enclose(lo, hi);
   if (!(claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1]))
     throw Mismatch(std::string(f.data.value("empty", false) ? "claimed empty, but the box meets the hemisphere, and " : "") +
@@ -144,7 +150,7 @@ std::pair<Rational, Rational> range_on(const QPoly& Q, const Rational& a, const 
 constexpr int kMaxWitnessBisections = 512;
 
 // A finite witness of q > 1 (docs/tight-bounds.md): the state x (exact rationals), tau =
-// G^(-1/(2q)), G = 1 + |x|^2, given by an interval [t_lo, t_hi] holding it, and a rational lower
+// G^(-1/(2q)), G = 1 + |x|_D^2, given by an interval [t_lo, t_hi] holding it, and a rational lower
 // <= |U^(j)(x)| = |Q(tau)|, Q = U^(j)(x t^q, t). G t^(2q) - 1 increases on t > 0, so its signs
 // at the two ends show the root inside; Q's exact range over the interval, bisected with exact
 // sign tests, must leave the band (-lower, lower).
@@ -152,12 +158,12 @@ void check_algebraic_witness(const Fact& f, const SkewTight& t, int j) {
   expect(!f.data.contains("value"), "a witness with an algebraic tau claims a lower bound, not a value");
   std::vector<Rational> x = rationals_of(field(f.data, "x"), static_cast<std::size_t>(t.s.n), f.id + " x");
   Rational G = 1;
-  for (const auto& xi : x) G += xi * xi;
+  for (int i = 0; i < t.s.n; ++i) G += t.s.weight(i) * x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
   std::vector<Rational> iv = rationals_of(field(f.data, "tau"), 2, f.id + " tau");
   Rational a = iv[0], b = iv[1];
   expect(0 < a && a <= b && b <= 1, "the tau interval is not inside (0, 1]");
   auto excess = [&](const Rational& s) -> Rational { return G * pow_q(s, 2 * t.q) - 1; };  // not a GMP expression of a temporary
-  expect(excess(a) <= 0 && excess(b) >= 0, "the tau interval does not hold the root of (1 + |x|^2) t^(2q) - 1");
+  expect(excess(a) <= 0 && excess(b) >= 0, "the tau interval does not hold the root of (1 + |x|_D^2) t^(2q) - 1");
   const Rational lower = rational(f.data, "lower");
   expect(lower >= 0, "the claimed lower bound is negative");
   if (lower == 0) return;
@@ -182,11 +188,11 @@ void check_witness(const Fact& f, const Earlier& e) {
   const Rational& tau = v.back();
   expect(tau >= 0 && tau <= 1, "the witness's tau is not in [0, 1]");
   Rational g = pow_q(tau, 2 * t.q);
-  for (int i = 0; i < t.s.n; ++i) g += v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
-  expect(g == 1, "the witness is not on the hemisphere: |w|^2 + tau^(2q) = " + exact_string(g));
+  for (int i = 0; i < t.s.n; ++i) g += t.s.weight(i) * v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
+  expect(g == 1, "the witness is not on the hemisphere: |w|_D^2 + tau^(2q) = " + exact_string(g));
   Rational value = t.U[static_cast<std::size_t>(j)](v, t.beta);
   expect(rational(f.data, "value") == value, "U^(j) at the witness is " + exact_string(value));
-  // The state x = w / tau^q (1 + |x|^2 = tau^(-2q) on H); tau = 0 is a direction at infinity.
+  // The state x = w / tau^q (1 + |x|_D^2 = tau^(-2q) on H); tau = 0 is a direction at infinity.
   const json& x = field(f.data, "x");
   if (tau == 0) {
     expect(x.is_null(), "a witness at tau = 0 is a limit at infinity, not a state");

@@ -32,8 +32,6 @@ ProofLog exact_proof_log(const CertifiedLoop& c) {
 // (docs/tight-bounds.md, "Limits").
 void require_tight_log_support(const CertifiedLoop& c) {
   if (!c.lti || !c.skew) return;
-  if (!c.skew->problem.metric.empty())
-    throw InputError("--proof-log", "with --tight is not supported for lti specs reduced in a metric D != I (the tight skew facts and checker use the Euclidean hemisphere)");
   require_rational_hemisphere(*c.skew);
 }
 

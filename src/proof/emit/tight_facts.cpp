@@ -106,27 +106,32 @@ void cover_facts(std::vector<Fact>& out, const std::string& prefix, const TightO
                   {"status", status_name(t.status)}}});
 }
 
-// No point of the box [lo, hi] of (w, tau) has |w|^2 + tau^(2q) = 1: the exact range of that
-// sum over the box misses 1 (the box ends are doubles, so exact rationals).
-bool misses_hemisphere(const std::vector<double>& lo, const std::vector<double>& hi, int qh) {
+// No point of the box [lo, hi] of (w, tau) has |w|_D^2 + tau^(2q) = 1 (D the metric, empty: I):
+// the exact range of sum D_i w_i^2 + tau^(2q) over the box misses 1 (the box ends are doubles,
+// so exact rationals).
+bool misses_hemisphere(const std::vector<double>& lo, const std::vector<double>& hi, int qh, const std::vector<Rational>& metric) {
   Rational least = 0, most = 0;
   for (std::size_t i = 0; i < lo.size(); ++i) {
-    const int k = i + 1 == lo.size() ? 2 * qh : 2;
+    const bool tau = i + 1 == lo.size();
+    const int k = tau ? 2 * qh : 2;
+    const Rational weight = tau ? Rational(1) : metric_weight(metric, static_cast<int>(i));
     Rational a = 1, b = 1;
     for (int t = 0; t < k; ++t) a *= Rational(lo[i]), b *= Rational(hi[i]);
-    if (!(lo[i] <= 0 && hi[i] >= 0)) least += std::min(a, b);
-    most += std::max(a, b);
+    if (!(lo[i] <= 0 && hi[i] >= 0)) least += weight * std::min(a, b);
+    most += weight * std::max(a, b);
   }
   return least > 1 || most < 1;
 }
 
-// Skew-symmetric systems: the spec, and the hemisphere's box.
+// Skew-symmetric systems: the spec (with the diagonal metric D, when not I), and the
+// hemisphere's box.
 Fact skew_spec_fact(const SkewCertificate& cert, const Rational& beta) {
   const SkewProblem& pr = cert.problem;
   json A = json::array();
   for (const auto& row : pr.A) A.push_back(rationals(row));
   json d = {{"system", "skew_symmetric"}, {"n", pr.n}, {"p", pr.p}, {"A", A}, {"b", rationals(pr.b)}, {"R", rationals(pr.R)},
             {"alpha", q(pr.alpha)}, {"beta", q(beta)}, {"q", cert.field.q}, {"m", cert.field.m}};
+  if (!pr.metric.empty()) d["metric"] = rationals(pr.metric);
   return {"tight.skew.spec", "tight.skew.spec", {}, d};
 }
 
@@ -153,7 +158,6 @@ std::vector<Fact> tight_chain_facts(const ChainCertificate& cert, const ChainFee
 
 std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
                                    const std::vector<TightOrder>& orders) {
-  if (!cert.problem.metric.empty()) throw std::logic_error("tight skew facts: the hemisphere box is for the Euclidean norm");
   std::vector<Fact> out;
   out.push_back(skew_spec_fact(cert, beta));
   if (orders.empty()) return out;
@@ -168,8 +172,9 @@ std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& 
       witness = {{"point", nullptr}, {"x", x}, {"tau", json::array({q(tau.lo), q(tau.hi)})}, {"lower", q(t.bnb.lower)}};
     }
     const int qh = cert.field.q;
-    cover_facts(out, "tight.skew", t, witness, [qh](const BnbLeaf& L, json& d) {
-      if (misses_hemisphere(L.lo, L.hi, qh)) d["empty"] = true;  // its enclosure bounds nothing
+    const std::vector<Rational>& metric = cert.problem.metric;
+    cover_facts(out, "tight.skew", t, witness, [qh, &metric](const BnbLeaf& L, json& d) {
+      if (misses_hemisphere(L.lo, L.hi, qh, metric)) d["empty"] = true;  // its enclosure bounds nothing
     });
   }
   return out;

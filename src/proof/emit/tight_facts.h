@@ -27,16 +27,18 @@ ProofLog tight_chain_log(const ChainCertificate& cert, const ChainFeedback& f, c
 
 // Skew-symmetric systems (optimize/tight_skew.h), rules "tight.skew.*", checked by
 // check/tight_skew_rules.cpp, which derives P_j again from the spec:
-//   tight.skew.spec     A, b, R_0..R_p, alpha, beta, and the hemisphere's q, m (2 alpha - 1 = m/q);
-//   tight.skew.domain   the box [-1, 1]^n x [0, 1] of (w, tau) holding the closed hemisphere
-//                       |w|^2 + tau^(2q) = 1 (docs/tight-bounds.md), or a shard of it;
+//   tight.skew.spec     A, b, R_0..R_p, alpha, beta, the hemisphere's q, m (2 alpha - 1 = m/q),
+//                       and the diagonal metric D when it is not I (docs/lti.md, Case 2);
+//   tight.skew.domain   the box prod [-c_i, c_i] x [0, 1] of (w, tau), c_i^2 D_i >= 1, holding
+//                       the closed hemisphere |w|_D^2 + tau^(2q) = 1 (docs/tight-bounds.md), or a
+//                       shard of it;
 //   tight.skew.leaf     as tight.leaf, for P_j(w, tau); "empty" when the box misses the hemisphere;
 //   tight.skew.witness  an exact rational point (w, tau) of the hemisphere, P_j there, and the
 //                       state x = w / tau^q (null at tau = 0, a limit at infinity); for q > 1
 //                       and an irrational tau, no point: the state x, an interval holding tau
 //                       and the rational lower bound <= |U^(j)(x)| (the bound's lower);
 //   tight.skew.bound    as tight.bound.
-// Precondition: every order of tight_skew_orders(cert, beta, req) run with keep_cover, and no metric.
+// Precondition: every order of tight_skew_orders(cert, beta, req) run with keep_cover.
 std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,
                                    const std::vector<TightOrder>& orders);
 ProofLog tight_skew_log(const SkewCertificate& cert, const Rational& beta, const TightRequest& req,

@@ -200,35 +200,36 @@ const std::vector<RuleInfo>& rule_table() {
        "tight.domain, the tree's leaves (tight.leaf, in preorder), one tight.witness of the same order",
        "the tree (\"L\" or [coordinate, split point] in preorder) replayed from the domain fact's [lo, hi] with every split point strictly inside its box has exactly the cited leaves, in order, as its leaf boxes, all of this order; chain logs only: the root's lower child may be \"M\" (a mirror leaf, no fact cited), accepted when the root splits at 0, the domain is symmetric about 0 (lo = -hi) and every saturation of tight.spec is odd (its pieces on r < 0 mirror those on r > 0, sigma(0) = 0), since U^(order) is then odd; upper = max over them of |enclosure|; lower = |witness value|; lower <= upper; R = R_order; status CERTIFIED if upper <= R, VIOLATED if lower > R, else UNDECIDED."},
       // Tight certificates of skew-symmetric systems (docs/tight-bounds.md): over the closed hemisphere.
-      {"tight.skew.spec", "Theorem 2 feedback, input",
-       "the closed loop x' = A x + b nu(x), nu = -beta b'x / (1 + |x|^2)^alpha, with the orders 0..p and R_j to bound tightly",
+      {"tight.skew.spec", "Theorem 2 feedback, input; metric D: docs/lti.md",
+       "the closed loop x' = A x + b nu(x), nu = -beta b'D x / (1 + |x|_D^2)^alpha (|x|_D^2 = sum D_i x_i^2; no metric: D = I), with the "
+       "orders 0..p and R_j to bound tightly",
        fields({"system:string", "n:int", "p:int", "A:matrix", "b:rational[]", "R:rational[]", "alpha:rational", "beta:rational", "q:int",
-               "m:int"}),
-       "the closed loop x' = A x + b nu(x), nu(x) = -beta b'x / (1 + |x|^2)^alpha of Theorem 2 at beta = $beta, alpha = $alpha",
+               "m:int", "metric?:rational[]"}),
+       "the closed loop x' = A x + b nu(x), nu(x) = -beta b'D x / (1 + |x|_D^2)^alpha of Theorem 2 at beta = $beta, alpha = $alpha",
        "none (the first fact, or the third after an LTI prefix)",
-       "system skew_symmetric; R has p + 1 entries (orders 0..p), all > 0; alpha >= 1/2; beta > 0; no metric; A' = -A; (A, b) controllable; q, m from 2 alpha - 1 = m / q; the checker derives the hemisphere field and U^(0..p) = P_j(w, tau) itself."},
+       "system skew_symmetric; R has p + 1 entries (orders 0..p), all > 0; alpha >= 1/2; beta > 0; metric, when given, n positive entries (D; absent: D = I); D_i A_ij = -D_j A_ji exactly (A'D + DA = 0); (A, b) controllable; q, m from 2 alpha - 1 = m / q; the checker derives the hemisphere field (with b'D w and |w|_D^2) and U^(0..p) = P_j(w, tau) itself."},
       {"tight.skew.domain", "Section 3.2, hemisphere coordinates (docs/tight-bounds.md)",
-       "every state is a point (w, tau), tau > 0, of |w|^2 + tau^(2q) = 1, where U^(j) = P_j(w, tau) (tau = 0: the limit at infinity); "
-       "the box [-1, 1]^n x [0, 1] contains it",
+       "every state is a point (w, tau), tau > 0, of |w|_D^2 + tau^(2q) = 1, where U^(j) = P_j(w, tau) (tau = 0: the limit at infinity); "
+       "the box prod_i [-c_i, c_i] x [0, 1] contains it",
        fields({"reduction:string", "doc~:string", "q:int", "domain_lo:rational[]", "domain_hi:rational[]", "lo:rational[]", "hi:rational[]",
                "shard?:object"}),
-       "sup over all states of |U^(j)| (j <= p) = max of |P_j(w, tau)| over the closed hemisphere |w|^2 + tau^(2q) = 1, tau >= 0; "
+       "sup over all states of |U^(j)| (j <= p) = max of |P_j(w, tau)| over the closed hemisphere |w|_D^2 + tau^(2q) = 1, tau >= 0; "
        "this log covers [$lo, $hi]",
        "tight.skew.spec",
-       "reduction skew.hemisphere; q is the spec's; the domain is exactly [-1, 1]^n x [0, 1]; the slab as for tight.domain."},
+       "reduction skew.hemisphere; q is the spec's; the domain is [-c_i, c_i] in each w_i with c_i > 0 and c_i^2 D_i >= 1 exactly (D_i w_i^2 <= 1 on the hemisphere; c_i = 1 holds it for D = I), and [0, 1] in tau; the slab as for tight.domain."},
       {"tight.skew.leaf", "docs/tight-bounds.md",
        "P_j over the leaf box's points of the hemisphere lies in the enclosure (empty: the box misses the hemisphere)",
        fields({"order:int", "lo:rational[]", "hi:rational[]", "enclosure:interval", "empty?:bool"}),
        "U^($order) over the hemisphere's points of the leaf's box lies in its enclosure",
        "tight.skew.spec",
-       "0 <= order <= p; lo <= hi; if empty: the exact range of |w|^2 + tau^(2q) over the box misses 1; else the claimed enclosure contains the checker's own enclosure of P_order over the box."},
+       "0 <= order <= p; lo <= hi; if empty: the exact range of |w|_D^2 + tau^(2q) = sum D_i w_i^2 + tau^(2q) over the box misses 1; else the claimed enclosure contains the checker's own enclosure of P_order over the box."},
       {"tight.skew.witness", "docs/tight-bounds.md",
        "P_j at an exact rational point of the hemisphere (a lower bound on the sup); the state x = w / tau^q when tau > 0; for q > 1 "
        "and an irrational tau, a proven rational lower bound on |U^(j)| at the state x instead",
        fields({"order:int", "point:rational[]|null", "x:rational[]|null", "value?:rational", "tau?:interval", "lower?:rational"}),
        "U^($order) at the witness (its value, or a proven lower bound on its absolute value)",
        "tight.skew.spec",
-       "a rational point (w, tau) with 0 <= tau <= 1 and |w|^2 + tau^(2q) = 1, value = P_order there exactly, x = w / tau^q (null at tau = 0); or point null, the state x, tau = [t_lo, t_hi] with 0 < t_lo <= t_hi <= 1 and (1 + |x|^2) t^(2q) - 1 <= 0 at t_lo and >= 0 at t_hi, and lower >= 0 with |U^(order)(x)| >= lower proven by exact bisection of the tau interval (at most 512 halvings)."},
+       "a rational point (w, tau) with 0 <= tau <= 1 and |w|_D^2 + tau^(2q) = 1 exactly, value = P_order there exactly, x = w / tau^q (null at tau = 0); or point null, the state x, tau = [t_lo, t_hi] with 0 < t_lo <= t_hi <= 1 and (1 + |x|_D^2) t^(2q) - 1 <= 0 at t_lo and >= 0 at t_hi, and lower >= 0 with |U^(order)(x)| >= lower proven by exact bisection of the tau interval (at most 512 halvings)."},
       {"tight.skew.bound", "docs/tight-bounds.md",
        "the leaves of the bisection tree cover the log's box; the bound is the max of their enclosures; lower <= upper; the status "
        "follows",
@@ -252,7 +253,7 @@ const std::vector<RuleInfo>& rule_table() {
       {"lti.link", "docs/lti.md", "the chain or skew certificate that follows is for the reduction's (F, g) (and metric D)", fields({}),
        "the certified system is the reduction's (F, g): its bounds on U^(j) are those of the LTI system",
        "lti_reduction and the certified system's spec (spec, tight.spec or tight.skew.spec), which cites lti_reduction",
-       "Case 1: the spec is a chain (chain.spec or tight.spec, system integrator_chain) of length r; Case 2: a skew spec with A = F, b = g, and metric D (recursion) or D = I (tight)."},
+       "Case 1: the spec is a chain (chain.spec or tight.spec, system integrator_chain) of length r; Case 2: a skew spec (skew.spec or tight.skew.spec) with A = F, b = g and its metric (absent: I) = D, exactly."},
       {"lti.feedback", "docs/lti.md",
        "the certified feedback in the original coordinates, nu(x) = nu_c(M x): Case 1, the gains k_i' M of x and a_i (the saturations "
        "are the certificate's); Case 2, nu(x) = -beta (form'x) / (1 + sum_i D_i (M_i x)^2)^alpha with form = M' D g",
