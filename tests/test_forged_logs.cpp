@@ -150,14 +150,29 @@ TEST(ForgedTightLogs, ParametersOutsideTheoremOnesHypothesesAreRejectedAtTheSpec
   expect_rejected(with({Rational(1, 12), Rational(2, 5)}, Rational(1, 2)), "tight.spec", "lambda must be >= 1");
 }
 
-TEST(ForgedTightSkewLogs, AnUncontrollablePairOrAFieldOutsideTheRuleIsRejectedAtTheSpec) {
+TEST(ForgedTightSkewLogs, AnUncontrollablePairOrAMetricAIsNotSkewInIsRejectedAtTheSpec) {
   std::vector<Fact> log = genuine_skew_log();
   ASSERT_TRUE(check::check_log(log).ok);
   fact(log, "tight.skew.spec").data["A"] = json::array({json::array({"0", "0"}), json::array({"0", "0"})});  // skew, but (A, b) is not controllable
   expect_rejected(log, "tight.skew.spec", "not controllable");
   std::vector<Fact> log2 = genuine_skew_log();
-  fact(log2, "tight.skew.spec").data["metric"] = {"1", "4"};  // a metric the tight rules do not take
-  expect_rejected(log2, "tight.skew.spec", "does not define");
+  fact(log2, "tight.skew.spec").data["metric"] = {"1", "4"};  // A = [[0, 5], [-5, 0]] is not skew in diag(1, 4)
+  expect_rejected(log2, "tight.skew.spec", "not skew-symmetric");
+  std::vector<Fact> log3 = genuine_skew_log();
+  fact(log3, "tight.skew.spec").data["metric"] = {"1", "0"};  // not positive definite
+  expect_rejected(log3, "tight.skew.spec", "positive definite");
+}
+
+// D = 4 I: A is skew in it and the hemisphere box [-1, 1]^n x [0, 1] holds its hemisphere, so the
+// spec and the domain pass; but the feedback is another one (4 b'x / (1 + 4 |x|^2)^alpha), so
+// the leaves or witnesses, true of the Euclidean loop, are not of this one.
+TEST(ForgedTightSkewLogs, AMetricAddedToAEuclideanLogIsRejectedAtALeafOrWitness) {
+  std::vector<Fact> log = genuine_skew_log();
+  fact(log, "tight.skew.spec").data["metric"] = {"4", "4"};
+  restate(log);
+  check::CheckResult r = check::check_log(log);
+  ASSERT_FALSE(r.ok);
+  EXPECT_TRUE(r.failure->rule == "tight.skew.leaf" || r.failure->rule == "tight.skew.witness") << describe(r);
 }
 
 TEST(ForgedTightSkewLogs, TheAmplitudeOrderRemovedIsRejectedAtTheEndOfTheLog) {

@@ -1,8 +1,9 @@
 // Proof logs of `certify LTI_SPEC --tight` (proof/emit/lti_facts.h, lti_tight_proof_log): the
 // LTI prefix (lti.spec, lti.reduction) then the reduced system's tight facts, linked by lti.link.
 // An honest log passes `pbound check` with claims reduced_from lti; a changed transform, or a
-// tight spec that is not the reduction's system, fails at the fact that carries it; the cases
-// the tight facts cannot state (a metric D != I, an algebraic witness) are refused with exit 2.
+// tight spec that is not the reduction's system, fails at the fact that carries it; what the
+// tight facts of an lti spec cannot state (q > 1, an algebraic witness) is refused with exit 2.
+// Logs in a metric D != I: tests/test_tight_skew_metric_log.cpp.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -121,19 +122,21 @@ TEST(LtiTightLog, ATightSpecThatIsNotTheReducedSystemFailsAtTheLink) {
   EXPECT_EQ(c2.failure->id, "lti_link") << c2.failure->what;
 }
 
-TEST(LtiTightLog, MetricOrAlgebraicWitnessIsRefusedWithOneLine) {
+// q > 1 is refused, in the Euclidean norm and in a metric D != I alike.
+TEST(LtiTightLog, NonIntegerTwoAlphaMinusOneIsRefusedWithOneLine) {
   json metric = json::parse(std::ifstream(source_path("examples/lti_oscillator_rotated.json")));  // D != I
   json quarter = json::parse(std::ifstream(source_path("examples/harmonic_oscillator.json")));
   quarter["system"]["type"] = "lti";
   quarter.erase("simulation");
-  quarter["alpha"] = "3/4";  // 2 alpha - 1 = 1/2: q = 2
-  for (const json& spec : {metric, quarter}) {
+  for (json spec : {metric, quarter}) {
+    spec["alpha"] = "3/4";  // 2 alpha - 1 = 1/2: q = 2
     RunResult r = run_pbound("certify " + write_spec_file("lti_tight_log_refused", spec.dump()) + " --tight --gap 0.3 --proof-log " +
                                  log_path("refused"),
                              60);
     EXPECT_EQ(r.exit_code, 2) << r.out;
     EXPECT_EQ(line_count(r.out), 1) << r.out;
     EXPECT_NE(r.out.find("--proof-log"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("q = 2"), std::string::npos) << r.out;
   }
 }
 
