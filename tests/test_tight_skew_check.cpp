@@ -55,23 +55,7 @@ const std::vector<Fact>& honest_log() {
   return log;
 }
 
-// The nth fact of a rule satisfying `pick`.
-std::size_t index_of(const std::vector<Fact>& log, const std::string& rule, int nth = 0,
-                     const std::function<bool(const Fact&)>& pick = [](const Fact&) { return true; }) {
-  for (std::size_t i = 0; i < log.size(); ++i)
-    if (log[i].rule == rule && pick(log[i]) && nth-- == 0) return i;
-  ADD_FAILURE() << "no such fact: " << rule;
-  return 0;
-}
 bool claimed_empty(const Fact& f) { return f.data.value("empty", false); }
-
-// The id of the first failing fact and what the checker says, or "" when the log passes.
-std::pair<std::string, std::string> failure(std::vector<Fact> log) {
-  restate(log);  // a forger rewrites the statements too
-  check::CheckResult r = check::check_log(log);
-  if (r.ok) return {"", ""};
-  return {r.failure->id, r.failure->what};
-}
 
 TEST(SkewTightLog, TheOscillatorsLogPassesTheCheckerWithBothOrdersCertified) {
   RunResult r = run_pbound("check " + honest_path() + " --json", 120);
@@ -93,58 +77,58 @@ TEST(SkewTightLog, TheOscillatorsLogPassesTheCheckerWithBothOrdersCertified) {
 
 TEST(SkewTightLog, ADroppedLeafIsRejectedAtItsBound) {
   std::vector<Fact> log = honest_log();
-  std::size_t i = index_of(log, "tight.skew.leaf", 4);
+  std::size_t i = nth_fact_index(log, "tight.skew.leaf", 4);
   std::string id = log[i].id;
   int order = log[i].data["order"];
   log.erase(log.begin() + static_cast<long>(i));
   for (auto& f : log) f.cites.erase(std::remove(f.cites.begin(), f.cites.end(), id), f.cites.end());
-  EXPECT_EQ(failure(log).first, "tight.skew.bound[" + std::to_string(order) + "]");
+  EXPECT_EQ(rejection(log).first, "tight.skew.bound[" + std::to_string(order) + "]");
 }
 
 TEST(SkewTightLog, AShrunkEnclosureIsRejectedAtItsLeaf) {
   std::vector<Fact> log = honest_log();
-  Fact& leaf = log[index_of(log, "tight.skew.leaf", 2, [](const Fact& f) { return !claimed_empty(f); })];
+  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 2, [](const Fact& f) { return !claimed_empty(f); })];
   Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
   leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, leaf.id);
   EXPECT_NE(what.find("does not contain"), std::string::npos) << what;
 }
 
 TEST(SkewTightLog, AMovedBoxEdgeIsRejected) {
   std::vector<Fact> log = honest_log();
-  Fact& leaf = log[index_of(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];
+  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];
   Rational lo = parse_rational(leaf.data["lo"][1]), hi = parse_rational(leaf.data["hi"][1]);
   leaf.data["hi"][1] = exact_string(Rational((lo + hi) / 2));  // the leaf now covers less
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, "tight.skew.bound[" + std::to_string(leaf.data["order"].get<int>()) + "]");
   EXPECT_NE(what.find(leaf.id), std::string::npos) << what;
 }
 
 TEST(SkewTightLog, AWitnessOffTheHemisphereOrWithAnotherValueIsRejectedAtTheWitness) {
   std::vector<Fact> log = honest_log();
-  Fact& w = log[index_of(log, "tight.skew.witness")];
+  Fact& w = log[nth_fact_index(log, "tight.skew.witness")];
   w.data["point"][0] = exact_string(Rational(parse_rational(w.data["point"][0]) + Rational(1, 1024)));
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, w.id);
   EXPECT_NE(what.find("not on the hemisphere"), std::string::npos) << what;
 
   std::vector<Fact> log2 = honest_log();
-  Fact& w2 = log2[index_of(log2, "tight.skew.witness", 1)];
+  Fact& w2 = log2[nth_fact_index(log2, "tight.skew.witness", 1)];
   w2.data["value"] = exact_string(Rational(parse_rational(w2.data["value"]) * Rational(11, 10)));
-  EXPECT_EQ(failure(log2).first, w2.id);
+  EXPECT_EQ(rejection(log2).first, w2.id);
 
   std::vector<Fact> log3 = honest_log();  // the point is right, the state it names is not
-  Fact& w3 = log3[index_of(log3, "tight.skew.witness")];
+  Fact& w3 = log3[nth_fact_index(log3, "tight.skew.witness")];
   ASSERT_TRUE(w3.data["x"].is_array());
   w3.data["x"][0] = exact_string(Rational(parse_rational(w3.data["x"][0]) + 1));
-  EXPECT_EQ(failure(log3).first, w3.id);
+  EXPECT_EQ(rejection(log3).first, w3.id);
 }
 
 TEST(SkewTightLog, AnotherBetaInTheSpecIsRejectedAtTheFirstFactItBreaks) {
   std::vector<Fact> log = honest_log();
   log[0].data["beta"] = "1/2";  // a valid spec, but not the loop the leaves bound
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_NE(id, "");
   EXPECT_NE(id, "tight.skew.spec");
   EXPECT_EQ(id.rfind("tight.skew.leaf", 0), 0u) << id << ": " << what;
@@ -152,28 +136,28 @@ TEST(SkewTightLog, AnotherBetaInTheSpecIsRejectedAtTheFirstFactItBreaks) {
 
 TEST(SkewTightLog, ALeafFalselyClaimedEmptyIsRejectedAtTheLeaf) {
   std::vector<Fact> log = honest_log();
-  Fact& leaf = log[index_of(log, "tight.skew.leaf", 1, [](const Fact& f) { return !claimed_empty(f); })];
+  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 1, [](const Fact& f) { return !claimed_empty(f); })];
   leaf.data["empty"] = true;
   leaf.data["enclosure"] = json::array({"0", "0"});
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, leaf.id);
   EXPECT_NE(what.find("claimed empty"), std::string::npos) << what;
 }
 
 TEST(SkewTightLog, ALoweredBoundOrAFlippedStatusIsRejectedAtTheBound) {
   std::vector<Fact> log = honest_log();
-  Fact& b = log[index_of(log, "tight.skew.bound")];
+  Fact& b = log[nth_fact_index(log, "tight.skew.bound")];
   b.data["upper"] = exact_string(Rational(parse_rational(b.data["upper"]) / 2));
-  EXPECT_EQ(failure(log).first, b.id);
+  EXPECT_EQ(rejection(log).first, b.id);
   std::vector<Fact> log2 = honest_log();
-  Fact& b2 = log2[index_of(log2, "tight.skew.bound", 1)];
+  Fact& b2 = log2[nth_fact_index(log2, "tight.skew.bound", 1)];
   b2.data["status"] = "VIOLATED";
-  EXPECT_EQ(failure(log2).first, b2.id);
+  EXPECT_EQ(rejection(log2).first, b2.id);
 }
 
 TEST(SkewTightLog, TheCommandExitsOneAndNamesTheTamperedFact) {
   std::vector<Fact> log = honest_log();
-  Fact& leaf = log[index_of(log, "tight.skew.leaf", 0, [](const Fact& f) { return !claimed_empty(f); })];
+  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 0, [](const Fact& f) { return !claimed_empty(f); })];
   leaf.data["enclosure"] = json::array({"0", "0"});
   std::string bad = temp_path("tampered");
   write_log(bad, log);
@@ -221,10 +205,10 @@ TEST(SkewTightLog, AFourDimensionalLogWithUndecidedOrdersPassesAndAnUndecidedOrd
                                " --tight --gap 0.5 --max-boxes 400 --proof-log " + path, 120);
   ASSERT_EQ(c.exit_code, 0) << c.out;
   std::vector<Fact> log = read_log(path);
-  EXPECT_EQ(failure(log).first, "");
-  Fact& b = log[index_of(log, "tight.skew.bound", 0, [](const Fact& f) { return f.data["status"] == "UNDECIDED"; })];
+  EXPECT_EQ(rejection(log).first, "");
+  Fact& b = log[nth_fact_index(log, "tight.skew.bound", 0, [](const Fact& f) { return f.data["status"] == "UNDECIDED"; })];
   b.data["status"] = "CERTIFIED";
-  EXPECT_EQ(failure(log).first, b.id);
+  EXPECT_EQ(rejection(log).first, b.id);
 }
 
 // --- the checker's pieces for q > 1 -------------------------------------------------------

@@ -49,13 +49,6 @@ const std::vector<Fact>& rotated_log() {
   return log;
 }
 
-std::size_t index_of(const std::vector<Fact>& log, const std::string& rule, int nth = 0,
-                     const std::function<bool(const Fact&)>& pick = [](const Fact&) { return true; }) {
-  for (std::size_t i = 0; i < log.size(); ++i)
-    if (log[i].rule == rule && pick(log[i]) && nth-- == 0) return i;
-  ADD_FAILURE() << "no such fact: " << rule;
-  return 0;
-}
 Fact& fact(std::vector<Fact>& log, const std::string& id) {
   for (auto& f : log)
     if (f.id == id) return f;
@@ -72,14 +65,6 @@ json as_json(const std::vector<Rational>& v) {
   json a = json::array();
   for (const auto& x : v) a.push_back(exact_string(x));
   return a;
-}
-
-// The id of the first failing fact and what the checker says, or "" when the log passes.
-std::pair<std::string, std::string> failure(std::vector<Fact> log) {
-  restate(log);  // a forger rewrites the statements too
-  check::CheckResult r = check::check_log(log);
-  if (r.ok) return {"", ""};
-  return {r.failure->id, r.failure->what};
 }
 
 TEST(TightSkewMetricLog, HonestLogsInANonScalarMetricPassAndClaimTheReduction) {
@@ -106,7 +91,7 @@ TEST(TightSkewMetricLog, HonestLogsInANonScalarMetricPassAndClaimTheReduction) {
   // The rotated oscillator's domain is wider than [-1, 1] in w_2 (D_2 = 3/4 < 1): leaves beyond
   // |w_2| = 1 lie off the Euclidean sphere but on the metric hemisphere, and are bounded.
   const std::vector<Fact>& log = rotated_log();
-  const Fact& domain = log[index_of(log, "tight.skew.domain")];
+  const Fact& domain = log[nth_fact_index(log, "tight.skew.domain")];
   EXPECT_GT(parse_rational(domain.data["domain_hi"][1]), 1);
   EXPECT_GT(std::count_if(log.begin(), log.end(), claimed_empty), 0);
 }
@@ -115,7 +100,7 @@ TEST(TightSkewMetricLog, AChangedMetricEntryIsRejectedAtTheSpec) {
   std::vector<Fact> log = rotated_log();
   Fact& spec = fact(log, "tight.skew.spec");
   spec.data["metric"][1] = exact_string(Rational(parse_rational(spec.data["metric"][1]) * 2));  // A is not skew in it
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, "tight.skew.spec");
   EXPECT_NE(what.find("not skew-symmetric"), std::string::npos) << what;
 }
@@ -126,12 +111,12 @@ TEST(TightSkewMetricLog, AMetricThatIsNotTheReductionsDIsRejectedAtTheLink) {
   std::vector<Fact> log = rotated_log();
   Fact& spec = fact(log, "tight.skew.spec");
   spec.data["metric"] = as_json({parse_rational(spec.data["metric"][0]) * 2, parse_rational(spec.data["metric"][1]) * 2});
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, "lti_link");
   EXPECT_NE(what.find("metric is not the reduction's D"), std::string::npos) << what;
   std::vector<Fact> log2 = rotated_log();
   fact(log2, "tight.skew.spec").data.erase("metric");
-  auto [id2, what2] = failure(log2);
+  auto [id2, what2] = rejection(log2);
   EXPECT_EQ(id2, "tight.skew.spec") << what2;  // F is skew in D, not in I
   EXPECT_NE(what2.find("not skew-symmetric"), std::string::npos) << what2;
 }
@@ -141,7 +126,7 @@ TEST(TightSkewMetricLog, AMetricThatIsNotTheReductionsDIsRejectedAtTheLink) {
 TEST(TightSkewMetricLog, ALeafOnTheMetricHemisphereClaimedEmptyIsRejectedAtTheLeaf) {
   std::vector<Fact> log = rotated_log();
   const std::vector<Rational> D = rationals_in(fact(log, "tight.skew.spec").data["metric"]);
-  std::size_t i = index_of(log, "tight.skew.leaf", 0, [&](const Fact& f) {
+  std::size_t i = nth_fact_index(log, "tight.skew.leaf", 0, [&](const Fact& f) {
     const std::vector<Rational> lo = rationals_in(f.data["lo"]), hi = rationals_in(f.data["hi"]);
     return !claimed_empty(f) && check::misses_hemisphere(lo, hi, 1) && !check::misses_hemisphere(lo, hi, 1, D);
   });
@@ -149,17 +134,17 @@ TEST(TightSkewMetricLog, ALeafOnTheMetricHemisphereClaimedEmptyIsRejectedAtTheLe
   ASSERT_EQ(leaf.rule, "tight.skew.leaf");
   leaf.data["empty"] = true;
   leaf.data["enclosure"] = json::array({"0", "0"});
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, leaf.id);
   EXPECT_NE(what.find("claimed empty"), std::string::npos) << what;
 }
 
 TEST(TightSkewMetricLog, AShrunkLeafEnclosureIsRejectedAtTheLeaf) {
   std::vector<Fact> log = rotated_log();
-  Fact& leaf = log[index_of(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];
+  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];
   Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
   leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, leaf.id);
   EXPECT_NE(what.find("does not contain"), std::string::npos) << what;
 }
@@ -170,7 +155,7 @@ TEST(TightSkewMetricLog, ADomainThatDoesNotHoldTheMetricHemisphereIsRejectedAtTh
   Fact& domain = fact(log, "tight.skew.domain");
   for (const char* key : {"domain_lo", "lo"}) domain.data[key] = json::array({"-1", "-1", "0"});
   for (const char* key : {"domain_hi", "hi"}) domain.data[key] = json::array({"1", "1", "1"});
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, "tight.skew.domain");
   EXPECT_NE(what.find("c^2 D_i < 1"), std::string::npos) << what;
 }
@@ -184,20 +169,20 @@ TEST(TightSkewMetricLog, AWitnessOffTheMetricHemisphereIsRejectedAtTheWitness) {
   LtiCertificate lti = lti_certificate(parse_lti_problem(json::parse(std::ifstream(source_path("examples/lti_oscillator_rotated.json")))));
   ASSERT_TRUE(lti.skew);
   ASSERT_EQ(exact_string(lti.skew->beta_used), spec.data["beta"]);
-  Fact& w = log[index_of(log, "tight.skew.witness", 1)];
+  Fact& w = log[nth_fact_index(log, "tight.skew.witness", 1)];
   const int j = w.data["order"];
   const std::vector<Rational> point = {Rational(2, 3), Rational(1, 3), Rational(2, 3)};  // 4/9 + 1/9 + 4/9 = 1
   w.data["point"] = as_json(point);
   w.data["x"] = as_json({point[0] / point[2], point[1] / point[2]});
   w.data["value"] = exact_string(lti.skew->U.at(static_cast<std::size_t>(j))(point, lti.skew->beta_used));
-  auto [id, what] = failure(log);
+  auto [id, what] = rejection(log);
   EXPECT_EQ(id, w.id);
   EXPECT_NE(what.find("not on the hemisphere"), std::string::npos) << what;
   // The honest witness moved along w_1 leaves the metric hemisphere too.
   std::vector<Fact> log2 = rotated_log();
-  Fact& w2 = log2[index_of(log2, "tight.skew.witness")];
+  Fact& w2 = log2[nth_fact_index(log2, "tight.skew.witness")];
   w2.data["point"][0] = exact_string(Rational(parse_rational(w2.data["point"][0]) + Rational(1, 1024)));
-  EXPECT_EQ(failure(log2).first, w2.id);
+  EXPECT_EQ(rejection(log2).first, w2.id);
 }
 
 // Metric D = 4 I (metric_scale 4 on a skew system) is, in v = 2 y, the Euclidean system with
