@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "check/chain_jets.h"
+#include "check/chain_leaf.h"
 #include "check/checker.h"
 #include "check/dyadic_interval.h"
 #include "check/tight_cover.h"
@@ -20,21 +21,11 @@ using namespace pbound::testing;
 
 std::vector<Fact> read_log(const std::string& path) { return read_log_file(path); }
 
-// The facts in order, each by its rule's checker (what the lead's check_log does for tight.*).
+// The checker's answer: nullopt when the log passes, else "id: what" of the first failing fact.
 std::optional<std::string> failure(const std::vector<Fact>& facts) {
-  auto rules = check::tight_rule_checkers();
-  check::Earlier earlier;
-  for (const Fact& f : facts) {
-    auto it = rules.find(f.rule);
-    if (it == rules.end()) return "unknown rule " + f.rule;
-    try {
-      it->second(f, earlier);
-    } catch (const check::Mismatch& m) {
-      return f.id + ": " + m.what();
-    }
-    earlier.add(f);
-  }
-  return std::nullopt;
+  const check::CheckResult r = check::check_log(facts);
+  if (r.ok) return std::nullopt;
+  return r.failure->id + ": " + r.failure->what;
 }
 
 const std::vector<Fact>& honest_log() {
@@ -172,6 +163,47 @@ TEST(TightChecker, TheProducersEnclosuresAreNoWiderThanTheMidpointFormBeyondRoun
     ++leaves;
   }
   EXPECT_GT(leaves, 100);
+}
+
+// A leaf's claim is about every point of its box, so the checker may prove it piece by piece: a
+// true claim narrower than the checker's enclosure of the whole box (the union of its
+// enclosures of the two halves) is accepted; a claim above U^(j) at the box's centre is not.
+TEST(TightChecker, ATrueClaimNarrowerThanTheWholeBoxEnclosureIsAcceptedAndAFalseOneIsNot) {
+  const std::vector<Fact>& log = honest_log();
+  check::CheckChain c = check::chain_from_spec(log[index_of(log, "tight.spec")].data);
+  int narrowed = 0;
+  for (std::size_t i = 0; i < log.size() && narrowed < 3; ++i) {
+    const Fact& f = log[i];
+    if (f.rule != "tight.leaf") continue;
+    const int j = f.data["order"].get<int>();
+    std::vector<Rational> lo, hi;
+    for (const auto& v : f.data["lo"]) lo.push_back(parse_rational(v));
+    for (const auto& v : f.data["hi"]) hi.push_back(parse_rational(v));
+    std::size_t k = 0;
+    for (std::size_t d = 1; d < lo.size(); ++d)
+      if (hi[d] - lo[d] > hi[k] - lo[k]) k = d;
+    std::vector<Rational> mid_hi = hi, mid_lo = lo;
+    mid_hi[k] = mid_lo[k] = (lo[k] + hi[k]) / 2;
+    check::DInterval a = check::enclose_chain(c, j, lo, mid_hi), b = check::enclose_chain(c, j, mid_lo, hi);
+    const Rational u_lo = std::min(a.lo.exact(), b.lo.exact()), u_hi = std::max(a.hi.exact(), b.hi.exact());
+    check::DInterval whole = check::enclose_leaf(c, j, lo, hi, u_lo, u_hi);
+    if (u_lo <= whole.lo.exact() && whole.hi.exact() <= u_hi) continue;  // the whole box fits already
+    std::vector<Fact> forged = log;
+    forged[i].data["enclosure"] = {exact_string(u_lo), exact_string(u_hi)};
+    restate(forged[i]);
+    EXPECT_EQ(failure(forged), std::nullopt) << f.id;
+    std::vector<Rational> centre(lo.size()), x;
+    for (std::size_t d = 0; d < lo.size(); ++d) centre[d] = (lo[d] + hi[d]) / 2;
+    const Rational v = check::exact_chain(c, j, centre, x);
+    forged = log;
+    forged[i].data["enclosure"] = {exact_string(v + abs_q(v) / 1000 + Rational(1, 1L << 40)), exact_string(u_hi + 1)};
+    restate(forged[i]);
+    auto bad = failure(forged);
+    ASSERT_TRUE(bad.has_value()) << f.id;
+    EXPECT_EQ(bad->rfind(f.id + ":", 0), 0u) << *bad;
+    ++narrowed;
+  }
+  EXPECT_GT(narrowed, 0);
 }
 
 TEST(TightShardCover, ShardsThatTileTheDomainCombineAndAMissingOneIsRefused) {

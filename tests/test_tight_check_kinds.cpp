@@ -152,8 +152,8 @@ TEST(TightCheckKinds, TheCheckersTaylorModelIsNoWiderThanTheProducersBeyondTheSl
 }
 
 // Every leaf of the honest log is accepted, and where the first-order forms alone do not fit
-// in its claim (a second-order leaf), shrinking the claim by a thousandth of its width below
-// the checker's enclosure is rejected at that leaf.
+// in its claim (a second-order leaf), a claim whose end excludes U^(j) at the box's centre, by
+// a thousandth of the enclosure's width, is false and rejected at that leaf.
 TEST(TightCheckKinds, AForgedSecondOrderLeafIsRejectedAtThatLeaf) {
   std::vector<Fact> log = chain_log();
   std::size_t forged = log.size();
@@ -167,8 +167,10 @@ TEST(TightCheckKinds, AForgedSecondOrderLeafIsRejectedAtThatLeaf) {
     ASSERT_TRUE(claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1]) << log[i].id;
     const Rational width = mine.hi.exact() - mine.lo.exact();
     const bool upper = abs_q(mine.hi.exact()) >= abs_q(mine.lo.exact());
-    log[i].data["enclosure"][upper ? 1 : 0] =
-        exact_string(upper ? Rational(mine.hi.exact() - width / 1000) : Rational(mine.lo.exact() + width / 1000));
+    std::vector<Rational> centre(lo.size()), x;
+    for (std::size_t d = 0; d < lo.size(); ++d) centre[d] = (lo[d] + hi[d]) / 2;
+    const Rational v = check::exact_chain(chain(), j, centre, x);
+    log[i].data["enclosure"][upper ? 1 : 0] = exact_string(upper ? Rational(v - width / 1000) : Rational(v + width / 1000));
     forged = i;
   }
   ASSERT_LT(forged, log.size()) << "no second-order leaf in the log";

@@ -187,7 +187,7 @@ const std::vector<RuleInfo>& rule_table() {
       {"tight.leaf", "docs/tight-bounds.md", "U^(j) over the leaf box lies in the enclosure",
        fields({"order:int", "lo:rational[]", "hi:rational[]", "enclosure:interval"}), "U^($order) over the leaf's box lies in its enclosure",
        "tight.spec",
-       "0 <= order <= p; lo <= hi; the claimed enclosure contains the checker's own enclosure of U^(order) over the box (its jets on outward-rounded dyadic intervals: mean-value forms at Baumann's centers and on monotone faces, the natural extension; where these do not fit in the claim and every saturation argument stays in one polynomial piece over the box, intersected with the range of the checker's second-order dyadic Taylor model; docs/tight-bounds.md)."},
+       "0 <= order <= p; lo <= hi; the claimed enclosure contains the checker's own enclosure of U^(order) over the box (its jets on outward-rounded dyadic intervals: mean-value forms at Baumann's centers and on monotone faces, the natural extension; where these do not fit in the claim and every saturation argument stays in one polynomial piece over the box, intersected with the range of the checker's second-order dyadic Taylor model); where the enclosure of the whole box does not fit, the box is bisected on its widest side, up to 64 pieces, and the claim must contain the enclosure of every piece (docs/tight-bounds.md, slack policy)."},
       {"tight.witness", "docs/tight-bounds.md", "U^(j) at an exact state (a lower bound on the sup)",
        fields({"order:int", "w:rational[]", "x:rational[]", "value:rational"}), "U^($order) = $dec(value) at the witness state, exactly",
        "tight.spec",
