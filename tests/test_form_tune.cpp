@@ -87,6 +87,22 @@ TEST(DecayRate, EnclosureContainsTheRateOfPolynomialsWithKnownRoots) {
   }
 }
 
+// Coefficients beyond the doubles ((s + 10^300)^2 has the constant 10^600): the double guess
+// is not finite, and the ends are still found and decided exactly.
+TEST(DecayRate, EnclosureContainsTheRateWhenTheCoefficientsLeaveTheDoubles) {
+  const Rational big(mpz_class("1" + std::string(300, '0')));
+  const Rational small(Rational(1) / big), floor(Rational(1) / Rational(mpz_class(1) << 40));
+  for (const Rational& rate : std::vector<Rational>{big, small}) {
+    QPoly p = QPoly({rate, q(1)}) * QPoly({rate, q(1)}) * QPoly({rate * big, q(1)});
+    DecayEnclosure e = polynomial_decay_enclosure(p, 1e-9);
+    EXPECT_LT(e.lower, rate);
+    EXPECT_LE(rate, e.upper);
+    EXPECT_LE(Rational(e.upper - e.lower), Rational(1e-9) * std::max(e.upper, floor) * 2);
+  }
+  QPoly p = QPoly({big, q(1)}) * QPoly({big, q(1)});
+  EXPECT_NEAR(polynomial_decay_rate(p), 1e300, 1e294);
+}
+
 // The same plant behind three random rational changes of coordinates: the linear stage sees
 // only eigenvalues and the scale stage runs in the Krylov frame, so beta, theta and the decay
 // rate are equal as exact rationals. And the rate is never below the one of the canonical

@@ -1,6 +1,7 @@
 #include "optimize/decay_rate.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,6 +29,25 @@ Eigen::MatrixXd to_eigen(const RationalMatrix& A) {
 namespace {
 // Every root of p has Re < -a.
 bool decays_faster_than(const QPoly& p, const Rational& a) { return is_hurwitz(p.compose_affine(Rational(1), -a)); }
+
+// -max Re of the roots of p by Eigen on its companion matrix: not finite when a coefficient
+// ratio leaves the doubles (or Eigen fails).
+double companion_decay(const QPoly& p) {
+  const int d = p.degree();
+  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(d, d);  // companion matrix of p / lead
+  const Rational lead = p.coefficient(d);
+  for (int i = 0; i + 1 < d; ++i) C(i + 1, i) = 1;
+  for (int i = 0; i < d; ++i) C(i, d - 1) = Rational(-p.coefficient(i) / lead).get_d();
+  return spectral_decay(C);
+}
+
+// Cauchy's bound, exact: every root z of p has |z| < 1 + max_i |p_i / p_d|.
+Rational root_modulus_bound(const QPoly& p) {
+  const int d = p.degree();
+  Rational m;
+  for (int i = 0; i < d; ++i) m = std::max(m, abs_q(Rational(p.coefficient(i) / p.coefficient(d))));
+  return m + 1;
+}
 }  // namespace
 
 RationalMatrix chain_linearization(const ChainFeedback& f) {
@@ -62,11 +82,14 @@ double chain_decay_rate(const ChainFeedback& f) { return spectral_decay(to_eigen
 double skew_decay_rate(const SkewProblem& pr, const Rational& beta) { return spectral_decay(to_eigen(skew_linearization(pr, beta))); }
 
 DecayEnclosure polynomial_decay_enclosure(const QPoly& p, double rel_width) {
-  const double guess = polynomial_decay_rate(p);
+  // The guess only says where to start: both ends are decided exactly below. Beyond the
+  // doubles, start from 0 with Cauchy's bound as the step.
+  const double guess = companion_decay(p);
   const Rational tiny = Rational(1) / Rational(mpz_class(1) << 40);
-  const double scale = std::max(std::fabs(guess), 1e-12);
-  Rational step = round_dyadic(Rational(scale * 1e-7), 60, Rounding::Up);
-  const Rational centre = round_dyadic(Rational(guess), 60, Rounding::Nearest);
+  const bool finite = std::isfinite(guess);
+  Rational step = finite ? round_dyadic(Rational(std::max(std::fabs(guess), 1e-12) * 1e-7), 60, Rounding::Up)
+                         : root_modulus_bound(p);
+  const Rational centre = finite ? round_dyadic(Rational(guess), 60, Rounding::Nearest) : Rational(0);
   Rational lo = centre - step, hi = centre + step;
   for (Rational s = step; !decays_faster_than(p, lo); s *= 2) lo -= s;  // Re < -lo for every root
   for (Rational s = step; decays_faster_than(p, hi); s *= 2) hi += s;   // some root has Re >= -hi
@@ -86,13 +109,9 @@ DecayEnclosure decay_rate_enclosure(const RationalMatrix& M, double rel_width) {
 }
 
 double polynomial_decay_rate(const QPoly& p) {
-  const int d = p.degree();
-  if (d < 1) return std::numeric_limits<double>::infinity();
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(d, d);  // companion matrix of p / lead
-  const Rational lead = p.coefficient(d);
-  for (int i = 0; i + 1 < d; ++i) C(i + 1, i) = 1;
-  for (int i = 0; i < d; ++i) C(i, d - 1) = Rational(-p.coefficient(i) / lead).get_d();
-  return spectral_decay(C);
+  if (p.degree() < 1) return std::numeric_limits<double>::infinity();
+  const double rate = companion_decay(p);
+  return std::isfinite(rate) ? rate : nearest_double(polynomial_decay_enclosure(p, 1e-6).upper);
 }
 
 }  // namespace pbound

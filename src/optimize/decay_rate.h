@@ -34,8 +34,8 @@ DecayEnclosure decay_rate_enclosure(const RationalMatrix& M, double rel_width = 
 double chain_decay_rate(const ChainFeedback& f);
 // Skew systems: x' = (A - beta b (D b)') x, D the metric (identity when empty).
 double skew_decay_rate(const SkewProblem& problem, const Rational& beta);
-// -max Re of the roots of p (degree >= 1; +inf for a constant): the stable factor of an LTI
-// system, whose eigenvalues the closed loop keeps (a cascade: docs/lti.md), so an LTI loop's
+// -max Re of the roots of p (degree >= 1; +inf for a constant; from the exact enclosure when
+// the coefficients leave the doubles): the stable factor of an LTI system, whose eigenvalues the closed loop keeps (a cascade: docs/lti.md), so an LTI loop's
 // rate is the min of this and the reduced system's.
 double polynomial_decay_rate(const QPoly& p);
 
