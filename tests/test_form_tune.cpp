@@ -137,6 +137,24 @@ TEST(FormTune, SamePlantInThreeRandomFramesGetsTheSameDesignAndIsNeverSlowerThan
   }
 }
 
+// One frequency omega: s^2 + g s + omega^2 decays at most at rate omega (critical damping), and
+// the family reaches it; far from omega = 1 the certified beta is many orders of magnitude
+// below 1 (near 10^-61 for omega = 10^12), and the scale stage still reaches a certified design.
+TEST(FormTune, FastOscillatorGetsACertifiedDesignAtTheCriticallyDampedRate) {
+  const Rational omega(mpz_class("1000000000000"));
+  Hidden h{{{q(0), omega}, {Rational(-omega), q(0)}}, vec({0, 1})};
+  nlohmann::json spec = lti_spec(h, {{"p", 2}, {"R", {"1", "2", "5"}}, {"alpha", "1/2"}});
+  FormTuneResult r = tune_invariant_form(parse_lti_problem(spec), std::nullopt, 0.01);
+  ASSERT_EQ(r.status, TightStatus::Certified) << r.designs << " designs";
+  EXPECT_LE(r.decay.upper, omega);
+  EXPECT_GE(r.decay.upper.get_d(), 0.99 * omega.get_d());
+  // The design as reported certifies on its own.
+  spec["beta"] = exact_string(r.beta);
+  spec["invariant_form"] = rat_json(r.theta);
+  const LtiCertificate cert = lti_certificate(parse_lti_problem(spec));
+  for (const auto& v : cert.skew->verdicts) EXPECT_TRUE(v.holds) << "order " << v.order;
+}
+
 // The claimed rate is the plant's: the eigenvalues of A - beta b form' (the feedback's gradient
 // at 0 in the plant's coordinates, n x n, stable part included) by Eigen lie in the enclosure.
 TEST(FormTune, ClaimedDecayRateEnclosesTheEigenvaluesOfThePlantsLinearization) {

@@ -230,15 +230,23 @@ FormTuneResult tune_invariant_form(const LtiProblem& problem, const std::optiona
   Rational guess = predicted(first, Rational(1));
   take(Rational(1), std::move(first));
   const int kMaxDesigns = 80;
-  // Just below the guess, then down until one is certified; above it until one is not.
+  // Just below the guess, then down until one is certified; above it until one is not. Each
+  // step is a factor 4, or where the last design's bounds predict when that is 64 times further
+  // (one guess moves by 10^12 at most; an oscillator of frequency 10^12 needs beta near 10^-61).
   const Rational below = round_dyadic(Rational(guess / step), 30, Rounding::Down);
-  if (!lo || below > *lo) take(below, judge(below));
-  for (Rational b = round_dyadic(Rational(below / 4), 30, Rounding::Down); !lo && out.designs < kMaxDesigns && !out_of_time();
-       b = round_dyadic(Rational(b / 4), 30, Rounding::Down))
-    take(b, judge(b));
-  for (Rational b = round_dyadic(Rational(std::max(guess, *lo) * step), 30, Rounding::Up);
-       lo && !hi && out.designs < kMaxDesigns && !out_of_time(); b = round_dyadic(Rational(b * 4), 30, Rounding::Up))
-    take(b, judge(b));
+  std::optional<Rational> next;
+  auto judge_and_predict = [&](const Rational b, bool down) {  // b by value: it may be *next
+    Judged j = judge(b);
+    const Rational p = down ? Rational(predicted(j, b) / step) : Rational(predicted(j, b) * step);
+    const Rational far = down ? Rational(b / 64) : Rational(b * 64);
+    const Rational quarter = down ? Rational(b / 4) : Rational(b * 4);
+    next = round_dyadic((down ? p < far : p > far) ? p : quarter, 30, down ? Rounding::Down : Rounding::Up);
+    take(b, std::move(j));
+  };
+  if (!lo || below > *lo) judge_and_predict(below, true);
+  while (!lo && out.designs < kMaxDesigns && !out_of_time()) judge_and_predict(*next, true);
+  if (lo) next = round_dyadic(Rational(std::max(guess, *lo) * step), 30, Rounding::Up);
+  while (lo && !hi && out.designs < kMaxDesigns && !out_of_time()) judge_and_predict(*next, false);
   while (lo && hi && Rational((*hi - *lo) / *lo) > Rational(bracket) && out.designs < kMaxDesigns && !out_of_time()) {
     Rational mid = round_dyadic(Rational((*lo + *hi) / 2), 40, Rounding::Nearest);
     if (!(*lo < mid && mid < *hi)) break;
