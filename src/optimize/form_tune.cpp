@@ -98,7 +98,7 @@ double nlopt_rate(unsigned n, const double* u, double*, void* data) {
 std::vector<double> best_gamma(const LinearStage& L, double& best) {
   const int m = L.m;
   std::vector<std::pair<double, double>> scan;  // (rate, common scale)
-  for (double s = -20; s <= 20; s += 0.25) scan.emplace_back(L.rate_u(std::vector<double>(static_cast<std::size_t>(m), s)), s);
+  for (double s = -60; s <= 60; s += 0.25) scan.emplace_back(L.rate_u(std::vector<double>(static_cast<std::size_t>(m), s)), s);
   std::sort(scan.begin(), scan.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<double> starts;
   for (const auto& [r, s] : scan) {
