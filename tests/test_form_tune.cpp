@@ -87,6 +87,22 @@ TEST(DecayRate, EnclosureContainsTheRateOfPolynomialsWithKnownRoots) {
   }
 }
 
+// Coefficients beyond the doubles ((s + 10^300)^2 has the constant 10^600): the double guess
+// is not finite, and the ends are still found and decided exactly.
+TEST(DecayRate, EnclosureContainsTheRateWhenTheCoefficientsLeaveTheDoubles) {
+  const Rational big(mpz_class("1" + std::string(300, '0')));
+  const Rational small(Rational(1) / big), floor(Rational(1) / Rational(mpz_class(1) << 40));
+  for (const Rational& rate : std::vector<Rational>{big, small}) {
+    QPoly p = QPoly({rate, q(1)}) * QPoly({rate, q(1)}) * QPoly({rate * big, q(1)});
+    DecayEnclosure e = polynomial_decay_enclosure(p, 1e-9);
+    EXPECT_LT(e.lower, rate);
+    EXPECT_LE(rate, e.upper);
+    EXPECT_LE(Rational(e.upper - e.lower), Rational(1e-9) * std::max(e.upper, floor) * 2);
+  }
+  QPoly p = QPoly({big, q(1)}) * QPoly({big, q(1)});
+  EXPECT_NEAR(polynomial_decay_rate(p), 1e300, 1e294);
+}
+
 // The same plant behind three random rational changes of coordinates: the linear stage sees
 // only eigenvalues and the scale stage runs in the Krylov frame, so beta, theta and the decay
 // rate are equal as exact rationals. And the rate is never below the one of the canonical
@@ -119,6 +135,24 @@ TEST(FormTune, SamePlantInThreeRandomFramesGetsTheSameDesignAndIsNeverSlowerThan
       EXPECT_GE(r.decay.upper.get_d(), canonical) << plant.name << ", frame " << frame;
     }
   }
+}
+
+// One frequency omega: s^2 + g s + omega^2 decays at most at rate omega (critical damping), and
+// the family reaches it; far from omega = 1 the certified beta is many orders of magnitude
+// below 1 (near 10^-61 for omega = 10^12), and the scale stage still reaches a certified design.
+TEST(FormTune, FastOscillatorGetsACertifiedDesignAtTheCriticallyDampedRate) {
+  const Rational omega(mpz_class("1000000000000"));
+  Hidden h{{{q(0), omega}, {Rational(-omega), q(0)}}, vec({0, 1})};
+  nlohmann::json spec = lti_spec(h, {{"p", 2}, {"R", {"1", "2", "5"}}, {"alpha", "1/2"}});
+  FormTuneResult r = tune_invariant_form(parse_lti_problem(spec), std::nullopt, 0.01);
+  ASSERT_EQ(r.status, TightStatus::Certified) << r.designs << " designs";
+  EXPECT_LE(r.decay.upper, omega);
+  EXPECT_GE(r.decay.upper.get_d(), 0.99 * omega.get_d());
+  // The design as reported certifies on its own.
+  spec["beta"] = exact_string(r.beta);
+  spec["invariant_form"] = rat_json(r.theta);
+  const LtiCertificate cert = lti_certificate(parse_lti_problem(spec));
+  for (const auto& v : cert.skew->verdicts) EXPECT_TRUE(v.holds) << "order " << v.order;
 }
 
 // The claimed rate is the plant's: the eigenvalues of A - beta b form' (the feedback's gradient
