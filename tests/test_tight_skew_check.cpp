@@ -95,6 +95,45 @@ TEST(SkewTightLog, AShrunkEnclosureIsRejectedAtItsLeaf) {
   EXPECT_NE(what.find("does not contain"), std::string::npos) << what;
 }
 
+// A leaf's claim is about every point of its box: a true claim narrower than the checker's
+// enclosure of the whole box (the union of its enclosures of the two halves) is accepted; a claim
+// above the polynomial's exact value at the box's centre is false and rejected at that leaf.
+TEST(SkewTightLog, ATrueClaimNarrowerThanTheWholeBoxEnclosureIsAcceptedAndAFalseOneIsNot) {
+  const SkewCertificate cert = skew_certificate(parse_skew_problem(load_example("harmonic_oscillator")));
+  const std::vector<Fact>& log = honest_log();
+  int narrowed = 0;
+  for (std::size_t i = 0; i < log.size() && narrowed < 3; ++i) {
+    const Fact& f = log[i];
+    if (f.rule != "tight.skew.leaf" || claimed_empty(f)) continue;
+    const int j = f.data["order"].get<int>();
+    check::BoxPolynomial P(cert.U[j], cert.beta_used);
+    std::vector<Rational> lo, hi;
+    for (const auto& v : f.data["lo"]) lo.push_back(parse_rational(v));
+    for (const auto& v : f.data["hi"]) hi.push_back(parse_rational(v));
+    std::size_t k = 0;
+    for (std::size_t d = 1; d < lo.size(); ++d)
+      if (hi[d] - lo[d] > hi[k] - lo[k]) k = d;
+    std::vector<Rational> mid_hi = hi, mid_lo = lo;
+    mid_hi[k] = mid_lo[k] = (lo[k] + hi[k]) / 2;
+    const check::DInterval whole = P.enclose(lo, hi), a = P.enclose(lo, mid_hi), b = P.enclose(mid_lo, hi);
+    const Rational u_lo = std::min(a.lo.exact(), b.lo.exact()), u_hi = std::max(a.hi.exact(), b.hi.exact());
+    if (u_lo <= whole.lo.exact() && whole.hi.exact() <= u_hi) continue;  // the halves gain nothing here
+    std::vector<Fact> forged = log;
+    forged[i].data["enclosure"] = {exact_string(u_lo), exact_string(u_hi)};
+    restate(forged[i]);
+    EXPECT_TRUE(check::check_log(forged).ok) << f.id;
+    std::vector<Rational> centre(lo.size());
+    for (std::size_t d = 0; d < lo.size(); ++d) centre[d] = (lo[d] + hi[d]) / 2;
+    const Rational v = cert.U[j](centre, cert.beta_used);
+    forged = log;
+    forged[i].data["enclosure"] = {exact_string(v + abs_q(v) / 1000 + Rational(1, 1L << 40)), exact_string(u_hi + 1)};
+    restate(forged[i]);
+    EXPECT_EQ(rejection(forged).first, f.id);
+    ++narrowed;
+  }
+  EXPECT_GT(narrowed, 0);
+}
+
 TEST(SkewTightLog, AMovedBoxEdgeIsRejected) {
   std::vector<Fact> log = honest_log();
   Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];

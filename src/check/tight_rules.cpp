@@ -76,26 +76,6 @@ void check_domain(const Fact& f, const Earlier& e) {
   check_slab(f, c.n);
 }
 
-// The claim is about every point of the box, so any sound enclosure that fits proves it. Where
-// the checker's enclosure of the whole box does not fit, the box is bisected on its widest side
-// and each piece enclosed, up to `pieces` pieces: an honest claim with room to spare (the
-// producer's slack) is accepted even when it was made by other means than this checker's; a
-// finer method only costs time.
-constexpr int kLeafPieces = 64;
-bool claim_holds_over(const CheckChain& c, int j, const std::vector<Rational>& lo, const std::vector<Rational>& hi,
-                      const Rational& claim_lo, const Rational& claim_hi, int pieces) {
-  DInterval mine = enclose_leaf(c, j, lo, hi, claim_lo, claim_hi);
-  if (claim_lo <= mine.lo.exact() && mine.hi.exact() <= claim_hi) return true;
-  std::size_t widest = 0;
-  for (std::size_t i = 1; i < lo.size(); ++i)
-    if (hi[i] - lo[i] > hi[widest] - lo[widest]) widest = i;
-  if (pieces < 2 || hi[widest] == lo[widest]) return false;
-  std::vector<Rational> mid_hi = hi, mid_lo = lo;
-  mid_hi[widest] = mid_lo[widest] = (lo[widest] + hi[widest]) / 2;
-  return claim_holds_over(c, j, lo, mid_hi, claim_lo, claim_hi, pieces / 2) &&
-         claim_holds_over(c, j, mid_lo, hi, claim_lo, claim_hi, pieces - pieces / 2);
-}
-
 void check_leaf(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
   int j = order_of(f, c);
@@ -103,7 +83,11 @@ void check_leaf(const Fact& f, const Earlier& e) {
   for (int i = 0; i < c.n; ++i)
     if (!(lo[i] <= hi[i])) throw Mismatch(f.id + ": empty box");
   std::vector<Rational> claim = rats(field(f, "enclosure"), 2, f.id + " enclosure");
-  if (!claim_holds_over(c, j, lo, hi, claim[0], claim[1], kLeafPieces)) {
+  auto fits = [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
+    DInterval mine = enclose_leaf(c, j, a, b, claim[0], claim[1]);
+    return claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1];
+  };
+  if (!holds_on_pieces(lo, hi, kLeafPieces, fits)) {
     DInterval mine = enclose_leaf(c, j, lo, hi, claim[0], claim[1]);
     throw Mismatch(f.id + ": the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
                    exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) + " pieces of the box");

@@ -108,11 +108,17 @@ void check_leaf(const Fact& f, const Earlier& e) {
   std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
   // A box without points of H bounds nothing: any enclosure holds there, once that is proven.
   if (f.data.value("empty", false) && misses_hemisphere(lo, hi, t.q, t.s.metric)) return;
-  DInterval mine = t.P[static_cast<std::size_t>(j)].enclose(lo, hi);
-  if (!(claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1]))
+  const BoxPolynomial& P = t.P[static_cast<std::size_t>(j)];
+  auto fits = [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
+    DInterval mine = P.enclose(a, b);
+    return claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1];
+  };
+  if (!holds_on_pieces(lo, hi, kLeafPieces, fits)) {
+    DInterval mine = P.enclose(lo, hi);
     throw Mismatch(std::string(f.data.value("empty", false) ? "claimed empty, but the box meets the hemisphere, and " : "") +
                    "the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
-                   exact_string(mine.hi.exact()) + "]");
+                   exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) + " pieces of the box");
+  }
 }
 
 // Q(t) = U(x t^q, t): U along the ray of the state x, as a polynomial in tau (the checker's own

@@ -28,6 +28,24 @@ struct TightRules {
   // (check/tight_mirror.h). Empty: no mirror leaves.
   std::function<void(const Earlier&, const std::vector<Rational>& lo, const std::vector<Rational>& hi, int k)> mirror;
 };
+// A leaf's claim is about every point of its box, so it holds when it holds on pieces that
+// cover the box: `fits(lo, hi)` (an enclosure over [lo, hi] inside the claim) on the box, or,
+// recursively, on its two halves split at the midpoint of the widest side, up to `pieces` pieces
+// in all (docs/tight-bounds.md, "Slack policy": a finer method than the checker's own whole-box
+// enclosure only costs time).
+constexpr int kLeafPieces = 64;
+template <class Fits>
+bool holds_on_pieces(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int pieces, const Fits& fits) {
+  if (fits(lo, hi)) return true;
+  std::size_t widest = 0;
+  for (std::size_t i = 1; i < lo.size(); ++i)
+    if (hi[i] - lo[i] > hi[widest] - lo[widest]) widest = i;
+  if (pieces < 2 || hi[widest] == lo[widest]) return false;
+  std::vector<Rational> mid_hi = hi, mid_lo = lo;
+  mid_hi[widest] = mid_lo[widest] = (lo[widest] + hi[widest]) / 2;
+  return holds_on_pieces(lo, mid_hi, pieces / 2, fits) && holds_on_pieces(mid_lo, hi, pieces - pieces / 2, fits);
+}
+
 const TightRules& chain_tight_rules();
 const TightRules& skew_tight_rules();
 // The family whose spec rule this is, or nullptr.
