@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "check/checker.h"
+#include "exact/rational.h"
 #include "proof/format/proof_log.h"
 #include "proof/format/rules.h"
 #include "proof/format/statement.h"
@@ -56,6 +57,31 @@ inline std::pair<std::string, std::string> rejection(std::vector<Fact> log) {
   check::CheckResult r = check::check_log(log);
   if (r.ok) return {"", ""};
   return {r.failure->id, r.failure->what};
+}
+
+// A leaf's box [lo, hi] from its data, its two halves split at the midpoint of the widest side
+// (the split the checker's bisection makes), and its centre.
+struct LeafBox {
+  std::vector<Rational> lo, hi;
+};
+inline LeafBox leaf_box(const Fact& f) {
+  LeafBox b;
+  for (const auto& v : f.data["lo"]) b.lo.push_back(parse_rational(v));
+  for (const auto& v : f.data["hi"]) b.hi.push_back(parse_rational(v));
+  return b;
+}
+inline std::pair<LeafBox, LeafBox> halves(const LeafBox& b) {
+  std::size_t k = 0;
+  for (std::size_t d = 1; d < b.lo.size(); ++d)
+    if (b.hi[d] - b.lo[d] > b.hi[k] - b.lo[k]) k = d;
+  LeafBox left = b, right = b;
+  left.hi[k] = right.lo[k] = (b.lo[k] + b.hi[k]) / 2;
+  return {left, right};
+}
+inline std::vector<Rational> centre(const LeafBox& b) {
+  std::vector<Rational> c(b.lo.size());
+  for (std::size_t d = 0; d < c.size(); ++d) c[d] = (b.lo[d] + b.hi[d]) / 2;
+  return c;
 }
 
 }  // namespace pbound::testing

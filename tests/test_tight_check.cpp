@@ -176,25 +176,18 @@ TEST(TightChecker, ATrueClaimNarrowerThanTheWholeBoxEnclosureIsAcceptedAndAFalse
     const Fact& f = log[i];
     if (f.rule != "tight.leaf") continue;
     const int j = f.data["order"].get<int>();
-    std::vector<Rational> lo, hi;
-    for (const auto& v : f.data["lo"]) lo.push_back(parse_rational(v));
-    for (const auto& v : f.data["hi"]) hi.push_back(parse_rational(v));
-    std::size_t k = 0;
-    for (std::size_t d = 1; d < lo.size(); ++d)
-      if (hi[d] - lo[d] > hi[k] - lo[k]) k = d;
-    std::vector<Rational> mid_hi = hi, mid_lo = lo;
-    mid_hi[k] = mid_lo[k] = (lo[k] + hi[k]) / 2;
-    check::DInterval a = check::enclose_chain(c, j, lo, mid_hi), b = check::enclose_chain(c, j, mid_lo, hi);
+    const LeafBox box = leaf_box(f);
+    const auto [left, right] = halves(box);
+    check::DInterval a = check::enclose_chain(c, j, left.lo, left.hi), b = check::enclose_chain(c, j, right.lo, right.hi);
     const Rational u_lo = std::min(a.lo.exact(), b.lo.exact()), u_hi = std::max(a.hi.exact(), b.hi.exact());
-    check::DInterval whole = check::enclose_leaf(c, j, lo, hi, u_lo, u_hi);
+    check::DInterval whole = check::enclose_leaf(c, j, box.lo, box.hi, u_lo, u_hi);
     if (u_lo <= whole.lo.exact() && whole.hi.exact() <= u_hi) continue;  // the whole box fits already
     std::vector<Fact> forged = log;
     forged[i].data["enclosure"] = {exact_string(u_lo), exact_string(u_hi)};
     restate(forged[i]);
     EXPECT_EQ(failure(forged), std::nullopt) << f.id;
-    std::vector<Rational> centre(lo.size()), x;
-    for (std::size_t d = 0; d < lo.size(); ++d) centre[d] = (lo[d] + hi[d]) / 2;
-    const Rational v = check::exact_chain(c, j, centre, x);
+    std::vector<Rational> x;
+    const Rational v = check::exact_chain(c, j, centre(box), x);
     forged = log;
     forged[i].data["enclosure"] = {exact_string(v + abs_q(v) / 1000 + Rational(1, 1L << 40)), exact_string(u_hi + 1)};
     restate(forged[i]);

@@ -107,24 +107,16 @@ TEST(SkewTightLog, ATrueClaimNarrowerThanTheWholeBoxEnclosureIsAcceptedAndAFalse
     if (f.rule != "tight.skew.leaf" || claimed_empty(f)) continue;
     const int j = f.data["order"].get<int>();
     check::BoxPolynomial P(cert.U[j], cert.beta_used);
-    std::vector<Rational> lo, hi;
-    for (const auto& v : f.data["lo"]) lo.push_back(parse_rational(v));
-    for (const auto& v : f.data["hi"]) hi.push_back(parse_rational(v));
-    std::size_t k = 0;
-    for (std::size_t d = 1; d < lo.size(); ++d)
-      if (hi[d] - lo[d] > hi[k] - lo[k]) k = d;
-    std::vector<Rational> mid_hi = hi, mid_lo = lo;
-    mid_hi[k] = mid_lo[k] = (lo[k] + hi[k]) / 2;
-    const check::DInterval whole = P.enclose(lo, hi), a = P.enclose(lo, mid_hi), b = P.enclose(mid_lo, hi);
+    const LeafBox box = leaf_box(f);
+    const auto [left, right] = halves(box);
+    const check::DInterval whole = P.enclose(box.lo, box.hi), a = P.enclose(left.lo, left.hi), b = P.enclose(right.lo, right.hi);
     const Rational u_lo = std::min(a.lo.exact(), b.lo.exact()), u_hi = std::max(a.hi.exact(), b.hi.exact());
     if (u_lo <= whole.lo.exact() && whole.hi.exact() <= u_hi) continue;  // the halves gain nothing here
     std::vector<Fact> forged = log;
     forged[i].data["enclosure"] = {exact_string(u_lo), exact_string(u_hi)};
     restate(forged[i]);
     EXPECT_TRUE(check::check_log(forged).ok) << f.id;
-    std::vector<Rational> centre(lo.size());
-    for (std::size_t d = 0; d < lo.size(); ++d) centre[d] = (lo[d] + hi[d]) / 2;
-    const Rational v = cert.U[j](centre, cert.beta_used);
+    const Rational v = cert.U[j](centre(box), cert.beta_used);
     forged = log;
     forged[i].data["enclosure"] = {exact_string(v + abs_q(v) / 1000 + Rational(1, 1L << 40)), exact_string(u_hi + 1)};
     restate(forged[i]);
