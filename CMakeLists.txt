@@ -53,7 +53,9 @@ function(pbound_layer name folder)
 endfunction()
 
 # exact/, in two libraries. The exact core: GMP rationals, polynomials, the linear algebra and
-# sparse multivariate polynomials the checker needs, and the text of feedback laws. GMP only:
+# sparse multivariate polynomials the checker needs, and the text of feedback laws; the
+# operations on the same types that only the producer uses are in files of their own
+# (*_producer.cpp, rational_input.cpp, rational_rounding.cpp, matrix_algebra.cpp), outside it. GMP only:
 # no CGAL, no MPFR (tests/test_trusted_base.cpp compiles the checker's sources and checks that
 # no header of those libraries is read).
 set(PBOUND_EXACT_CORE rational poly linear_algebra mpoly feedback_text)
@@ -105,14 +107,15 @@ pbound_layer(pbound_optimize optimize)
 target_link_libraries(pbound_optimize PUBLIC pbound_catalog pbound_json
   Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT fmt::fmt)
 
-# The proof format (facts, rule table, reading and writing logs): no certificate code.
+# The proof format (facts, rule table, the grammar of exact numbers, reading logs): no
+# certificate code.
 pbound_layer(pbound_proof_format proof/format)
 target_link_libraries(pbound_proof_format PUBLIC pbound_exact_core nlohmann_json::nlohmann_json)
-target_compile_definitions(pbound_proof_format PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")  # the producer named in a log's header
 
 # The producer's side of the proof format: the facts of each certificate.
 pbound_layer(pbound_proof_emit proof/emit)
 target_link_libraries(pbound_proof_emit PUBLIC pbound_optimize pbound_proof_format fmt::fmt)
+target_compile_definitions(pbound_proof_emit PRIVATE PBOUND_VERSION="${PROJECT_VERSION}")  # the producer named in a log's header
 
 # The independent checker: exact/ and the proof format only, never certify/.
 pbound_layer(pbound_check check)

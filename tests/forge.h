@@ -13,7 +13,7 @@
 
 #include "check/checker.h"
 #include "exact/rational.h"
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 #include "proof/format/rules.h"
 #include "proof/format/statement.h"
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 #include "exact/rational.h"
 #include "test_support.h"
 

@@ -14,7 +14,7 @@
 #include "check/hemisphere_enclosure.h"
 #include "optimize/tight_certify.h"
 #include "proof/emit/tight_facts.h"
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 #include "catalog/examples.h"
 #include "input/spec.h"
 #include "forge.h"

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "check/checker.h"
+#include "check/exact_data.h"
 #include "check/tight_cover.h"
 #include "exact/feedback_text.h"
 #include "exact/input_error.h"
@@ -68,9 +69,11 @@ nlohmann::json result_json(const std::string& path, const check::CheckResult& r)
 
 std::string claims_summary(const nlohmann::json& c);
 
+// The claims are the checker's own JSON: exact strings it wrote itself.
+Rational exact(const nlohmann::json& v) { return rational_of(v, "a claim"); }
 std::vector<Rational> rationals_of(const nlohmann::json& v) {
   std::vector<Rational> out;
-  for (const auto& x : v) out.push_back(parse_rational(x.get<std::string>()));
+  for (const auto& x : v) out.push_back(exact(x));
   return out;
 }
 std::vector<std::vector<Rational>> matrix_of(const nlohmann::json& v) {
@@ -82,8 +85,8 @@ std::vector<std::vector<Rational>> matrix_of(const nlohmann::json& v) {
 // The controller of an LTI log as the checker confirmed it (claims "feedback"), written out.
 std::string feedback_text(const nlohmann::json& fb) {
   if (fb.at("case") == "integrator_chain") return nested_saturation_text(matrix_of(fb.at("k")), rationals_of(fb.at("a")));
-  return skew_feedback_text(parse_rational(fb.at("beta").get<std::string>()), rationals_of(fb.at("form")), matrix_of(fb.at("M")),
-                            rationals_of(fb.at("D")), parse_rational(fb.at("alpha").get<std::string>()));
+  return skew_feedback_text(exact(fb.at("beta")), rationals_of(fb.at("form")), matrix_of(fb.at("M")),
+                            rationals_of(fb.at("D")), exact(fb.at("alpha")));
 }
 
 std::string claims_text(const nlohmann::json& c) {
@@ -97,7 +100,7 @@ std::string claims_summary(const nlohmann::json& c) {
     std::string t;
     for (const auto& o : c["orders"])
       t += (t.empty() ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
-           ", sup <= " + decimal_string(parse_rational(o["upper"].get<std::string>()), 8, Rounding::Up);
+           ", sup <= " + decimal_string(exact(o["upper"]), 8, Rounding::Up);
     if (c.contains("shard"))
       t += "; shard " + std::to_string(c["shard"].value("k", 0)) + " of " + std::to_string(c["shard"].value("n", 0)) +
            ": these bounds hold on its slab only, give all the shards' logs for the whole domain";
@@ -105,9 +108,9 @@ std::string claims_summary(const nlohmann::json& c) {
     return t;
   }
   if (c.contains("lambda_min_upper"))
-    s = "lambda_min <= " + decimal_string(parse_rational(c["lambda_min_upper"].get<std::string>()), 15, Rounding::Up) + ", ";
+    s = "lambda_min <= " + decimal_string(exact(c["lambda_min_upper"]), 15, Rounding::Up) + ", ";
   if (c.contains("beta_max_lower"))
-    s = "beta_max >= " + decimal_string(parse_rational(c["beta_max_lower"].get<std::string>()), 15, Rounding::Down) + ", ";
+    s = "beta_max >= " + decimal_string(exact(c["beta_max_lower"]), 15, Rounding::Down) + ", ";
   int holds = 0, total = 0;
   for (const auto& v : c["verdicts"]) {
     ++total;
@@ -150,7 +153,7 @@ int run_check_command(const CheckOptions& o, std::ostream& out) {
           out << "combined: order " << b.order << ": " << b.status << ", " << decimal_string(b.lower, 10, Rounding::Down)
                     << " <= sup |U^(" << b.order << ")| <= " << decimal_string(b.upper, 10, Rounding::Up) << "\n";
       }
-    } catch (const check::Mismatch& m) {
+    } catch (const std::exception& m) {  // a Mismatch, or damaged data the combination cannot read
       code = 1;
       combined = {{"error", m.what()}};
       if (!o.json) out << "FAILED: the shards do not combine: " << m.what() << "\n";
@@ -159,7 +162,7 @@ int run_check_command(const CheckOptions& o, std::ostream& out) {
   if (o.json) {
     nlohmann::json j = all.size() == 1 ? all[0] : nlohmann::json{{"status", code == 0 ? "OK" : "FAILED"}, {"logs", all}};
     if (!combined.is_null()) j["combined"] = combined;
-    out << j.dump(2) << "\n";
+    out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   }
   return code;
 }

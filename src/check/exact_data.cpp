@@ -1,45 +1,25 @@
 #include "check/exact_data.h"
 
 #include "check/checker.h"
+#include "proof/format/exact_number.h"
 
 namespace pbound::check {
 
-namespace {
-// digits: a nonempty run of 0-9 without a leading zero (unless it is "0" and zero_ok).
-bool canonical_digits(const std::string& s, std::size_t from, std::size_t to, bool zero_ok) {
-  if (from >= to) return false;
-  for (std::size_t i = from; i < to; ++i)
-    if (s[i] < '0' || s[i] > '9') return false;
-  if (s[from] == '0') return zero_ok && to - from == 1;
-  return true;
-}
-}  // namespace
-
-// The format's one grammar for exact numbers (docs/proof-format.md): an integer "0", "7",
-// "-12", or a fraction "p/q" in lowest terms with q >= 2 and the sign on p; no decimals, no
-// exponents, no "+", no leading zeros, no "-0". A value written another way is not read as
-// the number it might mean.
 Rational rational_of(const nlohmann::json& v, const std::string& what) {
   if (!v.is_string()) throw Mismatch(what + ": not an exact number (a string \"p\" or \"p/q\")");
-  const std::string& s = v.get_ref<const std::string&>();
-  if (s.size() > kMaxExactNumberChars) throw Mismatch(what + ": an exact number longer than " + std::to_string(kMaxExactNumberChars) + " characters");
-  const std::size_t start = !s.empty() && s[0] == '-' ? 1 : 0, slash = s.find('/');
-  const std::size_t end = slash == std::string::npos ? s.size() : slash;
-  bool ok = canonical_digits(s, start, end, start == 0 && slash == std::string::npos);
-  if (ok && slash != std::string::npos) ok = canonical_digits(s, slash + 1, s.size(), false);
-  if (!ok) throw Mismatch(what + ": '" + s.substr(0, 40) + "' is not an exact number in the format's form (p or p/q)");
-  Rational q;
-  if (slash == std::string::npos) {
-    q = Rational(Integer(s));
-  } else {
-    Integer p(s.substr(0, slash)), d(s.substr(slash + 1));
-    if (d == 1) throw Mismatch(what + ": '" + s.substr(0, 40) + "' has denominator 1 (write the integer)");
-    Integer g;
-    mpz_gcd(g.get_mpz_t(), p.get_mpz_t(), d.get_mpz_t());
-    if (g != 1) throw Mismatch(what + ": '" + s.substr(0, 40) + "' is not in lowest terms");
-    q = Rational(p, d);
+  try {
+    return read_exact_number(v.get_ref<const std::string&>());
+  } catch (const std::invalid_argument& e) {
+    throw Mismatch(what + ": " + e.what());
   }
-  return q;
+}
+
+int integer_of(const nlohmann::json& v, const std::string& what) {
+  if (!v.is_number_integer()) throw Mismatch(what + " is not an integer");
+  const bool in_range = v.is_number_unsigned() ? v.get<unsigned long long>() <= 1000000ull
+                                                : v.get<long long>() >= -1000000 && v.get<long long>() <= 1000000;
+  if (!in_range) throw Mismatch(what + " is out of range");
+  return static_cast<int>(v.get<long long>());
 }
 
 std::vector<Rational> rationals_of(const nlohmann::json& v, std::size_t size, const std::string& what) {

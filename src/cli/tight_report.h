@@ -8,7 +8,7 @@
 
 #include "optimize/tight_certify.h"
 #include "optimize/tight_tune.h"
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 
 namespace CLI {
 class App;

@@ -7,17 +7,17 @@
 namespace pbound {
 
 // Raw input (a value, a key, a path) as it may appear inside a one-line message: control
-// characters escaped (\n, \t, \xNN), and cut to `max` characters with "..." so that a
-// megabyte-long value does not become a megabyte-long message.
+// characters escaped (\n, \t, \xNN), and cut to about `max` bytes with "..." (never inside a
+// UTF-8 character) so that a megabyte-long value does not become a megabyte-long message.
 inline std::string echo_input(const std::string& raw, std::size_t max = 80) {
   static const char* hex = "0123456789abcdef";
   std::string out;
   for (std::size_t i = 0; i < raw.size(); ++i) {
-    if (out.size() >= max) {
+    unsigned char c = static_cast<unsigned char>(raw[i]);
+    if (out.size() >= max && (c & 0xC0) != 0x80) {  // not a UTF-8 continuation byte
       out += "...";
       break;
     }
-    unsigned char c = static_cast<unsigned char>(raw[i]);
     if (c == '\n') out += "\\n";
     else if (c == '\t') out += "\\t";
     else if (c == '\r') out += "\\r";

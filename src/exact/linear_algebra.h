@@ -1,6 +1,7 @@
 #pragma once
 // Small exact linear algebra over the rationals: one Gaussian elimination serves the rank and
-// the solution of a square system.
+// the solution of a square system. The row reduction, rank and Kalman matrix are in the exact
+// core (linear_algebra.cpp); the rest, which only the producer uses, in matrix_algebra.cpp.
 #include <vector>
 
 #include "exact/rational.h"
@@ -9,6 +10,9 @@ namespace pbound {
 
 using RationalMatrix = std::vector<std::vector<Rational>>;
 
+// Row-reduces M in place to reduced echelon form over its first cols - aug columns (the last
+// `aug` columns are carried along); returns the pivot columns.
+std::vector<std::size_t> row_reduce(RationalMatrix& M, std::size_t aug);
 // Rank of M (exact row reduction). Precondition: every row has the same length.
 int rank(RationalMatrix M);
 

@@ -60,6 +60,10 @@ struct QPolyDivision {
 };
 QPolyDivision divide(const QPoly& a, const QPoly& b);
 
+// The coefficients as P / d with P integer (returned in numerators) and d the lcm of the
+// denominators; returns d.
+Integer common_denominator(const std::vector<Rational>& c, std::vector<Integer>& numerators);
+
 // Primitive integer polynomial with the same roots (content removed, positive leading term
 // not enforced). Used by exact root isolation.
 std::vector<Integer> integer_multiple(const QPoly& p);

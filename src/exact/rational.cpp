@@ -1,80 +1,17 @@
+// The exact core's conversions of rationals: exact and decimal text, floor(log2). Parsing
+// user text (rational_input.cpp) and the shorter forms (rational_rounding.cpp) are outside
+// the core: the checker makes neither.
 #include "exact/rational.h"
-
-
-#include <cctype>
-
-#include "exact/input_error.h"
 
 namespace pbound {
 
 namespace {
-bool all_digits(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
-  return true;
-}
 Integer pow10(unsigned long e) {
   Integer r;
   mpz_ui_pow_ui(r.get_mpz_t(), 10, e);
   return r;
 }
 }  // namespace
-
-Rational parse_rational(const std::string& text) {
-  auto fail = [&]() -> Rational {
-    throw std::invalid_argument("'" + echo_input(text) + "' is not an exact number (use 3, -7/12, 6.5 or 1e-3)");
-  };
-  std::string s = text;
-  if (s.empty()) return fail();
-  bool negative = false;
-  std::size_t pos = 0;
-  if (s[0] == '-' || s[0] == '+') {
-    negative = s[0] == '-';
-    pos = 1;
-  }
-  std::string body = s.substr(pos);
-  Rational value;
-  auto slash = body.find('/');
-  if (slash != std::string::npos) {
-    std::string num = body.substr(0, slash), den = body.substr(slash + 1);
-    if (!all_digits(num) || !all_digits(den)) return fail();
-    Integer d(den, 10);
-    if (d == 0) throw std::invalid_argument("'" + echo_input(text) + "' has a zero denominator");
-    value = Rational(Integer(num, 10), d);
-  } else {
-    std::string mant = body;
-    long exponent = 0;
-    auto e = body.find_first_of("eE");
-    if (e != std::string::npos) {
-      mant = body.substr(0, e);
-      std::string ex = body.substr(e + 1);
-      bool eneg = false;
-      if (!ex.empty() && (ex[0] == '-' || ex[0] == '+')) {
-        eneg = ex[0] == '-';
-        ex = ex.substr(1);
-      }
-      if (!all_digits(ex) || ex.size() > 6) return fail();
-      exponent = std::stol(ex) * (eneg ? -1 : 1);
-    }
-    std::string ip = mant, fp;
-    auto dot = mant.find('.');
-    if (dot != std::string::npos) {
-      ip = mant.substr(0, dot);
-      fp = mant.substr(dot + 1);
-    }
-    if (ip.empty() && fp.empty()) return fail();
-    if ((!ip.empty() && !all_digits(ip)) || (!fp.empty() && !all_digits(fp))) return fail();
-    Integer digits((ip.empty() ? std::string("0") : ip) + fp, 10);
-    exponent -= static_cast<long>(fp.size());
-    if (exponent >= 0)
-      value = Rational(digits * pow10(static_cast<unsigned long>(exponent)));
-    else
-      value = Rational(digits, pow10(static_cast<unsigned long>(-exponent)));
-  }
-  value.canonicalize();
-  return negative ? Rational(-value) : value;
-}
 
 std::string exact_string(const Rational& q) {
   Rational c = q;
@@ -100,33 +37,6 @@ long floor_log2(const Rational& q) {
   while (pow2(e) > a) --e;
   while (pow2(e + 1) <= a) ++e;
   return e;
-}
-
-Rational round_dyadic(const Rational& q, int bits, Rounding dir) {
-  if (q == 0) return q;
-  // scale = 2^(bits - floor_log2(q) + 1): the integer part of q*scale has > bits bits.
-  long shift = bits - floor_log2(q) + 1;
-  Rational scaled = q;
-  if (shift >= 0)
-    mpq_mul_2exp(scaled.get_mpq_t(), scaled.get_mpq_t(), static_cast<unsigned long>(shift));
-  else
-    mpq_div_2exp(scaled.get_mpq_t(), scaled.get_mpq_t(), static_cast<unsigned long>(-shift));
-  Integer n;
-  switch (dir) {
-    case Rounding::Up: mpz_cdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t()); break;
-    case Rounding::Down: mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t()); break;
-    case Rounding::Nearest: {
-      Rational h = scaled + Rational(1, 2);
-      mpz_fdiv_q(n.get_mpz_t(), h.get_num_mpz_t(), h.get_den_mpz_t());
-      break;
-    }
-  }
-  Rational r(n);
-  if (shift >= 0)
-    mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(shift));
-  else
-    mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-shift));
-  return r;
 }
 
 namespace {

@@ -3,7 +3,7 @@
 // threshold and verdict, with the rule ids of proof/format/rules.h and the exact data the
 // checker re-derives them from.
 #include "certify/chain_certificate.h"
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 
 namespace pbound {
 

@@ -6,7 +6,7 @@
 
 #include "certify/lti_certificate.h"
 #include "optimize/tight_certify.h"
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 
 namespace pbound {
 

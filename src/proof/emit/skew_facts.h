@@ -1,7 +1,7 @@
 #pragma once
 // The proof log of a skew-symmetric certificate (Theorem 2, docs/skew-certificate.md).
 #include "certify/skew_certificate.h"
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 
 namespace pbound {
 

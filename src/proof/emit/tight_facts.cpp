@@ -1,6 +1,6 @@
 #include "proof/emit/tight_facts.h"
 
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 
 #include <fmt/format.h>
 #include <functional>

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "optimize/tight_certify.h"
-#include "proof/format/proof_log.h"
+#include "proof/emit/proof_log_writer.h"
 
 namespace pbound {
 

@@ -1,72 +1,12 @@
+// Reading proof logs (the checker's side); writing them is proof/emit/proof_log_writer.cpp.
 #include "proof/format/proof_log.h"
 
-#include "proof/format/rules.h"
-#include "proof/format/statement.h"
-
-#include <algorithm>
-#include <sstream>
+#include <set>
 #include <stdexcept>
 
+#include "exact/input_error.h"
 
 namespace pbound {
-
-const std::string& ProofLog::add(Fact fact) {
-  if (has(fact.id)) throw std::logic_error("proof log: duplicate fact id " + fact.id);
-  const RuleInfo* rule = find_rule(fact.rule);
-  if (!rule) throw std::logic_error("proof log: fact " + fact.id + " has unknown rule " + fact.rule);
-  try {
-    fact.statement = render_statement(*rule, fact.data);
-  } catch (const std::invalid_argument& e) {
-    throw std::logic_error("proof log: fact " + fact.id + ": " + e.what());
-  }
-  for (const auto& c : fact.cites)
-    if (!has(c)) throw std::logic_error("proof log: fact " + fact.id + " cites unknown " + c);
-  ids_.insert(fact.id);
-  facts_.push_back(std::move(fact));
-  return facts_.back().id;
-}
-
-bool ProofLog::has(const std::string& id) const { return ids_.count(id) > 0; }
-
-std::string proof_log_header() {
-  return nlohmann::json{{"format", kProofLogFormat}, {"version", kProofLogVersion}, {"producer", std::string("pbound ") + PBOUND_VERSION}}
-      .dump();
-}
-
-void write_proof_log(std::ostream& out, const std::vector<Fact>& facts) {
-  out << proof_log_header() << "\n";
-  for (const auto& f : facts) out << fact_to_json(f).dump() << "\n";
-}
-
-std::string ProofLog::jsonl() const {
-  std::ostringstream out;
-  write_proof_log(out, facts_);
-  return out.str();
-}
-
-std::string ProofLog::markdown() const {
-  std::ostringstream out;
-  out << "# pbound proof log\n\n"
-      << "Each fact below is derived from the facts it cites by the rule it names. Section and\n"
-      << "equation names refer to Laporte, Chaillet, Chitour, *Global stabilization of classes of\n"
-      << "linear control systems with bounds on the feedback and its successive derivatives*.\n"
-      << "Exact data for every fact is in the JSON-lines file next to this one.\n\n";
-  std::string section;
-  for (const auto& f : facts_) {
-    std::string head = f.id.substr(0, f.id.find_first_of(".[:"));
-    if (head != section) {
-      section = head;
-      out << "\n## " << section << "\n\n";
-    }
-    out << "- **" << f.id << "** (`" << f.rule << "`, " << find_rule(f.rule)->reference << "): " << f.statement;
-    if (!f.cites.empty()) {
-      out << "  \n  *from* ";
-      for (std::size_t i = 0; i < f.cites.size(); ++i) out << (i ? ", " : "") << "`" << f.cites[i] << "`";
-    }
-    out << "\n";
-  }
-  return out.str();
-}
 
 namespace {
 // The deepest nesting of [ and { in a JSON text, outside strings, without parsing it: a line
@@ -118,9 +58,21 @@ std::vector<Fact> read_proof_log(std::istream& in) {
     try {
       if (nesting_depth(line) > kMaxFactNesting)
         throw std::invalid_argument("nested deeper than " + std::to_string(kMaxFactNesting) + " levels, which no fact is");
+      // One reading only: a NUL would end the text early, and of a key given twice one reader
+      // keeps the first value, another the last.
+      if (line.find('\0') != std::string::npos) throw std::invalid_argument("the line holds a NUL byte");
+      std::vector<std::set<std::string>> keys;  // of each object open at this point of the parse
+      auto no_repeated_key = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using E = nlohmann::json::parse_event_t;
+        if (event == E::object_start) keys.emplace_back();
+        if (event == E::object_end) keys.pop_back();
+        if (event == E::key && !keys.back().insert(parsed.get<std::string>()).second)
+          throw std::invalid_argument("the key \"" + echo_input(parsed.get<std::string>(), 40) + "\" appears twice in one object");
+        return true;
+      };
       nlohmann::json j;
       try {
-        j = nlohmann::json::parse(line);
+        j = nlohmann::json::parse(line, no_repeated_key);
       } catch (const nlohmann::json::parse_error& e) {
         throw std::invalid_argument("not JSON (syntax error at column " + std::to_string(e.byte) + ")");
       }
@@ -135,13 +87,6 @@ std::vector<Fact> read_proof_log(std::istream& in) {
     }
   }
   return facts;
-}
-
-std::string markdown_path_for(const std::string& p) {
-  const std::string ext = ".jsonl";
-  if (p.size() > ext.size() && p.compare(p.size() - ext.size(), ext.size(), ext) == 0)
-    return p.substr(0, p.size() - ext.size()) + ".md";
-  return p + ".md";
 }
 
 }  // namespace pbound

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "exact/rational.h"
+#include "proof/format/exact_number.h"
 
 namespace pbound {
 
@@ -17,7 +18,7 @@ const json& field(const json& data, const std::string& name) {
 
 Rational rational(const json& v, const std::string& name) {
   if (!v.is_string()) throw std::invalid_argument("the statement needs \"" + name + "\" as a rational string");
-  return parse_rational(v.get<std::string>());
+  return read_exact_number(v.get<std::string>());
 }
 
 std::string value_text(const json& v) {

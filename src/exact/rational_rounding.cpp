@@ -1,0 +1,48 @@
+// Outside the exact core (exact/rational.cpp): the shorter forms of a rational the producer
+// makes and the checker never does: doubles (by MPFR) and dyadic rationals.
+#include <mpfr.h>
+
+#include "exact/rational.h"
+
+namespace pbound {
+
+double nearest_double(const Rational& q) { return rounded_double(q, Rounding::Nearest); }
+
+double rounded_double(const Rational& q, Rounding dir) {
+  const mpfr_rnd_t rnd = dir == Rounding::Up ? MPFR_RNDU : dir == Rounding::Down ? MPFR_RNDD : MPFR_RNDN;
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, q.get_mpq_t(), rnd);
+  double d = mpfr_get_d(f, rnd);  // exact for normal doubles (f has 53 bits); directed below them
+  mpfr_clear(f);
+  return d;
+}
+
+Rational round_dyadic(const Rational& q, int bits, Rounding dir) {
+  if (q == 0) return q;
+  // scale = 2^(bits - floor_log2(q) + 1): the integer part of q*scale has > bits bits.
+  long shift = bits - floor_log2(q) + 1;
+  Rational scaled = q;
+  if (shift >= 0)
+    mpq_mul_2exp(scaled.get_mpq_t(), scaled.get_mpq_t(), static_cast<unsigned long>(shift));
+  else
+    mpq_div_2exp(scaled.get_mpq_t(), scaled.get_mpq_t(), static_cast<unsigned long>(-shift));
+  Integer n;
+  switch (dir) {
+    case Rounding::Up: mpz_cdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t()); break;
+    case Rounding::Down: mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t()); break;
+    case Rounding::Nearest: {
+      Rational h = scaled + Rational(1, 2);
+      mpz_fdiv_q(n.get_mpz_t(), h.get_num_mpz_t(), h.get_den_mpz_t());
+      break;
+    }
+  }
+  Rational r(n);
+  if (shift >= 0)
+    mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(shift));
+  else
+    mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-shift));
+  return r;
+}
+
+}  // namespace pbound
