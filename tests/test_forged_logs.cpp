@@ -306,6 +306,76 @@ TEST(ForgedShards, TheCommandRefusesShardsThatDoNotTileWithExitOne) {
   EXPECT_NE(r.out.find("the shards do not combine"), std::string::npos) << r.out;
 }
 
+// A shard of 1 would be the whole domain, so a slab relabelled "1 of 1" would bound the whole
+// closed loop by its slab's leaves; a shard that is not two integers, or a first slab that does
+// not start where the domain does, is refused too (each at the domain, before any leaf).
+TEST(ForgedShards, AShardOfOneAMalformedShardOrAMisplacedSlabIsRejectedAtTheDomain) {
+  const std::vector<Fact> first = three_shards()[0];
+  const std::vector<std::pair<json, std::string>> forged = {
+      {{{"k", 1}, {"n", 1}}, "N >= 2"},
+      {{{"k", "1"}, {"n", "3"}}, "is not an integer"},
+      {{{"k", 1}, {"n", 3}, {"of", "the domain"}}, "must be {"},
+      {json(7), "must be {"},
+      {{{"k", 2}, {"n", 3}}, "only the first shard starts"},
+      {{{"k", 4294967297ll}, {"n", 3}}, "out of range"}};
+  for (const auto& [shard, why] : forged) {
+    std::vector<Fact> log = first;
+    fact(log, "tight.domain").data["shard"] = shard;
+    expect_rejected(log, "tight.domain", why);
+  }
+}
+
+// 2^32 + 1 reads as 1 through a 32-bit conversion: an order, a chain length, a split coordinate
+// or a mirror coordinate beyond the format's int range is rejected where it stands, not wrapped.
+TEST(ForgedTightLogs, AnIntegerBeyondTheFormatsRangeIsRejectedNotWrapped) {
+  const json huge = 4294967297ll;
+  std::vector<Fact> log = genuine_chain_log();
+  for (auto& f : log)
+    if (f.data.is_object() && f.data.contains("order") && f.data["order"] == 1) f.data["order"] = huge;
+  expect_rejected(log, log[nth_fact_index(log, "tight.leaf")].id, "out of range");
+
+  log = genuine_chain_log();
+  fact(log, "tight.spec").data["n"] = 4294967299ll;
+  expect_rejected(log, "tight.spec", "out of range");
+
+  log = genuine_chain_log();
+  json& tree = fact(log, "tight.bound[1]").data["tree"];
+  ASSERT_TRUE(tree[0].is_array());
+  tree[0][0] = huge;
+  expect_rejected(log, "tight.bound[1]", "out of range");
+}
+
+// A leaf over a box that misses the hemisphere (every coordinate in [9/10, 1], so
+// |w|^2 + tau^2 > 1) bounds nothing, but its enclosure must still be an interval.
+TEST(ForgedTightSkewLogs, AnEmptyLeafWithAnInvertedEnclosureIsRejected) {
+  std::vector<Fact> log = genuine_skew_log();
+  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf")];
+  const std::size_t dim = leaf.data["lo"].size();
+  leaf.data["lo"] = json(std::vector<std::string>(dim, "9/10"));
+  leaf.data["hi"] = json(std::vector<std::string>(dim, "1"));
+  leaf.data["empty"] = true;
+  leaf.data["enclosure"] = {"1/1000", "-1/1000"};
+  expect_rejected(log, leaf.id, "lo > hi");
+}
+
+// A rejected number is quoted in the message; cut inside a UTF-8 character it would make the
+// --json report invalid. The report stays JSON and names the fact.
+TEST(ForgedTightLogs, ANumberOfMultibyteCharactersIsRejectedWithAValidJsonReport) {
+  std::vector<Fact> log = genuine_chain_log();
+  Fact& leaf = log[nth_fact_index(log, "tight.leaf")];
+  std::string text = "1";
+  for (int i = 0; i < 30; ++i) text += "\xc3\xa9";  // e acute, 2 bytes each
+  leaf.data["enclosure"][1] = text;
+  restate(log);
+  const std::string path = ::testing::TempDir() + "/pbound_forged_utf8.jsonl";
+  write_log_file(path, log);
+  RunResult r = run_pbound("check --json " + path, 60);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  json report;
+  ASSERT_NO_THROW(report = json::parse(r.out)) << r.out;
+  EXPECT_EQ(report["failure"]["id"], leaf.id) << r.out;
+}
+
 // The controller the user deploys: one gain of the lti feedback changed (1/39 -> 1/3).
 TEST(ForgedLtiLogs, AChangedFeedbackGainIsRejectedAtTheFeedback) {
   std::vector<Fact> log = genuine_lti_log();

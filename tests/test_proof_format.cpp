@@ -128,6 +128,9 @@ std::vector<Golden> golden_logs() {
   g.push_back(unreadable("rejected/unknown_fact_key", header + facts.substr(0, facts.find('\n') - 1) + ",\"note\":\"x\"}\n" +
                                                           facts.substr(facts.find('\n') + 1)));
   g.push_back(unreadable("rejected/nested_too_deep", header + std::string(40, '[') + std::string(40, ']') + "\n" + facts));
+  g.push_back(unreadable("rejected/repeated_key", header + "{\"id\":\"other\"," + facts.substr(1)));
+  g.push_back(unreadable("rejected/nul_byte", header + facts.substr(0, facts.find('\n')) + std::string(1, '\0') + "{}" +
+                                                  facts.substr(facts.find('\n'))));
 
   g.push_back(rejected("rejected/unknown_rule", chain, [](auto& l) { fact(l, "Delta").rule = "chain.magic"; }, "Delta"));
   g.push_back(rejected("rejected/duplicate_id", chain, [](auto& l) { l.insert(l.begin() + 5, l[4]); }, chain[4].id));
@@ -137,6 +140,9 @@ std::vector<Golden> golden_logs() {
                        true));
   g.push_back(rejected("rejected/decimal_number", chain, [](auto& l) { fact(l, "spec").data["lambda"] = "6.5"; }, "spec"));
   g.push_back(rejected("rejected/not_in_lowest_terms", chain, [](auto& l) { fact(l, "spec").data["lambda"] = "26/4"; }, "spec"));
+  // 2^32 + 1: an int outside the format's range, which a 32-bit conversion would read as 1.
+  g.push_back(rejected("rejected/integer_out_of_range", chain, [](auto& l) { fact(l, "sigma1.bar2").data["order"] = 4294967297ll; },
+                       "sigma1.bar2"));
   g.push_back(rejected("rejected/chain_saturation_wrong_L", chain, [](auto& l) { fact(l, "sigma2").data["L"] = "3/2"; }, "sigma2"));
   g.push_back(rejected("rejected/chain_sigma_bar_below_the_max", chain,
                        [](auto& l) {

@@ -213,10 +213,9 @@ std::vector<DTaylor> taylor_model(const CheckPiece& piece, int index, int n, con
 CheckChain chain_from_spec(const json& d) {
   CheckChain c;
   if (!d.is_object() || d.value("system", "") != "integrator_chain") throw Mismatch("tight.spec: not an integrator_chain");
-  if (!d.contains("n") || !d["n"].is_number_integer() || !d.contains("p") || !d["p"].is_number_integer())
-    throw Mismatch("tight.spec: n and p must be integers");
-  c.n = d["n"];
-  c.p = d["p"];
+  if (!d.contains("n") || !d.contains("p")) throw Mismatch("tight.spec: n and p must be integers");
+  c.n = integer_of(d["n"], "tight.spec: n");
+  c.p = integer_of(d["p"], "tight.spec: p");
   if (c.n < 1 || c.n > 8 || c.p < 0 || c.p > 16) throw Mismatch("tight.spec: n or p out of range");
   if (!d.contains("k") || !d["k"].is_array() || d["k"].size() != static_cast<std::size_t>(c.n))
     throw Mismatch("tight.spec: k must have n rows");

@@ -26,11 +26,7 @@ std::vector<Rational> rationals(const json& obj, const std::string& key) {
 QPoly poly(const json& obj, const std::string& key) { return QPoly(rationals(obj, key)); }
 
 int integer(const json& obj, const std::string& key) {
-  const json& v = field(obj, key);
-  if (!v.is_number_integer()) throw Mismatch("\"" + key + "\" is not an integer");
-  long long x = v.get<long long>();
-  if (x < -1000000 || x > 1000000) throw Mismatch("\"" + key + "\" is out of range");
-  return static_cast<int>(x);
+  return integer_of(field(obj, key), "\"" + key + "\"");
 }
 
 bool boolean(const json& obj, const std::string& key) {

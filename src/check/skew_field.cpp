@@ -45,7 +45,9 @@ void expect_skew_symmetric(const SkewSpec& s) {
 void exponents_of(const SkewSpec& s, int& m, int& q) {
   Rational g = 2 * s.alpha - 1;
   g.canonicalize();
-  expect(g >= 0 && g.get_den().fits_sint_p() && g.get_num().fits_sint_p() && g <= 64, "2 alpha - 1 is out of range");
+  // (q <= 1024 keeps every exponent of the field, up to q + 1 + m, and every power of a bound
+  // small; pbound itself writes q <= 128)
+  expect(g >= 0 && g <= 64 && g.get_den() <= 1024, "2 alpha - 1 = m/q is out of range (0 <= m/q <= 64, q <= 1024)");
   m = static_cast<int>(g.get_num().get_si());
   q = static_cast<int>(g.get_den().get_si());
 }

@@ -35,7 +35,7 @@ std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fa
     if (d.at("domain_lo") != dom0.at("domain_lo") || d.at("domain_hi") != dom0.at("domain_hi"))
       throw Mismatch("shards: the logs have different domains");
     int k = 1, n = 1;
-    if (d.contains("shard")) k = d["shard"].at("k"), n = d["shard"].at("n");
+    if (d.contains("shard")) k = integer_of(d["shard"].at("k"), "shards: k"), n = integer_of(d["shard"].at("n"), "shards: n");
     if (N == 0) N = n;
     if (n != N) throw Mismatch("shards: the logs split the domain into different numbers of shards");
     if (!slabs.emplace(k, &d).second) throw Mismatch("shards: shard " + std::to_string(k) + " appears twice");
@@ -63,8 +63,8 @@ std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fa
   for (std::size_t k = 0; k < logs.size(); ++k) {
     std::map<int, const Fact*> mine;
     for (const auto& f : logs[k])
-      if (f.rule == rules->bound && !mine.emplace(f.data.at("order").get<int>(), &f).second)
-        throw Mismatch("shards: a log bounds order " + std::to_string(f.data.at("order").get<int>()) + " twice");
+      if (f.rule == rules->bound && !mine.emplace(integer_of(f.data.at("order"), "shards: an order"), &f).second)
+        throw Mismatch("shards: a log bounds order " + f.data.at("order").dump() + " twice");
     if (k == 0)
       for (const auto& [j, f] : mine) by_order[j] = CombinedBound{j, rat(f->data.at("upper")), rat(f->data.at("lower")), rat(f->data.at("R")), ""};
     if (mine.size() != by_order.size()) throw Mismatch("shards: the logs do not bound the same orders");

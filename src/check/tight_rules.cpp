@@ -24,10 +24,9 @@ const json& field(const Fact& f, const char* key) {
   return f.data[key];
 }
 int order_of(const Fact& f, const CheckChain& c) {
-  const json& o = field(f, "order");
-  if (!o.is_number_integer() || o.get<int>() < 0 || o.get<int>() > c.p)
-    throw Mismatch(f.id + ": the order must be in 0..p (the domain reduction holds for j <= p only)");
-  return o;
+  const int j = integer_of(field(f, "order"), f.id + ": the order");
+  if (j < 0 || j > c.p) throw Mismatch(f.id + ": the order must be in 0..p (the domain reduction holds for j <= p only)");
+  return j;
 }
 const CheckChain& parsed(const json& data) { return parsed_once<CheckChain>(data, chain_from_spec); }
 const CheckChain& spec_of(const Fact& f, const Earlier& e) { return parsed(e.cited(f, "tight.spec").data); }

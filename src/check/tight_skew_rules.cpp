@@ -106,6 +106,7 @@ void check_leaf(const Fact& f, const Earlier& e) {
   std::vector<Rational> lo = point_of(f, "lo", t), hi = point_of(f, "hi", t);
   for (std::size_t i = 0; i < lo.size(); ++i) expect(lo[i] <= hi[i], "empty box");
   std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
+  expect(claim[0] <= claim[1], "the enclosure has lo > hi");
   // A box without points of H bounds nothing: any enclosure holds there, once that is proven.
   if (f.data.value("empty", false) && misses_hemisphere(lo, hi, t.q, t.s.metric)) return;
   const BoxPolynomial& P = t.P[static_cast<std::size_t>(j)];
@@ -225,9 +226,9 @@ json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
   for (const auto& f : facts)
     if (f.rule == "tight.skew.bound")
       for (const auto& id : f.cites)
-        if (e.get(id).rule == "tight.skew.witness") witness[f.data.value("order", -1)] = &e.get(id);
+        if (e.get(id).rule == "tight.skew.witness") witness[integer(f.data, "order")] = &e.get(id);
   for (auto& o : claims["orders"]) {
-    const Fact* w = witness.at(o["order"].get<int>());
+    const Fact* w = witness.at(integer(o, "order"));
     o["witness_point"] = w->data.at("point");  // null when tau is algebraic (q > 1)
     if (w->data.at("x").is_null()) o["witness_at_infinity"] = true;
     else o["witness_state"] = w->data.at("x");

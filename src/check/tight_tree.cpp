@@ -47,8 +47,21 @@ std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f
   std::vector<Rational> lo = rationals_of(data_of(f, "lo"), N, f.id), hi = rationals_of(data_of(f, "hi"), N, f.id);
   for (std::size_t i = 0; i < N; ++i)
     if (!(dlo[i] <= lo[i] && lo[i] < hi[i] && hi[i] <= dhi[i])) throw Mismatch(f.id + ": the box is not in the domain");
-  bool whole = lo == dlo && hi == dhi;
-  if (!f.data.contains("shard") && !whole) throw Mismatch(f.id + ": the box is not the whole domain and no shard is named");
+  if (!f.data.contains("shard")) {
+    if (lo != dlo || hi != dhi) throw Mismatch(f.id + ": the box is not the whole domain and no shard is named");
+    return {lo, hi};
+  }
+  // Slab k of N >= 2 along the first coordinate: whole in the others, the first slab starting
+  // and the last ending where the domain does (the shards' tiling is checked when combined).
+  const json& shard = f.data["shard"];
+  if (!shard.is_object() || shard.size() != 2 || !shard.contains("k") || !shard.contains("n"))
+    throw Mismatch(f.id + ": the shard must be {\"k\": K, \"n\": N}");
+  const int k = integer_of(shard["k"], f.id + ": the shard's k"), N_shards = integer_of(shard["n"], f.id + ": the shard's n");
+  if (N_shards < 2 || k < 1 || k > N_shards) throw Mismatch(f.id + ": a shard must be slab K of N with 1 <= K <= N and N >= 2");
+  for (std::size_t i = 1; i < N; ++i)
+    if (lo[i] != dlo[i] || hi[i] != dhi[i]) throw Mismatch(f.id + ": a shard's slab is not the whole domain in coordinate " + std::to_string(i + 1));
+  if ((k == 1) != (lo[0] == dlo[0]) || (k == N_shards) != (hi[0] == dhi[0]))
+    throw Mismatch(f.id + ": only the first shard starts, and only the last ends, where the domain does");
   return {lo, hi};
 }
 
@@ -77,15 +90,15 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
     if (node == "L") {
       if (next_leaf >= leaves.size()) throw Mismatch(f.id + ": more tree leaves than cited leaves");
       const Fact& L = *leaves[next_leaf++];
-      if (L.data.value("order", -1) != j) throw Mismatch(L.id + ": a leaf of another order");
+      if (integer_of(data_of(L, "order"), L.id + ": the order") != j) throw Mismatch(L.id + ": a leaf of another order");
       if (rationals_of(L.data.at("lo"), N, L.id) != a || rationals_of(L.data.at("hi"), N, L.id) != b)
         throw Mismatch(L.id + ": its box is not the tree's leaf box");
       std::vector<Rational> en = rationals_of(L.data.at("enclosure"), 2, L.id);
       upper = std::max(upper, abs_max(en[0], en[1]));
       return;
     }
-    if (!node.is_array() || node.size() != 2 || !node[0].is_number_integer()) throw Mismatch(f.id + ": malformed tree node");
-    int d = node[0];
+    if (!node.is_array() || node.size() != 2) throw Mismatch(f.id + ": malformed tree node");
+    const int d = integer_of(node[0], f.id + ": a split coordinate");
     if (d < 0 || d >= n) throw Mismatch(f.id + ": split along a missing coordinate");
     Rational at = rational_of(node[1], f.id + " split");
     const auto D = static_cast<std::size_t>(d);
@@ -99,8 +112,8 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   if (tree.size() >= 2 && tree[1] == "M") {  // the root's lower half mirrors its upper half
     const json& root = tree[0];
     if (!r.mirror) throw Mismatch(f.id + ": a mirror leaf, but " + r.system + " logs have no symmetry rule");
-    if (!root.is_array() || root.size() != 2 || !root[0].is_number_integer()) throw Mismatch(f.id + ": malformed tree node");
-    const int k = root[0];
+    if (!root.is_array() || root.size() != 2) throw Mismatch(f.id + ": malformed tree node");
+    const int k = integer_of(root[0], f.id + ": the mirror's coordinate");
     if (rational_of(root[1], f.id + " split") != 0) throw Mismatch(f.id + ": a mirror leaf needs the root split at 0");
     r.mirror(e, lo, hi, k);
     std::vector<Rational> upper_half = lo;
@@ -112,7 +125,7 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   }
   if (pos != tree.size() || next_leaf != leaves.size()) throw Mismatch(f.id + ": the tree and the cited leaves differ");
   if (upper != rational_of(data_of(f, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
-  if (witness->data.value("order", -1) != j) throw Mismatch(f.id + ": the witness is of another order");
+  if (integer_of(data_of(*witness, "order"), witness->id + ": the order") != j) throw Mismatch(f.id + ": the witness is of another order");
   // A witness whose value is algebraic (skew systems, q > 1) carries a proven rational lower
   // bound on its |U^(j)| instead of the value (check/tight_skew_rules.cpp).
   const bool claims_lower = r.witness_may_claim_lower && witness->data.contains("lower");
@@ -134,7 +147,7 @@ json tight_claims(const std::vector<Fact>& facts, const Earlier& e, const TightR
   std::map<int, const Fact*> bounds;
   for (const auto& f : facts)
     if (f.rule == r.bound) {
-      const int j = f.data.value("order", -1);
+      const int j = integer(f.data, "order");
       expect(j >= r.first_order && j <= p, "a bound of order " + std::to_string(j) + ", outside " + std::to_string(r.first_order) + "..p");
       expect(bounds.emplace(j, &f).second, "order " + std::to_string(j) + " is bounded twice");
     }

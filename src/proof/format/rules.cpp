@@ -133,7 +133,7 @@ const std::vector<RuleInfo>& rule_table() {
        fields({"q:int", "m:int", "variables~:list", "u:list", "field:list"}),
        "2 alpha - 1 = $m/$q: the closed loop is a polynomial field on |w|^2 + tau^(2q) = 1",
        "spec, skew_symmetry",
-       "2 alpha - 1 = m / q in lowest terms; u and the n + 1 field components equal the checker's own field, built from A, b, alpha: u = -beta (b'Dw) tau^m, w' = A w + tau^q u (b - w (b'Dw)), tau' = (beta/q) (b'Dw)^2 tau^(q+1+m) (docs/skew-certificate.md)."},
+       "2 alpha - 1 = m / q in lowest terms, 0 <= m / q <= 64, q <= 1024; u and the n + 1 field components equal the checker's own field, built from A, b, alpha: u = -beta (b'Dw) tau^m, w' = A w + tau^q u (b - w (b'Dw)), tau' = (beta/q) (b'Dw)^2 tau^(q+1+m) (docs/skew-certificate.md)."},
       {"skew.lie", "Assertion 2 (skew case) as Lie derivatives", "U^(j) = L U^(j-1) along the hemisphere field (U^(0) = u)",
        fields({"order:int", "terms:list"}), "U^($order) as a polynomial in (w, tau) with coefficients in Q[beta]",
        "hemisphere_field; U[order-1] for order >= 1",
@@ -207,7 +207,7 @@ const std::vector<RuleInfo>& rule_table() {
                "m:int", "metric?:rational[]"}),
        "the closed loop x' = A x + b nu(x), nu(x) = -beta b'D x / (1 + |x|_D^2)^alpha of Theorem 2 at beta = $beta, alpha = $alpha",
        "none (the first fact, or the third after an LTI prefix)",
-       "system skew_symmetric; R has p + 1 entries (orders 0..p), all > 0; alpha >= 1/2; beta > 0; metric, when given, n positive entries (D; absent: D = I); D_i A_ij = -D_j A_ji exactly (A'D + DA = 0); (A, b) controllable; q, m from 2 alpha - 1 = m / q; the checker derives the hemisphere field (with b'D w and |w|_D^2) and U^(0..p) = P_j(w, tau) itself."},
+       "system skew_symmetric; R has p + 1 entries (orders 0..p), all > 0; alpha >= 1/2; beta > 0; metric, when given, n positive entries (D; absent: D = I); D_i A_ij = -D_j A_ji exactly (A'D + DA = 0); (A, b) controllable; q, m from 2 alpha - 1 = m / q (0 <= m / q <= 64, q <= 1024); the checker derives the hemisphere field (with b'D w and |w|_D^2) and U^(0..p) = P_j(w, tau) itself."},
       {"tight.skew.domain", "Section 3.2, hemisphere coordinates (docs/tight-bounds.md)",
        "every state is a point (w, tau), tau > 0, of |w|_D^2 + tau^(2q) = 1, where U^(j) = P_j(w, tau) (tau = 0: the limit at infinity); "
        "the box prod_i [-c_i, c_i] x [0, 1] contains it",
