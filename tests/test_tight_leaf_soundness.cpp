@@ -13,6 +13,7 @@
 // Every failure prints the inputs that produced it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <sstream>
 
@@ -438,6 +439,100 @@ TEST(TightLeafSoundness, TheSecondOrderModelHoldsOnTinyBoxesWithAFaceOnEveryLeve
     }
   }
   EXPECT_GT(checked, 200);
+}
+
+// The leaf rule accepts a claim when the mean-value forms fit in it, or, on a single-piece box,
+// their intersection with the Taylor model's range does; check::enclose_leaf tries the Taylor
+// model first, and must accept exactly those claims: claims at, just inside and just outside
+// each enclosure's ends.
+TEST(TightLeafSoundness, EncloseLeafAcceptsExactlyTheClaimsTheMeanValueFormsOrTheirIntersectionWithTheTaylorModelFit) {
+  std::mt19937 rng(77);
+  int claims = 0, taylor_alone = 0, intersection_only = 0, rejected = 0;
+  auto fits = [](const DInterval& e, const Rational& lo, const Rational& hi) { return lo <= e.lo.exact() && e.hi.exact() <= hi; };
+  for (const TestChain& t : chains())
+    for (int trial = 0; trial < 8; ++trial) {
+      LeafCase L;
+      L.lo.resize(t.c.n);
+      L.hi.resize(t.c.n);
+      for (int i = 0; i < t.c.n; ++i) random_coordinate(rng, t.c.sigma[i], trial % 4 != 0, L.lo[i], L.hi[i]);
+      for (L.j = 0; L.j <= t.c.p; ++L.j) {
+        const DInterval mv = check::enclose_chain(t.c, L.j, L.lo, L.hi);
+        const auto pieces = check::single_pieces(t.c, L.lo, L.hi);
+        std::vector<DInterval> ends = {mv};
+        std::optional<DInterval> both;
+        if (pieces) {
+          const DInterval tm = check::enclose_chain_taylor(t.c, L.j, L.lo, L.hi, *pieces);
+          DInterval cut;
+          ASSERT_TRUE(check::intersect(mv, tm, cut)) << describe(t, L);
+          both = cut;
+          ends.push_back(tm);
+          ends.push_back(cut);
+        }
+        for (const DInterval& e : ends)
+          for (int lo_step = -1; lo_step <= 1; ++lo_step)
+            for (int hi_step = -1; hi_step <= 1; ++hi_step) {
+              const Rational width = e.hi.exact() - e.lo.exact(), nudge = width == 0 ? q(1, 1 << 20) : width / 1024;
+              const Rational lo = e.lo.exact() + lo_step * nudge, hi = e.hi.exact() + hi_step * nudge;
+              if (lo > hi) continue;
+              const bool expected = fits(mv, lo, hi) || (both && fits(*both, lo, hi));
+              const bool accepted = fits(check::enclose_leaf(t.c, L.j, L.lo, L.hi, lo, hi), lo, hi);
+              ASSERT_EQ(accepted, expected) << describe(t, L) << " claim [" << exact_string(lo) << ", " << exact_string(hi) << "]";
+              ++claims;
+              if (!expected) ++rejected;
+              if (expected && !fits(mv, lo, hi)) {
+                const DInterval tm = ends[1];
+                ++(fits(tm, lo, hi) ? taylor_alone : intersection_only);
+              }
+            }
+      }
+    }
+  EXPECT_GT(claims, 2000);
+  EXPECT_GT(taylor_alone, 50);       // accepted by the Taylor model alone, where the mean-value forms do not fit
+  EXPECT_GT(intersection_only, 10);  // accepted only by the intersection
+  EXPECT_GT(rejected, 500);
+}
+
+// The checker's interval product: its ends are the exact least and greatest products of the
+// operands' ends, rounded down and up to the 62-bit dyadic grid, whatever the signs (points,
+// zeros, intervals across 0); and a rational's dyadic enclosure holds it within one unit.
+TEST(TightLeafSoundness, TheIntervalProductIsTheOutwardRoundingOfTheExactExtremeProductsOfItsEnds) {
+  std::mt19937 rng(62);
+  auto random_rational = [&]() -> Rational {
+    const unsigned kind = rng() % 6;
+    if (kind == 0) return 0;
+    const long num = static_cast<long>(rng() % 2000001) - 1000000, den = 1 + static_cast<long>(rng() % 999999);
+    Rational v = q(num, den);
+    if (kind == 1) v *= q(1, 1L << 40);
+    if (kind == 2) v *= q(1L << 40);
+    return v;
+  };
+  auto random_interval = [&]() {
+    Rational a = random_rational(), b = rng() % 5 == 0 ? a : random_rational();
+    if (a > b) std::swap(a, b);
+    return DInterval{Dyadic::from(a, Dir::Down), Dyadic::from(b, Dir::Up)};
+  };
+  int signs[3][3] = {};
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Rational v = random_rational();
+    const Dyadic down = Dyadic::from(v, Dir::Down), up = Dyadic::from(v, Dir::Up);
+    ASSERT_TRUE(down.exact() <= v && v <= up.exact()) << exact_string(v);
+    if (v != 0) {
+      Rational ulp = 1;
+      if (down.e >= 0) mpq_mul_2exp(ulp.get_mpq_t(), ulp.get_mpq_t(), static_cast<mp_bitcnt_t>(down.e));
+      else mpq_div_2exp(ulp.get_mpq_t(), ulp.get_mpq_t(), static_cast<mp_bitcnt_t>(-down.e));
+      ASSERT_LE(up.exact() - down.exact(), ulp) << exact_string(v);
+    }
+    const DInterval A = random_interval(), B = random_interval(), P = A * B;
+    const Rational ends[4] = {A.lo.exact() * B.lo.exact(), A.lo.exact() * B.hi.exact(), A.hi.exact() * B.lo.exact(),
+                              A.hi.exact() * B.hi.exact()};
+    const Rational lo = *std::min_element(ends, ends + 4), hi = *std::max_element(ends, ends + 4);
+    ASSERT_EQ(P.lo.exact(), Dyadic::from(lo, Dir::Down).exact()) << str(A) << " * " << str(B) << " = " << str(P);
+    ASSERT_EQ(P.hi.exact(), Dyadic::from(hi, Dir::Up).exact()) << str(A) << " * " << str(B) << " = " << str(P);
+    auto sign_class = [](const DInterval& x) { return x.lo.m >= 0 ? 0 : x.hi.m <= 0 ? 1 : 2; };
+    ++signs[sign_class(A)][sign_class(B)];
+  }
+  for (const auto& row : signs)
+    for (int count : row) EXPECT_GT(count, 100);  // every pair of sign cases was met
 }
 
 // ----- Mirror leaves -----

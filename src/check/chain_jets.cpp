@@ -90,7 +90,7 @@ std::vector<DG> variables(const std::vector<DInterval>& box) {
   for (int i = 0; i < n; ++i) {
     w[i].v = box[i];
     w[i].dim = n;
-    for (int t = 0; t < n; ++t) w[i].g[t] = DInterval::point(Dyadic::from(Rational(t == i ? 1 : 0), Dir::Down));
+    for (int t = 0; t < n; ++t) w[i].g[t] = DInterval::point(Dyadic::from(std::int64_t{t == i ? 1 : 0}, Dir::Down));
   }
   return w;
 }
@@ -134,7 +134,7 @@ std::vector<DInterval> shifted(const CheckPiece& pc, const DInterval& m) {
 template <class S>
 std::vector<S> expand(const std::vector<DInterval>& e, const S& u, int count) {
   const int deg = static_cast<int>(e.size()) - 1;
-  std::vector<S> pw(deg + 1, konst<S>(1));
+  std::vector<S> pw(deg + 1, one<S>());
   for (int k = 1; k <= deg; ++k) pw[k] = pw[k - 1] * u;
   std::vector<S> d(count, zero<S>());
   for (int t = 0; t < count; ++t) {
@@ -198,8 +198,10 @@ std::vector<DTaylor> taylor_model(const CheckPiece& piece, int index, int n, con
   const std::vector<DInterval> e = shifted(piece, DInterval::point(center));
   const int deg = static_cast<int>(e.size()) - 1;
   std::vector<DTaylor> d;
+  d.reserve(static_cast<std::size_t>(count));
   for (int t = 0; t < count; ++t) {
     std::vector<DInterval> q;
+    q.reserve(static_cast<std::size_t>(deg + 1));
     Binomials binom(t);  // C(k, t)
     for (int k = t; k <= deg; ++k) {
       q.push_back(binom.value() * e[k]);

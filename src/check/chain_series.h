@@ -54,10 +54,15 @@ S konst(const Rational& q) {
   return konst<S>(q, DInterval::from(q));
 }
 
-// 0 as S, made once (no rational conversion per use).
+// 0 and 1 as S, made once (no rational conversion per use).
 template <class S>
 const S& zero() {
   static const S z = konst<S>(Rational(0));
+  return z;
+}
+template <class S>
+const S& one() {
+  static const S z = konst<S>(Rational(1));
   return z;
 }
 

@@ -7,12 +7,19 @@ namespace pbound::check {
 
 namespace {
 const DInterval kZero = DInterval::point(Dyadic{});
-DInterval unit() { return {Dyadic::from(Rational(-1), Dir::Down), Dyadic::from(Rational(1), Dir::Up)}; }
-DInterval unit_square() { return {Dyadic{}, Dyadic::from(Rational(1), Dir::Up)}; }
 bool is_zero(const DInterval& x) { return x.lo.m == 0 && x.hi.m == 0; }
 bool contains_zero(const DInterval& x) { return x.lo.m <= 0 && x.hi.m >= 0; }
 const Dyadic& larger(const Dyadic& a, const Dyadic& b) { return compare(a, b) >= 0 ? a : b; }
+const Dyadic& smaller(const Dyadic& a, const Dyadic& b) { return compare(a, b) <= 0 ? a : b; }
 Dyadic magnitude(const DInterval& x) { return larger(x.lo.m < 0 ? neg(x.lo) : x.lo, x.hi.m < 0 ? neg(x.hi) : x.hi); }
+// x t over t in [-1, 1], and x t^2 (t^2 in [0, 1]): the products with the exact ends 0, +-1,
+// written out (the same intervals as multiplying by [-1, 1] or [0, 1]).
+DInterval times_unit(const DInterval& x) {
+  const Dyadic m = magnitude(x);
+  return {neg(m), m};
+}
+DInterval times_unit_square(const DInterval& x) { return {smaller(x.lo, Dyadic{}), larger(x.hi, Dyadic{})}; }
+DInterval times_parity_range(const DInterval& x, int power) { return power % 2 == 0 ? times_unit_square(x) : times_unit(x); }
 
 DTaylor widened(const DTaylor& x, int d) {
   DTaylor r = x;
@@ -32,13 +39,13 @@ DTaylor scaled(DTaylor x, const DInterval& k) {
 
 DInterval linear_range(const DTaylor& x) {
   DInterval s = kZero;
-  for (int i = 0; i < x.dim; ++i) s = s + x.a[i] * unit();
+  for (int i = 0; i < x.dim; ++i) s = s + times_unit(x.a[i]);
   return s;
 }
 DInterval quadratic_range(const DTaylor& x) {
   DInterval s = kZero;
   for (int j = 0; j < x.dim; ++j)
-    for (int i = 0; i <= j; ++i) s = s + x.b[DTaylor::quad(i, j)] * (i == j ? unit_square() : unit());
+    for (int i = 0; i <= j; ++i) s = s + (i == j ? times_unit_square(x.b[DTaylor::quad(i, j)]) : times_unit(x.b[DTaylor::quad(i, j)]));
   return s;
 }
 
@@ -67,7 +74,7 @@ DInterval axis_range(const DInterval& a, const DInterval& q) {
   // [min(0, -q.hi), max(0, -q.lo)]
   DInterval v{q.hi.m > 0 ? neg(q.hi) : Dyadic{}, q.lo.m < 0 ? neg(q.lo) : Dyadic{}};
   if (!contains_zero(q)) {
-    DInterval four_q = q * DInterval::point(Dyadic::from(Rational(4), Dir::Down));
+    DInterval four_q = q * DInterval::point(Dyadic::from(std::int64_t{4}, Dir::Down));
     DInterval sharp, both = -divide(square(a), four_q);
     if (intersect(v, both, sharp)) v = sharp;
   }
@@ -99,7 +106,7 @@ DTaylor DTaylor::univariate(int index, int n, const DInterval& h, const std::vec
   if (deg >= 2) t.b[quad(index, index)] = q[2] * hk;
   for (int k = 3; k <= deg; ++k) {
     hk = hk * h;
-    t.rem = t.rem + q[k] * hk * (k % 2 == 0 ? unit_square() : unit());
+    t.rem = t.rem + times_parity_range(q[k] * hk, k);
   }
   return t;
 }
@@ -152,7 +159,7 @@ DTaylor operator*(const DTaylor& x, const DTaylor& y) {
 
 DInterval range(const DTaylor& x) {
   std::array<Dyadic, DTaylor::kMaxDim> r{};
-  const Dyadic half = Dyadic::from(Rational(1, 2), Dir::Down);
+  const Dyadic half{std::int64_t{1} << 61, -62};  // 1/2, normalized
   for (int j = 1; j < x.dim; ++j)
     for (int i = 0; i < j; ++i) {
       const Dyadic h = mul(magnitude(x.b[DTaylor::quad(i, j)]), half, Dir::Up);
