@@ -170,8 +170,6 @@ bool isolates_one_root(const Algebraic& x) {
 
 QPoly square_free_part(const QPoly& p) { return square_free(p); }
 
-void bisect(Algebraic& x) { bisect(x, square_free(x.poly)); }
-
 void bisect(Algebraic& x, const QPoly& q) {
   // The square-free part has the same single root in [lo, hi], and it is simple, so its sign
   // changes there: one evaluation per step instead of a Sturm count.

@@ -32,9 +32,8 @@ struct Algebraic {
 // True when poly has exactly one distinct root in [lo, hi].
 bool isolates_one_root(const Algebraic& x);
 
-// Halves x's interval, keeping the root. Precondition: isolates_one_root(x), lo < hi.
-void bisect(Algebraic& x);
-// The same with the square-free part of x.poly given (computed once for many steps).
+// Halves x's interval, keeping the root, given the square-free part of x.poly (computed once
+// for many steps). Precondition: isolates_one_root(x), lo < hi.
 void bisect(Algebraic& x, const QPoly& square_free_of_poly);
 // p / gcd(p, p'): the same distinct roots, each simple.
 QPoly square_free_part(const QPoly& p);
