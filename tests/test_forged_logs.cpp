@@ -90,6 +90,10 @@ TEST(GenuineLogs, PassTheCheckerWholeAndInShards) {
   EXPECT_TRUE(check::check_log(genuine_chain_log()).ok);
   EXPECT_TRUE(check::check_log(genuine_lti_log()).ok);
   for (int k = 1; k <= 3; ++k) EXPECT_TRUE(check::check_log(genuine_chain_log(Shard{k, 3})).ok) << k;
+  // Slab 1 of 1 is the whole domain: its log names no shard, and checks as a whole log.
+  std::vector<Fact> one = genuine_chain_log(Shard{1, 1});
+  EXPECT_TRUE(check::check_log(one).ok) << describe(check::check_log(one));
+  EXPECT_FALSE(fact(one, "tight.domain").data.contains("shard"));
 }
 
 // The forgery of a non-triangular K: U' is unbounded along that loop, yet the leaves could be

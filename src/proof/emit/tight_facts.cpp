@@ -36,6 +36,8 @@ json saturation_json(const Saturation& s) {
 }
 
 json shard_json(const TightRequest& req) { return {{"k", req.shard->k}, {"n", req.shard->n}}; }
+// Slab 1 of 1 is the whole domain, which the format writes without a shard.
+bool names_a_shard(const TightRequest& req) { return req.shard && req.shard->n > 1; }
 
 Fact spec_fact(const ChainCertificate& cert, const ChainFeedback& f) {
   json k = json::array(), sig = json::array();
@@ -58,7 +60,7 @@ Fact domain_fact(const ChainCertificate& cert, const TightRequest& req, const Bn
             {"domain_hi", doubles(r.domain_hi)},
             {"lo", doubles(r.root_lo)},
             {"hi", doubles(r.root_hi)}};
-  if (req.shard) d["shard"] = shard_json(req);
+  if (names_a_shard(req)) d["shard"] = shard_json(req);
   return {"tight.domain", "tight.domain", {"tight.spec"}, d};
 }
 
@@ -140,7 +142,7 @@ Fact skew_domain_fact(const SkewCertificate& cert, const TightRequest& req, cons
             {"q", cert.field.q},              {"domain_lo", doubles(r.domain_lo)},
             {"domain_hi", doubles(r.domain_hi)}, {"lo", doubles(r.root_lo)},
             {"hi", doubles(r.root_hi)}};
-  if (req.shard) d["shard"] = shard_json(req);
+  if (names_a_shard(req)) d["shard"] = shard_json(req);
   return {"tight.skew.domain", "tight.skew.domain", {"tight.skew.spec"}, d};
 }
 }  // namespace
