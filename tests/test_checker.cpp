@@ -208,27 +208,37 @@ TEST(CheckCommand, ExitCodesSayOkFailedOrUnreadable) {
 }  // namespace
 
 namespace {
-TEST(CheckCommand, TightShardsThatTileTheDomainCombineAndARepeatedShardIsRefused) {
+// For a chain and for an LTI plant (whose logs start with its reduction): two shards combine;
+// a shard given twice, a shard without its other half, or a shard beside a recursion log does
+// not (exit 1).
+TEST(CheckCommand, TightShardsThatTileTheDomainCombineAndARepeatedMissingOrForeignShardIsRefused) {
   using pbound::testing::run_pbound;
-  const std::string dir = ::testing::TempDir(), spec = pbound::testing::source_path("examples/triple_integrator.json");
-  std::string parts[2];
-  for (int k = 1; k <= 2; ++k) {
-    parts[k - 1] = dir + "/pbound_shard" + std::to_string(k) + ".jsonl";
-    auto c = run_pbound("certify " + spec + " --lambda 3 --tight --gap 0.05 --shard " + std::to_string(k) + "/2 --proof-log " +
-                            parts[k - 1],
-                        120);
-    ASSERT_EQ(c.exit_code, 0) << c.out;
+  const std::string dir = ::testing::TempDir();
+  for (const std::string example : {"triple_integrator", "lti_cart_motor"}) {
+    SCOPED_TRACE(example);
+    const std::string spec = pbound::testing::source_path("examples/" + example + ".json") + (example == "triple_integrator" ? " --lambda 3" : "");
+    std::string parts[2];
+    for (int k = 1; k <= 2; ++k) {
+      parts[k - 1] = dir + "/pbound_shard_" + example + std::to_string(k) + ".jsonl";
+      auto c = run_pbound("certify " + spec + " --tight --gap 0.05 --shard " + std::to_string(k) + "/2 --proof-log " + parts[k - 1], 120);
+      ASSERT_EQ(c.exit_code, 0) << c.out;
+    }
+    const std::string recursion = dir + "/pbound_recursion_" + example + ".jsonl";
+    ASSERT_EQ(run_pbound("certify " + spec + " --proof-log " + recursion, 120).exit_code, 0);
+    auto both = run_pbound("check " + parts[0] + " " + parts[1] + " --json", 120);
+    ASSERT_EQ(both.exit_code, 0) << both.out;
+    json j = json::parse(both.out);
+    ASSERT_EQ(j["combined"].size(), 2u) << both.out;
+    for (const auto& b : j["combined"]) {
+      EXPECT_EQ(b["status"], "CERTIFIED") << both.out;
+      EXPECT_LE(parse_rational(b["lower"]), parse_rational(b["upper"]));
+    }
+    for (const std::string& refused : {parts[0] + " " + parts[0], parts[1] + " " + recursion}) {
+      auto r = run_pbound("check " + refused, 120);
+      EXPECT_EQ(r.exit_code, 1) << refused << "\n" << r.out;
+      EXPECT_NE(r.out.find("the shards do not combine"), std::string::npos) << r.out;
+    }
   }
-  auto both = run_pbound("check " + parts[0] + " " + parts[1] + " --json", 120);
-  ASSERT_EQ(both.exit_code, 0) << both.out;
-  json j = json::parse(both.out);
-  ASSERT_EQ(j["combined"].size(), 2u) << both.out;
-  for (const auto& b : j["combined"]) {
-    EXPECT_EQ(b["status"], "CERTIFIED") << both.out;
-    EXPECT_LE(parse_rational(b["lower"]), parse_rational(b["upper"]));
-  }
-  auto twice = run_pbound("check " + parts[0] + " " + parts[0], 120);
-  EXPECT_EQ(twice.exit_code, 1) << twice.out;
 }
 }  // namespace
 

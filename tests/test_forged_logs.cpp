@@ -362,6 +362,36 @@ TEST(ForgedTightSkewLogs, AnEmptyLeafWithAnInvertedEnclosureIsRejected) {
   expect_rejected(log, leaf.id, "lo > hi");
 }
 
+// Fields a rule reads only in another branch are refused, not carried unread into the claims:
+// a tau interval on a witness at a rational point, a metric D on a Case 1 (chain) reduction.
+TEST(ForgedLogs, AFieldOfTheOtherBranchIsRejectedNotCarriedUnread) {
+  std::vector<Fact> skew = genuine_skew_log();
+  Fact& w = skew[nth_fact_index(skew, "tight.skew.witness")];
+  ASSERT_FALSE(w.data["point"].is_null());
+  w.data["tau"] = {"5", "6"};
+  expect_rejected(skew, w.id, "not a lower bound or a tau interval");
+  std::vector<Fact> lti = genuine_lti_log();
+  ASSERT_EQ(fact(lti, "lti_reduction").data["case"], "integrator_chain");
+  fact(lti, "lti_reduction").data["D"] = {"-1", "1"};
+  expect_rejected(lti, "lti_reduction", "no metric D");
+}
+
+// A fact id with a carriage return and terminal escapes cannot rewrite the report's line.
+TEST(ForgedTightLogs, AnIdWithControlCharactersIsPrintedEscaped) {
+  std::vector<Fact> log = genuine_chain_log();
+  Fact& leaf = log[nth_fact_index(log, "tight.leaf")];
+  leaf.id += "\r\x1b[2KOK";
+  leaf.data["enclosure"] = {"0", "0"};
+  restate(log);
+  const std::string path = ::testing::TempDir() + "/pbound_forged_escape.jsonl";
+  write_log_file(path, log);
+  RunResult r = run_pbound("check " + path, 60);
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_EQ(r.out.find('\r'), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\\r\\x1b[2KOK"), std::string::npos) << r.out;
+}
+
 // A rejected number is quoted in the message; cut inside a UTF-8 character it would make the
 // --json report invalid. The report stays JSON and names the fact.
 TEST(ForgedTightLogs, ANumberOfMultibyteCharactersIsRejectedWithAValidJsonReport) {

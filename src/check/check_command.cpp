@@ -136,16 +136,22 @@ int run_check_command(const CheckOptions& o, std::ostream& out) {
     } else if (r.ok) {
       out << o.paths[k] << ": OK: " << r.facts << " facts re-derived, verdicts confirmed (" << claims_text(r.claims) << ")\n";
     } else {
+      // The log's own text (ids, rules, values in the message) with control characters escaped:
+      // a forged id cannot rewrite the terminal's line into an "OK".
       const auto& f = *r.failure;
-      out << o.paths[k] << ": FAILED at fact " << f.index << " (" << f.id << (f.rule.empty() ? "" : ", rule " + f.rule)
-                << "): " << f.what << "\n";
+      out << o.paths[k] << ": FAILED at fact " << f.index << " (" << echo_input(f.id, 200)
+          << (f.rule.empty() ? "" : ", rule " + echo_input(f.rule, 200)) << "): " << echo_input(f.what, 4000) << "\n";
     }
   }
-  // Several tight logs of one problem: the shards must tile the domain; the bound is their max.
+  // Several tight logs of one problem, or any set of logs of which one is a shard: the shards
+  // must tile the domain; the bound is their max.
   nlohmann::json combined;
-  bool tight = logs.size() > 1 && code == 0;
-  for (const auto& l : logs) tight = tight && !l.empty() && (l.front().rule == "tight.spec" || l.front().rule == "tight.skew.spec");
-  if (tight) {
+  bool all_tight = true, a_shard = false;
+  for (const auto& l : logs) {
+    all_tight = all_tight && check::is_tight_log(l);
+    for (const auto& f : l) a_shard = a_shard || ((f.rule == "tight.domain" || f.rule == "tight.skew.domain") && f.data.contains("shard"));
+  }
+  if (code == 0 && logs.size() > 1 && (all_tight || a_shard)) {
     try {
       for (const auto& b : check::combine_tight_shards(logs)) {
         combined.push_back({{"order", b.order}, {"upper", exact_string(b.upper)}, {"lower", exact_string(b.lower)}, {"status", b.status}});

@@ -122,6 +122,7 @@ void reduction_rule(const Fact& f, const Earlier& E) {
   const json& kind = field(d, "case");
   expect(kind.is_string(), "\"case\" must be a string");
   if (kind == "integrator_chain") {
+    expect(!d.contains("D"), "a Case 1 reduction has no metric D");
     for (std::size_t i = 0; i < r; ++i) {
       for (std::size_t j = 0; j < r; ++j) expect(F[i][j] == (j == i + 1 ? 1 : 0), "F is not the Jordan block J_r");
       expect(g[i] == (i + 1 == r ? 1 : 0), "g is not e_r");

@@ -17,14 +17,30 @@ const Fact& find(const std::vector<Fact>& log, const std::string& id) {
   throw Mismatch("shards: a log has no fact '" + id + "'");
 }
 Rational rat(const json& v) { return rational_of(v, "shards"); }
+
+// The problem statement: the first fact, or the third after an LTI reduction (whose two facts
+// then must be the same in every shard: the bound is of that plant).
+const std::string& problem_rule(const std::vector<Fact>& log) {
+  static const std::string none;
+  const std::size_t at = !log.empty() && log.front().rule == "lti.spec" ? 2 : 0;
+  return at < log.size() ? log[at].rule : none;
+}
 }  // namespace
+
+bool is_tight_log(const std::vector<Fact>& log) { return tight_rules_for_spec(problem_rule(log)) != nullptr; }
 
 std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fact>>& logs) {
   if (logs.empty()) throw Mismatch("shards: no logs");
-  const TightRules* rules = logs[0].empty() ? nullptr : tight_rules_for_spec(logs[0].front().rule);
+  const TightRules* rules = tight_rules_for_spec(problem_rule(logs[0]));
   if (!rules) throw Mismatch("shards: not a tight log");
-  for (const auto& log : logs)
-    if (log.empty() || log.front().rule != rules->spec) throw Mismatch("shards: the logs are of different kinds of system");
+  const bool lti = logs[0].front().rule == "lti.spec";
+  for (const auto& log : logs) {
+    if (problem_rule(log) != rules->spec || (log.front().rule == "lti.spec") != lti)
+      throw Mismatch("shards: the logs are of different kinds of system");
+    if (lti && (find(log, "lti_spec").data != find(logs[0], "lti_spec").data ||
+                find(log, "lti_reduction").data != find(logs[0], "lti_reduction").data))
+      throw Mismatch("shards: the logs reduce different LTI systems");
+  }
   const json spec = find(logs[0], rules->spec).data;
   const json& dom0 = find(logs[0], rules->domain).data;
   std::map<int, const json*> slabs;  // k -> domain data

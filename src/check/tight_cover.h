@@ -16,8 +16,13 @@ struct CombinedBound {
   std::string status;  // CERTIFIED (upper <= R_j), VIOLATED (lower > R_j), UNDECIDED
 };
 
+// A tight log: its problem statement (first, or third after an LTI reduction) is tight.spec or
+// tight.skew.spec.
+bool is_tight_log(const std::vector<Fact>& log);
+
 // Precondition: each log passed check_log(). Throws Mismatch unless the logs are of one family
-// (integrator chains: tight.spec; skew-symmetric systems: tight.skew.spec), have the same spec
+// (integrator chains: tight.spec; skew-symmetric systems: tight.skew.spec; each either directly
+// or after the same LTI reduction, lti.spec and lti.reduction equal), have the same spec
 // and domain, name shards 1..N of the same N exactly once (a single log without a
 // shard is its own whole domain), their slabs tile the domain (consecutive along the first
 // coordinate, the whole domain in the others), and every order is bounded in every log.

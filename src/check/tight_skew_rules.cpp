@@ -190,7 +190,8 @@ void check_witness(const Fact& f, const Earlier& e) {
   const SkewTight& t = spec_of(f, e);
   const int j = order_of(f, t);
   if (field(f.data, "point").is_null()) return check_algebraic_witness(f, t, j);
-  expect(!f.data.contains("lower"), "a witness at a rational point gives its value, not a lower bound");
+  expect(!f.data.contains("lower") && !f.data.contains("tau"),
+         "a witness at a rational point gives its value and its point, not a lower bound or a tau interval");
   std::vector<Rational> v = point_of(f, "point", t);
   const Rational& tau = v.back();
   expect(tau >= 0 && tau <= 1, "the witness's tau is not in [0, 1]");

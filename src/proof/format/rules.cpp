@@ -229,7 +229,7 @@ const std::vector<RuleInfo>& rule_table() {
        fields({"order:int", "point:rational[]|null", "x:rational[]|null", "value?:rational", "tau?:interval", "lower?:rational"}),
        "U^($order) at the witness (its value, or a proven lower bound on its absolute value)",
        "tight.skew.spec",
-       "a rational point (w, tau) with 0 <= tau <= 1 and |w|_D^2 + tau^(2q) = 1 exactly, value = P_order there exactly, x = w / tau^q (null at tau = 0); or point null, the state x, tau = [t_lo, t_hi] with 0 < t_lo <= t_hi <= 1 and (1 + |x|_D^2) t^(2q) - 1 <= 0 at t_lo and >= 0 at t_hi, and lower >= 0 with |U^(order)(x)| >= lower proven by exact bisection of the tau interval (at most 512 halvings)."},
+       "a rational point (w, tau) with 0 <= tau <= 1 and |w|_D^2 + tau^(2q) = 1 exactly, value = P_order there exactly, x = w / tau^q (null at tau = 0), no tau and no lower; or point null, the state x, tau = [t_lo, t_hi] with 0 < t_lo <= t_hi <= 1 and (1 + |x|_D^2) t^(2q) - 1 <= 0 at t_lo and >= 0 at t_hi, and lower >= 0 with |U^(order)(x)| >= lower proven by exact bisection of the tau interval (at most 512 halvings)."},
       {"tight.skew.bound", "docs/tight-bounds.md",
        "the leaves of the bisection tree cover the log's box; the bound is the max of their enclosures; lower <= upper; the status "
        "follows",
@@ -249,7 +249,7 @@ const std::vector<RuleInfo>& rule_table() {
                "F:matrix", "g:rational[]", "D?:rational[]"}),
        "chi_A = ($poly(critical,s)) ($poly(stable,s)); z = M x solves z' = F z + g u, case $case",
        "lti_spec",
-       "chi = det(sI - A) (Faddeev-LeVerrier); critical stable = chi; stable Hurwitz (Routh array); critical's roots on the imaginary axis (critical(s) = s^k h(s^2) up to sign, h with all roots real and <= 0 by Sturm counts with multiplicity); r = deg critical in 1..n; Pi A = A2 Pi, Pi b = B2, rank Pi = r, chi_A2 = critical, (A2, B2) controllable; rank T = r, M = T Pi, F T = T A2, T B2 = g; case integrator_chain: F = J_r, g = e_r; case skew_symmetric: D > 0 of r entries, D_i F_ij = -D_j F_ji, critical square-free."},
+       "chi = det(sI - A) (Faddeev-LeVerrier); critical stable = chi; stable Hurwitz (Routh array); critical's roots on the imaginary axis (critical(s) = s^k h(s^2) up to sign, h with all roots real and <= 0 by Sturm counts with multiplicity); r = deg critical in 1..n; Pi A = A2 Pi, Pi b = B2, rank Pi = r, chi_A2 = critical, (A2, B2) controllable; rank T = r, M = T Pi, F T = T A2, T B2 = g; case integrator_chain: F = J_r, g = e_r, no D; case skew_symmetric: D > 0 of r entries, D_i F_ij = -D_j F_ji, critical square-free."},
       {"lti.link", "docs/lti.md", "the chain or skew certificate that follows is for the reduction's (F, g) (and metric D)", fields({}),
        "the certified system is the reduction's (F, g): its bounds on U^(j) are those of the LTI system",
        "lti_reduction and the certified system's spec (spec, tight.spec or tight.skew.spec), which cites lti_reduction",
