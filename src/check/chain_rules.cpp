@@ -96,12 +96,6 @@ Params params_of(const Fact& sat) {
   return {rational(sat.data, "sigma_max"), rational(sat.data, "L"), rational(sat.data, "S"), rational(sat.data, "alpha")};
 }
 
-Rational pow_q(Rational x, int k) {
-  Rational r(1);
-  for (int i = 0; i < k; ++i) r *= x;
-  return r;
-}
-
 Rational bound_for_order(const ChainSpec& s, int j) {
   if (!s.against_min_R || s.p < 1) return s.R[static_cast<std::size_t>(j)];
   return *std::min_element(s.R.begin() + 1, s.R.end());
@@ -320,7 +314,7 @@ void mu_bar_rule(const Fact& f, const Earlier& E) {
   Params sp = params_of(saturation_fact(f, E, i));
   const Fact& bar = cited_of(f, E, lvl("sigma", i) + ".bar" + std::to_string(a), "chain.sigma_bar");
   expect(integer(bar.data, "level") == i && integer(bar.data, "order") == a, "the cited sigma-bar is not (i, a)");
-  Rational v = rational(mu.data, "mu_max") / sp.sigma_max * pow_q(sp.L / rational(mu.data, "L"), a) * rational(bar.data, "value");
+  Rational v = rational(mu.data, "mu_max") / sp.sigma_max * power(sp.L / rational(mu.data, "L"), a) * rational(bar.data, "value");
   expect_equal(rational(f.data, "value"), v, "mu-bar");
 }
 
@@ -353,7 +347,7 @@ void mu_tilde_rule(const Fact& f, const Earlier& E) {
   Params sp = params_of(saturation_fact(f, E, s.n));
   const Fact& bar = cited_of(f, E, lvl("sigma", s.n) + ".bar" + std::to_string(q), "chain.sigma_bar");
   expect(integer(bar.data, "level") == s.n && integer(bar.data, "order") == q, "the cited sigma-bar is not (n, q)");
-  expect_equal(rational(f.data, "value"), s.R[0] * rational(bar.data, "value") * pow_q(sp.L, q) / sp.sigma_max, "mu-tilde");
+  expect_equal(rational(f.data, "value"), s.R[0] * rational(bar.data, "value") * power(sp.L, q) / sp.sigma_max, "mu-tilde");
 }
 
 void b_under_rule(const Fact& f, const Earlier& E) {

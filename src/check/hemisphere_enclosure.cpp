@@ -85,8 +85,7 @@ bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Ration
     const bool tau = i + 1 == lo.size();
     const int k = tau ? 2 * q : 2;  // tau^(2q), D_i w_i^2
     const Rational weight = tau || metric.empty() ? Rational(1) : metric[i];  // > 0 (read_skew_spec)
-    Rational a = 1, b = 1;
-    for (int t = 0; t < k; ++t) a *= lo[i], b *= hi[i];
+    const Rational a = power(lo[i], k), b = power(hi[i], k);
     smallest += lo[i] <= 0 && hi[i] >= 0 ? Rational(0) : weight * std::min(a, b);
     largest += weight * std::max(a, b);
   }

@@ -31,12 +31,6 @@ SkewSpec read_skew_spec(const json& d) {
   return s;
 }
 
-Rational pow_q(const Rational& x, int k) {
-  Rational r(1);
-  for (int i = 0; i < k; ++i) r *= x;
-  return r;
-}
-
 void expect_skew_symmetric(const SkewSpec& s) {
   for (int i = 0; i < s.n; ++i)
     for (int k = 0; k < s.n; ++k) expect(s.weight(i) * s.A[i][k] == -s.weight(k) * s.A[k][i], "A is not skew-symmetric (in the metric D)");

@@ -44,7 +44,4 @@ Field derive_field(const SkewSpec& s);
 // The Lie derivative sum_i dP/dv_i f_i of P along the field.
 MPoly lie_derivative(const MPoly& P, const Field& F);
 
-// x^k exactly.
-Rational pow_q(const Rational& x, int k);
-
 }  // namespace pbound::check

@@ -65,18 +65,18 @@ Terms lift(const Terms& P, int q, const SkewSpec& s) {
   for (const auto& [e, c] : P) {
     long d = degree(e);
     long r = (top[d % (2L * q)] - d) / (2L * q);
-    Terms power{{e, c}};
+    Terms term_power{{e, c}};
     for (long k = 0; k < r; ++k) {
       Terms next;
-      for (const auto& [g, cg] : power)
+      for (const auto& [g, cg] : term_power)
         for (int i = 0; i <= n; ++i) {
           Exponents h = g;
           h[static_cast<std::size_t>(i)] += i < n ? 2 : 2 * q;
           add_term(next, h, i < n ? cg * s.weight(i) : cg);
         }
-      power.swap(next);
+      term_power.swap(next);
     }
-    for (const auto& [g, cg] : power) add_term(out, g, cg);
+    for (const auto& [g, cg] : term_power) add_term(out, g, cg);
   }
   return out;
 }
@@ -90,10 +90,10 @@ Rational monomial_sup_power(const Exponents& e, int q, const SkewSpec& s) {
   if (N == 0) return Rational(1);  // the constant monomial
   Rational r(1);
   for (std::size_t i = 0; i < n; ++i)
-    if (e[i] > 0) r *= pow_q(Rational(static_cast<long>(q) * e[i], N), q * e[i]);
-  if (e.back() > 0) r *= pow_q(Rational(e.back(), N), e.back());
+    if (e[i] > 0) r *= power(Rational(static_cast<long>(q) * e[i], N), q * e[i]);
+  if (e.back() > 0) r *= power(Rational(e.back(), N), e.back());
   for (std::size_t i = 0; i < n; ++i)
-    if (e[i] > 0) r *= pow_q(1 / s.weight(static_cast<int>(i)), q * e[i]);
+    if (e[i] > 0) r *= power(1 / s.weight(static_cast<int>(i)), q * e[i]);
   return r;
 }
 
@@ -198,12 +198,12 @@ void m_rule(const Fact& f, const Earlier& E) {
       const json& ex = field(term, "exponents");
       expect(ex.is_array() && ex == json(e), "the bounded polynomial of beta^" + std::to_string(k) + " has another monomial");
       expect_equal(rational(term, "coefficient"), c, "a coefficient of the bounded polynomial");
-      Rational power = monomial_sup_power(e, q, s);
-      expect_equal(rational(term, "sup_power"), power, "a monomial's sup^(2q)");
+      Rational sup = monomial_sup_power(e, q, s);
+      expect_equal(rational(term, "sup_power"), sup, "a monomial's sup^(2q)");
       expect(integer(term, "root") == 2 * q, "a monomial's root is not 2q");
       Rational up = rational(term, "sup_upper");
-      expect(up >= 0 && pow_q(up, 2 * q) >= power, "a monomial's sup is not bounded by its sup_upper");
-      if (boolean(term, "exact")) expect(pow_q(up, 2 * q) == power, "a monomial's sup is claimed exact but is not");
+      expect(up >= 0 && power(up, 2 * q) >= sup, "a monomial's sup is not bounded by its sup_upper");
+      if (boolean(term, "exact")) expect(power(up, 2 * q) == sup, "a monomial's sup is claimed exact but is not");
       bound += abs_q(c) * up;
     }
     expect_equal(rational(part, "bound"), bound, "the bound of beta^" + std::to_string(k));
@@ -224,12 +224,12 @@ void amplitude_rule(const Fact& f, const Earlier& E) {
   for (int i = 0; i < s.n; ++i) b2 += s.weight(i) * s.b[i] * s.b[i];  // |b|_D^2
   Rational gamma(m, q);
   gamma.canonicalize();
-  Rational power = pow_q(b2, q) * pow_q(gamma, m) / pow_q(1 + gamma, q + m);
-  expect_equal(rational(f.data, "c0_power"), power, "c0^(2q)");
+  Rational c0 = power(b2, q) * power(gamma, m) / power(1 + gamma, q + m);
+  expect_equal(rational(f.data, "c0_power"), c0, "c0^(2q)");
   expect(integer(f.data, "root") == 2 * q, "the root is not 2q");
   Rational up = rational(f.data, "c0_upper");
-  expect(up >= 0 && pow_q(up, 2 * q) >= power, "c0_upper is below c0");
-  if (boolean(f.data, "exact")) expect(pow_q(up, 2 * q) == power, "c0 is claimed exact but is not");
+  expect(up >= 0 && power(up, 2 * q) >= c0, "c0_upper is below c0");
+  if (boolean(f.data, "exact")) expect(power(up, 2 * q) == c0, "c0 is claimed exact but is not");
 }
 
 // Order j's constraint Q(beta) <= 0: M_j(beta) - R_j, or c0^(2q) beta^(2q) - R_0^(2q).
@@ -237,7 +237,7 @@ QPoly constraint(const Fact& f, const Earlier& E, const SkewSpec& s, int j) {
   if (j >= 1) return M_of(f, E, j) - QPoly::constant(s.R[static_cast<std::size_t>(j)]);
   const Fact& a = cited_of(f, E, "amplitude", "skew.amplitude");
   int root = integer(a.data, "root");
-  return QPoly::monomial(rational(a.data, "c0_power"), root) - QPoly::constant(pow_q(s.R[0], root));
+  return QPoly::monomial(rational(a.data, "c0_power"), root) - QPoly::constant(power(s.R[0], root));
 }
 
 void monotone(const QPoly& Q, int j) {
@@ -304,7 +304,7 @@ void verdict_rule(const Fact& f, const Earlier& E) {
     const Fact& a = cited_of(f, E, "amplitude", "skew.amplitude");
     int root = integer(a.data, "root");
     value = rational(a.data, "c0_upper") * beta;
-    holds = rational(a.data, "c0_power") * pow_q(beta, root) <= pow_q(s.R[0], root);
+    holds = rational(a.data, "c0_power") * power(beta, root) <= power(s.R[0], root);
   } else {
     value = M_of(f, E, j)(beta);
     holds = value <= s.R[static_cast<std::size_t>(j)];

@@ -130,7 +130,7 @@ QPoly along_ray(const MPoly& U, const Rational& beta, const std::vector<Rational
     int k = e.back();
     Rational coef = c(beta);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      coef *= pow_q(x[i], e[i]);
+      coef *= power(x[i], e[i]);
       k += q * e[i];
     }
     by_degree[k] += coef;
@@ -169,7 +169,7 @@ void check_algebraic_witness(const Fact& f, const SkewTight& t, int j) {
   std::vector<Rational> iv = rationals_of(field(f.data, "tau"), 2, f.id + " tau");
   Rational a = iv[0], b = iv[1];
   expect(0 < a && a <= b && b <= 1, "the tau interval is not inside (0, 1]");
-  auto excess = [&](const Rational& s) -> Rational { return G * pow_q(s, 2 * t.q) - 1; };  // not a GMP expression of a temporary
+  auto excess = [&](const Rational& s) -> Rational { return G * power(s, 2 * t.q) - 1; };  // not a GMP expression of a temporary
   expect(excess(a) <= 0 && excess(b) >= 0, "the tau interval does not hold the root of (1 + |x|_D^2) t^(2q) - 1");
   const Rational lower = rational(f.data, "lower");
   expect(lower >= 0, "the claimed lower bound is negative");
@@ -194,7 +194,7 @@ void check_witness(const Fact& f, const Earlier& e) {
   std::vector<Rational> v = point_of(f, "point", t);
   const Rational& tau = v.back();
   expect(tau >= 0 && tau <= 1, "the witness's tau is not in [0, 1]");
-  Rational g = pow_q(tau, 2 * t.q);
+  Rational g = power(tau, 2 * t.q);
   for (int i = 0; i < t.s.n; ++i) g += t.s.weight(i) * v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
   expect(g == 1, "the witness is not on the hemisphere: |w|_D^2 + tau^(2q) = " + exact_string(g));
   Rational value = t.U[static_cast<std::size_t>(j)](v, t.beta);
@@ -206,7 +206,7 @@ void check_witness(const Fact& f, const Earlier& e) {
     return;
   }
   std::vector<Rational> state(static_cast<std::size_t>(t.s.n));
-  Rational s = pow_q(tau, t.q);
+  Rational s = power(tau, t.q);
   for (int i = 0; i < t.s.n; ++i) state[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(i)] / s;
   expect(rationals_of(x, state.size(), f.id + " x") == state, "the state x = w / tau^q differs");
 }

@@ -1,6 +1,6 @@
-// The exact core's conversions of rationals: exact and decimal text, floor(log2). Parsing
-// user text (rational_input.cpp) and the shorter forms (rational_rounding.cpp) are outside
-// the core: the checker makes neither.
+// The exact core's conversions of rationals: exact and decimal text, powers, floor(log2).
+// Parsing user text (rational_input.cpp) and the shorter forms (rational_rounding.cpp) are
+// outside the core: the checker makes neither.
 #include "exact/rational.h"
 
 namespace pbound {
@@ -17,6 +17,14 @@ std::string exact_string(const Rational& q) {
   Rational c = q;
   c.canonicalize();
   return c.get_str();
+}
+
+Rational power(const Rational& q, unsigned long k) {
+  Rational r = q;
+  r.canonicalize();
+  mpz_pow_ui(r.get_num_mpz_t(), r.get_num_mpz_t(), k);
+  mpz_pow_ui(r.get_den_mpz_t(), r.get_den_mpz_t(), k);
+  return r;
 }
 
 long floor_log2(const Rational& q) {

@@ -40,4 +40,7 @@ long floor_log2(const Rational& q);
 
 inline Rational abs_q(const Rational& q) { return q < 0 ? Rational(-q) : q; }
 
+// q^k exactly, in lowest terms (0^0 = 1).
+Rational power(const Rational& q, unsigned long k);
+
 }  // namespace pbound
