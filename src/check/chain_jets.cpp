@@ -7,47 +7,12 @@
 #include "check/chain_series.h"
 #include "check/checker.h"
 #include "check/exact_data.h"
+#include "exact/linear_algebra.h"
+#include "exact/poly.h"
 
 namespace pbound::check {
 
-namespace {
 using nlohmann::json;
-
-Rational rat(const json& v, const std::string& what) { return rational_of(v, what); }
-std::vector<Rational> rats(const json& v, std::size_t n, const std::string& what) { return rationals_of(v, n, what); }
-
-Rational eval_derivative(const std::vector<Rational>& c, int order, const Rational& x) {
-  Rational s = 0;
-  for (int k = static_cast<int>(c.size()) - 1; k >= order; --k) {
-    Rational f = 1;
-    for (int t = 0; t < order; ++t) f *= k - t;
-    s = s * x + f * c[k];
-  }
-  return s;
-}
-
-std::vector<std::vector<Rational>> inverse(std::vector<std::vector<Rational>> M) {
-  const int n = static_cast<int>(M.size());
-  std::vector<std::vector<Rational>> I(n, std::vector<Rational>(n, Rational(0)));
-  for (int i = 0; i < n; ++i) I[i][i] = 1;
-  for (int c = 0; c < n; ++c) {
-    int piv = c;
-    while (piv < n && M[piv][c] == 0) ++piv;
-    if (piv == n) throw Mismatch("tight.spec: the gain matrix K is singular");
-    std::swap(M[c], M[piv]);
-    std::swap(I[c], I[piv]);
-    Rational d = M[c][c];
-    for (int t = 0; t < n; ++t) M[c][t] /= d, I[c][t] /= d;
-    for (int r = 0; r < n; ++r)
-      if (r != c && M[r][c] != 0) {
-        Rational f = M[r][c];
-        for (int t = 0; t < n; ++t) M[r][t] -= f * M[c][t], I[r][t] -= f * I[c][t];
-      }
-  }
-  return I;
-}
-
-}  // namespace
 
 DG operator+(const DG& a, const DG& b) {
   DG r = a.dim >= b.dim ? a : b;
@@ -163,8 +128,7 @@ std::vector<Rational> taylor_exact(const std::vector<CheckPiece>& pieces, const 
       const int deg = static_cast<int>(c.size()) - 1;
       for (int i = 0; i < deg; ++i)
         for (int k = deg - 1; k >= i; --k) c[k] += w * c[k + 1];
-      c.resize(std::max<std::size_t>(c.size(), static_cast<std::size_t>(count)), Rational(0));
-      c.resize(count);
+      c.resize(count, Rational(0));
       return c;
     }
   throw Mismatch("checker: no saturation piece holds the argument");
@@ -221,9 +185,13 @@ CheckChain chain_from_spec(const json& d) {
   if (c.n < 1 || c.n > 8 || c.p < 0 || c.p > 16) throw Mismatch("tight.spec: n or p out of range");
   if (!d.contains("k") || !d["k"].is_array() || d["k"].size() != static_cast<std::size_t>(c.n))
     throw Mismatch("tight.spec: k must have n rows");
-  for (const auto& row : d["k"]) c.k.push_back(rats(row, c.n, "tight.spec k"));
-  c.a = rats(d.at("a"), c.n, "tight.spec a");
-  c.Kinv = inverse(c.k);
+  for (const auto& row : d["k"]) c.k.push_back(rationals_of(row, c.n, "tight.spec k"));
+  c.a = rationals_of(d.at("a"), c.n, "tight.spec a");
+  try {
+    c.Kinv = inverse(c.k);
+  } catch (const std::domain_error&) {
+    throw Mismatch("tight.spec: the gain matrix K is singular");
+  }
   // A is the chain's shift (x_i' = x_{i+1}), b = e_n: (K A)[i][col] = K[i][col - 1], K b = column n of K.
   c.Ar.assign(c.n, std::vector<Rational>(c.n, Rational(0)));
   for (int i = 0; i < c.n; ++i)
@@ -244,11 +212,11 @@ CheckChain chain_from_spec(const json& d) {
     if (!sig[i].is_array() || sig[i].empty()) throw Mismatch(what + ": no pieces");
     for (const auto& pj : sig[i]) {
       CheckPiece pc;
-      pc.from = rat(pj.at("from"), what);
+      pc.from = rational_of(pj.at("from"), what);
       pc.to_inf = pj.at("to").is_null();
-      if (!pc.to_inf) pc.to = rat(pj.at("to"), what);
+      if (!pc.to_inf) pc.to = rational_of(pj.at("to"), what);
       if (!pj.at("coefficients").is_array() || pj.at("coefficients").empty()) throw Mismatch(what + ": empty polynomial");
-      for (const auto& x : pj.at("coefficients")) pc.c.push_back(rat(x, what));
+      for (const auto& x : pj.at("coefficients")) pc.c.push_back(rational_of(x, what));
       pos.push_back(pc);
     }
     // Contiguous from 0 to infinity, constant on the last piece, C^p at every breakpoint, and
@@ -260,13 +228,13 @@ CheckChain chain_from_spec(const json& d) {
       if (!last && !(pos[t].from < pos[t].to && pos[t].to == pos[t + 1].from)) throw Mismatch(what + ": pieces not contiguous");
       if (!last)
         for (int o = 0; o <= c.p; ++o)
-          if (eval_derivative(pos[t].c, o, pos[t].to) != eval_derivative(pos[t + 1].c, o, pos[t].to))
+          if (QPoly(pos[t].c).derivative(o)(pos[t].to) != QPoly(pos[t + 1].c).derivative(o)(pos[t].to))
             throw Mismatch(what + ": not C^p at a breakpoint");
     }
     for (std::size_t k = 1; k < pos.back().c.size(); ++k)
       if (pos.back().c[k] != 0) throw Mismatch(what + ": the last piece is not constant");
     for (int o = 0; o <= c.p; o += 2)
-      if (eval_derivative(pos[0].c, o, Rational(0)) != 0) throw Mismatch(what + ": not odd and C^p at 0");
+      if (QPoly(pos[0].c).derivative(o)(Rational(0)) != 0) throw Mismatch(what + ": not odd and C^p at 0");
     std::vector<CheckPiece> line;
     for (std::size_t t = pos.size(); t-- > 0;) {  // r < 0: -P(-r) on [-to, -from]
       CheckPiece m;

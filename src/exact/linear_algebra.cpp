@@ -1,5 +1,5 @@
-// The exact core's linear algebra: the row reduction, the rank and the Kalman matrix, which
-// the checker uses; products, inverses, solutions and kernels are in matrix_algebra.cpp.
+// The exact core's linear algebra: the row reduction, the rank, the Kalman matrix and the
+// inverse, which the checker uses; products, solutions and kernels are in matrix_algebra.cpp.
 #include "exact/linear_algebra.h"
 
 #include <algorithm>
@@ -26,6 +26,20 @@ std::vector<std::size_t> row_reduce(RationalMatrix& M, std::size_t aug) {
     ++r;
   }
   return pivots;
+}
+
+RationalMatrix inverse(const RationalMatrix& A) {
+  const std::size_t n = A.size();
+  RationalMatrix M = A;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (M[i].size() != n) throw std::invalid_argument("inverse: matrix is not square");
+    for (std::size_t j = 0; j < n; ++j) M[i].push_back(Rational(i == j ? 1 : 0));
+  }
+  if (row_reduce(M, n).size() < n) throw std::domain_error("inverse: singular matrix");
+  RationalMatrix X(n, std::vector<Rational>(n));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) X[i][j] = M[i][n + j] / M[i][i];
+  return X;
 }
 
 namespace {

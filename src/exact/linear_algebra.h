@@ -1,7 +1,7 @@
 #pragma once
 // Small exact linear algebra over the rationals: one Gaussian elimination serves the rank and
-// the solution of a square system. The row reduction, rank and Kalman matrix are in the exact
-// core (linear_algebra.cpp); the rest, which only the producer uses, in matrix_algebra.cpp.
+// the solution of a square system. The row reduction, rank, Kalman matrix and inverse are in the
+// exact core (linear_algebra.cpp); the rest, which only the producer uses, in matrix_algebra.cpp.
 #include <vector>
 
 #include "exact/rational.h"

@@ -1,5 +1,5 @@
-// Outside the exact core: the products, inverses, solutions and kernels the producer needs
-// (the checker uses only the rank and the Kalman matrix, exact/linear_algebra.cpp).
+// Outside the exact core: the products, solutions and kernels the producer needs (the checker
+// uses only the rank, the Kalman matrix and the inverse, exact/linear_algebra.cpp).
 #include <stdexcept>
 
 #include "exact/linear_algebra.h"
@@ -52,20 +52,6 @@ RationalMatrix transpose(const RationalMatrix& A) {
   for (std::size_t i = 0; i < A.size(); ++i)
     for (std::size_t j = 0; j < A[i].size(); ++j) T[j][i] = A[i][j];
   return T;
-}
-
-RationalMatrix inverse(const RationalMatrix& A) {
-  const std::size_t n = A.size();
-  RationalMatrix M = A;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (M[i].size() != n) throw std::invalid_argument("inverse: matrix is not square");
-    for (std::size_t j = 0; j < n; ++j) M[i].push_back(Rational(i == j ? 1 : 0));
-  }
-  if (row_reduce(M, n).size() < n) throw std::domain_error("inverse: singular matrix");
-  RationalMatrix X(n, std::vector<Rational>(n));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) X[i][j] = M[i][n + j] / M[i][i];
-  return X;
 }
 
 std::vector<std::vector<Rational>> kernel_basis(RationalMatrix M, std::size_t cols) {
