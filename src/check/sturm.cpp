@@ -6,49 +6,11 @@
 namespace pbound::check {
 
 namespace {
-// Quotient and remainder of a by b (b != 0), exact.
-void divide(const QPoly& a, const QPoly& b, QPoly& quotient, QPoly& remainder) {
-  std::vector<Rational> r = a.coefficients(), q;
-  const int db = b.degree();
-  const Rational& lead = b.coefficients().back();
-  if (static_cast<int>(r.size()) - 1 >= db) q.assign(r.size() - static_cast<std::size_t>(db), Rational(0));
-  for (int k = static_cast<int>(r.size()) - 1; k >= db; --k) {
-    if (r[k] == 0) continue;
-    Rational f = r[k] / lead;
-    q[static_cast<std::size_t>(k - db)] = f;
-    for (int i = 0; i <= db; ++i) r[static_cast<std::size_t>(k - db + i)] -= f * b.coefficients()[static_cast<std::size_t>(i)];
-  }
-  quotient = QPoly(q);
-  remainder = QPoly(r);
-}
-
-QPoly rem(const QPoly& a, const QPoly& b) {
-  QPoly q, r;
-  divide(a, b, q, r);
-  return r;
-}
-
+// a / b, exact (b divides a).
 QPoly quo(const QPoly& a, const QPoly& b) {
-  QPoly q, r;
-  divide(a, b, q, r);
-  if (!r.is_zero()) throw std::logic_error("sturm: inexact division");
-  return q;
-}
-
-QPoly monic_gcd(QPoly a, QPoly b) {
-  while (!b.is_zero()) {
-    QPoly r = rem(a, b);
-    a = b;
-    b = r;
-  }
-  if (a.is_zero()) return a;
-  return a * Rational(1 / a.coefficients().back());
-}
-
-// p divided by gcd(p, p'): the same distinct roots, each simple.
-QPoly square_free(const QPoly& p) {
-  if (p.degree() <= 0) return p;
-  return quo(p, monic_gcd(p, p.derivative()));
+  QPolyDivision d = divide(a, b);
+  if (!d.remainder.is_zero()) throw std::logic_error("sturm: inexact division");
+  return d.quotient;
 }
 
 int sign(const Rational& v) { return v > 0 ? 1 : v < 0 ? -1 : 0; }
@@ -74,7 +36,7 @@ int variations(const std::vector<QPoly>& chain, const Bound& x, bool upper_end) 
 
 std::vector<QPoly> sturm_chain(const QPoly& p) {
   std::vector<QPoly> c = {p, p.derivative()};
-  while (!c.back().is_zero()) c.push_back(rem(c[c.size() - 2], c.back()) * Rational(-1));
+  while (!c.back().is_zero()) c.push_back(divide(c[c.size() - 2], c.back()).remainder * Rational(-1));
   c.pop_back();
   return c;
 }
@@ -87,12 +49,12 @@ int roots_in_half_open(const QPoly& q, const Bound& a, const Bound& b) {
 
 // Yun's algorithm: f[i-1] is the (monic) product of the roots of p of multiplicity exactly i.
 std::vector<QPoly> yun_factors(const QPoly& p) {
-  QPoly a0 = monic_gcd(p, p.derivative());
+  QPoly a0 = gcd(p, p.derivative());
   QPoly b = quo(p, a0), c = quo(p.derivative(), a0);
   QPoly d = c - b.derivative();
   std::vector<QPoly> f;
   while (b.degree() > 0) {
-    QPoly a = monic_gcd(b, d);
+    QPoly a = gcd(b, d);
     f.push_back(a);
     QPoly nb = quo(b, a);
     c = quo(d, a);
@@ -124,7 +86,7 @@ Rational nonroot_inside(const QPoly& Q, const Rational& a, const Bound& b) {
 
 int roots_in_open(const QPoly& p, const Bound& a, const Bound& b) {
   if (p.is_zero()) throw std::invalid_argument("roots_in_open: zero polynomial");
-  QPoly q = square_free(p);
+  QPoly q = square_free_part(p);
   if (q.degree() <= 0) return 0;
   int n = roots_in_half_open(q, a, b);
   if (b && q(*b) == 0) --n;
@@ -168,7 +130,10 @@ bool isolates_one_root(const Algebraic& x) {
   return n == 1;
 }
 
-QPoly square_free_part(const QPoly& p) { return square_free(p); }
+QPoly square_free_part(const QPoly& p) {
+  if (p.degree() <= 0) return p;
+  return quo(p, gcd(p, p.derivative()));
+}
 
 void bisect(Algebraic& x, const QPoly& q) {
   // The square-free part has the same single root in [lo, hi], and it is simple, so its sign
@@ -189,7 +154,7 @@ void bisect(Algebraic& x, const QPoly& q) {
 int compare(Algebraic x, Algebraic y) {
   Rational lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
   if (lo <= hi) {
-    QPoly g = monic_gcd(x.poly, y.poly);
+    QPoly g = gcd(x.poly, y.poly);
     if (g.degree() >= 1 && isolates_one_root(Algebraic{g, lo, hi})) {
       // A common root in the overlap is the root of both intervals.
       return 0;
@@ -197,7 +162,7 @@ int compare(Algebraic x, Algebraic y) {
   }
   if (x.hi < y.lo) return -1;  // separated already: no square-free parts needed
   if (y.hi < x.lo) return 1;
-  const QPoly qx = square_free(x.poly), qy = square_free(y.poly);
+  const QPoly qx = square_free_part(x.poly), qy = square_free_part(y.poly);
   for (int k = 0; k < 100000; ++k) {
     if (x.hi < y.lo) return -1;
     if (y.hi < x.lo) return 1;

@@ -105,14 +105,16 @@ QPoly operator*(const QPoly& a, const QPoly& b) {
 
 QPolyDivision divide(const QPoly& a, const QPoly& b) {
   if (b.is_zero()) throw std::invalid_argument("divide: division by the zero polynomial");
-  QPolyDivision d{QPoly(), a};
-  const Rational lead = b.coefficients().back();
-  while (!d.remainder.is_zero() && d.remainder.degree() >= b.degree()) {
-    QPoly t = QPoly::monomial(d.remainder.coefficients().back() / lead, d.remainder.degree() - b.degree());
-    d.quotient += t;
-    d.remainder -= t * b;
+  const int db = b.degree();
+  const Rational& lead = b.coefficients().back();
+  std::vector<Rational> r = a.coefficients(), q(static_cast<std::size_t>(std::max(a.degree() - db + 1, 0)));
+  for (int k = a.degree(); k >= db; --k) {  // cancel r's term of degree k exactly
+    if (r[k] == 0) continue;
+    const Rational f = r[k] / lead;
+    q[k - db] = f;
+    for (int i = 0; i <= db; ++i) r[k - db + i] -= f * b.coefficients()[i];
   }
-  return d;
+  return {QPoly(std::move(q)), QPoly(std::move(r))};
 }
 
 QPoly gcd(const QPoly& a0, const QPoly& b0) {
