@@ -6,7 +6,7 @@
 
 #include "check/chain_series.h"
 #include "check/checker.h"
-#include "check/exact_data.h"
+#include "check/read_exact.h"
 #include "exact/linear_algebra.h"
 #include "exact/poly.h"
 

@@ -46,7 +46,7 @@ ChainSpec read_spec(const Fact& spec) {
       Piece x;
       x.from = rational(pc, "from");
       const json& to = field(pc, "to");
-      if (!(to.is_string() && to.get<std::string>() == "inf")) x.to = rational_value(to, "\"to\"");
+      if (!(to.is_string() && to.get<std::string>() == "inf")) x.to = rational_of(to, "\"to\"");
       x.poly = poly(pc, "coefficients");
       sig.push_back(x);
     }

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "check/checker.h"
-#include "check/exact_data.h"
+#include "check/read_exact.h"
 #include "check/tight_cover.h"
 #include "exact/feedback_text.h"
 #include "exact/input_error.h"

@@ -1,25 +1,47 @@
 #include "check/read_exact.h"
 
-#include "check/exact_data.h"
+#include "proof/format/exact_number.h"
 
 namespace pbound::check {
 
 using nlohmann::json;
+
+Rational rational_of(const json& v, const std::string& what) {
+  if (!v.is_string()) throw Mismatch(what + ": not an exact number (a string \"p\" or \"p/q\")");
+  try {
+    return read_exact_number(v.get_ref<const std::string&>());
+  } catch (const std::invalid_argument& e) {
+    throw Mismatch(what + ": " + e.what());
+  }
+}
+
+int integer_of(const json& v, const std::string& what) {
+  if (!v.is_number_integer()) throw Mismatch(what + " is not an integer");
+  const bool in_range = v.is_number_unsigned() ? v.get<unsigned long long>() <= 1000000ull
+                                                : v.get<long long>() >= -1000000 && v.get<long long>() <= 1000000;
+  if (!in_range) throw Mismatch(what + " is out of range");
+  return static_cast<int>(v.get<long long>());
+}
+
+std::vector<Rational> rationals_of(const json& v, std::size_t size, const std::string& what) {
+  if (!v.is_array() || v.size() != size) throw Mismatch(what + ": expected a list of " + std::to_string(size));
+  std::vector<Rational> out;
+  for (const auto& x : v) out.push_back(rational_of(x, what));
+  return out;
+}
 
 const json& field(const json& obj, const std::string& key) {
   if (!obj.is_object() || !obj.contains(key)) throw Mismatch("missing field \"" + key + "\"");
   return obj[key];
 }
 
-Rational rational_value(const json& v, const std::string& what) { return rational_of(v, what); }
-
-Rational rational(const json& obj, const std::string& key) { return rational_value(field(obj, key), "\"" + key + "\""); }
+Rational rational(const json& obj, const std::string& key) { return rational_of(field(obj, key), "\"" + key + "\""); }
 
 std::vector<Rational> rationals(const json& obj, const std::string& key) {
   const json& v = field(obj, key);
   if (!v.is_array()) throw Mismatch("\"" + key + "\" is not a list");
   std::vector<Rational> out;
-  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(rational_value(v[i], "\"" + key + "\"[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(rational_of(v[i], "\"" + key + "\"[" + std::to_string(i) + "]"));
   return out;
 }
 
@@ -38,8 +60,8 @@ bool boolean(const json& obj, const std::string& key) {
 void interval(const json& obj, const std::string& key, Rational& lo, Rational& hi) {
   const json& v = field(obj, key);
   if (!v.is_array() || v.size() != 2) throw Mismatch("\"" + key + "\" is not an interval [lo, hi]");
-  lo = rational_value(v[0], "\"" + key + "\"[0]");
-  hi = rational_value(v[1], "\"" + key + "\"[1]");
+  lo = rational_of(v[0], "\"" + key + "\"[0]");
+  hi = rational_of(v[1], "\"" + key + "\"[1]");
   if (lo > hi) throw Mismatch("\"" + key + "\" has lo > hi");
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Reading exact values back from proof-log JSON (the forms of proof/emit/json_exact.h). Every
 // reader throws check::Mismatch naming the field when the value is missing or malformed, so a
-// damaged log fails at the fact that carries the damage.
+// damaged log fails at the fact that carries the damage (the checker never guesses a value).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -12,9 +12,18 @@
 
 namespace pbound::check {
 
+// A rational is a JSON string in the format's grammar (proof/format/exact_number.h: "p" or
+// "p/q" in lowest terms); anything else is a Mismatch naming `what`.
+Rational rational_of(const nlohmann::json& v, const std::string& what);
+// An integer of the format: a JSON integer in -10^6..10^6 (no float, no string, no larger value
+// that a narrowing conversion would wrap).
+int integer_of(const nlohmann::json& v, const std::string& what);
+// A list of exactly `size` rationals.
+std::vector<Rational> rationals_of(const nlohmann::json& v, std::size_t size, const std::string& what);
+
+// The same, read from the field `key` of an object.
 const nlohmann::json& field(const nlohmann::json& obj, const std::string& key);
 Rational rational(const nlohmann::json& obj, const std::string& key);
-Rational rational_value(const nlohmann::json& v, const std::string& what);
 std::vector<Rational> rationals(const nlohmann::json& obj, const std::string& key);
 QPoly poly(const nlohmann::json& obj, const std::string& key);
 int integer(const nlohmann::json& obj, const std::string& key);

@@ -3,7 +3,7 @@
 #include <map>
 
 #include "check/checker.h"
-#include "check/exact_data.h"
+#include "check/read_exact.h"
 #include "check/tight_tree.h"
 
 namespace pbound::check {

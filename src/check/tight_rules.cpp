@@ -8,7 +8,6 @@
 #include "check/chain_jets.h"
 #include "check/chain_leaf.h"
 #include "check/checker.h"
-#include "check/exact_data.h"
 #include "check/read_exact.h"
 #include "check/tight_tree.h"
 
@@ -17,14 +16,8 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-Rational rat(const json& v, const std::string& what) { return rational_of(v, what); }
-std::vector<Rational> rats(const json& v, std::size_t n, const std::string& what) { return rationals_of(v, n, what); }
-const json& field(const Fact& f, const char* key) {
-  if (!f.data.is_object() || !f.data.contains(key)) throw Mismatch(f.id + ": missing data '" + key + "'");
-  return f.data[key];
-}
 int order_of(const Fact& f, const CheckChain& c) {
-  const int j = integer_of(field(f, "order"), f.id + ": the order");
+  const int j = integer_of(data_of(f, "order"), f.id + ": the order");
   if (j < 0 || j > c.p) throw Mismatch(f.id + ": the order must be in 0..p (the domain reduction holds for j <= p only)");
   return j;
 }
@@ -37,8 +30,8 @@ const CheckChain& spec_of(const Fact& f, const Earlier& e) { return parsed(e.cit
 // domain and the GAS of the loop rest on that structure, so gains given any other way fail.
 void check_spec(const Fact& f, const Earlier&) {
   const CheckChain& c = parsed(f.data);
-  if (field(f, "system") != "integrator_chain") throw Mismatch(f.id + ": not an integrator_chain");
-  for (const Rational& R : rats(field(f, "R"), c.p, f.id + " R"))
+  if (data_of(f, "system") != "integrator_chain") throw Mismatch(f.id + ": not an integrator_chain");
+  for (const Rational& R : rationals_of(data_of(f, "R"), c.p, f.id + " R"))
     if (R <= 0) throw Mismatch(f.id + ": every R_j must be positive");
   std::vector<SaturationTuple> tuples;
   for (int i = 0; i < c.n; ++i) {
@@ -46,8 +39,9 @@ void check_spec(const Fact& f, const Earlier&) {
     for (const auto& pc : c.sigma_pos[i]) pieces.push_back({pc.from, pc.to_inf ? Bound() : Bound(pc.to), QPoly(pc.c)});
     tuples.push_back(decide_membership(pieces, c.p));
   }
-  const Rational lambda = rat(field(f, "lambda"), f.id + " lambda");
-  ChainGains g = theorem1_gains(tuples, rats(field(f, "mu_max"), c.n - 1, f.id + " mu_max"), rat(field(f, "R0"), f.id + " R0"), lambda);
+  const Rational lambda = rational_of(data_of(f, "lambda"), f.id + " lambda");
+  ChainGains g = theorem1_gains(tuples, rationals_of(data_of(f, "mu_max"), c.n - 1, f.id + " mu_max"),
+                                rational_of(data_of(f, "R0"), f.id + " R0"), lambda);
   for (int i = 0; i < c.n; ++i)
     if (g.k[i] != c.k[i]) throw Mismatch(f.id + ": k_" + std::to_string(i + 1) + " is not Theorem 1's gain at lambda = " + exact_string(lambda));
   if (g.a != c.a) throw Mismatch(f.id + ": the a_i are not Theorem 1's at lambda = " + exact_string(lambda));
@@ -58,15 +52,15 @@ void check_spec(const Fact& f, const Earlier&) {
 // sup over all states is the max over any box containing [-S_i, S_i] in each w_i.
 void check_domain(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
-  if (field(f, "reduction") != "chain.clamp") throw Mismatch(f.id + ": unknown domain reduction");
+  if (data_of(f, "reduction") != "chain.clamp") throw Mismatch(f.id + ": unknown domain reduction");
   // The clamp's premise (step 2 of the argument): in r = K x each r_i' involves only r_l, l > i,
   // and u, so K A K^-1 is strictly upper triangular. Theorem 1's gains (checked with the spec)
   // have it by construction; it is decided again here because the reduction rests on it.
   for (int i = 0; i < c.n; ++i)
     for (int col = 0; col <= i; ++col)
       if (c.Ar[i][col] != 0) throw Mismatch(f.id + ": K A K^-1 is not strictly upper triangular, so the clamp does not hold");
-  std::vector<Rational> S = rats(field(f, "S"), c.n, f.id + " S");
-  std::vector<Rational> dlo = rats(field(f, "domain_lo"), c.n, f.id), dhi = rats(field(f, "domain_hi"), c.n, f.id);
+  std::vector<Rational> S = rationals_of(data_of(f, "S"), c.n, f.id + " S");
+  std::vector<Rational> dlo = rationals_of(data_of(f, "domain_lo"), c.n, f.id), dhi = rationals_of(data_of(f, "domain_hi"), c.n, f.id);
   for (int i = 0; i < c.n; ++i) {
     const auto& last = c.sigma_pos[i].back();
     if (S[i] < last.from) throw Mismatch(f.id + ": sigma_" + std::to_string(i + 1) + " is not constant beyond S");
@@ -78,10 +72,10 @@ void check_domain(const Fact& f, const Earlier& e) {
 void check_leaf(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
   int j = order_of(f, c);
-  std::vector<Rational> lo = rats(field(f, "lo"), c.n, f.id), hi = rats(field(f, "hi"), c.n, f.id);
+  std::vector<Rational> lo = rationals_of(data_of(f, "lo"), c.n, f.id), hi = rationals_of(data_of(f, "hi"), c.n, f.id);
   for (int i = 0; i < c.n; ++i)
     if (!(lo[i] <= hi[i])) throw Mismatch(f.id + ": empty box");
-  std::vector<Rational> claim = rats(field(f, "enclosure"), 2, f.id + " enclosure");
+  std::vector<Rational> claim = rationals_of(data_of(f, "enclosure"), 2, f.id + " enclosure");
   auto fits = [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
     DInterval mine = enclose_leaf(c, j, a, b, claim[0], claim[1]);
     return claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1];
@@ -96,17 +90,17 @@ void check_leaf(const Fact& f, const Earlier& e) {
 void check_witness(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
   int j = order_of(f, c);
-  std::vector<Rational> w = rats(field(f, "w"), c.n, f.id + " w"), x;
+  std::vector<Rational> w = rationals_of(data_of(f, "w"), c.n, f.id + " w"), x;
   Rational v = exact_chain(c, j, w, x);
-  if (x != rats(field(f, "x"), c.n, f.id + " x")) throw Mismatch(f.id + ": the state x(w) differs");
-  if (v != rat(field(f, "value"), f.id + " value")) throw Mismatch(f.id + ": U^(j) at the witness is " + exact_string(v));
+  if (x != rationals_of(data_of(f, "x"), c.n, f.id + " x")) throw Mismatch(f.id + ": the state x(w) differs");
+  if (v != rational_of(data_of(f, "value"), f.id + " value")) throw Mismatch(f.id + ": U^(j) at the witness is " + exact_string(v));
 }
 
 void check_bound(const Fact& f, const Earlier& e) {
   const CheckChain& c = parsed(named_fact(e, "tight.spec").data);
   int j = order_of(f, c);
   std::optional<Rational> Rj;  // order 0 (not bounded for chains) is compared with 0
-  if (j >= 1) Rj = rats(e.get("tight.spec").data.at("R"), c.p, "R")[j - 1];
+  if (j >= 1) Rj = rationals_of(e.get("tight.spec").data.at("R"), c.p, "R")[j - 1];
   check_tight_bound(f, e, chain_tight_rules(), j, c.n, Rj);
 }
 }  // namespace

@@ -11,7 +11,6 @@
 #include <map>
 
 #include "check/checker.h"
-#include "check/exact_data.h"
 #include "check/hemisphere_enclosure.h"
 #include "check/read_exact.h"
 #include "check/skew_field.h"

@@ -3,19 +3,19 @@
 #include <functional>
 #include <map>
 
-#include "check/exact_data.h"
 #include "check/read_exact.h"
 #include "check/tight_mirror.h"
 
 namespace pbound::check {
 
-namespace {
 using nlohmann::json;
 
 const json& data_of(const Fact& f, const char* key) {
   if (!f.data.is_object() || !f.data.contains(key)) throw Mismatch(f.id + ": missing data '" + key + "'");
   return f.data[key];
 }
+
+namespace {
 Rational abs_max(const Rational& a, const Rational& b) { return std::max(abs_q(a), abs_q(b)); }
 }  // namespace
 

@@ -67,6 +67,9 @@ const T& parsed_once(const nlohmann::json& data, Parse parse) {
   return last;
 }
 
+// The field `key` of f's data; Mismatch naming f when it is missing.
+const nlohmann::json& data_of(const Fact& f, const char* key);
+
 // The earlier fact `id` (a spec or domain id), whose rule must be `id` too: an id alone
 // could name a fact of another rule that was checked for something else. Throws Mismatch.
 const Fact& named_fact(const Earlier& e, const std::string& id);
