@@ -58,41 +58,19 @@ ChainSpec read_spec(const Fact& spec) {
 // The spec is re-read for each fact: it is small, and rule checkers stay free of state.
 ChainSpec spec_of(const Earlier& E) { return read_spec(E.get("spec")); }
 
-int level_in(const Fact& f, int lo, int hi) {
-  int i = integer(f.data, "level");
-  expect(i >= lo && i <= hi, "level " + std::to_string(i) + " is out of range");
-  return i;
-}
-
-int order_in(const Fact& f, const std::string& key, int lo, int hi) {
-  int j = integer(f.data, key);
-  expect(j >= lo && j <= hi, key + " " + std::to_string(j) + " is out of range");
-  return j;
-}
-
-// A cited fact of the expected rule whose data has the given level/order.
-const Fact& cited_of(const Fact& f, const Earlier& E, const std::string& id, const std::string& rule) {
-  const Fact& c = E.cited(f, id);
-  expect(c.rule == rule, "cites " + id + " as a " + rule + " fact, but its rule is " + c.rule);
-  return c;
-}
-
 std::string lvl(const std::string& name, int i) { return name + std::to_string(i); }
 
 // The cited chain.saturation fact of level i, whose data must say level i (the id alone could
 // name another level's fact).
 const Fact& saturation_fact(const Fact& f, const Earlier& E, int i) {
-  const Fact& sat = cited_of(f, E, lvl("sigma", i), "chain.saturation");
+  const Fact& sat = E.cited(f, lvl("sigma", i), "chain.saturation");
   expect(integer(sat.data, "level") == i, "the cited " + lvl("sigma", i) + " is not level " + std::to_string(i));
   return sat;
 }
 std::string idx(const std::string& name, int i, int j) { return name + "[" + std::to_string(i) + "," + std::to_string(j) + "]"; }
 
 // The 4-tuple of sigma_i from its (already checked) chain.saturation fact.
-struct Params {
-  Rational sigma_max, L, S, alpha;
-};
-Params params_of(const Fact& sat) {
+SaturationTuple params_of(const Fact& sat) {
   return {rational(sat.data, "sigma_max"), rational(sat.data, "L"), rational(sat.data, "S"), rational(sat.data, "alpha")};
 }
 
@@ -247,12 +225,12 @@ void spec_rule(const Fact& f, const Earlier&) {
 void saturation_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  const int i = level_in(f, 1, s.n);
+  const int i = integer_in(f.data, "level", 1, s.n);
   const auto& P = s.sigma[static_cast<std::size_t>(i - 1)];
   std::vector<SaturationPieceQ> pieces;
   for (const auto& pc : P) pieces.push_back({pc.from, pc.to, pc.poly});
   const SaturationTuple t = decide_membership(pieces, s.p);
-  Params d = params_of(f);
+  SaturationTuple d = params_of(f);
   expect_equal(d.alpha, t.alpha, "alpha");
   expect_equal(d.sigma_max, t.sigma_max, "sigma_max");
   expect_equal(d.L, t.L, "L");
@@ -279,7 +257,7 @@ void saturation_rule(const Fact& f, const Earlier& E) {
 
 void sigma_bar_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
-  const int i = level_in(f, 1, s.n), a = order_in(f, "order", 1, s.p);
+  const int i = integer_in(f.data, "level", 1, s.n), a = integer_in(f.data, "order", 1, s.p);
   saturation_fact(f, E, i);
   check_scaled(f.data, Rational(1));
   std::vector<Piece> d = s.sigma[static_cast<std::size_t>(i - 1)];
@@ -290,8 +268,8 @@ void sigma_bar_rule(const Fact& f, const Earlier& E) {
 void mu_params_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  const int i = level_in(f, 1, s.n - 1);
-  Params sp = params_of(saturation_fact(f, E, i));
+  const int i = integer_in(f.data, "level", 1, s.n - 1);
+  SaturationTuple sp = params_of(saturation_fact(f, E, i));
   Rational mu = rational(f.data, "mu_max");
   expect_equal(mu, s.mu_max[static_cast<std::size_t>(i - 1)], "mu_max");
   Rational L = mu * sp.L * sp.alpha / sp.sigma_max;
@@ -301,7 +279,7 @@ void mu_params_rule(const Fact& f, const Earlier& E) {
   if (i == s.n - 1) {
     expect(mu < Rational(1, 2), "mu_{n-1}^max must be < 1/2");
   } else {
-    const Fact& next = cited_of(f, E, lvl("mu", i + 1), "chain.mu_params");
+    const Fact& next = E.cited(f, lvl("mu", i + 1), "chain.mu_params");
     expect(integer(next.data, "level") == i + 1, "the cited mu fact is not level i + 1");
     expect(mu < rational(next.data, "L") / 2, "mu_i^max must be < L_{mu_{i+1}}/2");
   }
@@ -309,10 +287,10 @@ void mu_params_rule(const Fact& f, const Earlier& E) {
 
 void mu_bar_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
-  const int i = level_in(f, 1, s.n - 1), a = order_in(f, "order", 1, s.p);
-  const Fact& mu = cited_of(f, E, lvl("mu", i), "chain.mu_params");
-  Params sp = params_of(saturation_fact(f, E, i));
-  const Fact& bar = cited_of(f, E, lvl("sigma", i) + ".bar" + std::to_string(a), "chain.sigma_bar");
+  const int i = integer_in(f.data, "level", 1, s.n - 1), a = integer_in(f.data, "order", 1, s.p);
+  const Fact& mu = E.cited(f, lvl("mu", i), "chain.mu_params");
+  SaturationTuple sp = params_of(saturation_fact(f, E, i));
+  const Fact& bar = E.cited(f, lvl("sigma", i) + ".bar" + std::to_string(a), "chain.sigma_bar");
   expect(integer(bar.data, "level") == i && integer(bar.data, "order") == a, "the cited sigma-bar is not (i, a)");
   Rational v = rational(mu.data, "mu_max") / sp.sigma_max * power(sp.L / rational(mu.data, "L"), a) * rational(bar.data, "value");
   expect_equal(rational(f.data, "value"), v, "mu-bar");
@@ -320,10 +298,10 @@ void mu_bar_rule(const Fact& f, const Earlier& E) {
 
 void b_mu_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
-  const int i = level_in(f, 1, s.n - 1);
-  const Fact& mu = cited_of(f, E, lvl("mu", i), "chain.mu_params");
-  Params sp = params_of(saturation_fact(f, E, i));
-  Rational prev = i == 1 ? Rational(0) : rational(cited_of(f, E, lvl("mu", i - 1), "chain.mu_params").data, "mu_max");
+  const int i = integer_in(f.data, "level", 1, s.n - 1);
+  const Fact& mu = E.cited(f, lvl("mu", i), "chain.mu_params");
+  SaturationTuple sp = params_of(saturation_fact(f, E, i));
+  Rational prev = i == 1 ? Rational(0) : rational(E.cited(f, lvl("mu", i - 1), "chain.mu_params").data, "mu_max");
   Rational L_mu = rational(mu.data, "L");
   Rational T = (rational(mu.data, "S") + 2 * prev) * sp.L / L_mu;
   expect_equal(rational(f.data, "T"), T, "T");
@@ -336,16 +314,16 @@ void b_mu_rule(const Fact& f, const Earlier& E) {
 void alpha_tilde_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  Params sp = params_of(saturation_fact(f, E, s.n));
+  SaturationTuple sp = params_of(saturation_fact(f, E, s.n));
   expect_equal(rational(f.data, "value"), s.R[0] * sp.L * sp.alpha / sp.sigma_max, "alpha-tilde");
 }
 
 void mu_tilde_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  const int q = order_in(f, "order", 1, s.p);
-  Params sp = params_of(saturation_fact(f, E, s.n));
-  const Fact& bar = cited_of(f, E, lvl("sigma", s.n) + ".bar" + std::to_string(q), "chain.sigma_bar");
+  const int q = integer_in(f.data, "order", 1, s.p);
+  SaturationTuple sp = params_of(saturation_fact(f, E, s.n));
+  const Fact& bar = E.cited(f, lvl("sigma", s.n) + ".bar" + std::to_string(q), "chain.sigma_bar");
   expect(integer(bar.data, "level") == s.n && integer(bar.data, "order") == q, "the cited sigma-bar is not (n, q)");
   expect_equal(rational(f.data, "value"), s.R[0] * rational(bar.data, "value") * power(sp.L, q) / sp.sigma_max, "mu-tilde");
 }
@@ -354,7 +332,7 @@ void b_under_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
   expect(s.n >= 2, "b-under exists for n >= 2");
-  Params sp = params_of(saturation_fact(f, E, s.n));
+  SaturationTuple sp = params_of(saturation_fact(f, E, s.n));
   Rational T = sp.S + 2 * s.mu_max[static_cast<std::size_t>(s.n - 2)] * sp.L;
   expect_equal(rational(f.data, "T"), T, "T");
   check_scaled(f.data, Rational(1));
@@ -372,48 +350,48 @@ void b_over_rule(const Fact& f, const Earlier& E) {
 void delta_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  Params sp = params_of(saturation_fact(f, E, s.n));
-  Rational over = rational(cited_of(f, E, "b_over", "chain.b_over").data, "value");
-  Rational under = rational(cited_of(f, E, "b_under", "chain.b_under").data, "value");
+  SaturationTuple sp = params_of(saturation_fact(f, E, s.n));
+  Rational over = rational(E.cited(f, "b_over", "chain.b_over").data, "value");
+  Rational under = rational(E.cited(f, "b_under", "chain.b_under").data, "value");
   expect_equal(rational(f.data, "value"), (over - under) * sp.L * s.R[0] / sp.sigma_max, "Delta");
 }
 
 const Fact& indexed(const Fact& f, const Earlier& E, const std::string& name, const std::string& rule, int i, int j) {
-  const Fact& c = cited_of(f, E, idx(name, i, j), rule);
+  const Fact& c = E.cited(f, idx(name, i, j), rule);
   const char* first = name == "G" ? "q" : "level";
   expect(integer(c.data, first) == i && integer(c.data, "order") == j, "the cited " + idx(name, i, j) + " is not that entry");
   return c;
 }
 
 QPoly P_of(const Fact& f, const Earlier& E, int j) {
-  const Fact& c = cited_of(f, E, "P[" + std::to_string(j) + "]", "chain.P");
+  const Fact& c = E.cited(f, "P[" + std::to_string(j) + "]", "chain.P");
   expect(integer(c.data, "order") == j, "the cited P[" + std::to_string(j) + "] is not order " + std::to_string(j));
   return s_poly(c);
 }
 
 void y_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
-  const int i = level_in(f, 1, s.n), j = order_in(f, "order", 1, s.p);
+  const int i = integer_in(f.data, "level", 1, s.n), j = integer_in(f.data, "order", 1, s.p);
   QPoly y;
   if (j == 1) {
     E.cited(f, "spec");
     if (i == s.n) {
       y = QPoly::constant(s.R[0]);  // Y_{n,1} = mu_n^max = R_0
     } else {
-      Rational Delta = rational(cited_of(f, E, "Delta", "chain.Delta").data, "value");
-      Rational at = rational(cited_of(f, E, "alpha_tilde", "chain.alpha_tilde").data, "value");
-      Params spn = params_of(saturation_fact(f, E, s.n));
-      Rational mu_top = rational(cited_of(f, E, lvl("mu", s.n - 1), "chain.mu_params").data, "mu_max");
+      Rational Delta = rational(E.cited(f, "Delta", "chain.Delta").data, "value");
+      Rational at = rational(E.cited(f, "alpha_tilde", "chain.alpha_tilde").data, "value");
+      SaturationTuple spn = params_of(saturation_fact(f, E, s.n));
+      Rational mu_top = rational(E.cited(f, lvl("mu", s.n - 1), "chain.mu_params").data, "mu_max");
       Rational sum_b = s.mu_max[static_cast<std::size_t>(i - 1)];
       for (int l = i + 1; l <= s.n - 1; ++l) {
-        const Fact& b = cited_of(f, E, lvl("b_mu", l), "chain.b_mu");
+        const Fact& b = E.cited(f, lvl("b_mu", l), "chain.b_mu");
         expect(integer(b.data, "level") == l, "the cited b_mu is not level " + std::to_string(l));
         sum_b += rational(b.data, "value");
       }
       y = QPoly::constant(Delta * spn.S / spn.L) + kS * (2 * Delta * mu_top + at * sum_b);
     }
   } else {
-    Rational at = rational(cited_of(f, E, "alpha_tilde", "chain.alpha_tilde").data, "value");
+    Rational at = rational(E.cited(f, "alpha_tilde", "chain.alpha_tilde").data, "value");
     QPoly sum;
     for (int b = i + 1; b <= s.n; ++b) sum += s_poly(indexed(f, E, "Y", "chain.Y", b, j - 1));
     y = kS * sum * at + P_of(f, E, j - 1);
@@ -423,13 +401,13 @@ void y_rule(const Fact& f, const Earlier& E) {
 
 void z_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
-  const int i = level_in(f, 1, s.n), j = order_in(f, "order", 1, s.p);
+  const int i = integer_in(f.data, "level", 1, s.n), j = integer_in(f.data, "order", 1, s.p);
   QPoly z = s_poly(indexed(f, E, "Y", "chain.Y", i, j));
   if (i >= 2) {
     std::vector<QPoly> zprev;
     for (int k = 1; k <= j; ++k) zprev.push_back(s_poly(indexed(f, E, "Z", "chain.Z", i - 1, k)));
     for (int a = 1; a <= j; ++a) {
-      const Fact& mb = cited_of(f, E, lvl("mu", i - 1) + ".bar" + std::to_string(a), "chain.mu_bar");
+      const Fact& mb = E.cited(f, lvl("mu", i - 1) + ".bar" + std::to_string(a), "chain.mu_bar");
       expect(integer(mb.data, "level") == i - 1 && integer(mb.data, "order") == a, "the cited mu-bar is not (i - 1, a)");
       z += bell(j, a, zprev) * rational(mb.data, "value");
     }
@@ -439,7 +417,7 @@ void z_rule(const Fact& f, const Earlier& E) {
 
 void g_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
-  const int j = order_in(f, "order", 1, s.p), q = order_in(f, "q", 1, j);
+  const int j = integer_in(f.data, "order", 1, s.p), q = integer_in(f.data, "q", 1, j);
   std::vector<QPoly> zn;
   for (int k = 1; k <= j - q + 1; ++k) zn.push_back(s_poly(indexed(f, E, "Z", "chain.Z", s.n, k)));
   expect_equal(s_poly(f), bell(j, q, zn), idx("G", q, j));
@@ -447,11 +425,11 @@ void g_rule(const Fact& f, const Earlier& E) {
 
 void p_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
-  const int j = order_in(f, "order", 1, s.p);
+  const int j = integer_in(f.data, "order", 1, s.p);
   QPoly P;
   for (int q = 1; q <= j; ++q) {
     QPoly G = s_poly(indexed(f, E, "G", "chain.G", q, j));
-    const Fact& mt = cited_of(f, E, lvl("mu_tilde", q), "chain.mu_tilde");
+    const Fact& mt = E.cited(f, lvl("mu_tilde", q), "chain.mu_tilde");
     expect(integer(mt.data, "order") == q, "the cited mu-tilde is not order " + std::to_string(q));
     P += G * QPoly::monomial(rational(mt.data, "value"), q);
   }
@@ -524,7 +502,7 @@ void lambda_min_rule(const Fact& f, const Earlier& E) {
 void verdict_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
-  const int j = order_in(f, "order", 1, s.p);
+  const int j = integer_in(f.data, "order", 1, s.p);
   Rational lambda = rational(f.data, "lambda");
   expect(lambda >= 1, "lambda must be >= 1");
   Rational v = P_of(f, E, j)(1 / lambda);
@@ -550,8 +528,7 @@ ChainGains recursion_chain_gains(const Earlier& E) {
     const Fact& sat = E.get(lvl("sigma", i));
     expect(sat.rule == "chain.saturation" && integer(sat.data, "level") == i, "the fact " + lvl("sigma", i) + " is not level " +
                                                                                 std::to_string(i) + "'s chain.saturation");
-    Params t = params_of(sat);
-    tuples.push_back({t.sigma_max, t.L, t.S, t.alpha});
+    tuples.push_back(params_of(sat));
   }
   Rational lambda;
   if (s.lambda) {

@@ -22,6 +22,12 @@ const Fact& Earlier::cited(const Fact& f, const std::string& id) const {
   return get(id);
 }
 
+const Fact& Earlier::cited(const Fact& f, const std::string& id, const std::string& rule) const {
+  const Fact& c = cited(f, id);
+  if (c.rule != rule) throw Mismatch("cites " + id + " as a " + rule + " fact, but its rule is " + c.rule);
+  return c;
+}
+
 namespace {
 // What the format fixes for every fact, before its rule re-derives anything: the data carry
 // only the fields the rule defines (rules.h), and the statement is the rule's template

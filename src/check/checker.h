@@ -30,6 +30,8 @@ class Earlier {
  public:
   // The cited fact `id` of `f`. Throws Mismatch if f does not cite it or it is not earlier.
   const Fact& cited(const Fact& f, const std::string& id) const;
+  // The same, whose rule must be `rule` (an id alone could name a fact checked for something else).
+  const Fact& cited(const Fact& f, const std::string& id, const std::string& rule) const;
   // The earlier fact `id`, cited or not (for rules whose premises are implicit, e.g. the spec).
   const Fact& get(const std::string& id) const;
   bool has(const std::string& id) const { return by_id_.count(id) > 0; }

@@ -51,6 +51,12 @@ int integer(const json& obj, const std::string& key) {
   return integer_of(field(obj, key), "\"" + key + "\"");
 }
 
+int integer_in(const json& obj, const std::string& key, int lo, int hi) {
+  const int i = integer(obj, key);
+  expect(i >= lo && i <= hi, key + " " + std::to_string(i) + " is out of range");
+  return i;
+}
+
 bool boolean(const json& obj, const std::string& key) {
   const json& v = field(obj, key);
   if (!v.is_boolean()) throw Mismatch("\"" + key + "\" is not true or false");

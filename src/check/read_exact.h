@@ -27,6 +27,8 @@ Rational rational(const nlohmann::json& obj, const std::string& key);
 std::vector<Rational> rationals(const nlohmann::json& obj, const std::string& key);
 QPoly poly(const nlohmann::json& obj, const std::string& key);
 int integer(const nlohmann::json& obj, const std::string& key);
+// integer(obj, key) in lo..hi.
+int integer_in(const nlohmann::json& obj, const std::string& key, int lo, int hi);
 bool boolean(const nlohmann::json& obj, const std::string& key);
 // [lo, hi] with lo <= hi.
 void interval(const nlohmann::json& obj, const std::string& key, Rational& lo, Rational& hi);

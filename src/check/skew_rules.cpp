@@ -15,18 +15,6 @@ using nlohmann::json;
 
 SkewSpec spec_of(const Earlier& E) { return read_skew_spec(E.get("spec").data); }
 
-int order_in(const Fact& f, int lo, int hi) {
-  int j = integer(f.data, "order");
-  expect(j >= lo && j <= hi, "order " + std::to_string(j) + " is out of range");
-  return j;
-}
-
-const Fact& cited_of(const Fact& f, const Earlier& E, const std::string& id, const std::string& rule) {
-  const Fact& c = E.cited(f, id);
-  expect(c.rule == rule, "cites " + id + " as a " + rule + " fact, but its rule is " + c.rule);
-  return c;
-}
-
 void expect_same(const MPoly& claimed, const MPoly& derived, const std::string& what) {
   if (claimed == derived) return;
   for (const auto& [e, c] : derived.terms()) {
@@ -121,7 +109,7 @@ void controllability_rule(const Fact& f, const Earlier& E) {
 
 void field_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
-  cited_of(f, E, "skew_symmetry", "skew.skew_symmetry");  // the field uses x'Ax = 0
+  E.cited(f, "skew_symmetry", "skew.skew_symmetry");  // the field uses x'Ax = 0
   SkewSpec s = spec_of(E);
   Field F = derive_field(s);
   expect(integer(f.data, "q") == F.q && integer(f.data, "m") == F.m, "q or m differs from 2 alpha - 1");
@@ -135,15 +123,15 @@ void field_rule(const Fact& f, const Earlier& E) {
 }
 
 MPoly U_of(const Fact& f, const Earlier& E, int j, int nv) {
-  const Fact& c = cited_of(f, E, "U[" + std::to_string(j) + "]", "skew.lie");
+  const Fact& c = E.cited(f, "U[" + std::to_string(j) + "]", "skew.lie");
   expect(integer(c.data, "order") == j, "the cited U[" + std::to_string(j) + "] is not order " + std::to_string(j));
   return mpoly(c.data, "terms", nv);
 }
 
 void lie_rule(const Fact& f, const Earlier& E) {
   SkewSpec s = spec_of(E);
-  const int j = order_in(f, 0, s.p);
-  cited_of(f, E, "hemisphere_field", "skew.field");
+  const int j = integer_in(f.data, "order", 0, s.p);
+  E.cited(f, "hemisphere_field", "skew.field");
   Field F = derive_field(s);
   const int nv = s.n + 1;
   MPoly derived(nv);
@@ -156,15 +144,15 @@ void lie_rule(const Fact& f, const Earlier& E) {
 }
 
 QPoly M_of(const Fact& f, const Earlier& E, int j) {
-  const Fact& c = cited_of(f, E, "M[" + std::to_string(j) + "]", "skew.M");
+  const Fact& c = E.cited(f, "M[" + std::to_string(j) + "]", "skew.M");
   expect(integer(c.data, "order") == j, "the cited M[" + std::to_string(j) + "] is not order " + std::to_string(j));
   return poly(c.data, "beta_coefficients");
 }
 
 void m_rule(const Fact& f, const Earlier& E) {
   SkewSpec s = spec_of(E);
-  const int j = order_in(f, 1, s.p);
-  const int q = integer(cited_of(f, E, "hemisphere_field", "skew.field").data, "q");
+  const int j = integer_in(f.data, "order", 1, s.p);
+  const int q = integer(E.cited(f, "hemisphere_field", "skew.field").data, "q");
   const int nv = s.n + 1;
   MPoly Uj = U_of(f, E, j, nv);
   const json& parts = field(f.data, "per_beta_power");
@@ -235,7 +223,7 @@ void amplitude_rule(const Fact& f, const Earlier& E) {
 // Order j's constraint Q(beta) <= 0: M_j(beta) - R_j, or c0^(2q) beta^(2q) - R_0^(2q).
 QPoly constraint(const Fact& f, const Earlier& E, const SkewSpec& s, int j) {
   if (j >= 1) return M_of(f, E, j) - QPoly::constant(s.R[static_cast<std::size_t>(j)]);
-  const Fact& a = cited_of(f, E, "amplitude", "skew.amplitude");
+  const Fact& a = E.cited(f, "amplitude", "skew.amplitude");
   int root = integer(a.data, "root");
   return QPoly::monomial(rational(a.data, "c0_power"), root) - QPoly::constant(power(s.R[0], root));
 }
@@ -248,7 +236,7 @@ void monotone(const QPoly& Q, int j) {
 void beta_root_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   SkewSpec s = spec_of(E);
-  const int j = order_in(f, 0, s.p);
+  const int j = integer_in(f.data, "order", 0, s.p);
   QPoly Q = constraint(f, E, s, j);
   monotone(Q, j);
   Algebraic r{poly(f.data, "polynomial"), 0, 0};
@@ -258,7 +246,7 @@ void beta_root_rule(const Fact& f, const Earlier& E) {
 }
 
 Algebraic root_of(const Fact& f, const Earlier& E, int j) {
-  const Fact& c = cited_of(f, E, "beta_root[" + std::to_string(j) + "]", "skew.beta_root");
+  const Fact& c = E.cited(f, "beta_root[" + std::to_string(j) + "]", "skew.beta_root");
   expect(integer(c.data, "order") == j, "the cited beta_root is not order " + std::to_string(j));
   Algebraic r{poly(c.data, "polynomial"), 0, 0};
   interval(c.data, "isolating_interval", r.lo, r.hi);
@@ -295,13 +283,13 @@ void beta_max_rule(const Fact& f, const Earlier& E) {
 void verdict_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   SkewSpec s = spec_of(E);
-  const int j = order_in(f, 0, s.p);
+  const int j = integer_in(f.data, "order", 0, s.p);
   Rational beta = rational(f.data, "beta");
   expect(beta > 0, "beta must be positive");
   Rational value;
   bool holds;
   if (j == 0) {
-    const Fact& a = cited_of(f, E, "amplitude", "skew.amplitude");
+    const Fact& a = E.cited(f, "amplitude", "skew.amplitude");
     int root = integer(a.data, "root");
     value = rational(a.data, "c0_upper") * beta;
     holds = rational(a.data, "c0_power") * power(beta, root) <= power(s.R[0], root);
