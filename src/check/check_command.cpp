@@ -67,15 +67,9 @@ nlohmann::json result_json(const std::string& path, const check::CheckResult& r)
   return j;
 }
 
-std::string claims_summary(const nlohmann::json& c);
-
 // The claims are the checker's own JSON: exact strings it wrote itself.
 Rational exact(const nlohmann::json& v) { return rational_of(v, "a claim"); }
-std::vector<Rational> rationals_of(const nlohmann::json& v) {
-  std::vector<Rational> out;
-  for (const auto& x : v) out.push_back(exact(x));
-  return out;
-}
+std::vector<Rational> rationals_of(const nlohmann::json& v) { return check::rationals_of(v, v.size(), "a claim"); }
 std::vector<std::vector<Rational>> matrix_of(const nlohmann::json& v) {
   std::vector<std::vector<Rational>> out;
   for (const auto& row : v) out.push_back(rationals_of(row));
@@ -89,34 +83,30 @@ std::string feedback_text(const nlohmann::json& fb) {
                             rationals_of(fb.at("D")), exact(fb.at("alpha")));
 }
 
-std::string claims_text(const nlohmann::json& c) {
-  const std::string controller = c.contains("feedback") ? "; the controller, checked: " + feedback_text(c["feedback"]) : "";
-  return claims_summary(c) + controller;
-}
-
 std::string claims_summary(const nlohmann::json& c) {
   std::string s;
   if (c.contains("orders")) {  // a tight log
-    std::string t;
     for (const auto& o : c["orders"])
-      t += (t.empty() ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
+      s += (s.empty() ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
            ", sup <= " + decimal_string(exact(o["upper"]), 8, Rounding::Up);
     if (c.contains("shard"))
-      t += "; shard " + std::to_string(c["shard"].value("k", 0)) + " of " + std::to_string(c["shard"].value("n", 0)) +
+      s += "; shard " + std::to_string(c["shard"].value("k", 0)) + " of " + std::to_string(c["shard"].value("n", 0)) +
            ": these bounds hold on its slab only, give all the shards' logs for the whole domain";
-    if (c.contains("reduced_from")) t += "; of the lti system, through its checked reduction";
-    return t;
+    if (c.contains("reduced_from")) s += "; of the lti system, through its checked reduction";
+    return s;
   }
   if (c.contains("lambda_min_upper"))
     s = "lambda_min <= " + decimal_string(exact(c["lambda_min_upper"]), 15, Rounding::Up) + ", ";
   if (c.contains("beta_max_lower"))
     s = "beta_max >= " + decimal_string(exact(c["beta_max_lower"]), 15, Rounding::Down) + ", ";
-  int holds = 0, total = 0;
-  for (const auto& v : c["verdicts"]) {
-    ++total;
-    holds += v["holds"].get<bool>();
-  }
-  return s + std::to_string(holds) + " of " + std::to_string(total) + " orders hold";
+  int holds = 0;
+  for (const auto& v : c["verdicts"]) holds += v["holds"].get<bool>();
+  return s + std::to_string(holds) + " of " + std::to_string(c["verdicts"].size()) + " orders hold";
+}
+
+std::string claims_text(const nlohmann::json& c) {
+  const std::string controller = c.contains("feedback") ? "; the controller, checked: " + feedback_text(c["feedback"]) : "";
+  return claims_summary(c) + controller;
 }
 
 }  // namespace

@@ -8,24 +8,16 @@ namespace pbound::check {
 namespace {
 bool contains_zero(const DInterval& x) { return x.lo.m <= 0 && x.hi.m >= 0; }
 Dyadic zero() { return {}; }
-
-// The terms of P at beta with nonzero value, coefficients enclosed.
-std::vector<std::pair<DInterval, Exponents>> at_beta(const MPoly& P, const Rational& beta) {
-  std::vector<std::pair<DInterval, Exponents>> out;
-  for (const auto& [e, c] : P.terms()) {
-    Rational v = c(beta);
-    if (v != 0) out.push_back({DInterval::from(v), e});
-  }
-  return out;
-}
 }  // namespace
 
 BoxPolynomial::BoxPolynomial(const MPoly& P, const Rational& beta) : nv_(P.nvars()) {
-  auto terms = [&](const MPoly& Q) {
+  auto terms = [&](const MPoly& Q) {  // the terms with nonzero value at beta, coefficients enclosed
     Terms t;
-    for (auto& [c, e] : at_beta(Q, beta)) {
+    for (const auto& [e, c] : Q.terms()) {
+      const Rational v = c(beta);
+      if (v == 0) continue;
       for (int k : e) degree_ = std::max(degree_, k);
-      t.push_back({c, e});
+      t.push_back({DInterval::from(v), e});
     }
     return t;
   };
