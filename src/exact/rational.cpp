@@ -47,54 +47,29 @@ long floor_log2(const Rational& q) {
   return e;
 }
 
-namespace {
-// |q| rounded (in the direction `dir` applies to q) to n / 10^shift with `digits` significant digits.
-struct DecimalDigits {
-  Integer n;
-  long shift = 0;
-  bool negative = false;
-};
-
-DecimalDigits decimal_digits(const Rational& q, int digits, Rounding dir) {
+std::string decimal_string(const Rational& q, int digits, Rounding dir) {
+  if (q == 0) return "0";
   if (digits < 1) digits = 1;
-  DecimalDigits d;
-  d.negative = q < 0;
+  const bool negative = q < 0;
   Rational a = abs_q(q);
   // Rounding of |q|: for a negative q, rounding up means rounding |q| down.
   Rounding adir = dir;
-  if (d.negative && dir == Rounding::Up) adir = Rounding::Down;
-  else if (d.negative && dir == Rounding::Down) adir = Rounding::Up;
+  if (negative && dir == Rounding::Up) adir = Rounding::Down;
+  else if (negative && dir == Rounding::Down) adir = Rounding::Up;
   // e10 = floor(log10 a), found from the binary exponent and then corrected exactly.
   long e10 = static_cast<long>(static_cast<double>(floor_log2(a)) * 0.30102999566398120);
   auto p10 = [](long k) { return k >= 0 ? Rational(pow10(k)) : Rational(1, pow10(-k)); };
   while (p10(e10) > a) --e10;
   while (p10(e10 + 1) <= a) ++e10;
-  d.shift = digits - 1 - e10;  // a * 10^shift has `digits` digits before the point
-  Rational scaled = a * p10(d.shift);
-  if (adir == Rounding::Up) mpz_cdiv_q(d.n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
-  else if (adir == Rounding::Down) mpz_fdiv_q(d.n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  const long shift = digits - 1 - e10;  // a * 10^shift has `digits` digits before the point
+  Rational scaled = a * p10(shift);
+  Integer n;  // |q| 10^shift rounded to an integer
+  if (adir == Rounding::Up) mpz_cdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
+  else if (adir == Rounding::Down) mpz_fdiv_q(n.get_mpz_t(), scaled.get_num_mpz_t(), scaled.get_den_mpz_t());
   else {
     Rational h = scaled + Rational(1, 2);
-    mpz_fdiv_q(d.n.get_mpz_t(), h.get_num_mpz_t(), h.get_den_mpz_t());
+    mpz_fdiv_q(n.get_mpz_t(), h.get_num_mpz_t(), h.get_den_mpz_t());
   }
-  return d;
-}
-}  // namespace
-
-Rational decimal_round(const Rational& q, int digits, Rounding dir) {
-  if (q == 0) return Rational(0);
-  DecimalDigits d = decimal_digits(q, digits, dir);
-  Rational r = d.shift >= 0 ? Rational(d.n, pow10(d.shift)) : Rational(d.n * pow10(-d.shift));
-  r.canonicalize();
-  return d.negative ? Rational(-r) : r;
-}
-
-std::string decimal_string(const Rational& q, int digits, Rounding dir) {
-  if (q == 0) return "0";
-  DecimalDigits d = decimal_digits(q, digits, dir);
-  const Integer& n = d.n;
-  const long shift = d.shift;
-  const bool negative = d.negative;
   std::string ds = n.get_str();
   std::string out;
   if (shift <= 0) {
@@ -110,6 +85,5 @@ std::string decimal_string(const Rational& q, int digits, Rounding dir) {
   }
   return negative ? "-" + out : out;
 }
-
 
 }  // namespace pbound

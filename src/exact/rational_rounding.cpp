@@ -1,10 +1,13 @@
 // Outside the exact core (exact/rational.cpp): the shorter forms of a rational the producer
-// makes and the checker never does: doubles (by MPFR) and dyadic rationals.
+// makes and the checker never does: decimals, doubles (by MPFR) and dyadic rationals.
 #include <mpfr.h>
 
 #include "exact/rational.h"
 
 namespace pbound {
+
+// The number decimal_string prints, read back: its digits are exactly the rounded decimal.
+Rational decimal_round(const Rational& q, int digits, Rounding dir) { return parse_rational(decimal_string(q, digits, dir)); }
 
 double nearest_double(const Rational& q) { return rounded_double(q, Rounding::Nearest); }
 
