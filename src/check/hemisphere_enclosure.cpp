@@ -8,24 +8,16 @@ namespace pbound::check {
 namespace {
 bool contains_zero(const DInterval& x) { return x.lo.m <= 0 && x.hi.m >= 0; }
 Dyadic zero() { return {}; }
-
-// The terms of P at beta with nonzero value, coefficients enclosed.
-std::vector<std::pair<DInterval, Exponents>> at_beta(const MPoly& P, const Rational& beta) {
-  std::vector<std::pair<DInterval, Exponents>> out;
-  for (const auto& [e, c] : P.terms()) {
-    Rational v = c(beta);
-    if (v != 0) out.push_back({DInterval::from(v), e});
-  }
-  return out;
-}
 }  // namespace
 
 BoxPolynomial::BoxPolynomial(const MPoly& P, const Rational& beta) : nv_(P.nvars()) {
-  auto terms = [&](const MPoly& Q) {
+  auto terms = [&](const MPoly& Q) {  // the terms with nonzero value at beta, coefficients enclosed
     Terms t;
-    for (auto& [c, e] : at_beta(Q, beta)) {
+    for (const auto& [e, c] : Q.terms()) {
+      const Rational v = c(beta);
+      if (v == 0) continue;
       for (int k : e) degree_ = std::max(degree_, k);
-      t.push_back({c, e});
+      t.push_back({DInterval::from(v), e});
     }
     return t;
   };
@@ -85,8 +77,7 @@ bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Ration
     const bool tau = i + 1 == lo.size();
     const int k = tau ? 2 * q : 2;  // tau^(2q), D_i w_i^2
     const Rational weight = tau || metric.empty() ? Rational(1) : metric[i];  // > 0 (read_skew_spec)
-    Rational a = 1, b = 1;
-    for (int t = 0; t < k; ++t) a *= lo[i], b *= hi[i];
+    const Rational a = power(lo[i], k), b = power(hi[i], k);
     smallest += lo[i] <= 0 && hi[i] >= 0 ? Rational(0) : weight * std::min(a, b);
     largest += weight * std::max(a, b);
   }
