@@ -376,6 +376,14 @@ TEST(ForgedLogs, AFieldOfTheOtherBranchIsRejectedNotCarriedUnread) {
   expect_rejected(lti, "lti_reduction", "no metric D");
 }
 
+// An informational field is read by no decision, but it has its declared kind: two checkers
+// written from the format then accept the same logs.
+TEST(ForgedTightLogs, AnInformationalFieldOfAnotherKindIsRejectedAtItsFact) {
+  std::vector<Fact> log = genuine_chain_log();
+  fact(log, "tight.domain").data["doc"] = {{"not", "a string"}};
+  expect_rejected(log, "tight.domain", "is not a string");
+}
+
 // A fact id with a carriage return and terminal escapes cannot rewrite the report's line.
 TEST(ForgedTightLogs, AnIdWithControlCharactersIsPrintedEscaped) {
   std::vector<Fact> log = genuine_chain_log();

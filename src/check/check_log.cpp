@@ -29,16 +29,29 @@ const Fact& Earlier::cited(const Fact& f, const std::string& id, const std::stri
 }
 
 namespace {
+// An informational field has the JSON kind of its declared type (no decision reads it, so
+// this is all that is checked; every other field is read by its rule's strict readers).
+bool of_declared_kind(const nlohmann::json& v, const std::string& type) {
+  if (type == "bool") return v.is_boolean();
+  if (type == "string") return v.is_string();
+  if (type == "list") return v.is_array();
+  return false;  // a type no informational field has: refuse rather than guess
+}
+
 // What the format fixes for every fact, before its rule re-derives anything: the data carry
-// only the fields the rule defines (rules.h), and the statement is the rule's template
-// rendered from the data, so the line a person reads says what the checked data say.
+// only the fields the rule defines (rules.h), informational ones of their declared kind, and
+// the statement is the rule's template rendered from the data, so the line a person reads says
+// what the checked data say.
 void check_form(const Fact& f) {
   const RuleInfo* rule = find_rule(f.rule);
   if (!rule) throw Mismatch("unknown rule");
   for (const auto& [key, value] : f.data.items()) {
-    bool known = false;
-    for (const auto& field : rule->fields) known = known || field.name == key;
-    if (!known) throw Mismatch("carries the field \"" + key + "\", which rule " + f.rule + " does not define");
+    const FieldInfo* field = nullptr;
+    for (const auto& fi : rule->fields)
+      if (fi.name == key) field = &fi;
+    if (!field) throw Mismatch("carries the field \"" + key + "\", which rule " + f.rule + " does not define");
+    if (field->informational && !of_declared_kind(value, field->type))
+      throw Mismatch("the informational field \"" + key + "\" is not a " + field->type);
   }
   std::string said;
   try {
