@@ -59,6 +59,16 @@ inline std::pair<std::string, std::string> rejection(std::vector<Fact> log) {
   return {r.failure->id, r.failure->what};
 }
 
+// A skew leaf that claims its box misses the hemisphere.
+inline bool claimed_empty(const Fact& f) { return f.data.value("empty", false); }
+
+// A leaf's claimed enclosure [lo, hi] cut to its lower half [lo, (lo + hi) / 2]: a claim that
+// leaves out values the leaf's box reaches.
+inline void shrink_enclosure_to_lower_half(Fact& leaf) {
+  const Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
+  leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
+}
+
 // A leaf's box [lo, hi] from its data, its two halves split at the midpoint of the widest side
 // (the split the checker's bisection makes), and its centre.
 struct LeafBox {

@@ -57,8 +57,7 @@ TEST(TightChecker, ADroppedLeafIsCaught) {
 TEST(TightChecker, AShrunkEnclosureIsCaught) {
   std::vector<Fact> log = honest_log();
   Fact& leaf = log[index_of(log, "tight.leaf", 5)];
-  Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
-  leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
+  shrink_enclosure_to_lower_half(leaf);
   auto f = failure(log);
   ASSERT_NE(f, std::nullopt);
   EXPECT_NE(f->find("does not contain"), std::string::npos) << *f;

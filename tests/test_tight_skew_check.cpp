@@ -55,7 +55,6 @@ const std::vector<Fact>& honest_log() {
   return log;
 }
 
-bool claimed_empty(const Fact& f) { return f.data.value("empty", false); }
 
 TEST(SkewTightLog, TheOscillatorsLogPassesTheCheckerWithBothOrdersCertified) {
   RunResult r = run_pbound("check " + honest_path() + " --json", 120);
@@ -88,8 +87,7 @@ TEST(SkewTightLog, ADroppedLeafIsRejectedAtItsBound) {
 TEST(SkewTightLog, AShrunkEnclosureIsRejectedAtItsLeaf) {
   std::vector<Fact> log = honest_log();
   Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 2, [](const Fact& f) { return !claimed_empty(f); })];
-  Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
-  leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
+  shrink_enclosure_to_lower_half(leaf);
   auto [id, what] = rejection(log);
   EXPECT_EQ(id, leaf.id);
   EXPECT_NE(what.find("does not contain"), std::string::npos) << what;

@@ -54,7 +54,6 @@ Fact& fact(std::vector<Fact>& log, const std::string& id) {
     if (f.id == id) return f;
   throw std::logic_error("no fact " + id);
 }
-bool claimed_empty(const Fact& f) { return f.data.value("empty", false); }
 
 std::vector<Rational> rationals_in(const json& a) {
   std::vector<Rational> v;
@@ -142,8 +141,7 @@ TEST(TightSkewMetricLog, ALeafOnTheMetricHemisphereClaimedEmptyIsRejectedAtTheLe
 TEST(TightSkewMetricLog, AShrunkLeafEnclosureIsRejectedAtTheLeaf) {
   std::vector<Fact> log = rotated_log();
   Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];
-  Rational lo = parse_rational(leaf.data["enclosure"][0]), hi = parse_rational(leaf.data["enclosure"][1]);
-  leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
+  shrink_enclosure_to_lower_half(leaf);
   auto [id, what] = rejection(log);
   EXPECT_EQ(id, leaf.id);
   EXPECT_NE(what.find("does not contain"), std::string::npos) << what;
