@@ -6,12 +6,14 @@
 #include <fstream>
 #include <algorithm>
 #include <functional>
+#include <random>
 #include <sstream>
 
 #include "certify/chain_certificate.h"
 #include "certify/skew_certificate.h"
 #include "check/checker.h"
 #include "check/sturm.h"
+#include "exact/real_roots.h"
 #include "proof/emit/chain_facts.h"
 #include "proof/emit/skew_facts.h"
 #include "catalog/examples.h"
@@ -260,3 +262,129 @@ TEST(CheckerSturm, MultiplicitiesAndSignsAgreeWithKnownFactorizations) {
   EXPECT_FALSE(check::positive_on_half_open(touch, q(0), q(2)));
 }
 }  // namespace
+
+namespace {
+using pbound::testing::q;
+
+// A random polynomial with nonnegative coefficients, P(0) = 0 and P != 0 (a bound polynomial's shape).
+QPoly random_bound_polynomial(std::mt19937& rng) {
+  std::uniform_int_distribution<int> degree(1, 5), num(0, 40), den(1, 9);
+  std::vector<Rational> c(static_cast<std::size_t>(degree(rng)) + 1, Rational(0));
+  for (std::size_t k = 1; k < c.size(); ++k) c[k] = q(num(rng), den(rng));
+  c.back() += 1;
+  return QPoly(c);
+}
+
+// The positive threshold t with P(1/t) = R, isolated by the producer's root isolation (CGAL),
+// refined to `bits`.
+RealRoot threshold_by_isolation(const QPoly& P, const Rational& R, int bits) {
+  std::vector<RealRoot> positive;
+  for (const RealRoot& r : isolate_all_roots(check::in_lambda(P, R), bits))
+    if (r.lo > 0) positive.push_back(r);
+  if (positive.size() != 1) throw std::runtime_error("not one positive threshold");
+  return positive[0];
+}
+
+std::string show(const QPoly& P, const Rational& R) { return "P = " + P.to_string() + ", R = " + exact_string(R); }
+
+TEST(CheckerThresholds, CompareThresholdsIsTheExactOrderOfTheRootsRationalIrrationalAndTied) {
+  std::mt19937 rng(41);
+  std::uniform_int_distribution<int> small(1, 60);
+  int ties = 0, rational = 0, distinct = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const QPoly Pb = random_bound_polynomial(rng);
+    QPoly Pj;
+    Rational Rb, Rj, lo, hi;
+    int expected = 0;
+    switch (trial % 3) {
+      case 0: {  // rational thresholds, equal on every fifth trial; t_b's interval around it or a point
+        const Rational tb = q(small(rng), small(rng)), tj = trial % 5 == 0 ? tb : q(small(rng), small(rng));
+        Pj = random_bound_polynomial(rng);
+        Rb = Pb(1 / tb), Rj = Pj(1 / tj);
+        lo = trial % 2 ? tb : tb / 2, hi = trial % 2 ? tb : tb + q(small(rng), 7);
+        expected = tj < tb ? -1 : tj > tb ? 1 : 0;
+        ++rational;
+        break;
+      }
+      case 1: {  // equal irrational thresholds: P_j = P_b^2 / c with R_j = R_b^2 / c
+        Rb = q(small(rng), small(rng));
+        const Rational c = q(small(rng), 3);
+        Pj = Pb * Pb * (1 / c), Rj = Rb * Rb / c;
+        const RealRoot tb = threshold_by_isolation(Pb, Rb, 20);
+        lo = tb.lo, hi = tb.hi;
+        expected = 0;
+        ++ties;
+        break;
+      }
+      default: {  // thresholds of unrelated polynomials, ordered by refined isolation
+        Pj = random_bound_polynomial(rng);
+        Rb = q(small(rng), small(rng)), Rj = q(small(rng), small(rng));
+        RealRoot tb = threshold_by_isolation(Pb, Rb, 200), tj = threshold_by_isolation(Pj, Rj, 200);
+        if (tb.hi >= tj.lo && tj.hi >= tb.lo) continue;  // not separated at 200 bits: no ground truth
+        expected = tj.hi < tb.lo ? -1 : 1;
+        const RealRoot coarse = threshold_by_isolation(Pb, Rb, 8);
+        lo = coarse.lo, hi = coarse.hi;
+        ++distinct;
+      }
+    }
+    ASSERT_GT(lo, 0) << show(Pb, Rb);
+    EXPECT_EQ(check::compare_thresholds(Pj, Rj, Pb, Rb, lo, hi), expected)
+        << "j: " << show(Pj, Rj) << "; b: " << show(Pb, Rb) << "; t_b in [" << exact_string(lo) << ", " << exact_string(hi) << "]";
+  }
+  EXPECT_GE(rational, 90);
+  EXPECT_GE(ties, 90);
+  EXPECT_GE(distinct, 80);
+}
+
+// A binding order whose root lies within the stated 10^-12 of the claimed lambda but below
+// another order's threshold: every other check of the fact passes, only the comparison of
+// thresholds can reject it.
+TEST(Checker, ABindingOrderBelowAnotherOrdersThresholdIsRejectedEvenWithinTheStatedPrecision) {
+  ChainProblem pr = paper_triple_integrator();
+  pr.lambda = std::nullopt;
+  pr.R[1] = q(1, 10);       // order 1 binds
+  pr.R[2] = q(1000000000);  // order 2 far from binding
+  ChainCertificate c1 = chain_certificate(pr);
+  ASSERT_EQ(c1.lambda_min.binding_order, 1);
+  ASSERT_LT(c1.lambda_min.exact.hi, c1.lambda_min.upper);
+  // Order 2's threshold strictly between order 1's root and c1's stated upper lambda.
+  const Rational lambda2 = (c1.lambda_min.exact.hi + c1.lambda_min.upper) / 2;
+  pr.R[2] = c1.bounds.P[1](1 / lambda2);
+  std::vector<Fact> honest = chain_log(pr);
+  ASSERT_TRUE(check::check_log(honest).ok) << describe(check::check_log(honest));
+  ASSERT_EQ(fact(honest, "lambda_min").data["binding_order"], 2);
+  std::vector<Fact> order_one_log = chain_proof_log(c1).facts();
+  expect_rejected_at(honest, [&](auto& f) { fact(f, "lambda_min").data = fact(order_one_log, "lambda_min").data; }, "lambda_min",
+                     "order 1 claimed to bind below order 2's threshold");
+  std::vector<Fact> forged = honest;
+  fact(forged, "lambda_min").data = fact(order_one_log, "lambda_min").data;
+  pbound::testing::restate(forged);
+  check::CheckResult r = check::check_log(forged);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.failure->what.find("order 2 binds at a larger lambda"), std::string::npos) << describe(r);
+}
+
+// Two orders with the same rational threshold: the first binds, and a log naming the second is
+// rejected; the honest one is accepted.
+TEST(Checker, OrdersWithEqualThresholdsBindAtTheFirstAndTheSecondIsRejected) {
+  ChainProblem pr = paper_triple_integrator();
+  pr.lambda = std::nullopt;
+  const Rational t = 20;
+  ChainCertificate c0 = chain_certificate(pr);
+  pr.R[1] = c0.bounds.P[0](1 / t), pr.R[2] = c0.bounds.P[1](1 / t);
+  std::vector<Fact> honest = chain_log(pr);
+  check::CheckResult ok = check::check_log(honest);
+  ASSERT_TRUE(ok.ok) << describe(ok);
+  json& lm = fact(honest, "lambda_min").data;
+  ASSERT_EQ(lm["binding_order"], 1);
+  ASSERT_EQ(parse_rational(lm["upper"]), t);
+  expect_rejected_at(honest, [&](auto& f) {
+    json& d = fact(f, "lambda_min").data;
+    d["binding_order"] = 2;
+    const QPoly order_two = check::in_lambda(c0.bounds.P[1], pr.R[2]);
+    d["polynomial_in_lambda"] = json::array();
+    for (const auto& c : order_two.coefficients()) d["polynomial_in_lambda"].push_back(exact_string(c));
+  }, "lambda_min", "the second of two tied orders claimed to bind");
+}
+}  // namespace
+

@@ -443,12 +443,6 @@ void amplitude_rule(const Fact& f, const Earlier& E) {
   expect_equal(rational(f.data, "R0"), s.R[0], "R_0");
 }
 
-// P_j(1/lambda) - R_j as lambda^d (P_j(1/lambda) - R_j), a polynomial in lambda.
-QPoly in_lambda(const QPoly& P, const Rational& R) {
-  QPoly Q = P - QPoly::constant(R);
-  return Q.reversed(Q.degree());
-}
-
 void lambda_min_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
   const ChainSpec s = spec_of(E);
@@ -473,8 +467,12 @@ void lambda_min_rule(const Fact& f, const Earlier& E) {
   expect(b >= 1 && b <= s.p, "the binding order is out of range");
   Algebraic root{poly(f.data, "polynomial_in_lambda"), 0, 0};
   interval(f.data, "isolating_interval", root.lo, root.hi);
-  expect_equal(root.poly, in_lambda(P[b - 1], bound_for_order(s, b)), "the polynomial in lambda");
-  expect(root.lo >= 1 && isolates_one_root(root), "the isolating interval does not isolate one root >= 1");
+  const Rational R_b = bound_for_order(s, b);
+  expect_equal(root.poly, in_lambda(P[b - 1], R_b), "the polynomial in lambda");
+  // Its roots above 0 are those of P_b(1/lambda) = R_b: order b's one threshold, inside
+  // [lo, hi] exactly when order b fails or just holds at lo and holds at hi.
+  expect(root.lo >= 1 && root.lo <= root.hi && threshold_side(P[b - 1], R_b, root.lo) >= 0 && threshold_side(P[b - 1], R_b, root.hi) <= 0,
+         "the isolating interval does not isolate one root >= 1");
   // upper is the smallest certified lambda to the stated precision: within 10^-12 relative of
   // the root (an inflated upper would still be certified, but not the smallest).
   expect(upper - root.lo <= upper / Rational(1000000000000), "upper is not within 10^-12 of lambda_min");
@@ -487,13 +485,7 @@ void lambda_min_rule(const Fact& f, const Earlier& E) {
     if (j == b) continue;
     const Rational R = bound_for_order(s, j);
     if (P[j - 1](1) <= R) continue;  // order j holds for every lambda >= 1
-    QPoly Qj = in_lambda(P[j - 1], R);
-    // The threshold of order j: the one root of Qj in (1, hi], where order j goes from failing to holding.
-    Rational hi = 2;
-    while (P[j - 1](1 / hi) > R) hi *= 2;
-    Algebraic tj{Qj, 1, hi};
-    expect(isolates_one_root(tj), "order " + std::to_string(j) + "'s threshold is not a single root");
-    int c = compare(tj, root);
+    const int c = compare_thresholds(P[j - 1], R, P[b - 1], R_b, root.lo, root.hi);
     expect(c < 0 || (c == 0 && j > b), "order " + std::to_string(j) + " binds at a larger lambda than the claimed binding order " +
                                            std::to_string(b));
   }

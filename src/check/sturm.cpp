@@ -172,4 +172,29 @@ int compare(Algebraic x, Algebraic y) {
   throw std::runtime_error("compare: the roots did not separate");
 }
 
+QPoly in_lambda(const QPoly& P, const Rational& R) {
+  QPoly Q = P - QPoly::constant(R);
+  return Q.reversed(Q.degree());
+}
+
+int threshold_side(const QPoly& P, const Rational& R, const Rational& x) { return sign(P(1 / x) - R); }
+
+int compare_thresholds(const QPoly& Pj, const Rational& Rj, const QPoly& Pb, const Rational& Rb, Rational lo, Rational hi) {
+  // One evaluation per step bisects t_b's interval; two equal irrational thresholds never
+  // separate, so after a fixed number of steps the roots of the polynomials in lambda are
+  // compared exactly (each its polynomial's one positive root, both in [lo, hi]).
+  for (int step = 0;; ++step) {
+    const int j_lo = threshold_side(Pj, Rj, lo), j_hi = threshold_side(Pj, Rj, hi);
+    const int b_lo = threshold_side(Pb, Rb, lo), b_hi = threshold_side(Pb, Rb, hi);  // b_lo >= 0 >= b_hi
+    if (j_lo <= 0) return j_lo == 0 && b_lo == 0 ? 0 : -1;  // t_j <= lo <= t_b
+    if (j_hi >= 0) return j_hi == 0 && b_hi == 0 ? 0 : 1;   // t_b <= hi <= t_j
+    if (b_lo == 0) return 1;                                  // t_b = lo < t_j
+    if (b_hi == 0) return -1;                                 // t_j < hi = t_b
+    if (step == 256) return compare(Algebraic{in_lambda(Pj, Rj), lo, hi}, Algebraic{in_lambda(Pb, Rb), lo, hi});
+    const Rational mid = (lo + hi) / 2;
+    (threshold_side(Pb, Rb, mid) >= 0 ? lo : hi) = mid;
+  }
+}
+
 }  // namespace pbound::check
+

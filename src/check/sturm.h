@@ -42,4 +42,19 @@ QPoly square_free_part(const QPoly& p);
 // Preconditions: both isolate one root.
 int compare(Algebraic x, Algebraic y);
 
+// Thresholds of decreasing bound polynomials. For P != 0 with nonnegative coefficients and
+// P(0) = 0, lambda -> P(1/lambda) is strictly decreasing on lambda > 0, so for R > 0 it meets R
+// at one threshold t > 0: the order P <= R fails below t and holds from t on.
+
+// lambda^d (P(1/lambda) - R) with d = deg P: the polynomial in lambda whose one positive root is t.
+QPoly in_lambda(const QPoly& P, const Rational& R);
+
+// sign(t - x): 1 where the order fails at x, 0 at its threshold, -1 where it holds strictly.
+// Precondition: P and R as above, x > 0.
+int threshold_side(const QPoly& P, const Rational& R, const Rational& x);
+
+// -1, 0, 1 as the threshold of (Pj, Rj) is below, equal to or above that of (Pb, Rb), exactly.
+// Preconditions: both pairs as above, 0 < lo <= t_b <= hi.
+int compare_thresholds(const QPoly& Pj, const Rational& Rj, const QPoly& Pb, const Rational& Rb, Rational lo, Rational hi);
+
 }  // namespace pbound::check
