@@ -1,0 +1,2 @@
+CHECKS = {}
+def end_of_log(ctx): pass
