@@ -340,6 +340,15 @@ foreach(t ${PBOUND_PYTHON_TESTS})
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR};MPLBACKEND=Agg")
 endforeach()
 
+# The checker written from docs/proof-format.md alone (tests/independent_checker/, Python
+# standard library only) must give every golden log its stored outcome, accept the fresh
+# recursion logs of the examples, and reject mutated logs at the fact pbound check rejects.
+add_test(NAME independent_checker.golden_fresh_and_mutated_logs_get_pbound_checks_outcome
+         COMMAND ${PBOUND_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/independent_checker/test_golden.py)
+set_tests_properties(independent_checker.golden_fresh_and_mutated_logs_get_pbound_checks_outcome
+  PROPERTIES TIMEOUT 600 LABELS cli ENVIRONMENT
+  "PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
 # The layers' links, one line per target: "target folder link;link;..." (the direct links as
 # target_link_libraries gave them), read by tests/test_layers.cpp. And each layer's library
 # linked alone, all of it (whole archive), into a shared library that may leave no symbol
