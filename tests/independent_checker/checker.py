@@ -78,6 +78,8 @@ def check_log(path):
         lines = read_lines(path)
         if not lines:
             raise NotAProofLog("the file is empty: no header")
+        if len(lines) == 1:
+            raise NotAProofLog("it holds no fact")
         check_header(lines[0][1])
         for number, value in lines[1:]:
             check_fact_shape(value, number)
@@ -101,7 +103,7 @@ def check_log(path):
                 if c not in ctx.facts:
                     fail(f"cites {c}, which is not an earlier fact")
             data = parse_data(value["data"], fields)
-            if render(template, value["data"]) != value["statement"]:
+            if render(template, value["data"]) != value.get("statement"):
                 fail(f"statement differs from its rendering {render(template, value['data'])!r}")
             fact = Fact(index, fid, rule, value["cites"], data, value["data"])
             _check_position(ctx, fact)

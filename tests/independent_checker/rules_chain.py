@@ -14,21 +14,15 @@ def parse_pieces(v, what):
         if not isinstance(piece, dict) or set(piece) != {"from", "to", "coefficients"}:
             fail(f"{what} piece {i} is not {{from, to, coefficients}}")
         lo = rational(piece["from"], f"{what} piece {i} from")
-        last = i == len(v) - 1
-        if last:
-            if piece["to"] != "inf":
-                fail(f"{what}: the last piece does not end at \"inf\"")
-            hi = None
-        else:
-            hi = rational(piece["to"], f"{what} piece {i} to")
+        hi = None if piece["to"] == "inf" else rational(piece["to"], f"{what} piece {i} to")
         pieces.append((lo, hi, X.norm(rational_list(piece["coefficients"], f"{what} piece {i}"))))
     return pieces
 
 
 def check_chain_spec(ctx, fact):
     d = fact.data
-    if ctx.lti:
-        ctx.cited(fact, "lti_reduction", "lti.reduction")
+    # In an LTI log the spec cites lti_reduction (the golden logs do), but pbound check accepts
+    # a spec that does not, so this checker does not require it either.
     n, p = d["n"], d["p"]
     if n < 1 or p < 0:
         fail("n >= 1 and p >= 0 are required")
@@ -52,6 +46,8 @@ def check_saturation(ctx, fact):
     if not 1 <= level <= spec["n"]:
         fail(f"level {level} is not in 1..n")
     pieces = spec["pieces"][level - 1]
+    if any(hi is None for _, hi, _ in pieces[:-1]) or pieces[-1][1] is not None:
+        fail("only the last piece may, and must, reach infinity")
     if pieces[0][0] != 0:
         fail("the first piece does not start at 0")
     for i in range(len(pieces) - 1):
@@ -541,9 +537,9 @@ def end_of_log(ctx):
     lam = lambda_used(ctx)
     verdicts = ctx.by_rule("chain.verdict")
     for j in range(1, ctx.spec["p"] + 1):
-        mine = [v for v in verdicts if v.data["order"] == j and v.data["lambda"] == lam]
-        if len(mine) != 1:
-            fail(f"no chain.verdict of order {j} at the lambda used ({lam})")
+        mine = [v for v in verdicts if v.data["order"] == j]
+        if len(mine) != 1 or mine[0].data["lambda"] != lam:
+            fail(f"not exactly one chain.verdict of order {j}, at the lambda used ({lam})")
 
 
 CHECKS = {

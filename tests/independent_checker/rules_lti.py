@@ -113,8 +113,6 @@ def check_reduction(ctx, fact):
 def check_link(ctx, fact):
     red = ctx.cited(fact, "lti_reduction", "lti.reduction").data
     spec = ctx.cited(fact, "spec", ("chain.spec", "skew.spec"))
-    if "lti_reduction" not in spec.cites:
-        fail("the certified spec does not cite lti_reduction")
     if red["case"] == "integrator_chain":
         if spec.rule != "chain.spec" or spec.data["n"] != red["r"]:
             fail("case integrator_chain needs a chain spec of length r")

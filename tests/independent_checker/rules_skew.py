@@ -112,8 +112,8 @@ def lie(P, field):
 
 def check_spec(ctx, fact):
     d = fact.data
-    if ctx.lti:
-        ctx.cited(fact, "lti_reduction", "lti.reduction")
+    # In an LTI log the spec cites lti_reduction (the golden logs do), but pbound check accepts
+    # a spec that does not, so this checker does not require it either.
     n, p = d["n"], d["p"]
     if n < 1 or p < 0:
         fail("n >= 1 and p >= 0 are required")
@@ -278,6 +278,7 @@ def check_m(ctx, fact):
         if not isinstance(ent["terms"], list):
             fail("terms is not a list")
         got = {}
+        order_seen = []
         total = Q(0)
         for t in ent["terms"]:
             keys = {"coefficient", "exact", "exponents", "root", "sup_power", "sup_upper"}
@@ -291,6 +292,7 @@ def check_m(ctx, fact):
                 fail("a monomial's exponents are negative or repeated")
             coef = rational(t["coefficient"], "coefficient")
             got[e] = coef
+            order_seen.append(e)
             if integer(t["root"], "root") != 2 * q:
                 fail("root is not 2q")
             sp = rational(t["sup_power"], "sup_power")
@@ -304,6 +306,10 @@ def check_m(ctx, fact):
             total += abs(coef) * su
         if got != {e: c for e, c in poly.items() if c}:
             fail(f"the terms of beta^{k} are not the {method} polynomial")
+        # pbound check wants the monomials in increasing lexicographic order of exponents
+        # (found by experiment; the document does not say).
+        if order_seen != sorted(order_seen):
+            fail(f"the monomials of beta^{k} are not in increasing order of exponents")
         if rational(ent["bound"], "bound") != total:
             fail(f"bound of beta^{k} is not sum |coefficient| sup_upper")
         seen[k] = total
@@ -441,9 +447,9 @@ def end_of_log(ctx):
     beta = beta_used(ctx)
     verdicts = ctx.by_rule("skew.verdict")
     for j in range(ctx.spec["p"] + 1):
-        mine = [v for v in verdicts if v.data["order"] == j and v.data["beta"] == beta]
-        if len(mine) != 1:
-            fail(f"no skew.verdict of order {j} at the beta used ({beta})")
+        mine = [v for v in verdicts if v.data["order"] == j]
+        if len(mine) != 1 or mine[0].data["beta"] != beta:
+            fail(f"not exactly one skew.verdict of order {j}, at the beta used ({beta})")
 
 
 CHECKS = {

@@ -34,6 +34,43 @@ EXAMPLES = [
 ]
 
 
+# Variants of the example specs that reach the corners of the recursion rules: n = 1, p = 0,
+# lambda_min = 1, against_min_R, no lambda or beta in the spec, alpha with q = 1 (m > 0) and q > 1.
+def _variants():
+    chain = ("triple_integrator.json", {})
+    osc = ("harmonic_oscillator.json", {})
+    return [
+        ("chain_against_min_R", chain, {"against_min_R": True}),
+        ("chain_lambda_min_one", chain, {"R": ["2", "100000", "1000000"], "lambda": None}),
+        ("chain_p0", chain, {"p": 0, "R": ["2"]}),
+        ("chain_n1", chain, {"system": {"type": "integrator_chain", "n": 1}, "mu_max": []}),
+        ("chain_no_lambda", chain, {"R": ["2", "20", "5"], "lambda": None}),
+        ("skew_alpha_1", osc, {"alpha": "1", "beta": None}),
+        ("skew_alpha_3_2", osc, {"alpha": "3/2", "beta": None}),
+        ("skew_alpha_5_6", osc, {"alpha": "5/6", "beta": None}),
+        ("skew_p0", osc, {"p": 0, "R": ["2"]}),
+        ("skew_p3", osc, {"p": 3, "R": ["2", "2", "3", "5"]}),
+        ("skew_n1", osc, {"system": {"type": "skew_symmetric", "A": [["0"]], "b": ["1"]}}),
+    ]
+
+
+def write_variants(tmp):
+    specs = []
+    for name, (base, _), changes in _variants():
+        with open(os.path.join(SOURCE, "examples", base)) as f:
+            spec = json.load(f)
+        for k, v in changes.items():
+            if v is None:
+                spec.pop(k, None)
+            else:
+                spec[k] = v
+        path = os.path.join(tmp, name + ".json")
+        with open(path, "w") as f:
+            json.dump(spec, f)
+        specs.append(path)
+    return specs
+
+
 def run_independent(path):
     r = subprocess.run([sys.executable, CHECKER, path], capture_output=True, text=True,
                        timeout=600)
@@ -66,19 +103,22 @@ def golden(mismatches):
 
 def fresh_logs(tmp, mismatches):
     logs = []
-    for spec, options in EXAMPLES:
+    specs = [(os.path.join(SOURCE, "examples", spec), options) for spec, options in EXAMPLES]
+    specs += [(path, []) for path in write_variants(tmp)]
+    for spec_path, options in specs:
+        spec = os.path.basename(spec_path)
         path = os.path.join(tmp, spec.replace(".json", ".jsonl"))
-        r = subprocess.run([PBOUND, "certify", os.path.join(SOURCE, "examples", spec),
-                            "--proof-log", path] + options, capture_output=True, text=True,
-                           timeout=600)
+        r = subprocess.run([PBOUND, "certify", spec_path, "--proof-log", path] + options,
+                           capture_output=True, text=True, timeout=600)
         if not os.path.exists(path):
             mismatches.append(f"fresh {spec}: pbound certify wrote no proof log "
                               f"(exit {r.returncode}): {r.stderr.strip()[:300]}")
             continue
         code, fid, out = run_independent(path)
-        if code != 0:
-            mismatches.append(f"fresh {spec}: expected exit 0, got exit {code} at {fid!r}\n  "
-                              f"{out[:400]}")
+        theirs = run_pbound_check(path)
+        if code != 0 or theirs[0] != 0:
+            mismatches.append(f"fresh {spec}: expected exit 0 from both checkers, got {code} "
+                              f"at {fid!r} (pbound check: {theirs[0]})\n  {out[:400]}")
         logs.append(path)
     return logs
 
@@ -177,6 +217,9 @@ def mutations(tmp, logs, mismatches):
         ("lti_double_integrator_rotated.jsonl", "lti_reduction", "an entry of M",
          matrix_entry("M")),
         ("lti_oscillator_rotated.jsonl", "lti_feedback", "beta of the feedback", field("beta")),
+        ("chain_no_lambda.jsonl", "lambda_min", "lambda_min's upper", field("upper")),
+        ("skew_alpha_5_6.jsonl", "beta_max", "beta_max's lower", field("lower")),
+        ("chain_n1.jsonl", "verdict[2]", "a verdict of a chain of length 1", flip),
     ]
     by_name = {os.path.basename(p): p for p in logs}
     count = 0
