@@ -1,7 +1,6 @@
 """Exact arithmetic for the independent checker: univariate polynomials over Q (lists of
 Fractions, constant first), Sturm sequences, sign decisions at algebraic numbers, matrices."""
 from fractions import Fraction
-from math import comb
 
 Q = Fraction
 

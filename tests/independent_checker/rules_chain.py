@@ -1,6 +1,6 @@
 """Rules chain.*: Theorem 1 and Assertion 2 of the paper (Section 3.1), re-derived."""
 from fractions import Fraction as Q
-from form import fail, rational, rational_list, integer, interval, objectv
+from form import fail, rational, rational_list, interval, objectv
 import exact as X
 
 

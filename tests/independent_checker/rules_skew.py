@@ -1,7 +1,7 @@
 """Rules skew.*: Theorem 2 made constructive (docs/skew-certificate.md), re-derived."""
 from fractions import Fraction as Q
 from math import gcd
-from form import fail, rational, rational_list, integer, boolean, objectv
+from form import fail, rational, rational_list, integer, boolean
 import exact as X
 
 
