@@ -40,7 +40,7 @@ def _variants():
     chain = ("triple_integrator.json", {})
     osc = ("harmonic_oscillator.json", {})
     return [
-        ("chain_against_min_R", chain, {"against_min_R": True}),
+        ("chain_against_min_R", chain, {"against_min_R": True, "R": ["2", "5", "18"]}),
         ("chain_lambda_min_one", chain, {"R": ["2", "100000", "1000000"], "lambda": None}),
         ("chain_p0", chain, {"p": 0, "R": ["2"]}),
         ("chain_n1", chain, {"system": {"type": "integrator_chain", "n": 1}, "mu_max": []}),
