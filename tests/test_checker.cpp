@@ -388,3 +388,20 @@ TEST(Checker, OrdersWithEqualThresholdsBindAtTheFirstAndTheSecondIsRejected) {
 }
 }  // namespace
 
+namespace {
+// lambda_min = 1 names no root: a polynomial or an interval carried beside it would be data no
+// decision reads.
+TEST(Checker, ALambdaMinOfOneCarryingARootIsRejectedNotCarriedUnread) {
+  ChainProblem pr = paper_triple_integrator();
+  pr.lambda = std::nullopt;
+  pr.R[1] = q(100000), pr.R[2] = q(1000000);
+  std::vector<Fact> honest = chain_log(pr);
+  ASSERT_TRUE(check::check_log(honest).ok) << describe(check::check_log(honest));
+  ASSERT_EQ(fact(honest, "lambda_min").data["is_one"], true);
+  expect_rejected_at(honest, [](auto& f) { fact(f, "lambda_min").data["polynomial_in_lambda"] = json::array({"-1", "1"}); },
+                     "lambda_min", "lambda_min = 1 with a polynomial");
+  expect_rejected_at(honest, [](auto& f) { fact(f, "lambda_min").data["isolating_interval"] = json::array({"1", "1"}); },
+                     "lambda_min", "lambda_min = 1 with an interval");
+}
+}  // namespace
+

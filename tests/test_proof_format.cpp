@@ -127,6 +127,11 @@ std::vector<Golden> golden_logs() {
   g.push_back(unreadable("rejected/not_json", header + "{\"id\": \"spec\",\n" + facts));
   g.push_back(unreadable("rejected/unknown_fact_key", header + facts.substr(0, facts.find('\n') - 1) + ",\"note\":\"x\"}\n" +
                                                           facts.substr(facts.find('\n') + 1)));
+  {
+    json first = json::parse(facts.substr(0, facts.find('\n')));
+    first.erase("statement");
+    g.push_back(unreadable("rejected/missing_statement", header + first.dump() + facts.substr(facts.find('\n'))));
+  }
   g.push_back(unreadable("rejected/nested_too_deep", header + std::string(40, '[') + std::string(40, ']') + "\n" + facts));
   g.push_back(unreadable("rejected/repeated_key", header + "{\"id\":\"other\"," + facts.substr(1)));
   g.push_back(unreadable("rejected/nul_byte", header + facts.substr(0, facts.find('\n')) + std::string(1, '\0') + "{}" +

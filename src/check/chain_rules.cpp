@@ -462,6 +462,8 @@ void lambda_min_rule(const Fact& f, const Earlier& E) {
   if (is_one) {
     expect(b == 0, "no order binds when lambda_min = 1");
     expect(upper == 1, "lambda_min = 1 must be stated as upper = 1");
+    expect(!f.data.contains("polynomial_in_lambda") && !f.data.contains("isolating_interval"),
+           "lambda_min = 1 has no polynomial in lambda and no isolating interval");
     return;
   }
   expect(b >= 1 && b <= s.p, "the binding order is out of range");

@@ -107,14 +107,14 @@ FACT_KEYS = {"id", "rule", "cites", "data", "statement"}
 def check_fact_shape(value, number):
     if not isinstance(value, dict):
         raise NotAProofLog(f"line {number} is not a JSON object")
-    # A missing statement is a statement that differs from the rendering (a fact failure, as
-    # pbound check has it); any other missing or extra key makes the file no proof log.
-    if set(value) | {"statement"} != FACT_KEYS:
+    # A missing or extra key makes the file no proof log.
+    if set(value) != FACT_KEYS:
         extra = sorted(set(value) - FACT_KEYS)
         missing = sorted(FACT_KEYS - set(value))
         raise NotAProofLog(f"line {number}: a fact has exactly the keys id, rule, cites, data, "
                            f"statement (extra {extra}, missing {missing})")
     if not isinstance(value["id"], str) or not isinstance(value["rule"], str) \
+            or not isinstance(value["statement"], str) \
             or not isinstance(value["data"], dict) \
             or not isinstance(value["cites"], list) \
             or not all(isinstance(c, str) for c in value["cites"]):

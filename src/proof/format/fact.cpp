@@ -17,7 +17,7 @@ Fact fact_from_json(const nlohmann::json& j) {
   Fact f;
   f.id = text("id");
   f.rule = text("rule");
-  f.statement = j.contains("statement") && j["statement"].is_string() ? j["statement"].get<std::string>() : "";
+  f.statement = text("statement");
   if (!j.contains("cites") || !j["cites"].is_array()) throw std::invalid_argument("\"cites\" must be a list");
   for (const auto& c : j["cites"]) {
     if (!c.is_string()) throw std::invalid_argument("\"cites\" must hold fact ids (strings)");
