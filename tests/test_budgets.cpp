@@ -126,6 +126,22 @@ TEST(Budgets, DenseHighDimensionalSkewSystemIsDecidedWithinTheDefaultBudget) {
   EXPECT_EQ(k.exit_code, 0) << k.out.substr(0, 400);
 }
 
+// Near its memory limit the checker may fail to start a worker thread: the leaves that thread
+// would have checked are then checked by the others, so each run ends with its verdict or with
+// the budget's one line, never an abort. Several limits, because where the limit falls (a thread
+// stack, a GMP number) varies from run to run.
+TEST(Budgets, TheCheckerNearItsMemoryLimitEndsWithItsVerdictOrTheBudgetLineNeverACrash) {
+  using namespace pbound::testing;
+  const std::string log =
+      shared_proof_log("tight_triple_integrator_coarse", source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600");
+  for (long kb : {120000L, 150000L, 180000L, 210000L, 240000L}) {
+    const RunResult r = run_command("ulimit -v " + std::to_string(kb) + "; " + std::string(PBOUND_CHECK_BINARY) + " --threads 8 " + log + " 2>&1");
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "ulimit -v " << kb << ": exit " << r.exit_code << ": " << r.out.substr(0, 300);
+    if (r.exit_code == 0) EXPECT_NE(r.out.find(": OK: "), std::string::npos) << r.out.substr(0, 300);
+    if (r.exit_code == 2) EXPECT_NE(r.out.find("budget:"), std::string::npos) << "ulimit -v " << kb << ": " << r.out.substr(0, 300);
+  }
+}
+
 // The isolation budget itself: a repeated root with huge coefficients is refused before CGAL
 // (whose modular gcd would not end); the same shape with small coefficients is isolated, with
 // the multiplicity; a square-free polynomial with large coefficients is within budget.

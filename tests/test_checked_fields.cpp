@@ -128,5 +128,61 @@ TEST(CheckedFields, EveryClaimedFieldOfEveryRuleIsReadByTheChecker) {
   for (const auto& r : rule_table()) EXPECT_TRUE(seen.count(r.id)) << r.id << " appears in no genuine log of this test";
 }
 
+// The paths (as JSON pointers) of every object nested inside `v`, `v` itself excluded.
+void nested_objects(const json& v, const json::json_pointer& at, std::vector<json::json_pointer>& out) {
+  if (v.is_object()) {
+    for (const auto& [k, x] : v.items()) {
+      if (x.is_object()) out.push_back(at / k);
+      nested_objects(x, at / k, out);
+    }
+  } else if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i].is_object()) out.push_back(at / i);
+      nested_objects(v[i], at / i, out);
+    }
+  }
+}
+
+// What a rule does not read, a log may not carry: for the first fact of each rule, a key added
+// to any object nested in its data (a saturation piece, a witness, a term...) and any required
+// field removed (informational ones too) must each make the log fail.
+void expect_every_object_strict(const std::vector<Fact>& log, const std::string& what) {
+  ASSERT_TRUE(check::check_log(log).ok) << what;
+  std::set<std::string> done;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const Fact& f = log[i];
+    if (!done.insert(f.rule).second) continue;
+    std::vector<json::json_pointer> objects;
+    nested_objects(f.data, json::json_pointer(), objects);
+    for (const auto& at : objects) {
+      std::vector<Fact> forged = log;
+      forged[i].data[at]["extra"] = "1";
+      restate(forged);
+      EXPECT_FALSE(check::check_log(forged).ok) << what << ": a key added at " << at.to_string() << " of " << f.id << " went unnoticed";
+    }
+    for (const FieldInfo& field : find_rule(f.rule)->fields) {
+      if (field.optional || !f.data.contains(field.name)) continue;
+      std::vector<Fact> forged = log;
+      forged[i].data.erase(field.name);
+      try {
+        restate(forged);
+      } catch (const std::exception&) {
+        continue;  // the statement cannot be rendered without it: the fact fails its form anyway
+      }
+      EXPECT_FALSE(check::check_log(forged).ok) << what << ": " << f.id << " without its field " << field.name << " went unnoticed";
+    }
+  }
+}
+
+TEST(CheckedFields, NoNestedObjectCarriesAnUnreadKeyAndNoRequiredFieldMayBeMissing) {
+  expect_every_object_strict(chain_recursion(), "chain recursion");
+  expect_every_object_strict(skew_recursion(), "skew recursion");
+  expect_every_object_strict(lti_recursion("lti_double_integrator_rotated"), "lti chain");
+  expect_every_object_strict(lti_recursion("lti_oscillator_rotated"), "lti skew");
+  expect_every_object_strict(chain_tight(), "tight chain");
+  expect_every_object_strict(skew_tight("harmonic_oscillator"), "tight skew");
+  expect_every_object_strict(skew_tight("harmonic_oscillator_alpha_three_quarters"), "tight skew q = 2");
+}
+
 }  // namespace
 }  // namespace pbound

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 #include "certify/chain_certificate.h"
 #include "certify/chain_feedback.h"
@@ -15,6 +16,7 @@
 #include "optimize/tight_certify.h"
 #include "proof/emit/chain_facts.h"
 #include "proof/emit/lti_facts.h"
+#include "proof/emit/skew_facts.h"
 #include "proof/emit/tight_facts.h"
 #include "catalog/examples.h"
 #include "input/spec.h"
@@ -49,7 +51,7 @@ std::vector<Fact> genuine_chain_log(std::optional<Shard> shard = std::nullopt, d
   return tight_chain_log(c, c.feedback, req, tight_chain_orders(c, c.feedback, req)).facts();
 }
 
-std::vector<Fact> genuine_skew_log() {
+std::vector<Fact> genuine_skew_log(std::optional<Shard> shard = std::nullopt) {
   SkewProblem pr = paper_harmonic_oscillator();
   pr.beta = Rational(7, 20);
   SkewCertificate c = skew_certificate(pr);
@@ -58,6 +60,7 @@ std::vector<Fact> genuine_skew_log() {
   req.bnb.keep_cover = true;
   req.bnb.threads = 1;
   req.seed_evals = 300;
+  req.shard = shard;
   return tight_skew_log(c, *pr.beta, req, tight_skew_orders(c, *pr.beta, req)).facts();
 }
 
@@ -240,10 +243,13 @@ TEST(ForgedTightLogs, AFieldTheRuleDoesNotDefineIsRejectedAtThatFact) {
 // A shard's witness replaced by the whole domain's best one (a genuine state, outside the
 // slab): its value exceeds what the slab's leaves bound (the paper's U' peaks near the domain's
 // ends, so a middle slab of eight is bounded below it).
-TEST(ForgedTightLogs, AShardWhoseWitnessExceedsItsLeavesIsRejectedAtTheBound) {
+// A shard's bound is about its slab: a witness from elsewhere (here the whole domain's best)
+// would claim a lower bound the slab does not reach.
+TEST(ForgedTightLogs, AShardWitnessFromOutsideItsSlabIsRejectedAtTheBound) {
   std::vector<Fact> whole = genuine_chain_log(std::nullopt, 0.02);
   const Fact& best = fact(whole, "tight.witness[1]");
   const Rational top = abs_q(parse_rational(best.data["value"].get<std::string>()));
+  bool chain_tried = false;
   for (int k : {4, 5, 3, 6}) {
     std::vector<Fact> log = genuine_chain_log(Shard{k, 8}, 0.02);
     Fact& b = fact(log, "tight.bound[1]");
@@ -253,10 +259,27 @@ TEST(ForgedTightLogs, AShardWhoseWitnessExceedsItsLeavesIsRejectedAtTheBound) {
     w.data["x"] = best.data["x"];
     w.data["value"] = best.data["value"];
     b.data["lower"] = exact_string(top);
-    expect_rejected(log, "tight.bound[1]", "lower is above upper");
-    return;
+    expect_rejected(log, "tight.bound[1]", "the witness lies outside the log's box in coordinate 1");
+    chain_tried = true;
+    break;
   }
-  FAIL() << "no slab bounded below the whole domain's witness";
+  EXPECT_TRUE(chain_tried) << "no slab bounded below the whole domain's witness";
+  // The same in hemisphere coordinates: the whole oscillator log's witness, moved into a slab
+  // that does not hold its first coordinate.
+  std::vector<Fact> skew_whole = genuine_skew_log();
+  const Fact& skew_best = fact(skew_whole, "tight.skew.witness[1]");
+  const Rational w1 = parse_rational(skew_best.data["point"][0].get<std::string>());
+  bool skew_tried = false;
+  for (int k = 1; k <= 3 && !skew_tried; ++k) {
+    std::vector<Fact> log = genuine_skew_log(Shard{k, 3});
+    const json& dom = fact(log, "tight.skew.domain").data;
+    if (w1 >= parse_rational(dom["lo"][0].get<std::string>()) && w1 <= parse_rational(dom["hi"][0].get<std::string>())) continue;
+    fact(log, "tight.skew.witness[1]").data = skew_best.data;
+    fact(log, "tight.skew.bound[1]").data["lower"] = exact_string(abs_q(parse_rational(skew_best.data["value"].get<std::string>())));
+    expect_rejected(log, "tight.skew.bound[1]", "the witness lies outside the log's box in coordinate 1");
+    skew_tried = true;
+  }
+  EXPECT_TRUE(skew_tried) << "the whole log's witness lies in every slab";
 }
 
 std::vector<std::vector<Fact>> three_shards() {
@@ -453,6 +476,39 @@ TEST(ForgedRecursionLogs, ASecondVerdictForAnOrderIsRejectedAtTheEnd) {
   extra.data["holds"] = v <= parse_rational(extra.data["R"].get<std::string>());
   log.push_back(extra);
   expect_rejected(log, "(end of log)", "two verdicts");
+}
+
+// The log without the facts `ids` and every fact that rests on them, directly or not.
+std::vector<Fact> without(std::vector<Fact> log, std::set<std::string> ids) {
+  std::vector<Fact> kept;
+  for (const Fact& f : log) {
+    bool rests = ids.count(f.id) > 0;
+    for (const auto& c : f.cites) rests = rests || ids.count(c) > 0;
+    if (rests) ids.insert(f.id);
+    else kept.push_back(f);
+  }
+  return kept;
+}
+
+// With p = 0 no bound cites the lower levels' saturations, the mu constraints or A's skew
+// symmetry, but the feedback is Theorem 1's or 2's only if they hold: a log without them, every
+// remaining fact true, is rejected at its end.
+TEST(ForgedRecursionLogs, ALogWithoutItsTheoremsHypothesesIsRejectedEvenWhenNoBoundRestsOnThem) {
+  ChainProblem chain = paper_triple_integrator();
+  chain.p = 0;
+  chain.R = {chain.R[0]};
+  const std::vector<Fact> chain_log = chain_proof_log(chain_certificate(chain)).facts();
+  ASSERT_TRUE(check::check_log(chain_log).ok) << describe(check::check_log(chain_log));
+  expect_rejected(without(chain_log, {"sigma1"}), "(end of log)", "sigma1");
+  expect_rejected(without(chain_log, {"mu1"}), "(end of log)", "mu1");
+
+  SkewProblem skew = paper_harmonic_oscillator();
+  skew.p = 0;
+  skew.R = {skew.R[0]};
+  skew.beta = Rational(7, 20);
+  const std::vector<Fact> skew_log = skew_proof_log(skew_certificate(skew)).facts();
+  ASSERT_TRUE(check::check_log(skew_log).ok) << describe(check::check_log(skew_log));
+  expect_rejected(without(skew_log, {"skew_symmetry"}), "(end of log)", "skew-symmetric");
 }
 
 }  // namespace

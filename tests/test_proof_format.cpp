@@ -140,6 +140,8 @@ std::vector<Golden> golden_logs() {
   g.push_back(rejected("rejected/unknown_rule", chain, [](auto& l) { fact(l, "Delta").rule = "chain.magic"; }, "Delta"));
   g.push_back(rejected("rejected/duplicate_id", chain, [](auto& l) { l.insert(l.begin() + 5, l[4]); }, chain[4].id));
   g.push_back(rejected("rejected/cites_a_later_fact", chain, [](auto& l) { fact(l, "Delta").cites.push_back("P[1]"); }, "Delta"));
+  g.push_back(rejected("rejected/nested_unknown_key", chain, [](auto& l) { fact(l, "spec").data["saturations"][0][0]["note"] = "x"; }, "spec"));
+  g.push_back(rejected("rejected/missing_field", chain, [](auto& l) { fact(l, "spec").data.erase("mu_max_defaulted"); }, "spec"));
   g.push_back(rejected("rejected/undefined_field", chain, [](auto& l) { fact(l, "alpha_tilde").data["note"] = "x"; }, "alpha_tilde"));
   g.push_back(rejected("rejected/statement_differs", chain, [](auto& l) { fact(l, "P[2]").statement = "sup_t |U''(t)| <= 1"; }, "P[2]",
                        true));

@@ -211,6 +211,7 @@ CheckChain chain_from_spec(const json& d) {
     const std::string what = "tight.spec sigma_" + std::to_string(i + 1);
     if (!sig[i].is_array() || sig[i].empty()) throw Mismatch(what + ": no pieces");
     for (const auto& pj : sig[i]) {
+      expect_keys(pj, {"from", "to", "coefficients"}, what + ": a piece");
       CheckPiece pc;
       pc.from = rational_of(pj.at("from"), what);
       pc.to_inf = pj.at("to").is_null();

@@ -43,6 +43,7 @@ ChainSpec read_spec(const Fact& spec) {
     expect(pieces.is_array() && !pieces.empty(), "a saturation must be a non-empty list of pieces");
     std::vector<Piece> sig;
     for (const auto& pc : pieces) {
+      expect_keys(pc, {"from", "to", "coefficients"}, "a saturation piece");
       Piece x;
       x.from = rational(pc, "from");
       const json& to = field(pc, "to");
@@ -131,8 +132,10 @@ void check_extremum(const std::vector<Piece>& f, int e, Kind kind, const json& d
     return kind == Kind::Min ? a <= hi : a >= lo;
   };
   if (kindw == "rational") {
+    expect_keys(w, {"kind", "r"}, "a rational witness");
     expect(reaches(value_at(f, e, rational(w, "r"))), "the function does not reach the enclosure at the witness");
   } else if (kindw == "algebraic") {
+    expect_keys(w, {"kind", "polynomial", "isolating_interval"}, "an algebraic witness");
     Algebraic x{poly(w, "polynomial"), 0, 0};
     interval(w, "isolating_interval", x.lo, x.hi);
     expect(isolates_one_root(x), "the witness interval does not isolate one root of its polynomial");
@@ -150,6 +153,7 @@ void check_extremum(const std::vector<Piece>& f, int e, Kind kind, const json& d
     }
     expect(ok, "no point near the algebraic witness reaches the enclosure");
   } else if (kindw == "infinity") {
+    expect_keys(w, {"kind"}, "a witness at infinity");
     // Only constant tails reach infinity: f(r)/r^e tends to 0 (e = 1 or derivative) or the constant.
     const Piece& last = f.back();
     expect(!last.to && last.poly.degree() <= 0, "a witness at infinity needs an unbounded constant last piece");
@@ -240,6 +244,7 @@ void saturation_rule(const Fact& f, const Earlier& E) {
   expect(bps.is_array() && bps.size() + 1 == P.size(), "one breakpoint per pair of adjacent pieces");
   for (std::size_t k = 0; k + 1 < P.size(); ++k) {
     const Rational& b = *P[k].to;
+    expect_keys(bps[k], {"r", "derivatives"}, "breakpoint " + std::to_string(k + 1));
     expect_equal(rational(bps[k], "r"), b, "breakpoint " + std::to_string(k + 1));
     auto claimed = rationals(bps[k], "derivatives");
     expect(static_cast<int>(claimed.size()) == s.p + 1, "derivatives 0..p at each breakpoint");
@@ -250,6 +255,7 @@ void saturation_rule(const Fact& f, const Earlier& E) {
   const json& trans = field(f.data, "transition_pieces");
   expect(trans.is_array() && trans.size() == t.saturation_begin - t.linear_end - 1, "one entry per transition piece");
   for (std::size_t k = t.linear_end + 1, m = 0; k < t.saturation_begin; ++k, ++m) {
+    expect_keys(trans[m], {"from", "to"}, "a transition piece");
     expect_equal(rational(trans[m], "from"), P[k].from, "transition piece start");
     expect_equal(rational(trans[m], "to"), *P[k].to, "transition piece end");
   }
@@ -550,6 +556,16 @@ json chain_final_claims(const std::vector<Fact>& facts, const Earlier& E) {
   }
   expect(lm != nullptr, "the log has no lambda_min");
   expect(amplitude, "the log has no amplitude fact");
+  // Theorem 1's hypotheses, whether or not a bound rests on them (with p = 0 only sigma_n's
+  // does): every level's saturation in S(p), and the constraints on every mu_i^max.
+  for (int i = 1; i <= s.n; ++i) {
+    const Fact& sat = E.get(lvl("sigma", i));
+    expect(sat.rule == "chain.saturation" && integer(sat.data, "level") == i, "the log has no chain.saturation fact " + lvl("sigma", i));
+  }
+  for (int i = 1; i < s.n; ++i) {
+    const Fact& mu = E.get(lvl("mu", i));
+    expect(mu.rule == "chain.mu_params" && integer(mu.data, "level") == i, "the log has no chain.mu_params fact " + lvl("mu", i));
+  }
   Rational lambda_used = s.lambda ? *s.lambda : rational(lm->data, "upper");
   json claims = {{"system", "integrator_chain"},
                  {"lambda_min_upper", exact_string(rational(lm->data, "upper"))},

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <optional>
 #include <set>
+#include <system_error>
 #include <thread>
 
 #include "check/checker.h"
@@ -45,6 +46,8 @@ bool of_declared_kind(const nlohmann::json& v, const std::string& type) {
 void check_form(const Fact& f) {
   const RuleInfo* rule = find_rule(f.rule);
   if (!rule) throw Mismatch("unknown rule");
+  for (const auto& fi : rule->fields)
+    if (!fi.optional && !f.data.contains(fi.name)) throw Mismatch("lacks the field \"" + fi.name + "\", which rule " + f.rule + " requires");
   for (const auto& [key, value] : f.data.items()) {
     const FieldInfo* field = nullptr;
     for (const auto& fi : rule->fields)
@@ -103,9 +106,19 @@ std::optional<std::pair<std::size_t, std::string>> check_leaves(const std::vecto
       if (auto what = check_fact(facts[leaves[i]], earlier)) first[t] = {{leaves[i], *what}};
     }
   };
+  // A thread the system cannot start (no memory left for its stack) leaves its share to this one.
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < k; ++t) pool.emplace_back(work, t);
+  pool.reserve(k);
+  std::vector<std::size_t> not_started;
+  for (std::size_t t = 1; t < k; ++t) {
+    try {
+      pool.emplace_back(work, t);
+    } catch (const std::system_error&) {
+      not_started.push_back(t);
+    }
+  }
   work(0);
+  for (std::size_t t : not_started) work(t);
   for (auto& th : pool) th.join();
   std::optional<std::pair<std::size_t, std::string>> out;
   for (const auto& f : first)

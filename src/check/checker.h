@@ -79,7 +79,9 @@ struct CheckResult {
 
 // Checks a whole log, facts in order.
 // threads: for the runs of leaf facts (0: the machine's cores, at most 8); the result is the
-// same for every count.
+// same for every count (a thread the system cannot start leaves its share to the caller). Each
+// thread keeps its own parsed spec, so the memory used grows with the count, and a run near the
+// memory budget may reach it (exit 2, no verdict) with more threads and not with fewer.
 CheckResult check_log(const std::vector<Fact>& facts, int threads = 0);
 
 }  // namespace pbound::check

@@ -71,11 +71,21 @@ void interval(const json& obj, const std::string& key, Rational& lo, Rational& h
   if (lo > hi) throw Mismatch("\"" + key + "\" has lo > hi");
 }
 
+void expect_keys(const json& obj, std::initializer_list<const char*> keys, const std::string& what) {
+  if (!obj.is_object()) throw Mismatch(what + " is not an object");
+  for (const auto& [k, v] : obj.items()) {
+    bool known = false;
+    for (const char* name : keys) known = known || k == name;
+    if (!known) throw Mismatch(what + " carries the key \"" + k + "\", which its rule does not define");
+  }
+}
+
 MPoly mpoly(const json& obj, const std::string& key, int nvars) {
   const json& v = field(obj, key);
   if (!v.is_array()) throw Mismatch("\"" + key + "\" is not a list of terms");
   MPoly P(nvars);
   for (const auto& t : v) {
+    expect_keys(t, {"exponents", "beta_coefficients"}, "a term of \"" + key + "\"");
     const json& e = field(t, "exponents");
     if (!e.is_array() || static_cast<int>(e.size()) != nvars) throw Mismatch("a term of \"" + key + "\" has the wrong number of exponents");
     Exponents ex;

@@ -30,6 +30,9 @@ int integer(const nlohmann::json& obj, const std::string& key);
 // integer(obj, key) in lo..hi.
 int integer_in(const nlohmann::json& obj, const std::string& key, int lo, int hi);
 bool boolean(const nlohmann::json& obj, const std::string& key);
+// obj is an object whose keys are all among `keys` (a structured value carries only the keys
+// its rule reads; each reader requires its own). Mismatch naming `what` otherwise.
+void expect_keys(const nlohmann::json& obj, std::initializer_list<const char*> keys, const std::string& what);
 // [lo, hi] with lo <= hi.
 void interval(const nlohmann::json& obj, const std::string& key, Rational& lo, Rational& hi);
 // An MPoly over Q[beta] in nvars variables from [{exponents, beta_coefficients}].

@@ -159,6 +159,7 @@ void m_rule(const Fact& f, const Earlier& E) {
   expect(parts.is_array(), "\"per_beta_power\" must be a list");
   std::map<int, const json*> by_power;
   for (const auto& part : parts) {
+    expect_keys(part, {"beta_power", "method", "terms", "bound"}, "an entry of \"per_beta_power\"");
     int k = integer(part, "beta_power");
     expect(!by_power.count(k), "a power of beta appears twice");
     by_power[k] = &part;
@@ -183,6 +184,7 @@ void m_rule(const Fact& f, const Earlier& E) {
     std::size_t t = 0;
     for (const auto& [e, c] : rewritten) {
       const json& term = terms[t++];
+      expect_keys(term, {"exponents", "coefficient", "sup_power", "sup_upper", "root", "exact"}, "a term of a bounded polynomial");
       const json& ex = field(term, "exponents");
       expect(ex.is_array() && ex == json(e), "the bounded polynomial of beta^" + std::to_string(k) + " has another monomial");
       expect_equal(rational(term, "coefficient"), c, "a coefficient of the bounded polynomial");
@@ -314,7 +316,7 @@ json skew_final_claims(const std::vector<Fact>& facts, const Earlier& E) {
   SkewSpec s = spec_of(E);
   std::map<int, const Fact*> verdicts;
   const Fact* bm = nullptr;
-  bool controllable = false;
+  bool controllable = false, skew_symmetric = false;
   for (const auto& f : facts) {
     if (f.rule == "skew.verdict") expect(verdicts.emplace(integer(f.data, "order"), &f).second, "an order has two verdicts");
     if (f.rule == "skew.beta_max") {
@@ -322,7 +324,10 @@ json skew_final_claims(const std::vector<Fact>& facts, const Earlier& E) {
       bm = &f;
     }
     if (f.rule == "skew.controllability") controllable = true;
+    if (f.rule == "skew.skew_symmetry") skew_symmetric = true;
   }
+  // Theorem 2's hypotheses, whether or not a bound rests on them (with p = 0 none does).
+  expect(skew_symmetric, "the log does not establish that A is skew-symmetric");
   expect(controllable, "the log does not establish controllability");
   expect(bm != nullptr, "the log has no beta_max");
   Rational beta = s.beta ? *s.beta : rational(bm->data, "lower");

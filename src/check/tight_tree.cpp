@@ -17,16 +17,43 @@ const json& data_of(const Fact& f, const char* key) {
 
 namespace {
 Rational abs_max(const Rational& a, const Rational& b) { return std::max(abs_q(a), abs_q(b)); }
+
+using Box = std::pair<std::vector<Rational>, std::vector<Rational>>;
+
+// A chain witness names its point: the saturation arguments w.
+Box chain_witness_box(const Fact& w, const Earlier&, std::size_t n) {
+  std::vector<Rational> v = rationals_of(data_of(w, "w"), n, w.id + " w");
+  return {v, v};
+}
+
+// A skew witness names its point (w, tau), or gives the state x with tau in [t_lo, t_hi]: its
+// point (x tau^q, tau) then lies in the box spanned by the two ends, each w_i = x_i tau^q being
+// monotone in tau > 0.
+Box skew_witness_box(const Fact& w, const Earlier& e, std::size_t n) {
+  if (!data_of(w, "point").is_null()) {
+    std::vector<Rational> v = rationals_of(data_of(w, "point"), n, w.id + " point");
+    return {v, v};
+  }
+  const std::vector<Rational> x = rationals_of(data_of(w, "x"), n - 1, w.id + " x"), tau = rationals_of(data_of(w, "tau"), 2, w.id + " tau");
+  const auto q = static_cast<unsigned long>(integer(named_fact(e, "tight.skew.domain").data, "q"));
+  Box b{std::vector<Rational>(n), std::vector<Rational>(n)};
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Rational at_lo = x[i] * power(tau[0], q), at_hi = x[i] * power(tau[1], q);
+    b.first[i] = std::min(at_lo, at_hi), b.second[i] = std::max(at_lo, at_hi);
+  }
+  b.first[n - 1] = tau[0], b.second[n - 1] = tau[1];
+  return b;
+}
 }  // namespace
 
 const TightRules& chain_tight_rules() {
   static const TightRules r{"tight_chain", "tight.spec", "tight.domain", "tight.leaf", "tight.witness", "tight.bound", false, 1,
-                            check_chain_mirror};
+                            check_chain_mirror, chain_witness_box};
   return r;
 }
 const TightRules& skew_tight_rules() {
   static const TightRules r{"tight_skew", "tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
-                            "tight.skew.bound", true, 0, nullptr};
+                            "tight.skew.bound", true, 0, nullptr, skew_witness_box};
   return r;
 }
 const TightRules* tight_rules_for_spec(const std::string& spec_rule) {
@@ -126,6 +153,11 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   if (pos != tree.size() || next_leaf != leaves.size()) throw Mismatch(f.id + ": the tree and the cited leaves differ");
   if (upper != rational_of(data_of(f, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
   if (integer_of(data_of(*witness, "order"), witness->id + ": the order") != j) throw Mismatch(f.id + ": the witness is of another order");
+  // The witness's value bounds the max over this log's box from below only if it lies there
+  // (a shard's box is its slab).
+  const auto [wa, wb] = r.witness_box(*witness, e, N);
+  for (std::size_t i = 0; i < N; ++i)
+    if (wa[i] < lo[i] || wb[i] > hi[i]) throw Mismatch(f.id + ": the witness lies outside the log's box in coordinate " + std::to_string(i + 1));
   // A witness whose value is algebraic (skew systems, q > 1) carries a proven rational lower
   // bound on its |U^(j)| instead of the value (check/tight_skew_rules.cpp).
   const bool claims_lower = r.witness_may_claim_lower && witness->data.contains("lower");

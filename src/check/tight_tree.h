@@ -27,6 +27,9 @@ struct TightRules {
   // when this is set; it throws Mismatch unless the root box and the spec make |F_j| even
   // (check/tight_mirror.h). Empty: no mirror leaves.
   std::function<void(const Earlier&, const std::vector<Rational>& lo, const std::vector<Rational>& hi, int k)> mirror;
+  // A box [a, b] in the log's coordinates that holds the point of a checked witness fact of
+  // this family (n coordinates); the bound requires it inside the log's box.
+  std::function<std::pair<std::vector<Rational>, std::vector<Rational>>(const Fact& witness, const Earlier&, std::size_t n)> witness_box;
 };
 // A leaf's claim is about every point of its box, so it holds when it holds on pieces that
 // cover the box: `fits(lo, hi)` (an enclosure over [lo, hi] inside the claim) on the box, or,
@@ -81,8 +84,8 @@ std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f
 // A bound fact of order j over the cited domain's box [lo, hi] (n coordinates): the tree,
 // replayed from [lo, hi], has the cited leaf facts (rule r.leaf, order j) as its leaves in
 // preorder with exactly its leaf boxes; upper = max of their |enclosure|; lower = |value| of
-// the cited witness (or its proven "lower", see witness_may_claim_lower) (rule r.witness, order j);
-// lower <= upper (the witness lies in the covered box, so a larger value refutes the leaves); the
+// the cited witness (or its proven "lower", see witness_may_claim_lower) (rule r.witness, order j),
+// whose point lies in [lo, hi]; lower <= upper (so a larger value refutes the leaves); the
 // status against R_j (R_j absent: compared with 0 and no "R" field checked). Throws Mismatch.
 void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int j, int n, const std::optional<Rational>& Rj);
 

@@ -198,7 +198,7 @@ const std::vector<RuleInfo>& rule_table() {
        fields({"order:int", "tree:list", "upper:rational", "lower:rational", "R:rational", "status:string"}),
        "max |U^($order)| over the log's box is in [$dec(lower), $dec(upper)]: $status against R_$order = $R",
        "tight.domain, the tree's leaves (tight.leaf, in preorder), one tight.witness of the same order",
-       "the tree (\"L\" or [coordinate, split point] in preorder) replayed from the domain fact's [lo, hi] with every split point strictly inside its box has exactly the cited leaves, in order, as its leaf boxes, all of this order; chain logs only: the root's lower child may be \"M\" (a mirror leaf, no fact cited), accepted when the root splits at 0, the domain is symmetric about 0 (lo = -hi) and every saturation of tight.spec is odd (its pieces on r < 0 mirror those on r > 0, sigma(0) = 0), since U^(order) is then odd; upper = max over them of |enclosure|; lower = |witness value|; lower <= upper; R = R_order; status CERTIFIED if upper <= R, VIOLATED if lower > R, else UNDECIDED."},
+       "the tree (\"L\" or [coordinate, split point] in preorder) replayed from the domain fact's [lo, hi] with every split point strictly inside its box has exactly the cited leaves, in order, as its leaf boxes, all of this order; chain logs only: the root's lower child may be \"M\" (a mirror leaf, no fact cited), accepted when the root splits at 0, the domain is symmetric about 0 (lo = -hi) and every saturation of tight.spec is odd (its pieces on r < 0 mirror those on r > 0, sigma(0) = 0), since U^(order) is then odd; upper = max over them of |enclosure|; the witness's point w lies in the domain fact's [lo, hi] (a shard's slab); lower = |witness value|; lower <= upper; R = R_order; status CERTIFIED if upper <= R, VIOLATED if lower > R, else UNDECIDED."},
       // Tight certificates of skew-symmetric systems (docs/tight-bounds.md): over the closed hemisphere.
       {"tight.skew.spec", "Theorem 2 feedback, input; metric D: docs/lti.md",
        "the closed loop x' = A x + b nu(x), nu = -beta b'D x / (1 + |x|_D^2)^alpha (|x|_D^2 = sum D_i x_i^2; no metric: D = I), with the "
@@ -236,7 +236,7 @@ const std::vector<RuleInfo>& rule_table() {
        fields({"order:int", "tree:list", "upper:rational", "lower:rational", "R:rational", "status:string"}),
        "max |U^($order)| over the log's box is in [$dec(lower), $dec(upper)]: $status against R_$order = $R",
        "tight.skew.domain, the tree's leaves (tight.skew.leaf), one tight.skew.witness of the same order",
-       "as tight.bound; lower is the witness's |value|, or its proven lower."},
+       "as tight.bound, the witness's point being (w, tau), or for a witness with a tau interval every (x tau^q, tau) with tau in it (the box spanned by its two ends); lower is the witness's |value|, or its proven lower."},
       // General LTI systems (docs/lti.md): the reduction to a certified chain or skew system.
       {"lti.spec", "Section 2.1, input", "the system x' = A x + b u", fields({"A:matrix", "b:rational[]"}),
        "single-input LTI system x' = A x + b u of dimension $dim(b)",
@@ -268,9 +268,9 @@ const std::vector<RuleInfo>& rule_table() {
 const std::vector<LogClaimInfo>& log_claim_table() {
   static const std::vector<LogClaimInfo> table = {
       {"chain.spec",
-       "exactly one chain.lambda_min and at least one chain.amplitude; exactly one chain.verdict for each order 1..p, and it is at the lambda used (the spec's, else lambda_min's upper)."},
+       "Theorem 1's hypotheses, whether or not a bound cites them: a chain.saturation fact sigma<i> of level i for i = 1..n and a chain.mu_params fact mu<i> of level i for i = 1..n-1; exactly one chain.lambda_min and at least one chain.amplitude; exactly one chain.verdict for each order 1..p, and it is at the lambda used (the spec's, else lambda_min's upper)."},
       {"skew.spec",
-       "at least one skew.controllability fact; exactly one skew.beta_max; exactly one skew.verdict for each order 0..p, and it is at the beta used (the spec's, else beta_max's lower)."},
+       "Theorem 2's hypotheses, whether or not a bound cites them: at least one skew.skew_symmetry and one skew.controllability fact; exactly one skew.beta_max; exactly one skew.verdict for each order 0..p, and it is at the beta used (the spec's, else beta_max's lower)."},
       {"tight.spec",
        "exactly one tight.bound for each order 1..p (the amplitude R_0 holds by construction with the checked gains)."},
       {"tight.skew.spec",
