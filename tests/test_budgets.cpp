@@ -126,6 +126,23 @@ TEST(Budgets, DenseHighDimensionalSkewSystemIsDecidedWithinTheDefaultBudget) {
   EXPECT_EQ(k.exit_code, 0) << k.out.substr(0, 400);
 }
 
+// High orders of steep saturations: the double enclosures of U^(j) over the first boxes are
+// infinite. The search must keep bisecting (an infinite upper bound is no gap reached) and, if
+// no finite bound is found in time, end with the budget's line, not a floating-point trap.
+TEST(Budgets, TightSearchWhoseEnclosuresOverflowTheDoublesEndsWithTheBudgetLineNotACrash) {
+  using namespace pbound::testing;
+  std::string R = "[\"1\"";
+  for (int j = 1; j <= 16; ++j) R += ", \"1000000\"";
+  R += "]";
+  const std::string spec = write_spec_file("overflowing_tight", R"({"system": {"type": "integrator_chain", "n": 2}, "p": 16, "R": )" + R +
+                                                                    R"(, "saturation": {"type": "hermite", "p": 16, "sigma_max": "3/2", "L": "1", "S": "2", "alpha": "1"}, "lambda": "3"})");
+  // stderr only (the progress lines and the error line); a trap would give no exit code.
+  const RunResult r = run_command("timeout 60 " + std::string(PBOUND_BINARY) + " certify " + spec + " --tight --max-seconds 6 2>&1 >/dev/null");
+  const std::string tail = r.out.substr(r.out.size() > 400 ? r.out.size() - 400 : 0);
+  EXPECT_EQ(r.exit_code, 2) << tail;
+  EXPECT_NE(r.out.find("pbound: error: budget: the tight search ended"), std::string::npos) << tail;
+}
+
 // Near its memory limit the checker may fail to start a worker thread: the leaves that thread
 // would have checked are then checked by the others, so each run ends with its verdict or with
 // the budget's one line, never an abort. Several limits, because where the limit falls (a thread

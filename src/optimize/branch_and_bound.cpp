@@ -1,5 +1,6 @@
 #include "optimize/branch_and_bound.h"
 
+#include "exact/budget_error.h"
 #include "optimize/box_farm.h"
 
 #include <algorithm>
@@ -263,7 +264,8 @@ BnbResult search(const TightObjective& obj, const BnbOptions& o) {
     }
     // A decision runs to its verdict, not to the gap. A shard may stop within the gap of a value
     // attained outside its slab: its upper bound then cannot widen the combined gap.
-    if (!decide && U - std::max(best, outside) <= o.gap * U) {
+    // (U = inf, an enclosure beyond the doubles, would pass the test inf <= inf.)
+    if (!decide && std::isfinite(U) && U - std::max(best, outside) <= o.gap * U) {
       res.gap_reached = true;
       break;
     }
@@ -323,6 +325,14 @@ BnbResult search(const TightObjective& obj, const BnbOptions& o) {
     U = std::max(U, b.up);
     close(std::move(b));
   }
+  // Double interval enclosures overflow where U^(j) grows past 1e308 over a box (high orders of
+  // steep saturations): no finite upper bound is proven, so there is no certificate to give.
+  if (!std::isfinite(U))
+    throw BudgetExceeded("the tight search ended (" + std::to_string(res.boxes) + (res.boxes == 1 ? " box" : " boxes") +
+                         (res.time_hit ? ", at the time limit" : res.budget_hit ? ", at --max-boxes" : "") +
+                         ") with interval enclosures beyond the range of doubles: no finite upper bound is proven" +
+                         (res.decided_above ? " (a witness already has |F| = " + std::to_string(best) + " > R: the bound is violated)"
+                                            : " (more time or boxes may find one)"));
   if (o.keep_cover)
     std::sort(res.leaves.begin(), res.leaves.end(), [](const BnbLeaf& a, const BnbLeaf& b) { return a.node < b.node; });
   res.upper = Rational(U);
