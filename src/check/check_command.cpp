@@ -101,7 +101,11 @@ std::string claims_summary(const nlohmann::json& c) {
     s = "beta_max >= " + decimal_string(exact(c["beta_max_lower"]), 15, Rounding::Down) + ", ";
   int holds = 0;
   for (const auto& v : c["verdicts"]) holds += v["holds"].get<bool>();
-  return s + std::to_string(holds) + " of " + std::to_string(c["verdicts"].size()) + " orders hold";
+  s += std::to_string(holds) + " of " + std::to_string(c["verdicts"].size()) + " orders hold";
+  // The gain the verdicts are at (exact in --json).
+  if (c.contains("lambda")) s += " at lambda = " + decimal_string(exact(c["lambda"]), 15);
+  if (c.contains("beta")) s += " at beta = " + decimal_string(exact(c["beta"]), 15);
+  return s;
 }
 
 std::string claims_text(const nlohmann::json& c) {

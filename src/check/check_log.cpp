@@ -197,6 +197,13 @@ CheckResult check_log(const std::vector<Fact>& facts, int threads) {
       const bool fed = earlier.has("lti_feedback") && earlier.get("lti_feedback").rule == "lti.feedback";
       if (!fed) throw Mismatch("the log does not give the feedback in the LTI system's coordinates (lti.feedback)");
       result.claims["reduced_from"] = "lti";
+      // A tight skew witness is a state of the certified system, z = M x, not of the plant.
+      if (result.claims.contains("orders"))
+        for (auto& o : result.claims["orders"])
+          if (o.contains("witness_state")) {
+            o["witness_reduced_state"] = o["witness_state"];
+            o.erase("witness_state");
+          }
       // The controller as checked: the feedback fact's data, with the reduction's M (and D)
       // that its formula reads.
       nlohmann::json fb = earlier.get("lti_feedback").data;
