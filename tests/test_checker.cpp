@@ -213,6 +213,21 @@ namespace {
 // For a chain and for an LTI plant (whose logs start with its reduction): two shards combine;
 // a shard given twice, a shard without its other half, or a shard beside a recursion log does
 // not (exit 1).
+// Whole-domain tight logs are certificates on their own: given together, even of different
+// problems, each is checked and none is combined with another.
+TEST(CheckCommand, WholeDomainTightLogsOfDifferentProblemsAreCheckedOneByOne) {
+  using pbound::testing::run_pbound;
+  const std::string chain = pbound::testing::shared_proof_log(
+      "tight_triple_integrator_coarse", pbound::testing::source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600");
+  const std::string skew = ::testing::TempDir() + "/pbound_whole_skew_" + std::to_string(::getpid()) + ".jsonl";
+  ASSERT_EQ(run_pbound("certify " + pbound::testing::source_path("examples/harmonic_oscillator.json") + " --tight --gap 0.3 --proof-log " + skew, 120)
+                .exit_code, 0);
+  auto both = run_pbound("check " + chain + " " + skew + " --json", 120);
+  ASSERT_EQ(both.exit_code, 0) << both.out;
+  json j = json::parse(both.out);
+  EXPECT_FALSE(j.contains("combined")) << both.out;
+}
+
 TEST(CheckCommand, TightShardsThatTileTheDomainCombineAndARepeatedMissingOrForeignShardIsRefused) {
   using pbound::testing::run_pbound;
   const std::string dir = ::testing::TempDir();

@@ -137,15 +137,14 @@ int run_check_command(const CheckOptions& o, std::ostream& out) {
           << (f.rule.empty() ? "" : ", rule " + echo_input(f.rule, 200)) << "): " << echo_input(f.what, 4000) << "\n";
     }
   }
-  // Several tight logs of one problem, or any set of logs of which one is a shard: the shards
-  // must tile the domain; the bound is their max.
+  // Any set of logs of which one is a shard: together they must be the shards of one problem,
+  // tiling its domain; the bound is their max. Logs that each cover their whole domain are
+  // certificates on their own, checked one by one.
   nlohmann::json combined;
-  bool all_tight = true, a_shard = false;
-  for (const auto& l : logs) {
-    all_tight = all_tight && check::is_tight_log(l);
+  bool a_shard = false;
+  for (const auto& l : logs)
     for (const auto& f : l) a_shard = a_shard || ((f.rule == "tight.domain" || f.rule == "tight.skew.domain") && f.data.contains("shard"));
-  }
-  if (code == 0 && logs.size() > 1 && (all_tight || a_shard)) {
+  if (code == 0 && logs.size() > 1 && a_shard) {
     try {
       for (const auto& b : check::combine_tight_shards(logs)) {
         combined.push_back({{"order", b.order}, {"upper", exact_string(b.upper)}, {"lower", exact_string(b.lower)}, {"status", b.status}});

@@ -27,7 +27,6 @@ const std::string& problem_rule(const std::vector<Fact>& log) {
 }
 }  // namespace
 
-bool is_tight_log(const std::vector<Fact>& log) { return tight_rules_for_spec(problem_rule(log)) != nullptr; }
 
 std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fact>>& logs) {
   if (logs.empty()) throw Mismatch("shards: no logs");

@@ -16,10 +16,6 @@ struct CombinedBound {
   std::string status;  // CERTIFIED (upper <= R_j), VIOLATED (lower > R_j), UNDECIDED
 };
 
-// A tight log: its problem statement (first, or third after an LTI reduction) is tight.spec or
-// tight.skew.spec.
-bool is_tight_log(const std::vector<Fact>& log);
-
 // Precondition: each log passed check_log(). Throws Mismatch unless the logs are of one family
 // (integrator chains: tight.spec; skew-symmetric systems: tight.skew.spec; each either directly
 // or after the same LTI reduction, lti.spec and lti.reduction equal), have the same spec
