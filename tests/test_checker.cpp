@@ -213,6 +213,26 @@ namespace {
 // For a chain and for an LTI plant (whose logs start with its reduction): two shards combine;
 // a shard given twice, a shard without its other half, or a shard beside a recursion log does
 // not (exit 1).
+// The summary line names the gain its verdicts are at: exactly (= the --json value), or marked
+// approximate with "~" (a rounded gain could be one where an order fails).
+TEST(CheckCommand, TheSummaryGivesTheGainOfItsVerdictsExactlyOrMarkedApproximate) {
+  using pbound::testing::run_pbound;
+  for (const std::string example : {"triple_integrator", "lti_oscillator_stable_mode", "skew_two_frequencies", "hermite_chain"}) {
+    const std::string log = ::testing::TempDir() + "/pbound_summary_" + example + "_" + std::to_string(::getpid()) + ".jsonl";
+    ASSERT_EQ(run_pbound("certify " + pbound::testing::source_path("examples/" + example + ".json") + " --proof-log " + log, 120).exit_code, 0);
+    const auto text = run_pbound("check " + log, 60), js = run_pbound("check " + log + " --json", 60);
+    ASSERT_EQ(text.exit_code, 0) << text.out;
+    const json claims = json::parse(js.out)["claims"];
+    const std::string name = claims.contains("lambda") ? "lambda" : "beta";
+    const std::size_t at = text.out.find(" at " + name + " ");
+    ASSERT_NE(at, std::string::npos) << text.out;
+    const std::string rest = text.out.substr(at + name.size() + 5);
+    const std::string shown = rest.substr(2, rest.find_first_of(";)") - 2);
+    if (rest[0] == '=') EXPECT_EQ(parse_rational(shown), parse_rational(claims[name].get<std::string>())) << text.out;
+    else EXPECT_EQ(rest[0], '~') << text.out;
+  }
+}
+
 // Whole-domain tight logs are certificates on their own: given together, even of different
 // problems, each is checked and none is combined with another.
 TEST(CheckCommand, WholeDomainTightLogsOfDifferentProblemsAreCheckedOneByOne) {

@@ -80,7 +80,7 @@ TEST(CertifyCli, ProofLogIsJsonLinesWithEarlierCitationsAndAMarkdownTwin) {
   ASSERT_TRUE(std::getline(in, line));
   auto header = nlohmann::json::parse(line);  // the format's header comes first
   EXPECT_EQ(header["format"], "pbound-proof-log") << line;
-  EXPECT_EQ(header["version"], 1) << line;
+  EXPECT_EQ(header["version"], pbound::kProofLogVersion) << line;
   std::set<std::string> ids;
   int n = 0;
   while (std::getline(in, line)) {

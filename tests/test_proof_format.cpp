@@ -22,6 +22,8 @@
 #include "proof/emit/skew_facts.h"
 #include "catalog/examples.h"
 #include "input/spec.h"
+#include "proof/format/statement.h"
+#include <random>
 #include "forge.h"
 #include "test_support.h"
 
@@ -46,6 +48,35 @@ TEST(ProofFormat, TheDocumentsRuleSectionIsTheCheckersRuleTable) {
   ASSERT_NE(b, std::string::npos);
   EXPECT_EQ(doc.substr(a + begin.size(), b - a - begin.size()), rules_markdown())
       << "regenerate the section with: build/pbound check --rules";
+}
+
+// A statement that claims an interval prints its ends rounded outward, so that the line a
+// person reads is as true as the data: random rationals (both signs, many scales), rendered
+// through the tight bound template, must print [a, b] with a <= lower and b >= upper, each
+// within one unit of the 10th digit.
+TEST(ProofFormat, IntervalStatementsRoundTheirEndsOutward) {
+  const RuleInfo* bound = find_rule("tight.bound");
+  ASSERT_NE(bound, nullptr);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<long> num(1, 999999999999L), den(1, 999999999L);
+  std::uniform_int_distribution<int> scale(-30, 30);
+  for (int t = 0; t < 2000; ++t) {
+    Rational lower(num(rng), den(rng)), upper;
+    lower.canonicalize();
+    const int e = scale(rng);
+    lower *= e >= 0 ? Rational(power(Rational(10), static_cast<unsigned long>(e))) : 1 / power(Rational(10), static_cast<unsigned long>(-e));
+    if (t % 3 == 0) lower = -lower;
+    upper = lower + abs_q(lower) * Rational(num(rng) % 1000, 1000000000);
+    const json data = {{"order", 1}, {"tree", json::array({"L"})}, {"lower", exact_string(lower)}, {"upper", exact_string(upper)},
+                       {"R", "1"}, {"status", "UNDECIDED"}};
+    const std::string text = render_statement(*bound, data);
+    const std::size_t open = text.find('['), comma = text.find(", ", open), close = text.find(']', comma);
+    const Rational a = parse_rational(text.substr(open + 1, comma - open - 1)), b = parse_rational(text.substr(comma + 2, close - comma - 2));
+    EXPECT_LE(a, lower) << text << " for lower = " << exact_string(lower);
+    EXPECT_GE(b, upper) << text << " for upper = " << exact_string(upper);
+    EXPECT_LE(lower - a, abs_q(lower) / Rational(100000000)) << text << " for lower = " << exact_string(lower);
+    EXPECT_LE(b - upper, abs_q(upper) / Rational(100000000)) << text << " for upper = " << exact_string(upper);
+  }
 }
 
 TEST(ProofFormat, EveryRuleHasOneCheckerAndEveryCheckerARule) {
@@ -123,7 +154,7 @@ std::vector<Golden> golden_logs() {
 
   const std::string text = as_text(chain), header = text.substr(0, text.find('\n') + 1), facts = text.substr(header.size());
   g.push_back(unreadable("rejected/no_header", facts));
-  g.push_back(unreadable("rejected/unknown_version", "{\"format\":\"pbound-proof-log\",\"producer\":\"pbound 0.9.0\",\"version\":2}\n" + facts));
+  g.push_back(unreadable("rejected/unknown_version", "{\"format\":\"pbound-proof-log\",\"producer\":\"pbound 0.9.0\",\"version\":3}\n" + facts));
   g.push_back(unreadable("rejected/not_json", header + "{\"id\": \"spec\",\n" + facts));
   g.push_back(unreadable("rejected/unknown_fact_key", header + facts.substr(0, facts.find('\n') - 1) + ",\"note\":\"x\"}\n" +
                                                           facts.substr(facts.find('\n') + 1)));

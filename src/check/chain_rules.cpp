@@ -494,8 +494,8 @@ void lambda_min_rule(const Fact& f, const Earlier& E) {
     const Rational R = bound_for_order(s, j);
     if (P[j - 1](1) <= R) continue;  // order j holds for every lambda >= 1
     const int c = compare_thresholds(P[j - 1], R, P[b - 1], R_b, root.lo, root.hi);
-    expect(c < 0 || (c == 0 && j > b), "order " + std::to_string(j) + " binds at a larger lambda than the claimed binding order " +
-                                           std::to_string(b));
+    expect(c < 0 || (c == 0 && j > b), "order " + std::to_string(j) + (c > 0 ? " binds at a larger lambda than" : " ties with, and comes before,") +
+                                           " the claimed binding order " + std::to_string(b));
   }
 }
 
@@ -571,6 +571,7 @@ json chain_final_claims(const std::vector<Fact>& facts, const Earlier& E) {
                  {"lambda_min_upper", exact_string(rational(lm->data, "upper"))},
                  {"binding_order", integer(lm->data, "binding_order")},
                  {"lambda", exact_string(lambda_used)}};
+  if (s.against_min_R) claims["against_min_R"] = true;  // every order's verdict is against min(R_1..R_p)
   json v = json::array();
   for (int j = 1; j <= s.p; ++j) {
     auto it = verdicts.find(j);

@@ -102,9 +102,14 @@ std::string claims_summary(const nlohmann::json& c) {
   int holds = 0;
   for (const auto& v : c["verdicts"]) holds += v["holds"].get<bool>();
   s += std::to_string(holds) + " of " + std::to_string(c["verdicts"].size()) + " orders hold";
-  // The gain the verdicts are at (exact in --json).
-  if (c.contains("lambda")) s += " at lambda = " + decimal_string(exact(c["lambda"]), 15);
-  if (c.contains("beta")) s += " at beta = " + decimal_string(exact(c["beta"]), 15);
+  // The gain the verdicts are at: exactly when it is short, else marked approximate (no rounding
+  // direction keeps "k of p hold" true at the rounded gain); --json gives it exactly.
+  auto gain = [&](const nlohmann::json& g) {
+    const std::string e = g.get<std::string>();
+    return e.size() <= 24 ? "= " + echo_input(e) : "~ " + decimal_string(exact(g), 15);
+  };
+  if (c.contains("lambda")) s += " at lambda " + gain(c["lambda"]);
+  if (c.contains("beta")) s += " at beta " + gain(c["beta"]);
   return s;
 }
 

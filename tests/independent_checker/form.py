@@ -95,8 +95,8 @@ def check_header(value):
     if value["format"] != "pbound-proof-log":
         raise NotAProofLog(f"format {value['format']!r} is not pbound-proof-log")
     v = value["version"]
-    if isinstance(v, bool) or not isinstance(v, int) or v != 1:
-        raise NotAProofLog(f"version {v!r} is not read by this checker (it reads 1)")
+    if isinstance(v, bool) or not isinstance(v, int) or v != 2:
+        raise NotAProofLog(f"version {v!r} is not read by this checker (it reads 2)")
     if not isinstance(value["producer"], str):
         raise NotAProofLog("producer is not a string")
 
@@ -240,7 +240,9 @@ def render_value(v):
     return json.dumps(v, separators=(",", ":"))
 
 
-def dec(q):
+def dec(q, direction="nearest"):
+    """|q| to 10 significant digits: rounded half up ("nearest"), or so that the printed number
+    is <= q ("down") or >= q ("up")."""
     q = Fraction(q)
     if q == 0:
         return "0"
@@ -254,7 +256,10 @@ def dec(q):
     shift = 9 - e
     scaled = a * Fraction(10) ** shift
     digits = int(scaled)
-    if scaled - digits >= Fraction(1, 2):
+    frac = scaled - digits
+    # |q| is rounded; for a negative q, printing >= q means rounding |q| down, and conversely.
+    magnitude = {"nearest": "nearest", "down": "up" if neg else "down", "up": "down" if neg else "up"}[direction]
+    if (magnitude == "nearest" and frac >= Fraction(1, 2)) or (magnitude == "up" and frac > 0):
         digits += 1
     if digits == 10 ** 10:
         digits //= 10
@@ -286,7 +291,7 @@ def poly_text(coeffs, var):
     return "".join(parts) if parts else "0"
 
 
-_PLACEHOLDER = re.compile(r"\$(dec|poly|dim)\(([A-Za-z0-9_]+)(?:,([A-Za-z0-9_]+))?\)|\$([A-Za-z0-9_]+)")
+_PLACEHOLDER = re.compile(r"\$(dec_down|dec_up|dec|poly|dim)\(([A-Za-z0-9_]+)(?:,([A-Za-z0-9_]+))?\)|\$([A-Za-z0-9_]+)")
 
 
 def render(template, data):
@@ -294,8 +299,8 @@ def render(template, data):
         if m.group(1):
             fn, name, var = m.group(1), m.group(2), m.group(3)
             v = data.get(name)
-            if fn == "dec":
-                return dec(rational(v, name))
+            if fn in ("dec", "dec_down", "dec_up"):
+                return dec(rational(v, name), {"dec": "nearest", "dec_down": "down", "dec_up": "up"}[fn])
             if fn == "poly":
                 return poly_text(rational_list(v, name), var)
             return str(len(v)) if isinstance(v, list) else "0"

@@ -57,7 +57,7 @@ RULES = {
                          "lambda_min <= $upper ~ $dec(upper) (binding order $binding_order; 0: lambda_min = 1)"),
     "chain.verdict": ({"order": F("int"), "lambda": F("rational"), "value": F("rational"),
                        "R": F("rational"), "holds": F("bool")},
-                      "at lambda = $lambda: P_$order(1/lambda) = $dec(value) against R_$order = $R, holds: $holds"),
+                      "at lambda = $lambda: P_$order(1/lambda) ~ $dec(value) against the bound $R, holds: $holds"),
     # ---- skew.* ----
     "skew.spec": ({"n": F("int"), "p": F("int"), "A": F("matrix"), "b": F("rational[]"),
                    "R": F("rational[]"), "alpha": F("rational"), "beta": F("rational", True),
@@ -83,7 +83,7 @@ RULES = {
                       "beta_max >= $lower ~ $dec(lower): the root of $poly(polynomial,beta) in $isolating_interval (order $binding_order binds)"),
     "skew.verdict": ({"order": F("int"), "beta": F("rational"), "value": F("rational"),
                       "R": F("rational"), "holds": F("bool")},
-                     "at beta = $beta, order $order: $dec(value) against R_$order = $R, holds: $holds"),
+                     "at beta = $beta, order $order: value ~ $dec(value) against R_$order = $R, holds: $holds"),
     # ---- lti.* ----
     "lti.spec": ({"A": F("matrix"), "b": F("rational[]")},
                  "single-input LTI system x' = A x + b u of dimension $dim(b)"),

@@ -11,10 +11,10 @@
 namespace pbound {
 
 // The format's first line, which every log carries and the checker requires:
-//   {"format": "pbound-proof-log", "version": 1, "producer": "pbound X.Y.Z"}
+//   {"format": "pbound-proof-log", "version": 2, "producer": "pbound X.Y.Z"}
 // A checker reads the versions it knows and refuses the others (docs/proof-format.md).
 constexpr const char* kProofLogFormat = "pbound-proof-log";
-constexpr int kProofLogVersion = 1;
+constexpr int kProofLogVersion = 2;
 
 // Reads a JSON-lines proof log: the header line first (std::invalid_argument when it is
 // missing, of another format or of a version this reader does not know), then the facts.

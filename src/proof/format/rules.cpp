@@ -111,7 +111,7 @@ const std::vector<RuleInfo>& rule_table() {
        "every P_j has P_j(0) = 0 and nonnegative coefficients (so P_j(1/lambda) decreases in lambda); upper >= 1 and every order holds at lambda = upper (against R_j, or with against_min_R against min(R_1..R_p), R_0 excluded: this R_j is the one used below and in chain.verdict); is_one: binding_order 0, upper = 1, no polynomial_in_lambda and no isolating_interval; else binding_order b in 1..p, polynomial_in_lambda = lambda^d (P_b(1/lambda) - R_b) with d = deg P_b (compared as polynomials), isolating_interval [lo, hi] with 1 <= lo <= hi holding exactly one of its roots (as P_b(1/lambda) decreases, exactly when P_b(1/lo) >= R_b >= P_b(1/hi)), upper - lo <= 10^-12 upper, and every other order j with P_j(1) > R_j has its threshold (the lambda > 1 with P_j(1/lambda) = R_j) below b's root, or equal to it with j > b."},
       {"chain.verdict", "Assertion 2 at a given lambda", "P_j(1/lambda) <= R_j holds or fails, exactly",
        fields({"order:int", "lambda:rational", "value:rational", "R:rational", "holds:bool"}),
-       "at lambda = $lambda: P_$order(1/lambda) = $dec(value) against R_$order = $R, holds: $holds",
+       "at lambda = $lambda: P_$order(1/lambda) ~ $dec(value) against the bound $R, holds: $holds",
        "spec, P[order]",
        "1 <= order <= p; lambda >= 1; value = P_order(1/lambda); R = R_order (or min(R_1..R_p) with against_min_R); holds = (value <= R)."},
       // Theorem 2: skew-symmetric systems (Section 3.2, docs/skew-certificate.md).
@@ -164,7 +164,7 @@ const std::vector<RuleInfo>& rule_table() {
        "binding_order b in 0..p; polynomial and interval equal beta_root[b]'s; lower > 0 and every order holds at lower; every other order's root is above b's, or equal with a larger order; root.hi - lower <= 10^-12 lower."},
       {"skew.verdict", "Theorem 2 at a given beta", "M_j(beta) <= R_j (or (c0 beta)^(2q) <= R_0^(2q)) holds or fails, exactly",
        fields({"order:int", "beta:rational", "value:rational", "R:rational", "holds:bool"}),
-       "at beta = $beta, order $order: $dec(value) against R_$order = $R, holds: $holds",
+       "at beta = $beta, order $order: value ~ $dec(value) against R_$order = $R, holds: $holds",
        "spec, M[order] (or amplitude for order 0)",
        "beta > 0; value = M_order(beta), or c0_upper beta for order 0; R = R_order; holds = (value <= R), or (c0_power beta^(2q) <= R_0^(2q)) for order 0."},
       // Tight certificates (docs/tight-bounds.md): interval branch-and-bound over the ChainBox.
@@ -189,14 +189,14 @@ const std::vector<RuleInfo>& rule_table() {
        "tight.spec",
        "0 <= order <= p; lo <= hi; the claimed enclosure contains the checker's own enclosure of U^(order) over the box (its jets on outward-rounded dyadic intervals: mean-value forms at Baumann's centers and on monotone faces, the natural extension; where these do not fit in the claim and every saturation argument stays in one polynomial piece over the box, intersected with the range of the checker's second-order dyadic Taylor model); where the enclosure of the whole box does not fit, the box is bisected on its widest side, up to 64 pieces, and the claim must contain the enclosure of every piece (docs/tight-bounds.md, slack policy)."},
       {"tight.witness", "docs/tight-bounds.md", "U^(j) at an exact state (a lower bound on the sup)",
-       fields({"order:int", "w:rational[]", "x:rational[]", "value:rational"}), "U^($order) = $dec(value) at the witness state, exactly",
+       fields({"order:int", "w:rational[]", "x:rational[]", "value:rational"}), "U^($order) ~ $dec(value) at the witness state (exact in the data)",
        "tight.spec",
        "x is the state whose saturation arguments are w, and value = U^(order)(x), both in exact rationals."},
       {"tight.bound", "docs/tight-bounds.md",
        "the leaves of the bisection tree cover the log's box; the bound is the max of their enclosures; lower <= upper; the status "
        "follows",
        fields({"order:int", "tree:list", "upper:rational", "lower:rational", "R:rational", "status:string"}),
-       "max |U^($order)| over the log's box is in [$dec(lower), $dec(upper)]: $status against R_$order = $R",
+       "max |U^($order)| over the log's box is in [$dec_down(lower), $dec_up(upper)]: $status against R_$order = $R",
        "tight.domain, the tree's leaves (tight.leaf, in preorder), one tight.witness of the same order",
        "the tree (\"L\" or [coordinate, split point] in preorder) replayed from the domain fact's [lo, hi] with every split point strictly inside its box has exactly the cited leaves, in order, as its leaf boxes, all of this order; chain logs only: the root's lower child may be \"M\" (a mirror leaf, no fact cited), accepted when the root splits at 0, the domain is symmetric about 0 (lo = -hi) and every saturation of tight.spec is odd (its pieces on r < 0 mirror those on r > 0, sigma(0) = 0), since U^(order) is then odd; upper = max over them of |enclosure|; the witness's point w lies in the domain fact's [lo, hi] (a shard's slab); lower = |witness value|; lower <= upper; R = R_order; status CERTIFIED if upper <= R, VIOLATED if lower > R, else UNDECIDED."},
       // Tight certificates of skew-symmetric systems (docs/tight-bounds.md): over the closed hemisphere.
@@ -234,7 +234,7 @@ const std::vector<RuleInfo>& rule_table() {
        "the leaves of the bisection tree cover the log's box; the bound is the max of their enclosures; lower <= upper; the status "
        "follows",
        fields({"order:int", "tree:list", "upper:rational", "lower:rational", "R:rational", "status:string"}),
-       "max |U^($order)| over the log's box is in [$dec(lower), $dec(upper)]: $status against R_$order = $R",
+       "max |U^($order)| over the log's box is in [$dec_down(lower), $dec_up(upper)]: $status against R_$order = $R",
        "tight.skew.domain, the tree's leaves (tight.skew.leaf), one tight.skew.witness of the same order",
        "as tight.bound, the witness's point being (w, tau), or for a witness with a tau interval every (x tau^q, tau) with tau in it (the box spanned by its two ends); lower is the witness's |value|, or its proven lower."},
       // General LTI systems (docs/lti.md): the reduction to a certified chain or skew system.

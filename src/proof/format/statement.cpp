@@ -59,13 +59,15 @@ std::string render_statement(const RuleInfo& rule, const json& data) {
     std::size_t j = i + 1;
     while (j < t.size() && name_char(t[j])) ++j;
     std::string word = t.substr(i + 1, j - i - 1);
-    if (j < t.size() && t[j] == '(' && (word == "dec" || word == "poly" || word == "dim")) {  // $fn(args)
+    if (j < t.size() && t[j] == '(' && (word == "dec" || word == "dec_down" || word == "dec_up" || word == "poly" || word == "dim")) {  // $fn(args)
       std::size_t close = t.find(')', j);
       if (close == std::string::npos) throw std::logic_error("statement template of " + rule.id + ": unclosed (");
       std::string args = t.substr(j + 1, close - j - 1);
       std::size_t comma = args.find(',');
       std::string name = args.substr(0, comma);
       if (word == "dec") out += decimal_string(rational(field(data, name), name), 10);
+      else if (word == "dec_down") out += decimal_string(rational(field(data, name), name), 10, Rounding::Down);
+      else if (word == "dec_up") out += decimal_string(rational(field(data, name), name), 10, Rounding::Up);
       else if (word == "poly") out += poly_text(field(data, name), name, args.substr(comma + 1));
       else if (word == "dim" && field(data, name).is_array()) out += std::to_string(field(data, name).size());
       else throw std::logic_error("statement template of " + rule.id + ": unknown $" + word);
