@@ -5,12 +5,14 @@ from table import RULES, UNSUPPORTED
 import rules_chain
 import rules_skew
 import rules_lti
+import rules_tight
 
-PROBLEM_RULES = {"chain.spec", "skew.spec"}
+PROBLEM_RULES = {"chain.spec", "skew.spec", "tight.spec"}
 CHECKS = {}
 CHECKS.update(rules_chain.CHECKS)
 CHECKS.update(rules_skew.CHECKS)
 CHECKS.update(rules_lti.CHECKS)
+CHECKS.update(rules_tight.CHECKS)
 
 
 class Unsupported(Exception):
@@ -29,7 +31,7 @@ class Context:
     def __init__(self):
         self.facts = {}
         self.order = []
-        self.family = None       # "chain" or "skew"
+        self.family = None       # "chain", "skew" or "tight"
         self.lti = False
         self.spec = None         # the parsed problem spec
         self.reduction = None    # the parsed lti.reduction
@@ -57,7 +59,8 @@ def _check_position(ctx, fact):
         if rule == "lti.spec":
             ctx.lti = True
         elif rule not in PROBLEM_RULES:
-            fail("the first fact of a log states the problem (chain.spec, skew.spec or lti.spec)")
+            fail("the first fact of a log states the problem (chain.spec, skew.spec, tight.spec "
+                 "or lti.spec)")
     elif ctx.lti and k == 1:
         if rule != "lti.reduction":
             fail("the second fact of an LTI log is its lti.reduction")
@@ -68,7 +71,7 @@ def _check_position(ctx, fact):
         if rule in PROBLEM_RULES or rule in ("lti.spec", "lti.reduction"):
             fail("a log states one problem (and one LTI system)")
     fam = rule.split(".")[0]
-    if fam in ("chain", "skew") and ctx.family is not None and fam != ctx.family:
+    if fam in ("chain", "skew", "tight") and ctx.family is not None and fam != ctx.family:
         fail(f"a {fam} fact in a {ctx.family} log")
 
 
@@ -118,6 +121,16 @@ def check_log(path):
         end_of_log(ctx)
     except FactFails as e:
         return 1, "(end of log)", f"end of log: {e}"
+    if ctx.family == "tight":
+        pieces = ctx.leaf_pieces.values()
+        summary = (f"{len(ctx.leaf_pieces)} leaves, pieces per leaf: max {max(pieces, default=0)}, "
+                   f"total {sum(pieces)}")
+        if ctx.undecided:
+            return 4, ctx.undecided[0], (f"UNDECIDED: {len(ctx.undecided)} leaves not confirmed "
+                                         f"within {rules_tight.CAP} pieces each (first "
+                                         f"{ctx.undecided[0]}); every other fact re-derived; "
+                                         f"{summary}")
+        return 0, None, f"OK: {len(ctx.order)} facts re-derived; {summary}"
     return 0, None, f"OK: {len(ctx.order)} facts re-derived"
 
 
@@ -126,6 +139,8 @@ def end_of_log(ctx):
         fail("the log states no problem")
     if ctx.family == "chain":
         rules_chain.end_of_log(ctx)
+    elif ctx.family == "tight":
+        rules_tight.end_of_log(ctx)
     else:
         rules_skew.end_of_log(ctx)
     if ctx.lti:

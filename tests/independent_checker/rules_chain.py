@@ -39,13 +39,9 @@ def check_chain_spec(ctx, fact):
     ctx.spec = d
 
 
-def check_saturation(ctx, fact):
-    d = fact.data
-    spec = ctx.cited(fact, "spec", "chain.spec").data
-    level, p = d["level"], spec["p"]
-    if not 1 <= level <= spec["n"]:
-        fail(f"level {level} is not in 1..n")
-    pieces = spec["pieces"][level - 1]
+def membership(pieces, p):
+    """Decides that the pieces (on r >= 0) are a saturation in S(p); returns its 4-tuple, its
+    breakpoints with sigma^(0..p) there, and the transition pieces."""
     if any(hi is None for _, hi, _ in pieces[:-1]) or pieces[-1][1] is not None:
         fail("only the last piece may, and must, reach infinity")
     if pieces[0][0] != 0:
@@ -85,6 +81,20 @@ def check_saturation(ctx, fact):
             fail(f"sigma is not > 0 on the piece [{lo}, {hi}]")
         if not X.nonneg_on(X.sub([smax], c), lo, hi):
             fail(f"sigma exceeds sigma_max on the piece [{lo}, {hi}]")
+    return {"sigma_max": smax, "L": L, "S": S, "alpha": alpha, "breakpoints": breakpoints,
+            "transition": transition}
+
+
+def check_saturation(ctx, fact):
+    d = fact.data
+    spec = ctx.cited(fact, "spec", "chain.spec").data
+    level, p = d["level"], spec["p"]
+    if not 1 <= level <= spec["n"]:
+        fail(f"level {level} is not in 1..n")
+    pieces = spec["pieces"][level - 1]
+    m = membership(pieces, p)
+    smax, L, S, alpha = m["sigma_max"], m["L"], m["S"], m["alpha"]
+    breakpoints, transition = m["breakpoints"], m["transition"]
     for name, mine in (("sigma_max", smax), ("L", L), ("S", S), ("alpha", alpha)):
         if d[name] != mine:
             fail(f"{name} = {d[name]} where the saturation's is {mine}")
@@ -520,6 +530,27 @@ def check_verdict(ctx, fact):
         fail("R is not R_order")
     if d["holds"] != (v <= d["R"]):
         fail("holds is not (value <= R)")
+
+
+def theorem1_gains(n, lam, R0, mu_max, sig):
+    """Theorem 1's k_i (rows) and a_i at lambda, from R_0, mu^max and the saturations'
+    4-tuples sig[i] (i = 1..n, dicts with sigma_max, L, alpha)."""
+    Lmu = {n: lam}
+    for i in range(1, n):
+        Lmu[i] = mu_max[i - 1] * sig[i]["L"] * sig[i]["alpha"] / sig[i]["sigma_max"]
+    at = R0 * sig[n]["L"] * sig[n]["alpha"] / sig[n]["sigma_max"]
+    c = at / lam
+    # Rows of H from eq. (S1): h_n = e_n; h_i'J = c sum_{l>i} h_l'; h_i'e_n = 1.
+    h = {n: [Q(int(k == n - 1)) for k in range(n)]}
+    for i in range(n - 1, 0, -1):
+        acc = [sum((h[l][k] for l in range(i + 1, n + 1)), Q(0)) for k in range(n)]
+        if c * acc[0] != 0:
+            fail("eq. (S1) has no solution for H")
+        h[i] = [c * acc[k + 1] for k in range(n - 1)] + [Q(1)]
+    k = [[sig[i]["L"] / Lmu[i] * x for x in h[i]] for i in range(1, n + 1)]
+    a = [sig[i + 1]["L"] * mu_max[i - 1] / (Lmu[i + 1] * sig[i]["sigma_max"])
+         for i in range(1, n)] + [R0 / sig[n]["sigma_max"]]
+    return k, a
 
 
 def lambda_used(ctx):

@@ -112,9 +112,10 @@ def check_reduction(ctx, fact):
 
 def check_link(ctx, fact):
     red = ctx.cited(fact, "lti_reduction", "lti.reduction").data
-    spec = ctx.cited(fact, "spec", ("chain.spec", "skew.spec"))
+    spec_id = "tight.spec" if ctx.family == "tight" else "spec"
+    spec = ctx.cited(fact, spec_id, ("chain.spec", "skew.spec", "tight.spec"))
     if red["case"] == "integrator_chain":
-        if spec.rule != "chain.spec" or spec.data["n"] != red["r"]:
+        if spec.rule not in ("chain.spec", "tight.spec") or spec.data["n"] != red["r"]:
             fail("case integrator_chain needs a chain spec of length r")
     else:
         s = spec.data
@@ -137,23 +138,7 @@ def chain_gains(ctx):
         if f is None or f.rule != "chain.saturation":
             fail(f"the chain log has no sigma{i}")
         sig[i] = f.data
-    Lmu = {n: lam}
-    for i in range(1, n):
-        Lmu[i] = spec["mu_max"][i - 1] * sig[i]["L"] * sig[i]["alpha"] / sig[i]["sigma_max"]
-    R0 = spec["R"][0]
-    at = R0 * sig[n]["L"] * sig[n]["alpha"] / sig[n]["sigma_max"]
-    c = at / lam
-    # Rows of H from eq. (S1): h_n = e_n; h_i'J = c sum_{l>i} h_l'; h_i'e_n = 1.
-    h = {n: [Q(int(k == n - 1)) for k in range(n)]}
-    for i in range(n - 1, 0, -1):
-        acc = [sum((h[l][k] for l in range(i + 1, n + 1)), Q(0)) for k in range(n)]
-        if c * acc[0] != 0:
-            fail("eq. (S1) has no solution for H")
-        h[i] = [c * acc[k + 1] for k in range(n - 1)] + [Q(1)]
-    k = [[sig[i]["L"] / Lmu[i] * x for x in h[i]] for i in range(1, n + 1)]
-    a = [sig[i + 1]["L"] * spec["mu_max"][i - 1] / (Lmu[i + 1] * sig[i]["sigma_max"])
-         for i in range(1, n)] + [R0 / sig[n]["sigma_max"]]
-    return k, a
+    return rules_chain.theorem1_gains(n, lam, spec["R"][0], spec["mu_max"], sig)
 
 
 def check_feedback(ctx, fact):
@@ -166,7 +151,8 @@ def check_feedback(ctx, fact):
     if red["case"] == "integrator_chain":
         if set(d) != {"case", "k", "a"}:
             fail("case integrator_chain has exactly the fields case, k, a")
-        k, a = chain_gains(ctx)
+        # A tight spec states its gains, checked against Theorem 1's at tight.spec.
+        k, a = (ctx.spec["k"], ctx.spec["a"]) if ctx.family == "tight" else chain_gains(ctx)
         mine = X.mat_mul(k, M)
         if d["k"] != mine:
             fail("k is not the chain's gains times M")

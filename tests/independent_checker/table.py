@@ -97,10 +97,28 @@ RULES = {
                       "beta": F("rational", True), "alpha": F("rational", True),
                       "form": F("rational[]", True)},
                      "the certified feedback in the original coordinates x ($case)"),
+    # ---- tight.* (chains) ----
+    "tight.spec": ({"system": F("string"), "n": F("int"), "p": F("int"), "lambda": F("rational"),
+                    "R0": F("rational"), "mu_max": F("rational[]"), "R": F("rational[]"),
+                    "sigma": F("list"), "k": F("matrix"), "a": F("rational[]")},
+                   "the closed loop x_i' = x_{i+1}, x_n' = nu(x) with the nested saturations of Theorem 1 at lambda = $lambda, R_0 = $R0"),
+    "tight.domain": ({"reduction": F("string"), "doc": F("string", informational=True),
+                      "S": F("rational[]"), "domain_lo": F("rational[]"),
+                      "domain_hi": F("rational[]"), "lo": F("rational[]"), "hi": F("rational[]"),
+                      "shard": F("object", True)},
+                     "sup over all states of |U^(j)| (j <= p) = max over the box |w_i| <= S_i of the saturation arguments; this log covers [$lo, $hi]"),
+    "tight.leaf": ({"order": F("int"), "lo": F("rational[]"), "hi": F("rational[]"),
+                    "enclosure": F("interval")},
+                   "U^($order) over the leaf's box lies in its enclosure"),
+    "tight.witness": ({"order": F("int"), "w": F("rational[]"), "x": F("rational[]"),
+                       "value": F("rational")},
+                      "U^($order) = $dec(value) at the witness state, exactly"),
+    "tight.bound": ({"order": F("int"), "tree": F("list"), "upper": F("rational"),
+                     "lower": F("rational"), "R": F("rational"), "status": F("string")},
+                    "max |U^($order)| over the log's box is in [$dec(lower), $dec(upper)]: $status against R_$order = $R"),
 }
 
 # Rules of the document this checker does not implement (out of its scope): a log using one is
 # refused with a message, not judged.
-UNSUPPORTED = {"tight.spec", "tight.domain", "tight.leaf", "tight.witness", "tight.bound",
-               "tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
+UNSUPPORTED = {"tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
                "tight.skew.bound"}
