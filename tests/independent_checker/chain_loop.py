@@ -12,6 +12,8 @@ import exact as X
 from interval import Iv, Grad
 
 Q = Fraction
+INV_FACT = [Q(1, factorial(m)) for m in range(20)]
+INV = [None] + [Q(1, m) for m in range(1, 20)]
 
 
 class Saturation:
@@ -107,10 +109,9 @@ class ChainLoop:
             return self.sat[i].at_point(w0, mmax)
         if isinstance(w0, Iv):
             rs = self.sat[i].ranges(w0.lo, w0.hi, mmax)
-            return [rs[m] * Q(1, factorial(m)) for m in range(mmax + 1)]
+            return [rs[m] * INV_FACT[m] for m in range(mmax + 1)]
         rs = self.sat[i].ranges(w0.v.lo, w0.v.hi, mmax + 1)
-        return [Grad(rs[m] * Q(1, factorial(m)), [x * (rs[m + 1] * Q(1, factorial(m)))
-                                                  for x in w0.d])
+        return [Grad(rs[m] * INV_FACT[m], [x * (rs[m + 1] * INV_FACT[m]) for x in w0.d])
                 for m in range(mmax + 1)]
 
     def jets(self, w0, order):
@@ -147,7 +148,7 @@ class ChainLoop:
                         acc = t if acc is None else acc + t
                 if acc is None:
                     acc = R[i][k] * 0
-                R[i].append(acc * Q(1, k + 1))
+                R[i].append(acc * INV[k + 1])
             for i in range(n):
                 wi = R[i][k + 1] if i == 0 else R[i][k + 1] + comp(i - 1, k + 1) * a[i - 1]
                 W[i].append(wi)

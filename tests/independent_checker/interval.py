@@ -4,53 +4,72 @@ Both types support +, -, * with each other and with Fractions/ints, so the same 
 on exact points (Fractions), intervals (the natural extension) and gradients (the mean-value
 form)."""
 from fractions import Fraction
+from math import gcd
 
 Q = Fraction
 
 
 class Iv:
-    __slots__ = ("lo", "hi")
+    """[a/d, b/d] with integers a <= b and d > 0, reduced so that gcd(a, b, d) = 1: one shared
+    denominator makes ends cheap to compare and add (Fractions would reduce every end apart)."""
+    __slots__ = ("a", "b", "d")
 
     def __init__(self, lo, hi=None):
-        self.lo = lo
-        self.hi = lo if hi is None else hi
+        lo = Q(lo)
+        hi = lo if hi is None else Q(hi)
+        d = lo.denominator * hi.denominator // gcd(lo.denominator, hi.denominator)
+        self.a = lo.numerator * (d // lo.denominator)
+        self.b = hi.numerator * (d // hi.denominator)
+        self.d = d
+
+    @property
+    def lo(self):
+        return Q(self.a, self.d)
+
+    @property
+    def hi(self):
+        return Q(self.b, self.d)
 
     def __add__(self, o):
         if isinstance(o, Iv):
-            return Iv(self.lo + o.lo, self.hi + o.hi)
-        return Iv(self.lo + o, self.hi + o)
+            if self.d == o.d:
+                return _mk(self.a + o.a, self.b + o.b, self.d)
+            return _mk(self.a * o.d + o.a * self.d, self.b * o.d + o.b * self.d, self.d * o.d)
+        p, q = o.numerator, o.denominator
+        return _mk(self.a * q + p * self.d, self.b * q + p * self.d, self.d * q)
 
     __radd__ = __add__
 
     def __neg__(self):
-        return Iv(-self.hi, -self.lo)
+        return _mk(-self.b, -self.a, self.d)
 
     def __sub__(self, o):
-        if isinstance(o, Iv):
-            return Iv(self.lo - o.hi, self.hi - o.lo)
-        return Iv(self.lo - o, self.hi - o)
+        return self + (-o)
 
     def __rsub__(self, o):
-        return Iv(o - self.hi, o - self.lo)
+        return (-self) + o
 
     def __mul__(self, o):
         if isinstance(o, Iv):
-            a, b, c, d = self.lo, self.hi, o.lo, o.hi
+            a, b, c, e = self.a, self.b, o.a, o.b
             if a >= 0 and c >= 0:
-                return Iv(a * c, b * d)
-            if b <= 0 and d <= 0:
-                return Iv(b * d, a * c)
-            if a >= 0 and d <= 0:
-                return Iv(b * c, a * d)
-            if b <= 0 and c >= 0:
-                return Iv(a * d, b * c)
-            ps = (a * c, a * d, b * c, b * d)
-            return Iv(min(ps), max(ps))
+                lo, hi = a * c, b * e
+            elif b <= 0 and e <= 0:
+                lo, hi = b * e, a * c
+            elif a >= 0 and e <= 0:
+                lo, hi = b * c, a * e
+            elif b <= 0 and c >= 0:
+                lo, hi = a * e, b * c
+            else:
+                ps = (a * c, a * e, b * c, b * e)
+                lo, hi = min(ps), max(ps)
+            return _mk(lo, hi, self.d * o.d)
         if not o:
-            return Iv(Q(0))
-        if o > 0:
-            return Iv(self.lo * o, self.hi * o)
-        return Iv(self.hi * o, self.lo * o)
+            return _mk(0, 0, 1)
+        p, q = o.numerator, o.denominator
+        if p > 0:
+            return _mk(self.a * p, self.b * p, self.d * q)
+        return _mk(self.b * p, self.a * p, self.d * q)
 
     __rmul__ = __mul__
 
@@ -58,10 +77,21 @@ class Iv:
         return Iv(min(self.lo, o.lo), max(self.hi, o.hi))
 
     def contains_zero(self):
-        return self.lo <= 0 <= self.hi
+        return self.a <= 0 <= self.b
 
     def __repr__(self):
         return f"[{float(self.lo):.17g}, {float(self.hi):.17g}]"
+
+
+def _mk(a, b, d):
+    g = gcd(a, b, d)
+    x = Iv.__new__(Iv)
+    if g > 1:
+        a //= g
+        b //= g
+        d //= g
+    x.a, x.b, x.d = a, b, d
+    return x
 
 
 def iv(x):
