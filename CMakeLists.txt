@@ -349,6 +349,15 @@ set_tests_properties(independent_checker.golden_fresh_and_mutated_logs_get_pboun
   PROPERTIES TIMEOUT 600 LABELS cli ENVIRONMENT
   "PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 
+# The same checker on tight chain logs, with its own exact enclosures of U^(j): fresh honest logs
+# are accepted leaf by leaf, a leaf claim set below U^(j) at a point of its box is rejected at
+# the leaf where pbound check rejects it, a widened claim passes both (minutes: label slow).
+add_test(NAME independent_checker.tight_honest_leaves_confirmed_false_claims_rejected_at_pbound_checks_leaf
+         COMMAND ${PBOUND_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/independent_checker/test_tight.py)
+set_tests_properties(independent_checker.tight_honest_leaves_confirmed_false_claims_rejected_at_pbound_checks_leaf
+  PROPERTIES TIMEOUT 1800 LABELS "cli;slow" ENVIRONMENT
+  "PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
 # The layers' links, one line per target: "target folder link;link;..." (the direct links as
 # target_link_libraries gave them), read by tests/test_layers.cpp. And each layer's library
 # linked alone, all of it (whole archive), into a shared library that may leave no symbol

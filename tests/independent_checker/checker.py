@@ -35,6 +35,8 @@ class Context:
         self.lti = False
         self.spec = None         # the parsed problem spec
         self.reduction = None    # the parsed lti.reduction
+        self.leaf_pieces = {}    # tight leaf id -> pieces its confirmation took
+        self.undecided = []      # tight leaf ids not confirmed within the cap
 
     def cited(self, fact, fid, rules):
         if fid not in fact.cites:
@@ -75,8 +77,9 @@ def _check_position(ctx, fact):
         fail(f"a {fam} fact in a {ctx.family} log")
 
 
-def check_log(path):
-    """Returns (exit_code, failing_fact_id_or_None, message)."""
+def check_log(path, stats=None):
+    """Returns (exit_code, failing_fact_id_or_None, message). A dict given as stats receives
+    the pieces each tight leaf took ("leaf_pieces": {leaf id: pieces})."""
     try:
         lines = read_lines(path)
         if not lines:
@@ -92,6 +95,8 @@ def check_log(path):
         if value["rule"] in UNSUPPORTED:
             raise Unsupported(f"rule {value['rule']} (tight bounds) is out of this checker's scope")
     ctx = Context()
+    if stats is not None:
+        stats["leaf_pieces"] = ctx.leaf_pieces
     seen = set()
     for index, (number, value) in enumerate(lines[1:], start=1):
         fid, rule = value["id"], value["rule"]
@@ -122,7 +127,7 @@ def check_log(path):
     except FactFails as e:
         return 1, "(end of log)", f"end of log: {e}"
     if ctx.family == "tight":
-        pieces = ctx.leaf_pieces.values()
+        pieces = list(ctx.leaf_pieces.values())
         summary = (f"{len(ctx.leaf_pieces)} leaves, pieces per leaf: max {max(pieces, default=0)}, "
                    f"total {sum(pieces)}")
         if ctx.undecided:

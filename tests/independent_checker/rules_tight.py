@@ -58,8 +58,6 @@ def check_spec(ctx, fact):
     d["tuples"] = sig
     ctx.spec = d
     ctx.loop = ChainLoop(n, p, k, a, pieces)
-    ctx.leaf_pieces = {}   # leaf id -> pieces its confirmation took
-    ctx.undecided = []     # leaf ids not confirmed within the cap
 
 
 def _spec(ctx, fact):
