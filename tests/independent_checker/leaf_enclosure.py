@@ -84,10 +84,26 @@ def enclose(loop, j, box, claim):
     return Iv(lo, hi)
 
 
-def confirm_leaf(loop, j, box, claim, cap=CAP):
-    """("ok", pieces) when the enclosures of a partition of the box into pieces (bisected on the
-    widest side, the worst-fitting first) all lie in the claim; ("refuted", point, value) when an
-    exact value at a point of the box lies outside it; ("undecided", pieces) at the cap."""
+def _widest(loop, j, b):
+    return max(range(len(b)), key=lambda i: b[i][1] - b[i][0])
+
+
+def _largest_smear(loop, j, b):
+    """The coordinate with the largest |dU/dw_i| width_i over the box (its share of the
+    mean-value form's width)."""
+    g = _grad_over(loop, j, b)
+    return max(range(len(b)), key=lambda i: max(-g.d[i].lo, g.d[i].hi) * (b[i][1] - b[i][0]))
+
+
+SPLITS = {"widest": _widest, "smear": _largest_smear}
+
+
+def confirm_leaf(loop, j, box, claim, cap=CAP, split="widest"):
+    """("ok", pieces) when the enclosures of a partition of the box into pieces (bisected at the
+    midpoint of the side the split rule picks, the worst-fitting piece first) all lie in the
+    claim; ("refuted", point, value) when an exact value at a point of the box lies outside it;
+    ("undecided", pieces) at the cap."""
+    choose = SPLITS[split]
     heap = [(Q(0), 0, tuple(box))]
     count = 1
     accepted = 0
@@ -103,7 +119,7 @@ def confirm_leaf(loop, j, box, claim, cap=CAP):
         if accepted + len(heap) + 2 > cap:
             return ("undecided", accepted + len(heap) + 1)
         excess = max(enc.hi - claim[1], claim[0] - enc.lo)
-        k = max(range(len(b)), key=lambda i: b[i][1] - b[i][0])
+        k = choose(loop, j, b)
         lo, hi = b[k]
         if lo == hi:
             return ("undecided", accepted + len(heap) + 1)

@@ -10,6 +10,11 @@ from chain_loop import ChainLoop
 from leaf_enclosure import confirm_leaf, CAP
 
 
+# How a leaf's box is bisected when its enclosure does not fit: "widest" side (the default) or
+# largest "smear" (check_recursion.py --split).
+SPLIT = ["widest"]
+
+
 def _parse_sigma(v, what):
     if not isinstance(v, list) or not v:
         fail(f"{what} is not a nonempty list of pieces")
@@ -113,7 +118,8 @@ def check_leaf(ctx, fact):
     lo, hi = _vector(d, "lo", n), _vector(d, "hi", n)
     if any(a > b for a, b in zip(lo, hi)):
         fail("lo > hi in some coordinate")
-    result = confirm_leaf(ctx.loop, d["order"], list(zip(lo, hi)), d["enclosure"])
+    result = confirm_leaf(ctx.loop, d["order"], list(zip(lo, hi)), d["enclosure"],
+                          split=SPLIT[0])
     if result[0] == "refuted":
         _, point, value = result
         fail(f"U^({d['order']}) = {value} ~ {float(value):.10g} at the point "
