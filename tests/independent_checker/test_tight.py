@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The independent checker (its own exact enclosures, written from docs/proof-format.md and
 docs/tight-bounds.md alone) against pbound's own on tight chain logs:
-1. fresh honest tight logs (`pbound certify SPEC --tight --proof-log`) are accepted by both,
-   every leaf confirmed (exit 0); the pieces the worst leaf took are printed;
+1. fresh honest tight logs (`pbound certify SPEC --tight --proof-log`: chains, and an LTI plant
+   reduced to one) are accepted by both, every leaf confirmed (exit 0); the pieces the worst
+   leaf took are printed;
 2. a leaf's claimed upper end set just below U^(j) at a rational point of its box (the box's
    centre, a vertex, the mirror image of the bound's witness) is provably false: both checkers
    reject the log at that leaf;
@@ -27,11 +28,13 @@ from form import rational  # noqa: E402
 from rules_tight import _parse_sigma  # noqa: E402
 from chain_loop import ChainLoop  # noqa: E402
 
-# (spec, certify options): the paper's triple integrator at the default gap, and the piecewise
-# chain (a different sigma per level) at a coarser gap to keep the run short.
+# (spec, certify options): the paper's triple integrator at the default gap, the piecewise
+# chain (a different sigma per level) at a coarser gap to keep the run short, and an LTI plant
+# reduced to a chain (its log starts with lti.spec and lti.reduction).
 HONEST = [
     ("triple_integrator.json", []),
     ("piecewise_chain.json", ["--gap", "0.05"]),
+    ("lti_cart_motor.json", []),
 ]
 
 
