@@ -105,7 +105,10 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   for (const auto& id : f.cites) {
     const Fact& g = e.get(id);  // (each is a cite: Earlier::cited would search them all again)
     if (g.rule == r.leaf) leaves.push_back(&g);
-    if (g.rule == r.witness) witness = &g;
+    if (g.rule == r.witness) {
+      if (witness && witness != &g) throw Mismatch(f.id + ": two witnesses cited; a bound rests on one");
+      witness = &g;
+    }
   }
   if (!witness) throw Mismatch(f.id + ": no witness cited");
   std::size_t pos = 0, next_leaf = 0;

@@ -227,6 +227,9 @@ def check_bound(ctx, fact):
             wit.append(f)
     if len(wit) != 1:
         fail(f"the fact cites {len(wit)} tight.witness facts of order {order}, not one")
+    # The witness bounds the max over this log's box from below only if it lies in it.
+    if not all(a <= w <= b for a, w, b in zip(dom["lo"], wit[0].data["w"], dom["hi"])):
+        fail("the witness lies outside the log's box")
     lower = abs(wit[0].data["value"])
     if d["lower"] != lower:
         fail(f"lower = {d['lower']} where the witness's |value| is {lower}")

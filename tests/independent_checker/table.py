@@ -112,10 +112,10 @@ RULES = {
                    "U^($order) over the leaf's box lies in its enclosure"),
     "tight.witness": ({"order": F("int"), "w": F("rational[]"), "x": F("rational[]"),
                        "value": F("rational")},
-                      "U^($order) = $dec(value) at the witness state, exactly"),
+                      "U^($order) ~ $dec(value) at the witness state (exact in the data)"),
     "tight.bound": ({"order": F("int"), "tree": F("list"), "upper": F("rational"),
                      "lower": F("rational"), "R": F("rational"), "status": F("string")},
-                    "max |U^($order)| over the log's box is in [$dec(lower), $dec(upper)]: $status against R_$order = $R"),
+                    "max |U^($order)| over the log's box is in [$dec_down(lower), $dec_up(upper)]: $status against R_$order = $R"),
 }
 
 # Rules of the document this checker does not implement (out of its scope): a log using one is
