@@ -6,7 +6,9 @@ import exact as X
 
 # ---- saturations ----------------------------------------------------------------------------
 
-def parse_pieces(v, what):
+def parse_pieces(v, what, unbounded="inf"):
+    """A saturation's pieces on r >= 0 as (from, to, coefficients); `unbounded` is how the last
+    piece's end is written: "inf" in chain.spec, None (JSON null) in tight.spec."""
     if not isinstance(v, list) or not v:
         fail(f"{what} is not a nonempty list of pieces")
     pieces = []
@@ -14,7 +16,7 @@ def parse_pieces(v, what):
         if not isinstance(piece, dict) or set(piece) != {"from", "to", "coefficients"}:
             fail(f"{what} piece {i} is not {{from, to, coefficients}}")
         lo = rational(piece["from"], f"{what} piece {i} from")
-        hi = None if piece["to"] == "inf" else rational(piece["to"], f"{what} piece {i} to")
+        hi = None if piece["to"] == unbounded else rational(piece["to"], f"{what} piece {i} to")
         pieces.append((lo, hi, X.norm(rational_list(piece["coefficients"], f"{what} piece {i}"))))
     return pieces
 

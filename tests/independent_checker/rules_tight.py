@@ -16,16 +16,7 @@ SPLIT = ["widest"]
 
 
 def _parse_sigma(v, what):
-    if not isinstance(v, list) or not v:
-        fail(f"{what} is not a nonempty list of pieces")
-    pieces = []
-    for i, piece in enumerate(v):
-        if not isinstance(piece, dict) or set(piece) != {"from", "to", "coefficients"}:
-            fail(f"{what} piece {i} is not {{from, to, coefficients}}")
-        lo = rational(piece["from"], f"{what} piece {i} from")
-        hi = None if piece["to"] is None else rational(piece["to"], f"{what} piece {i} to")
-        pieces.append((lo, hi, X.norm(rational_list(piece["coefficients"], f"{what} piece {i}"))))
-    return pieces
+    return rules_chain.parse_pieces(v, what, unbounded=None)
 
 
 def check_spec(ctx, fact):

@@ -27,6 +27,7 @@ CHECKER = os.path.join(HERE, "check_recursion.py")
 from form import rational  # noqa: E402
 from rules_tight import _parse_sigma  # noqa: E402
 from chain_loop import ChainLoop  # noqa: E402
+from test_golden import run_pbound_check  # noqa: E402
 
 # (spec, certify options): the paper's triple integrator at the default gap, the piecewise
 # chain (a different sigma per level) at a coarser gap to keep the run short, and an LTI plant
@@ -59,15 +60,6 @@ def run_independent(path):
     if r.returncode in (1, 4):
         fid = out.splitlines()[-1].split(" at ", 1)[1].split(": ", 1)[0]
     return r.returncode, fid, out, time.time() - t
-
-
-def run_pbound_check(path):
-    r = subprocess.run([PBOUND, "check", path, "--json"], capture_output=True, text=True,
-                       timeout=600)
-    fid = ""
-    if r.returncode == 1:
-        fid = json.loads(r.stdout)["failure"]["id"]
-    return r.returncode, fid, (r.stdout + r.stderr).strip()
 
 
 def read_facts(path):
