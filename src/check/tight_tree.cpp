@@ -81,9 +81,8 @@ std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f
   // Slab k of N >= 2 along the first coordinate: whole in the others, the first slab starting
   // and the last ending where the domain does (the shards' tiling is checked when combined).
   const json& shard = f.data["shard"];
-  if (!shard.is_object() || shard.size() != 2 || !shard.contains("k") || !shard.contains("n"))
-    throw Mismatch(f.id + ": the shard must be {\"k\": K, \"n\": N}");
-  const int k = integer_of(shard["k"], f.id + ": the shard's k"), N_shards = integer_of(shard["n"], f.id + ": the shard's n");
+  expect_keys(shard, {"k", "n"}, f.id + ": the shard, which must be {\"k\": K, \"n\": N},");
+  const int k = integer_of(field(shard, "k"), f.id + ": the shard's k"), N_shards = integer_of(field(shard, "n"), f.id + ": the shard's n");
   if (N_shards < 2 || k < 1 || k > N_shards) throw Mismatch(f.id + ": a shard must be slab K of N with 1 <= K <= N and N >= 2");
   for (std::size_t i = 1; i < N; ++i)
     if (lo[i] != dlo[i] || hi[i] != dhi[i]) throw Mismatch(f.id + ": a shard's slab is not the whole domain in coordinate " + std::to_string(i + 1));
