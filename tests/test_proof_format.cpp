@@ -19,6 +19,7 @@
 #include "check/checker.h"
 #include "proof/emit/chain_facts.h"
 #include "proof/emit/lti_facts.h"
+#include "proof/emit/rule_docs.h"
 #include "proof/emit/skew_facts.h"
 #include "catalog/examples.h"
 #include "input/spec.h"
@@ -88,9 +89,25 @@ TEST(ProofFormat, EveryRuleHasOneCheckerAndEveryCheckerARule) {
   for (const auto& r : rule_table()) {
     listed.insert(r.id);
     EXPECT_TRUE(checked.count(r.id)) << r.id << " has no checker";
-    EXPECT_FALSE(r.premises.empty() || r.checks.empty() || r.statement.empty()) << r.id << " is not documented";
+    EXPECT_FALSE(r.statement.empty()) << r.id << " has no statement template";
   }
   for (const auto& id : checked) EXPECT_TRUE(listed.count(id)) << id << " is checked but not in the rule table";
+}
+
+TEST(ProofFormat, EveryRuleIsDocumentedOnceInTheTablesOrder) {
+  const auto& rules = rule_table();
+  const auto& docs = rule_docs();
+  ASSERT_EQ(rules.size(), docs.size()) << "the rule table and its documentation list different numbers of rules";
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    EXPECT_EQ(rules[i].id, docs[i].id) << "entry " << i;
+    EXPECT_FALSE(docs[i].reference.empty() || docs[i].claim.empty() || docs[i].premises.empty() || docs[i].checks.empty())
+        << docs[i].id << " is not documented";
+  }
+  std::set<std::string> families;
+  for (const auto& c : log_claim_table()) EXPECT_TRUE(families.insert(c.family).second) << c.family << " has two end-of-log claims";
+  for (const auto& r : rules)
+    if (r.id.size() > 5 && r.id.substr(r.id.size() - 5) == ".spec")
+      EXPECT_TRUE(families.count(r.id)) << "the log family " << r.id << " has no documented end-of-log claim";
 }
 
 // --- golden logs ---------------------------------------------------------------------------

@@ -9,17 +9,10 @@
 #include "exact/feedback_text.h"
 #include "exact/input_error.h"
 #include "proof/format/proof_log.h"
-#include "proof/format/rules.h"
 
 namespace pbound::check {
 
 namespace {
-// The rule table (proof/format/rules.h) as Markdown: the generated part of docs/proof-format.md.
-int print_rules(std::ostream& out) {
-  out << rules_markdown();
-  return 0;
-}
-
 // A proof log is a regular file below kMaxLogBytes (checked before reading: a folder, a device
 // such as /dev/zero or a FIFO is refused, not read until a budget stops it).
 constexpr std::uintmax_t kMaxLogBytes = std::uintmax_t(2) << 30;
@@ -121,8 +114,7 @@ std::string claims_text(const nlohmann::json& c) {
 }  // namespace
 
 int run_check_command(const CheckOptions& o, std::ostream& out) {
-  if (o.rules) return print_rules(out);
-  if (o.paths.empty()) throw InputError("logs", "give one or more proof logs (or --rules)");
+  if (o.paths.empty()) throw InputError("logs", "give one or more proof logs");
   std::vector<std::vector<Fact>> logs;
   for (const auto& p : o.paths) logs.push_back(read_log_file(p));  // every file readable, or exit 2 before any verdict
   nlohmann::json all = nlohmann::json::array();

@@ -14,7 +14,6 @@ namespace pbound::check {
 struct CheckOptions {
   std::vector<std::string> paths;  // (in) the logs
   bool json = false;               // (in) print one JSON object instead of text
-  bool rules = false;              // (in) print the rule section of docs/proof-format.md instead
   int threads = 0;                 // (in) threads for the leaves (0: the machine's cores, at most 8)
 };
 

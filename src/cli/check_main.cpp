@@ -2,7 +2,7 @@
 // proof format and the exact core only (GMP, nlohmann-json; no CGAL, no MPFR, no Boost, no
 // certificate code). It runs the code `pbound check` runs.
 //   pbound-check [--json] [--threads N] [--max-seconds S] [--max-memory MiB] LOG.jsonl...
-//   pbound-check --rules | --version | --help
+//   pbound-check --version | --help
 // Exit 0: every log OK; 1: a fact fails (or shards do not combine); 2: bad input, one line.
 #include <cstdlib>
 #include <iostream>
@@ -17,8 +17,9 @@ namespace {
 
 const char* kUsage =
     "usage: pbound-check [--json] [--threads N] [--max-seconds S] [--max-memory MiB] LOG.jsonl...\n"
-    "       pbound-check --rules | --version | --help\n"
-    "Re-derives every fact of pbound proof logs (docs/proof-format.md). Exit 0: every log OK;\n"
+    "       pbound-check --version | --help\n"
+    "Re-derives every fact of pbound proof logs (docs/proof-format.md; pbound check --rules prints\n"
+    "its rule section). Exit 0: every log OK;\n"
     "1: a fact fails, or tight shards do not combine; 2: a file is not a proof log, or bad options.\n";
 
 [[noreturn]] void refuse(const std::string& what) {
@@ -52,14 +53,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (a == "--json") options.json = true;
-    else if (a == "--rules") options.rules = true;
     else if (a == "--threads") options.threads = static_cast<int>(number_after(i, argc, argv, a, 1, 64));
     else if (a == "--max-seconds") budget.max_seconds = number_after(i, argc, argv, a, 0.001, 1e6);
     else if (a == "--max-memory") budget.max_memory_mib = static_cast<long>(number_after(i, argc, argv, a, 64, 1 << 30));
     else if (!a.empty() && a[0] == '-') refuse("unknown option " + a + " (see pbound-check --help)");
     else options.paths.push_back(a);
   }
-  if (options.paths.empty() && !options.rules) refuse("give one or more proof logs (or --rules)");
+  if (options.paths.empty()) refuse("give one or more proof logs");
   pbound::enforce_run_budget(budget, "pbound-check");
   try {
     const int code = pbound::check::run_check_command(options, std::cout);

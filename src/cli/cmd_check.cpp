@@ -6,6 +6,7 @@
 
 #include "check/check_command.h"
 #include "cli/commands.h"
+#include "proof/emit/rule_docs.h"
 
 namespace pbound {
 
@@ -14,10 +15,19 @@ void register_check(CLI::App& app, CommandRunner& run) {
   auto* cmd = app.add_subcommand("check", "Re-derive every fact of proof logs with the independent checker");
   cmd->add_option("logs", o->paths, "proof logs (JSON lines) written by certify --proof-log");
   cmd->add_flag("--json", o->json, "print the result as JSON");
-  cmd->add_flag("--rules", o->rules, "print the rule table (Markdown) and exit");
+  auto rules = std::make_shared<bool>(false);
+  cmd->add_flag("--rules", *rules, "print the rule section of docs/proof-format.md (Markdown) and exit");
   cmd->add_option("--threads", o->threads, "threads for the leaves of tight logs (default: the machine's cores, at most 8)")
       ->check(CLI::Range(1, 64));
-  cmd->callback([&run, o] { run = [o] { return check::run_check_command(*o, std::cout); }; });
+  cmd->callback([&run, o, rules] {
+    run = [o, rules] {
+      if (*rules) {
+        std::cout << rules_markdown();
+        return 0;
+      }
+      return check::run_check_command(*o, std::cout);
+    };
+  });
 }
 
 }  // namespace pbound

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "proof/emit/rule_docs.h"
 #include "proof/format/rules.h"
 #include "proof/format/statement.h"
 
@@ -56,7 +57,7 @@ std::string ProofLog::markdown() const {
       section = head;
       out << "\n## " << section << "\n\n";
     }
-    out << "- **" << f.id << "** (`" << f.rule << "`, " << find_rule(f.rule)->reference << "): " << f.statement;
+    out << "- **" << f.id << "** (`" << f.rule << "`, " << rule_doc(f.rule).reference << "): " << f.statement;
     if (!f.cites.empty()) {
       out << "  \n  *from* ";
       for (std::size_t i = 0; i < f.cites.size(); ++i) out << (i ? ", " : "") << "`" << f.cites[i] << "`";
