@@ -114,3 +114,30 @@ TEST(PolyGcd, IsTheMonicCommonFactor) {
   EXPECT_EQ(gcd(a, linear(q(9))), QPoly::constant(q(1)));
   EXPECT_EQ(gcd(QPoly(), b), b * Rational(1 / b.coefficients().back()));
 }
+
+TEST(PolyRemainder, PositiveRemainderIsAPositivePrimitiveIntegerMultipleOfTheRemainder) {
+  std::mt19937 rng(29);
+  auto random_poly = [&](int degree) {
+    std::vector<Rational> c(static_cast<std::size_t>(degree) + 1);
+    for (auto& x : c) x = pbound::testing::random_rational(rng, 40, 9);
+    if (c.back() == 0) c.back() = q(-3, 7);
+    return QPoly(c);
+  };
+  for (int t = 0; t < 300; ++t) {
+    const QPoly a = random_poly(static_cast<int>(rng() % 9)), b = random_poly(static_cast<int>(rng() % 6));
+    // Exact multiples of b too (remainder zero), and a of lower degree than b (remainder a).
+    const QPoly dividend = t % 5 == 0 ? a * b : a;
+    const QPoly want = divide(dividend, b).remainder, got = positive_remainder(dividend, b);
+    ASSERT_EQ(got.is_zero(), want.is_zero()) << "a=" << dividend.to_string() << " b=" << b.to_string();
+    if (want.is_zero()) continue;
+    const Rational ratio = got.coefficients().back() / want.coefficients().back();
+    EXPECT_GT(ratio, 0) << "a=" << dividend.to_string() << " b=" << b.to_string();
+    EXPECT_EQ(got, want * ratio) << "a=" << dividend.to_string() << " b=" << b.to_string();
+    Integer content(0);
+    for (const auto& c : got.coefficients()) {
+      ASSERT_EQ(c.get_den(), 1) << got.to_string();
+      mpz_gcd(content.get_mpz_t(), content.get_mpz_t(), c.get_num_mpz_t());
+    }
+    EXPECT_EQ(content, 1) << got.to_string();
+  }
+}

@@ -34,9 +34,11 @@ int variations(const std::vector<QPoly>& chain, const Bound& x, bool upper_end) 
   return v;
 }
 
+// Each term a positive multiple of the classical one (-remainder), which leaves every count of
+// sign variations unchanged and keeps the coefficients integers of moderate size.
 std::vector<QPoly> sturm_chain(const QPoly& p) {
   std::vector<QPoly> c = {p, p.derivative()};
-  while (!c.back().is_zero()) c.push_back(divide(c[c.size() - 2], c.back()).remainder * Rational(-1));
+  while (!c.back().is_zero()) c.push_back(positive_remainder(c[c.size() - 2], c.back()) * Rational(-1));
   c.pop_back();
   return c;
 }

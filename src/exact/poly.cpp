@@ -117,10 +117,37 @@ QPolyDivision divide(const QPoly& a, const QPoly& b) {
   return {QPoly(std::move(q)), QPoly(std::move(r))};
 }
 
+QPoly positive_remainder(const QPoly& a, const QPoly& b) {
+  if (b.is_zero()) throw std::invalid_argument("positive_remainder: division by the zero polynomial");
+  std::vector<Integer> r, B;
+  common_denominator(a.coefficients(), r);  // r = d a with d > 0
+  common_denominator(b.coefficients(), B);  // B = e b with e > 0: the same remainder up to the factor
+  const int db = static_cast<int>(B.size()) - 1;
+  const Integer m = abs(B.back());
+  const bool negative_lead = B.back() < 0;
+  Integer f;
+  for (int k = static_cast<int>(r.size()) - 1; k >= db; --k) {  // r <- m r - (+-r_k) x^(k-db) B
+    if (r[k] == 0) continue;
+    f = negative_lead ? Integer(-r[k]) : r[k];
+    for (int i = 0; i < k; ++i) r[i] *= m;
+    for (int i = 0; i < db; ++i) mpz_submul(r[k - db + i].get_mpz_t(), f.get_mpz_t(), B[i].get_mpz_t());
+    r[k] = 0;
+  }
+  r.resize(std::min<std::size_t>(r.size(), static_cast<std::size_t>(db)));
+  Integer g(0);
+  for (const auto& x : r) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x.get_mpz_t());
+  std::vector<Rational> c(r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (g > 1) mpz_divexact(r[i].get_mpz_t(), r[i].get_mpz_t(), g.get_mpz_t());
+    c[i] = Rational(r[i]);
+  }
+  return QPoly(std::move(c));
+}
+
 QPoly gcd(const QPoly& a0, const QPoly& b0) {
   QPoly a = a0, b = b0;
   while (!b.is_zero()) {
-    QPoly r = divide(a, b).remainder;
+    QPoly r = positive_remainder(a, b);
     a = b;
     b = r;
   }

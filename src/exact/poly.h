@@ -60,6 +60,12 @@ struct QPolyDivision {
 };
 QPolyDivision divide(const QPoly& a, const QPoly& b);
 
+// A positive multiple of divide(a, b).remainder with coprime integer coefficients (zero when b
+// divides a), by pseudo-division in the integers: no rational arithmetic, so coefficients do
+// not grow by a gcd per operation. Sign-preserving, hence usable in Sturm sequences.
+// Precondition: b != 0.
+QPoly positive_remainder(const QPoly& a, const QPoly& b);
+
 // The coefficients as P / d with P integer (returned in numerators) and d the lcm of the
 // denominators; returns d.
 Integer common_denominator(const std::vector<Rational>& c, std::vector<Integer>& numerators);
