@@ -77,26 +77,37 @@ def _check_position(ctx, fact):
         fail(f"a {fam} fact in a {ctx.family} log")
 
 
-def check_log(path, stats=None):
+def read_log(path):
+    """The log's lines (number, JSON value) once it is read as a proof log: header, facts of
+    the five keys. Raises NotAProofLog (exit 2) otherwise."""
+    lines = read_lines(path)
+    if not lines:
+        raise NotAProofLog("the file is empty: no header")
+    if len(lines) == 1:
+        raise NotAProofLog("it holds no fact")
+    check_header(lines[0][1])
+    for number, value in lines[1:]:
+        check_fact_shape(value, number)
+    return lines
+
+
+def check_log(path, stats=None, lines=None):
     """Returns (exit_code, failing_fact_id_or_None, message). A dict given as stats receives
-    the pieces each tight leaf took ("leaf_pieces": {leaf id: pieces})."""
-    try:
-        lines = read_lines(path)
-        if not lines:
-            raise NotAProofLog("the file is empty: no header")
-        if len(lines) == 1:
-            raise NotAProofLog("it holds no fact")
-        check_header(lines[0][1])
-        for number, value in lines[1:]:
-            check_fact_shape(value, number)
-    except NotAProofLog as e:
-        return 2, None, str(e)
+    the pieces each tight leaf took ("leaf_pieces": {leaf id: pieces}) and the context of the
+    checked facts ("context", for the combination of shards). lines: the log as read_log gave
+    it (read from path otherwise)."""
+    if lines is None:
+        try:
+            lines = read_log(path)
+        except NotAProofLog as e:
+            return 2, None, str(e)
     for _, value in lines[1:]:
         if value["rule"] in UNSUPPORTED:
             raise Unsupported(f"rule {value['rule']} (tight bounds) is out of this checker's scope")
     ctx = Context()
     if stats is not None:
         stats["leaf_pieces"] = ctx.leaf_pieces
+        stats["context"] = ctx
     seen = set()
     for index, (number, value) in enumerate(lines[1:], start=1):
         fid, rule = value["id"], value["rule"]
