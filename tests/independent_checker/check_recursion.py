@@ -5,23 +5,34 @@ docs/tight-bounds.md alone, with its own enclosures of U^(j) (leaf_enclosure.py)
 Usage: check_recursion.py [--split widest|smear] LOG...
 (--split: how a tight leaf's box is bisected where this checker's enclosure does not fit in the
 claim: the widest side, the default, or the largest |dU/dw_i| width_i.)
-Exit 0 every log accepted, 1 a fact fails (its id printed), 2 a file is not a proof log,
-3 a log uses a rule this checker does not implement (tight.skew.*), 4 a tight log whose facts
-all hold except leaves this checker could not confirm within its cap (neither accepted nor
-rejected; the first such leaf printed)."""
+Every file is read before any is checked. When several logs are given and one of them names a
+shard, each is checked alone and then they must combine (shards.py): the combined bound of each
+order is printed ("combined: ..." as pbound check prints it, then its exact ends), or
+"FAILED: the shards do not combine: ...".
+Exit 0 every log accepted (and the shards combine), 1 a fact fails (its id printed) or the shards
+do not combine, 2 a file is not a proof log (only that error printed), 3 a log uses a rule this
+checker does not implement (tight.skew.*), 4 a tight log whose facts all hold except leaves this
+checker could not confirm within its cap (neither accepted nor rejected; the first such leaf
+printed)."""
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.setrecursionlimit(10000)
 
-from checker import check_log, Unsupported  # noqa: E402
+from checker import check_log, read_log, Unsupported  # noqa: E402
+from form import NotAProofLog  # noqa: E402
 from leaf_enclosure import SPLITS  # noqa: E402
 import rules_tight  # noqa: E402
+import shards  # noqa: E402
 
 # The exit code of several logs is the worst: 2 (unreadable) > 1 (rejected) > 3 (not checked)
 # > 4 (undecided) > 0.
 PRECEDENCE = [0, 4, 3, 1, 2]
+
+
+def worse(a, b):
+    return max((a, b), key=PRECEDENCE.index)
 
 
 def main(argv):
@@ -35,14 +46,32 @@ def main(argv):
             return 2
         rules_tight.SPLIT[0] = paths[1]
         paths = paths[2:]
-    worst = 0
+    if not paths:
+        print("usage: check_recursion.py LOG...", file=sys.stderr)
+        return 2
+    # Every file is read before any is checked: the first that is not a proof log is the only
+    # error printed.
+    read = []
     for path in paths:
         try:
-            code, fid, msg = check_log(path)
+            read.append(read_log(path))
+        except NotAProofLog as e:
+            print(f"check_recursion: error: {path}: {e}", file=sys.stderr)
+            return 2
+    worst = 0
+    checked = []  # (path, code, context) of the logs checked
+    for path, lines in zip(paths, read):
+        stats = {}
+        try:
+            code, fid, msg = check_log(path, stats, lines)
         except Unsupported as e:
             print(f"{path}: NOT CHECKED: {e}", file=sys.stderr)
-            worst = max((worst, 3), key=PRECEDENCE.index)
+            worst = worse(worst, 3)
             continue
+        ctx = stats.get("context")
+        if code in (0, 4) and ctx is not None and shards.names_a_shard(ctx):
+            k, n = shards._shard(ctx)
+            msg += f"; shard {k} of {n}: these bounds hold on its slab only"
         if code == 0:
             print(f"{path}: {msg}")
         elif code == 1:
@@ -51,7 +80,23 @@ def main(argv):
             print(f"{path}: UNDECIDED at {fid}: {msg}")
         else:
             print(f"check_recursion: error: {path}: {msg}", file=sys.stderr)
-        worst = max((worst, code), key=PRECEDENCE.index)
+        worst = worse(worst, code)
+        checked.append((path, code, ctx))
+    # The shards combine only if every log was checked and none fails at a fact (as pbound check,
+    # which then does not try the combination).
+    if len(paths) >= 2 and worst in (0, 4) and \
+            any(shards.names_a_shard(ctx) for _, _, ctx in checked):
+        try:
+            result = shards.combine([(path, ctx) for path, _, ctx in checked])
+        except shards.DoNotCombine as e:
+            print(f"FAILED: the shards do not combine: {e}")
+            return 1
+        if worst == 0:
+            for line in shards.combined_lines(result):
+                print(line)
+        else:
+            print("the shards tile the domain, but their bounds rest on leaves this checker did "
+                  "not confirm: no combined bound")
     return worst
 
 
