@@ -5,11 +5,9 @@ have the same spec and domain, name shards 1..N each once, have slabs that tile 
 bound the same orders against the same R_j. The combined bound of an order is the largest upper
 bound and the largest lower bound of the shards, the lower not above the upper.
 
-Where the document leaves a choice open it is decided as `pbound check` decides it (black-box
-runs; the list is in test_shards.py): the domain is compared by its reduction and its box
-(domain_lo, domain_hi), not by S or the informational doc; a spec or an LTI fact by its data
-(cites and informational fields aside), polynomials as polynomials (trailing zeros change
-nothing, as the format says); the cut points need not be the t_k of `pbound certify --shard`,
+As the document says: the domain is compared by its box (domain_lo, domain_hi; the reduction
+too, which the family fixes), not by S or the informational doc; a spec or an LTI fact by its
+data as written (cites aside); the cut points need not be the t_k of `pbound certify --shard`,
 only consecutive; the combined status is CERTIFIED if upper <= R_j, VIOLATED if lower > R_j,
 else UNDECIDED; a log that names no shard given with shards makes them not combine."""
 import json
@@ -22,29 +20,10 @@ class DoNotCombine(Exception):
     """Exit 1: the shards do not combine."""
 
 
-def _strip(poly):
-    poly = list(poly)
-    while poly and poly[-1] == "0":  # rationals are canonical: zero is written "0"
-        poly.pop()
-    return poly
-
-
 def canonical(fact):
-    """The fact's data as compared between shards: its rule and its fields that decisions read,
-    polynomials without trailing zeros."""
-    fields = RULES[fact.rule][0]
-    out = {}
-    for name, (kind, _optional, informational) in fields.items():
-        if informational or name not in fact.raw:
-            continue
-        v = fact.raw[name]
-        if kind == "poly":
-            v = _strip(v)
-        elif fact.rule == "tight.spec" and name == "sigma":
-            v = [[dict(piece, coefficients=_strip(piece["coefficients"])) for piece in s]
-                 for s in v]
-        out[name] = v
-    return json.dumps([fact.rule, out], sort_keys=True)
+    """The fact as compared between shards: its rule and its data, equal as JSON values (field
+    by field as written: one more trailing zero in a polynomial makes two facts differ)."""
+    return json.dumps([fact.rule, fact.raw], sort_keys=True)
 
 
 def _prefix(ctx):

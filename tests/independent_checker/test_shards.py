@@ -15,9 +15,6 @@
 4. edits that do not matter (the cut moved consistently, the domain widened in both shards with
    S changed in one, the informational doc, the header's producer, an LTI spec citing one more
    fact), a lone shard, a missing file among shards (exit 2, that error only).
-Where docs/proof-format.md leaves the outcome open, the expected outcome is pbound check's
-(black-box runs); GAPS below lists them. KNOWN_DIVERGENCES are sets the two checkers judge
-differently (printed, not counted as mismatches).
 Environment: PBOUND_BINARY, PBOUND_SOURCE_DIR. Exit non-zero on any mismatch, each printed."""
 import copy
 import json
@@ -45,36 +42,6 @@ Q = Fraction
 # A box budget per order: the shards' trees have a few leaves each, so that both checkers take
 # well under a second per log; the combination does not depend on the leaves' number.
 CERTIFY = ["--tight", "--max-boxes", "4", "--threads", "1", "--quiet"]
-
-# What docs/proof-format.md does not say, and what pbound check does (black-box runs of
-# pbound-check; the independent checker does the same, shards.py):
-GAPS = [
-    "a lone shard log (one file) is checked alone: exit 0, its bounds said to hold on its slab "
-    "only; nothing is combined",
-    "a log of the whole domain given with shards of the same problem makes them not combine "
-    "(exit 1: counted as 1 slab of 1, 'different numbers of shards')",
-    "logs of the whole domain given together, of any problems and families, are checked one by "
-    "one (exit 0): no combination",
-    "when a log fails at a fact, the combination is not tried (no combined line, no combine "
-    "error; exit 1 with the fact)",
-    "the same file given twice is a shard given twice (exit 1)",
-    "the cut points need not be pbound certify's t_k = lo + (hi - lo) k / N: slabs that meet "
-    "exactly anywhere tile (exit 0)",
-    "'the same domain' is reduction, domain_lo and domain_hi: S may differ (exit 0), doc "
-    "(informational) may differ",
-    "'the same spec' (and the same lti.spec, lti.reduction) is the facts' data: their cites may "
-    "differ (an LTI tight.spec citing lti_spec too combines); the header's producer may differ",
-    "an LTI shard and the same chain's shard without the LTI prefix do not combine (exit 1)",
-    "the combined status is re-derived from the combined bounds: CERTIFIED if upper <= R_j, "
-    "VIOLATED if lower > R_j, else UNDECIDED (a shard UNDECIDED and another VIOLATED give "
-    "VIOLATED)",
-    "what is printed: each log's line, then 'combined: order j: STATUS, L <= sup |U^(j)| <= U' "
-    "(L as $dec_down, U as $dec_up), or 'FAILED: the shards do not combine: ...'; --json gives "
-    "'combined': [{order, lower, upper, status}] or {'error': ...}",
-    "'the lower not above the upper' cannot fail once every shard passes (each shard's lower is "
-    "at most its upper), nor can 'the same orders against the same R_j' once the specs are equal",
-]
-
 
 def run_independent(paths):
     r = subprocess.run([sys.executable, CHECKER] + paths, capture_output=True, text=True,
@@ -358,6 +325,10 @@ CASES = [
     ("slab 2 shrunk above the cut (its edge leaves with it): gap", ["1of2", "2of2_gap"],
      "do not combine"),
     ("a shard over a wider domain (w_3 in [-3, 3])", ["1of2", "2of2_wide"], "do not combine"),
+    ("a sigma polynomial with a trailing zero in one shard's spec: the data differ",
+     ["1of2", "2of2_trailing_zero"], "do not combine"),
+    ("chi with a trailing zero in one LTI shard's lti.reduction: the data differ",
+     ["lti_1of2", "lti_2of2_trailing_zero"], "do not combine"),
     ("slab 1 of 2 relabelled 2 of 2 (fails at its domain)", ["1of2_as_2of2", "2of2"], "fact"),
     ("slab 2 moved below the cut, its tree not (fails at its bound)",
      ["1of2", "2of2_moved_alone"], "fact"),
@@ -371,20 +342,6 @@ CASES = [
     ("two whole-domain logs", ["whole", "recursion"], "each alone"),
     ("a missing file among the shards", ["1of2", "2of2", "missing"], "unreadable"),
 ]
-
-# Sets the two checkers judge differently: (description, logs, independent's kind, pbound's
-# kind, why). Printed; a change on either side is reported as a note, not a mismatch.
-KNOWN_DIVERGENCES = [
-    ("a sigma polynomial with a trailing zero in one shard's spec", ["1of2", "2of2_trailing_zero"],
-     "combined", "do not combine",
-     "docs/proof-format.md: trailing zeros of a poly change nothing (compared as polynomials); "
-     "pbound check says the logs certify different closed loops"),
-    ("chi with a trailing zero in one LTI shard's lti.reduction",
-     ["lti_1of2", "lti_2of2_trailing_zero"], "combined", "do not combine",
-     "the same reading for lti.reduction; pbound check says the logs reduce different LTI "
-     "systems"),
-]
-
 
 def main():
     t0 = time.time()
@@ -419,23 +376,9 @@ def main():
                                   f"{mine['stderr'][-300:]}\n  pbound check: exit "
                                   f"{theirs['code']} {short(vt)}\n    "
                                   f"{theirs['stdout'][-600:]}{theirs['stderr'][-300:]}")
-        for what, names, want_mine, want_theirs, why in KNOWN_DIVERGENCES:
-            mine, theirs = run_independent(paths(names)), run_pbound(paths(names))
-            vm, vt = verdict(mine)[0], verdict(theirs)[0]
-            print(f"known divergence, {what}: independent {vm} (exit {mine['code']}), pbound "
-                  f"check {vt} (exit {theirs['code']}): {why}")
-            if vm != want_mine:
-                mismatches.append(f"known divergence {what}: the independent checker now says "
-                                  f"{vm}, not {want_mine}")
-            if vt != want_theirs:
-                print(f"  NOTE: pbound check now says {vt}: the divergence is gone or moved")
-    print("document gaps decided as pbound check decides them:")
-    for g in GAPS:
-        print(f"  - {g}")
     for m in mismatches:
         print("MISMATCH:", m)
-    print(f"{len(CASES)} sets, {len(KNOWN_DIVERGENCES)} known divergences: {len(mismatches)} "
-          f"mismatches ({time.time() - t0:.1f} s)")
+    print(f"{len(CASES)} sets: {len(mismatches)} mismatches ({time.time() - t0:.1f} s)")
     return 1 if mismatches else 0
 
 
