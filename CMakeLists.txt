@@ -358,6 +358,14 @@ set_tests_properties(independent_checker.tight_honest_leaves_confirmed_false_cla
   PROPERTIES TIMEOUT 1800 LABELS "cli;slow" ENVIRONMENT
   "PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 
+# The same checker on tight shards given together: both checkers combine the honest sets alike
+# (exact combined bounds, the same lines) and refuse or fail the same edited sets.
+add_test(NAME independent_checker.tight_shards_combine_or_not_as_pbound_check_says
+         COMMAND ${PBOUND_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/independent_checker/test_shards.py)
+set_tests_properties(independent_checker.tight_shards_combine_or_not_as_pbound_check_says
+  PROPERTIES TIMEOUT 300 LABELS "cli;slow" ENVIRONMENT
+  "PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
 # The layers' links, one line per target: "target folder link;link;..." (the direct links as
 # target_link_libraries gave them), read by tests/test_layers.cpp. And each layer's library
 # linked alone, all of it (whole archive), into a shared library that may leave no symbol
