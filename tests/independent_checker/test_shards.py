@@ -27,16 +27,12 @@ import tempfile
 import time
 from fractions import Fraction
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-SOURCE = os.environ.get("PBOUND_SOURCE_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
-PBOUND = os.environ.get("PBOUND_BINARY", os.path.join(SOURCE, "build", "pbound"))
-CHECKER = os.path.join(HERE, "check_recursion.py")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from form import rational, render  # noqa: E402
 from table import RULES  # noqa: E402
 from leaf_enclosure import enclose  # noqa: E402
-from test_tight import read_facts, write_facts, loop_of, q_text  # noqa: E402
+from test_tight import SOURCE, PBOUND, CHECKER, read_facts, write_facts, loop_of, q_text  # noqa: E402
 
 Q = Fraction
 # A box budget per order: the shards' trees have a few leaves each, so that both checkers take
