@@ -68,3 +68,40 @@ TEST(TrustedBase, PboundCheckGivesEveryGoldenLogItsStoredOutcome) {
 }
 
 }  // namespace
+
+namespace {
+// 5997 -> "5 997", as the README writes numbers.
+std::string grouped(long v) {
+  std::string s = std::to_string(v);
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), " ");
+  return s;
+}
+}  // namespace
+
+TEST(TrustedBase, TheReadmeStatesTheSizeTheScriptMeasures) {
+  std::istringstream table(output_of(source_path("scripts/trusted-base.sh")));
+  std::string row;
+  long files = -1, lines = -1, code = -1, check_code = -1;
+  while (std::getline(table, row)) {
+    std::vector<std::string> cells;
+    std::istringstream cs(row);
+    for (std::string c; std::getline(cs, c, '|');) {
+      c.erase(0, c.find_first_not_of(' '));
+      c.erase(c.find_last_not_of(' ') + 1);
+      cells.push_back(c);
+    }
+    if (cells.size() < 5) continue;
+    if (cells[1] == "total") files = std::stol(cells[2]), lines = std::stol(cells[3]), code = std::stol(cells[4]);
+    if (cells[1] == "src/check") check_code = std::stol(cells[4]);
+  }
+  ASSERT_GT(code, 0) << "no total row from scripts/trusted-base.sh";
+  std::ifstream in(source_path("README.md"));
+  std::stringstream readme;
+  readme << in.rdbuf();
+  std::string text = readme.str();
+  for (auto& c : text)
+    if (c == '\n') c = ' ';
+  const std::string want = std::to_string(files) + " files, " + grouped(lines) + " lines, " + grouped(code) + " of code (" +
+                           grouped(check_code) + " of them in `src/check/`)";
+  EXPECT_NE(text.find(want), std::string::npos) << "README.md should say: " << want << " (run scripts/trusted-base.sh)";
+}
