@@ -217,19 +217,33 @@ namespace {
 // approximate with "~" (a rounded gain could be one where an order fails).
 TEST(CheckCommand, TheSummaryGivesTheGainOfItsVerdictsExactlyOrMarkedApproximate) {
   using pbound::testing::run_pbound;
+  std::vector<std::string> logs;
   for (const std::string example : {"triple_integrator", "lti_oscillator_stable_mode", "skew_two_frequencies", "hermite_chain"}) {
-    const std::string log = ::testing::TempDir() + "/pbound_summary_" + example + "_" + std::to_string(::getpid()) + ".jsonl";
-    ASSERT_EQ(run_pbound("certify " + pbound::testing::source_path("examples/" + example + ".json") + " --proof-log " + log, 120).exit_code, 0);
+    logs.push_back(::testing::TempDir() + "/pbound_summary_" + example + "_" + std::to_string(::getpid()) + ".jsonl");
+    ASSERT_EQ(run_pbound("certify " + pbound::testing::source_path("examples/" + example + ".json") + " --proof-log " + logs.back(), 120).exit_code, 0);
+  }
+  // Tight logs too: their bounds hold at the spec's lambda or beta, which the summary names.
+  logs.push_back(pbound::testing::shared_proof_log(
+      "tight_triple_integrator_coarse", pbound::testing::source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600"));
+  logs.push_back(::testing::TempDir() + "/pbound_summary_tight_oscillator_" + std::to_string(::getpid()) + ".jsonl");
+  ASSERT_EQ(run_pbound("certify " + pbound::testing::source_path("examples/harmonic_oscillator.json") + " --tight --gap 0.3 --proof-log " + logs.back(), 120)
+                .exit_code, 0);
+  for (const std::string& log : logs) {
     const auto text = run_pbound("check " + log, 60), js = run_pbound("check " + log + " --json", 60);
     ASSERT_EQ(text.exit_code, 0) << text.out;
     const json claims = json::parse(js.out)["claims"];
     const std::string name = claims.contains("lambda") ? "lambda" : "beta";
-    const std::size_t at = text.out.find(" at " + name + " ");
+    ASSERT_TRUE(claims.contains(name)) << js.out;
+    const std::size_t at = text.out.find("at " + name + " ");
     ASSERT_NE(at, std::string::npos) << text.out;
-    const std::string rest = text.out.substr(at + name.size() + 5);
-    const std::string shown = rest.substr(2, rest.find_first_of(";)") - 2);
+    const std::string rest = text.out.substr(at + name.size() + 4);
+    const std::string shown = rest.substr(2, rest.find_first_of(";):") - 2);
     if (rest[0] == '=') EXPECT_EQ(parse_rational(shown), parse_rational(claims[name].get<std::string>())) << text.out;
     else EXPECT_EQ(rest[0], '~') << text.out;
+    if (claims.contains("orders")) {  // a tight log: the gain is its spec's
+      for (const auto& f : pbound::testing::read_log_file(log))
+        if (f.rule == "tight.spec" || f.rule == "tight.skew.spec") EXPECT_EQ(claims[name], f.data.at(name)) << log;
+    }
   }
 }
 

@@ -170,16 +170,13 @@ TEST(ForgedTightSkewLogs, AnUncontrollablePairOrAMetricAIsNotSkewInIsRejectedAtT
   expect_rejected(log3, "tight.skew.spec", "positive definite");
 }
 
-// D = 4 I: A is skew in it and the hemisphere box [-1, 1]^n x [0, 1] holds its hemisphere, so the
-// spec and the domain pass; but the feedback is another one (4 b'x / (1 + 4 |x|^2)^alpha), so
-// the leaves or witnesses, true of the Euclidean loop, are not of this one.
-TEST(ForgedTightSkewLogs, AMetricAddedToAEuclideanLogIsRejectedAtALeafOrWitness) {
+// D = 4 I: A is skew in it and the hemisphere box [-1, 1]^n x [0, 1] holds its hemisphere, but
+// the feedback is another one (4 b'x / (1 + 4 |x|^2)^alpha) than the one the statements name,
+// and no LTI reduction fixes D: the spec is rejected.
+TEST(ForgedTightSkewLogs, AMetricAddedToAEuclideanLogIsRejectedAtTheSpec) {
   std::vector<Fact> log = genuine_skew_log();
   fact(log, "tight.skew.spec").data["metric"] = {"4", "4"};
-  restate(log);
-  check::CheckResult r = check::check_log(log);
-  ASSERT_FALSE(r.ok);
-  EXPECT_TRUE(r.failure->rule == "tight.skew.leaf" || r.failure->rule == "tight.skew.witness") << describe(r);
+  expect_rejected(log, "tight.skew.spec", "metric D comes only from an LTI reduction");
 }
 
 TEST(ForgedTightSkewLogs, TheAmplitudeOrderRemovedIsRejectedAtTheEndOfTheLog) {

@@ -8,7 +8,9 @@
 
 #include <fstream>
 
+#include "catalog/examples.h"
 #include "certify/lti_certificate.h"
+#include "proof/emit/lti_facts.h"
 #include "check/checker.h"
 #include "check/hemisphere_enclosure.h"
 #include "exact/rational.h"
@@ -118,6 +120,36 @@ TEST(TightSkewMetricLog, AMetricThatIsNotTheReductionsDIsRejectedAtTheLink) {
   auto [id2, what2] = rejection(log2);
   EXPECT_EQ(id2, "tight.skew.spec") << what2;  // F is skew in D, not in I
   EXPECT_NE(what2.find("not skew-symmetric"), std::string::npos) << what2;
+}
+
+// The log without its LTI prefix: every remaining fact is true of the metric feedback, but the
+// spec's statement and the summary name the Euclidean one, so a metric comes only with the
+// reduction that fixes it (the recursion's log of the same plant too).
+std::vector<Fact> without_lti_prefix(std::vector<Fact> log) {
+  std::vector<Fact> out;
+  for (auto& f : log) {
+    if (f.rule.rfind("lti.", 0) == 0) continue;
+    std::vector<std::string> cites;
+    for (const auto& c : f.cites)
+      if (c.rfind("lti_", 0) != 0) cites.push_back(c);
+    f.cites = cites;
+    out.push_back(f);
+  }
+  restate(out);
+  return out;
+}
+
+TEST(TightSkewMetricLog, AMetricWithoutTheReductionThatFixesItIsRejectedAtTheSpec) {
+  auto [id, what] = rejection(without_lti_prefix(rotated_log()));
+  EXPECT_EQ(id, "tight.skew.spec");
+  EXPECT_NE(what.find("metric D comes only from an LTI reduction"), std::string::npos) << what;
+  const std::vector<Fact> recursion =
+      lti_proof_log(lti_certificate(parse_lti_problem(load_example("lti_oscillator_rotated")))).facts();
+  ASSERT_TRUE(check::check_log(recursion).ok);
+  ASSERT_TRUE(std::any_of(recursion.begin(), recursion.end(), [](const Fact& f) { return f.data.contains("metric"); }));
+  auto [rid, rwhat] = rejection(without_lti_prefix(recursion));
+  EXPECT_EQ(rid, "spec");
+  EXPECT_NE(rwhat.find("metric D comes only from an LTI reduction"), std::string::npos) << rwhat;
 }
 
 // A non-empty leaf whose box misses the Euclidean hemisphere |w|^2 + tau^2 = 1 but meets the

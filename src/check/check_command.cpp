@@ -76,12 +76,29 @@ std::string feedback_text(const nlohmann::json& fb) {
                             rationals_of(fb.at("D")), exact(fb.at("alpha")));
 }
 
+// The gain the verdicts are at: exactly when it is short, else marked approximate (no rounding
+// direction keeps "k of p hold" true at the rounded gain); --json gives it exactly.
+std::string gain_text(const nlohmann::json& c) {
+  auto gain = [&](const nlohmann::json& g) {
+    const std::string e = g.get<std::string>();
+    return e.size() <= 24 ? "= " + echo_input(e) : "~ " + decimal_string(exact(g), 15);
+  };
+  if (c.contains("lambda")) return "at lambda " + gain(c["lambda"]);
+  if (c.contains("beta")) return "at beta " + gain(c["beta"]);
+  return "";
+}
+
 std::string claims_summary(const nlohmann::json& c) {
   std::string s;
-  if (c.contains("orders")) {  // a tight log
-    for (const auto& o : c["orders"])
-      s += (s.empty() ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
+  const std::string gain = gain_text(c);
+  if (c.contains("orders")) {  // a tight log: "at lambda = 13/2: order 1 CERTIFIED, sup <= ...; order 2 ..."
+    s = gain.empty() ? "" : gain + ": ";
+    bool first = true;
+    for (const auto& o : c["orders"]) {
+      s += (first ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
            ", sup <= " + decimal_string(exact(o["upper"]), 8, Rounding::Up);
+      first = false;
+    }
     if (c.contains("shard"))
       s += "; shard " + std::to_string(c["shard"].value("k", 0)) + " of " + std::to_string(c["shard"].value("n", 0)) +
            ": these bounds hold on its slab only, give all the shards' logs for the whole domain";
@@ -95,15 +112,7 @@ std::string claims_summary(const nlohmann::json& c) {
   int holds = 0;
   for (const auto& v : c["verdicts"]) holds += v["holds"].get<bool>();
   s += std::to_string(holds) + " of " + std::to_string(c["verdicts"].size()) + " orders hold";
-  // The gain the verdicts are at: exactly when it is short, else marked approximate (no rounding
-  // direction keeps "k of p hold" true at the rounded gain); --json gives it exactly.
-  auto gain = [&](const nlohmann::json& g) {
-    const std::string e = g.get<std::string>();
-    return e.size() <= 24 ? "= " + echo_input(e) : "~ " + decimal_string(exact(g), 15);
-  };
-  if (c.contains("lambda")) s += " at lambda " + gain(c["lambda"]);
-  if (c.contains("beta")) s += " at beta " + gain(c["beta"]);
-  return s;
+  return gain.empty() ? s : s + " " + gain;
 }
 
 std::string claims_text(const nlohmann::json& c) {

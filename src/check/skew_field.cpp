@@ -36,6 +36,12 @@ void expect_skew_symmetric(const SkewSpec& s) {
     for (int k = 0; k < s.n; ++k) expect(s.weight(i) * s.A[i][k] == -s.weight(k) * s.A[k][i], "A is not skew-symmetric (in the metric D)");
 }
 
+void expect_metric_only_from_a_reduction(const SkewSpec& s, const Earlier& E) {
+  if (s.metric.empty()) return;
+  expect(E.has("lti_reduction") && E.get("lti_reduction").rule == "lti.reduction",
+         "a metric D comes only from an LTI reduction (lti.reduction), and this log has none");
+}
+
 void exponents_of(const SkewSpec& s, int& m, int& q) {
   Rational g = 2 * s.alpha - 1;
   g.canonicalize();

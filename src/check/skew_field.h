@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "check/checker.h"
 #include "exact/linear_algebra.h"
 #include "exact/mpoly.h"
 
@@ -27,6 +28,11 @@ SkewSpec read_skew_spec(const nlohmann::json& data);
 
 // Mismatch unless A'D + DA = 0 (x'DAx = 0), exactly: the hemisphere field rests on it.
 void expect_skew_symmetric(const SkewSpec& s);
+
+// Mismatch when the spec has a metric D but the log no LTI reduction before it (lti.reduction,
+// whose lti.link checks that D is the reduction's, and whose summary prints the controller with
+// D): a skew system of its own is certified in the Euclidean norm, the one its statements name.
+void expect_metric_only_from_a_reduction(const SkewSpec& s, const Earlier& E);
 
 // 2 alpha - 1 = m / q in lowest terms (Mismatch when out of range).
 void exponents_of(const SkewSpec& s, int& m, int& q);

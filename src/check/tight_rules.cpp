@@ -110,6 +110,7 @@ void check_bound(const Fact& f, const Earlier& e) {
 json tight_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
   json claims = tight_claims(facts, e, chain_tight_rules());
   claims["amplitude"] = named_fact(e, "tight.spec").data.at("R0");
+  claims["lambda"] = named_fact(e, "tight.spec").data.at("lambda");  // the gain the checked k, a are of
   return claims;
 }
 

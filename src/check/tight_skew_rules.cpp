@@ -74,7 +74,7 @@ std::vector<Rational> point_of(const Fact& f, const char* key, const SkewTight& 
   return rationals_of(field(f.data, key), static_cast<std::size_t>(t.s.n + 1), f.id + " " + key);
 }
 
-void check_spec(const Fact& f, const Earlier&) { parsed(f.data); }
+void check_spec(const Fact& f, const Earlier& e) { expect_metric_only_from_a_reduction(parsed(f.data).s, e); }
 
 // docs/tight-bounds.md: every state x is the point w = x s, tau = s^(1/q), s = (1 + |x|_D^2)^(-1/2),
 // of the hemisphere H: |w|_D^2 + tau^(2q) = 1, tau in (0, 1]; U^(j)(x) = P_j(w, tau) (the field
@@ -222,6 +222,7 @@ void check_bound(const Fact& f, const Earlier& e) {
 // x = w / tau^q, or "at infinity" when tau = 0 (the witness cited by that order's bound).
 json tight_skew_final_claims(const std::vector<Fact>& facts, const Earlier& e) {
   json claims = tight_claims(facts, e, skew_tight_rules());
+  claims["beta"] = named_fact(e, "tight.skew.spec").data.at("beta");
   std::map<int, const Fact*> witness;
   for (const auto& f : facts)
     if (f.rule == "tight.skew.bound")

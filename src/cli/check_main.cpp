@@ -6,6 +6,7 @@
 // Exit 0: every log OK; 1: a fact fails (or shards do not combine); 2: bad input, one line.
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "check/check_command.h"
@@ -62,7 +63,10 @@ int main(int argc, char** argv) {
   if (options.paths.empty()) refuse("give one or more proof logs");
   pbound::enforce_run_budget(budget, "pbound-check");
   try {
-    const int code = pbound::check::run_check_command(options, std::cout);
+    std::ostringstream result;  // written only once the time limit can no longer end the run
+    const int code = pbound::check::run_check_command(options, result);
+    pbound::end_run_budget();
+    std::cout << result.str();
     std::cout.flush();
     if (!std::cout) refuse("cannot write the result");
     return code;

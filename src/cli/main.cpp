@@ -64,6 +64,7 @@ int run_pbound(int argc, char** argv, bool coordinator) {
   pbound::enforce_run_budget(budget, "pbound", pbound::abandon_pending_output);
   try {
     int code = run ? run() : 2;
+    pbound::end_run_budget();
     pbound::finish_stdout();  // a failed write of the result is an error, not exit 0
     return code;
   } catch (const pbound::InputError& e) {

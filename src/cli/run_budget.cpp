@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <new>
 #include <string>
 #include <thread>
@@ -30,6 +31,10 @@ void (*g_before_exit)() = nullptr;
 void out_of_memory() { stop_with(g_memory_message); }
 
 std::optional<std::chrono::steady_clock::time_point> g_deadline;
+// The watchdog and end_run_budget take this lock: either the limit stops the run before its
+// result is complete, or the result ends the watchdog's say, never both.
+std::mutex g_ending;
+bool g_ended = false;
 
 void* gmp_alloc(std::size_t n) {
   void* p = std::malloc(n);
@@ -86,8 +91,14 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
   g_deadline = deadline;
   std::thread([deadline] {
     std::this_thread::sleep_until(deadline);
-    stop_with(g_time_message);
+    std::lock_guard<std::mutex> lock(g_ending);
+    if (!g_ended) stop_with(g_time_message);
   }).detach();
+}
+
+void end_run_budget() {
+  std::lock_guard<std::mutex> lock(g_ending);
+  g_ended = true;
 }
 
 std::optional<std::chrono::steady_clock::time_point> run_deadline() { return g_deadline; }

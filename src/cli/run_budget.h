@@ -26,6 +26,11 @@ struct RunBudget {
 // run (pbound removes its temporary output files there).
 void enforce_run_budget(const RunBudget& budget, const char* program = "pbound", void (*before_exit)() = nullptr);
 
+// The run's result is complete: from now on the time limit no longer ends the process (a result
+// already computed is not turned into exit 2 while it is being written). Call once the command
+// returns, before its output is flushed; if the limit passed first, the process has ended.
+void end_run_budget();
+
 // The instant the time limit ends the process (set by enforce_run_budget), so that long searches
 // can stop shortly before it and report what they found; nullopt before it is installed.
 std::optional<std::chrono::steady_clock::time_point> run_deadline();

@@ -61,6 +61,8 @@ std::vector<Fact> read_proof_log(std::istream& in) {
       // One reading only: a NUL would end the text early, and of a key given twice one reader
       // keeps the first value, another the last.
       if (line.find('\0') != std::string::npos) throw std::invalid_argument("the line holds a NUL byte");
+      // A byte-order mark is not JSON; some readers skip it at the start of a text, others refuse it.
+      if (line.rfind("\xEF\xBB\xBF", 0) == 0) throw std::invalid_argument("the line starts with a byte-order mark, which is not JSON");
       std::vector<std::set<std::string>> keys;  // of each object open at this point of the parse
       auto no_repeated_key = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
         using E = nlohmann::json::parse_event_t;
