@@ -3,7 +3,10 @@
 // megabytes of stderr. Every child process runs under a wall-clock and a memory cap.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "exact/budget_error.h"
 #include "exact/isolation_budget.h"
@@ -157,6 +160,32 @@ TEST(Budgets, TheCheckerNearItsMemoryLimitEndsWithItsVerdictOrTheBudgetLineNever
     if (r.exit_code == 0) EXPECT_NE(r.out.find(": OK: "), std::string::npos) << r.out.substr(0, 300);
     if (r.exit_code == 2) EXPECT_NE(r.out.find("budget:"), std::string::npos) << "ulimit -v " << kb << ": " << r.out.substr(0, 300);
   }
+}
+
+// A time limit near the check's own time: each run ends either with the verdict and exit 0, or
+// with the budget line, exit 2 and no verdict on stdout, never an "OK" that the exit code
+// disowns (the limit can pass while the result is being written).
+TEST(Budgets, ACheckEndedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsExitCode) {
+  using namespace pbound::testing;
+  const std::string log =
+      shared_proof_log("tight_triple_integrator_coarse", source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600");
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult timed = run_command(std::string(PBOUND_CHECK_BINARY) + " --threads 1 --json " + log + " 2>/dev/null");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(timed.exit_code, 0) << timed.out;
+  int stopped = 0;
+  for (int i = 0; i < 80; ++i) {  // 1 ms (always stops), then limits around the run's own time
+    const std::string limit = std::to_string(i == 0 ? 0.001 : seconds * (0.6 + 0.01 * i));
+    const RunResult r = run_command(std::string(PBOUND_CHECK_BINARY) + " --threads 1 --json --max-seconds " + limit + " " + log + " 2>/dev/null");
+    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "--max-seconds " << limit << ": exit " << r.exit_code;
+    if (r.exit_code == 2) {
+      ++stopped;
+      EXPECT_EQ(r.out, "") << "--max-seconds " << limit << ": exit 2 after printing " << r.out.substr(0, 200);
+    } else {
+      EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "OK") << r.out.substr(0, 200);
+    }
+  }
+  EXPECT_GT(stopped, 0) << "no limit was short enough to stop a run";
 }
 
 // The isolation budget itself: a repeated root with huge coefficients is refused before CGAL
