@@ -6,13 +6,23 @@ import rules_chain
 import rules_skew
 import rules_lti
 import rules_tight
+import rules_tight_skew
 
-PROBLEM_RULES = {"chain.spec", "skew.spec", "tight.spec"}
+PROBLEM_RULES = {"chain.spec", "skew.spec", "tight.spec", "tight.skew.spec"}
 CHECKS = {}
 CHECKS.update(rules_chain.CHECKS)
 CHECKS.update(rules_skew.CHECKS)
 CHECKS.update(rules_lti.CHECKS)
 CHECKS.update(rules_tight.CHECKS)
+CHECKS.update(rules_tight_skew.CHECKS)
+
+
+def family_of(rule):
+    """The family a rule belongs to: chain, skew, tight (chains) or tight.skew."""
+    return "tight.skew" if rule.startswith("tight.skew.") else rule.split(".")[0]
+
+
+TIGHT = ("tight", "tight.skew")
 
 
 class Unsupported(Exception):
@@ -31,7 +41,7 @@ class Context:
     def __init__(self):
         self.facts = {}
         self.order = []
-        self.family = None       # "chain", "skew" or "tight"
+        self.family = None       # "chain", "skew", "tight" or "tight.skew"
         self.lti = False
         self.spec = None         # the parsed problem spec
         self.reduction = None    # the parsed lti.reduction
@@ -61,8 +71,8 @@ def _check_position(ctx, fact):
         if rule == "lti.spec":
             ctx.lti = True
         elif rule not in PROBLEM_RULES:
-            fail("the first fact of a log states the problem (chain.spec, skew.spec, tight.spec "
-                 "or lti.spec)")
+            fail("the first fact of a log states the problem (chain.spec, skew.spec, tight.spec, "
+                 "tight.skew.spec or lti.spec)")
     elif ctx.lti and k == 1:
         if rule != "lti.reduction":
             fail("the second fact of an LTI log is its lti.reduction")
@@ -72,8 +82,8 @@ def _check_position(ctx, fact):
     else:
         if rule in PROBLEM_RULES or rule in ("lti.spec", "lti.reduction"):
             fail("a log states one problem (and one LTI system)")
-    fam = rule.split(".")[0]
-    if fam in ("chain", "skew", "tight") and ctx.family is not None and fam != ctx.family:
+    fam = family_of(rule)
+    if fam in ("chain", "skew", "tight", "tight.skew") and ctx.family is not None and fam != ctx.family:
         fail(f"a {fam} fact in a {ctx.family} log")
 
 
@@ -128,7 +138,7 @@ def check_log(path, stats=None, lines=None):
             _check_position(ctx, fact)
             CHECKS[rule](ctx, fact)
             if rule in PROBLEM_RULES:
-                ctx.family = rule.split(".")[0]
+                ctx.family = family_of(rule)
             ctx.facts[fid] = fact
             ctx.order.append(fact)
         except FactFails as e:
@@ -137,7 +147,7 @@ def check_log(path, stats=None, lines=None):
         end_of_log(ctx)
     except FactFails as e:
         return 1, "(end of log)", f"end of log: {e}"
-    if ctx.family == "tight":
+    if ctx.family in TIGHT:
         pieces = list(ctx.leaf_pieces.values())
         summary = (f"{len(ctx.leaf_pieces)} leaves, pieces per leaf: max {max(pieces, default=0)}, "
                    f"total {sum(pieces)}")
@@ -157,6 +167,8 @@ def end_of_log(ctx):
         rules_chain.end_of_log(ctx)
     elif ctx.family == "tight":
         rules_tight.end_of_log(ctx)
+    elif ctx.family == "tight.skew":
+        rules_tight_skew.end_of_log(ctx)
     else:
         rules_skew.end_of_log(ctx)
     if ctx.lti:

@@ -199,7 +199,12 @@ def objectv(v, what="an object"):
     return v
 
 
+def rational_list_or_null(v, what="a list of rationals or null"):
+    return None if v is None else rational_list(v, what)
+
+
 PARSERS = {
+    "rational[]|null": rational_list_or_null,
     "int": integer, "bool": boolean, "string": string, "rational": rational,
     "rational[]": rational_list, "poly": rational_list, "interval": interval, "matrix": matrix,
     "list": listv, "object": objectv,

@@ -112,14 +112,14 @@ def check_reduction(ctx, fact):
 
 def check_link(ctx, fact):
     red = ctx.cited(fact, "lti_reduction", "lti.reduction").data
-    spec_id = "tight.spec" if ctx.family == "tight" else "spec"
-    spec = ctx.cited(fact, spec_id, ("chain.spec", "skew.spec", "tight.spec"))
+    spec_id = {"tight": "tight.spec", "tight.skew": "tight.skew.spec"}.get(ctx.family, "spec")
+    spec = ctx.cited(fact, spec_id, ("chain.spec", "skew.spec", "tight.spec", "tight.skew.spec"))
     if red["case"] == "integrator_chain":
         if spec.rule not in ("chain.spec", "tight.spec") or spec.data["n"] != red["r"]:
             fail("case integrator_chain needs a chain spec of length r")
     else:
         s = spec.data
-        if spec.rule != "skew.spec" or s["A"] != red["F"] or s["b"] != red["g"] \
+        if spec.rule not in ("skew.spec", "tight.skew.spec") or s["A"] != red["F"] or s["b"] != red["g"] \
                 or s["D"] != red["D"]:
             fail("case skew_symmetric needs the skew spec (F, g) in the metric D")
 

@@ -116,9 +116,29 @@ RULES = {
     "tight.bound": ({"order": F("int"), "tree": F("list"), "upper": F("rational"),
                      "lower": F("rational"), "R": F("rational"), "status": F("string")},
                     "max |U^($order)| over the log's box is in [$dec_down(lower), $dec_up(upper)]: $status against R_$order = $R"),
+    # ---- tight.skew.* (skew-symmetric systems) ----
+    "tight.skew.spec": ({"system": F("string"), "n": F("int"), "p": F("int"), "A": F("matrix"),
+                         "b": F("rational[]"), "R": F("rational[]"), "alpha": F("rational"),
+                         "beta": F("rational"), "q": F("int"), "m": F("int"),
+                         "metric": F("rational[]", True)},
+                        "the closed loop x' = A x + b nu(x), nu(x) = -beta b'D x / (1 + |x|_D^2)^alpha of Theorem 2 at beta = $beta, alpha = $alpha"),
+    "tight.skew.domain": ({"reduction": F("string"), "doc": F("string", informational=True),
+                           "q": F("int"), "domain_lo": F("rational[]"),
+                           "domain_hi": F("rational[]"), "lo": F("rational[]"),
+                           "hi": F("rational[]"), "shard": F("object", True)},
+                          "sup over all states of |U^(j)| (j <= p) = max of |P_j(w, tau)| over the closed hemisphere |w|_D^2 + tau^(2q) = 1, tau >= 0; this log covers [$lo, $hi]"),
+    "tight.skew.leaf": ({"order": F("int"), "lo": F("rational[]"), "hi": F("rational[]"),
+                         "enclosure": F("interval"), "empty": F("bool", True)},
+                        "U^($order) over the hemisphere's points of the leaf's box lies in its enclosure"),
+    "tight.skew.witness": ({"order": F("int"), "point": F("rational[]|null"),
+                            "x": F("rational[]|null"), "value": F("rational", True),
+                            "tau": F("interval", True), "lower": F("rational", True)},
+                           "U^($order) at the witness (its value, or a proven lower bound on its absolute value)"),
+    "tight.skew.bound": ({"order": F("int"), "tree": F("list"), "upper": F("rational"),
+                          "lower": F("rational"), "R": F("rational"), "status": F("string")},
+                         "max |U^($order)| over the log's box is in [$dec_down(lower), $dec_up(upper)]: $status against R_$order = $R"),
 }
 
 # Rules of the document this checker does not implement (out of its scope): a log using one is
 # refused with a message, not judged.
-UNSUPPORTED = {"tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
-               "tight.skew.bound"}
+UNSUPPORTED = set()
