@@ -1,5 +1,5 @@
 """The combination of tight shards (docs/proof-format.md, "The order of a log"; docs/tight-bounds.md,
-"Shards"): when several logs are given and one of them names a shard, each is checked alone and
+"Shards"; skew logs "combine the same way"): when several logs are given and one of them names a shard, each is checked alone and
 then together they must be of one family (LTI logs: after the same lti.spec and lti.reduction),
 have the same spec and domain, name shards 1..N each once, have slabs that tile the domain, and
 bound the same orders against the same R_j. The combined bound of an order is the largest upper
@@ -34,7 +34,11 @@ def _prefix(ctx):
 
 
 def _problem(ctx):
-    return next(f for f in ctx.order if f.rule == "tight.spec")
+    return next(f for f in ctx.order if f.rule in ("tight.spec", "tight.skew.spec"))
+
+
+def _bound_rule(ctx):
+    return "tight.skew.bound" if ctx.family == "tight.skew" else "tight.bound"
 
 
 def _shard(ctx):
@@ -44,7 +48,7 @@ def _shard(ctx):
 
 
 def names_a_shard(ctx):
-    return ctx.family == "tight" and getattr(ctx, "domain", None) is not None \
+    return ctx.family in ("tight", "tight.skew") and getattr(ctx, "domain", None) is not None \
         and _shard(ctx) is not None
 
 
@@ -53,22 +57,23 @@ def combine(logs):
     increasing order, (order, lower, upper, R, status); raises DoNotCombine."""
     first = logs[0][1]
     for _, ctx in logs:
-        if ctx.family != "tight" or ctx.lti != first.lti:
+        if ctx.family not in ("tight", "tight.skew") or ctx.family != first.family \
+                or ctx.lti != first.lti:
             raise DoNotCombine("the logs are of different kinds of system (one family: tight "
-                               "chain logs, all LTI or none)")
+                               "chain logs or tight skew logs, all LTI or none)")
     for _, ctx in logs:
         if _prefix(ctx) != _prefix(first):
             raise DoNotCombine("the logs reduce different LTI systems (lti.spec, lti.reduction)")
     for _, ctx in logs:
         if canonical(_problem(ctx)) != canonical(_problem(first)):
-            raise DoNotCombine("the logs certify different closed loops (tight.spec)")
+            raise DoNotCombine(f"the logs certify different closed loops ({_problem(first).rule})")
     box = ("reduction", "domain_lo", "domain_hi")
     for _, ctx in logs:
         if getattr(ctx, "domain", None) is None or getattr(first, "domain", None) is None:
-            raise DoNotCombine("a log has no tight.domain fact")
+            raise DoNotCombine("a log has no domain fact (tight.domain or tight.skew.domain)")
         if any(ctx.domain[k] != first.domain[k] for k in box):
-            raise DoNotCombine("the logs have different domains (tight.domain: reduction, "
-                               "domain_lo, domain_hi)")
+            raise DoNotCombine("the logs have different domains (tight.domain or "
+                               "tight.skew.domain: reduction, domain_lo, domain_hi)")
     ns = {(_shard(ctx) or (1, 1))[1] for _, ctx in logs}  # a whole-domain log: 1 slab of 1
     if len(ns) != 1:
         raise DoNotCombine("the logs split the domain into different numbers of shards "
@@ -102,7 +107,7 @@ def combine(logs):
     bounds = {}
     for k in range(1, n + 1):
         ctx = by_k[k][1]
-        mine = {b.data["order"]: b.data for b in ctx.by_rule("tight.bound")}
+        mine = {b.data["order"]: b.data for b in ctx.by_rule(_bound_rule(ctx))}
         if k == 1:
             orders = sorted(mine)
         elif sorted(mine) != orders:

@@ -254,6 +254,8 @@ def candidate(box, D, q):
     degree = [2] * (nv - 1) + [2 * q]
     order = [nv - 1] + sorted(range(nv - 1), key=lambda i: box[i][0] - box[i][1])
     for k in order:
+        if k != nv - 1 and c[nv - 1] < 0:
+            continue  # tau >= 0 on H
         rest = sum(weights[i] * c[i] ** degree[i] for i in range(nv) if i != k)
         T = (1 - rest) / weights[k]
         if T < 0:
@@ -333,6 +335,112 @@ def describe(point):
     return "(" + ", ".join(coords) + ")"
 
 
+# ---- hunting for a point of H where the claim fails ------------------------------------------
+# A claim just beyond |P| near its max over the box's points of H fails only in a small cap of H,
+# which bisection of the box (whose enclosures are over the box, off H too) reaches slowly. The
+# hunt looks for it in floating point (a compass search in a chart of H: every coordinate free
+# but one, that one solved from the equation of H), then decides the point it ends at exactly:
+# floating point only chooses where to look, never what is proven.
+
+def _chart_point(x, k, s, weights, degree):
+    t = 1.0 - sum(weights[i] * x[i] ** degree[i] for i in range(len(x)) if i != k)
+    t /= weights[k]
+    if t < 0:
+        return None
+    y = list(x)
+    y[k] = s * t ** (1.0 / degree[k])
+    return y
+
+
+def hunt(P, box, claim, D, q, evaluations=4000):
+    """An exact point of H in the box where P lies outside the claim, as compare_at's point, or
+    None."""
+    nv = len(box)
+    weights = [float(d) for d in D] + [1.0]
+    degree = [2] * (nv - 1) + [2 * q]
+    terms = [(float(c), e) for e, c in P.items()]
+    flo, fhi = float(claim[0]), float(claim[1])
+    blo = [float(a) for a, _ in box]
+    bhi = [float(b) for _, b in box]
+
+    def score(y):
+        if y is None or any(not (blo[i] <= y[i] <= bhi[i]) for i in range(nv)):
+            return None
+        v = 0.0
+        for c, e in terms:
+            m = c
+            for yi, ei in zip(y, e):
+                if ei:
+                    m *= yi ** ei
+            v += m
+        return max(v - fhi, flo - v)
+
+    starts = []
+    grid = [0.0, 0.125, 0.375, 0.5, 0.625, 0.875, 1.0]
+    import itertools
+    for g in itertools.product(grid, repeat=nv):
+        x = [blo[i] + (bhi[i] - blo[i]) * g[i] for i in range(nv)]
+        for k in range(nv):
+            for s in ((1.0,) if k == nv - 1 else (1.0, -1.0)):
+                y = _chart_point(x, k, s, weights, degree)
+                sc = score(y)
+                if sc is not None:
+                    starts.append((sc, k, s, y))
+    starts.sort(key=lambda t: -t[0])
+    tried = 0
+    for sc, k, s, y in starts[:4]:
+        step = [(bhi[i] - blo[i]) / 8 for i in range(nv)]
+        floor = [max(bhi[i] - blo[i], 1e-300) * 2.0 ** -48 for i in range(nv)]
+        best, x = sc, y
+        while tried < evaluations:
+            improved = False
+            for i in range(nv):
+                if i == k:
+                    continue
+                for sign in (1.0, -1.0):
+                    z = list(x)
+                    z[i] = min(bhi[i], max(blo[i], z[i] + sign * step[i]))
+                    z = _chart_point(z, k, s, weights, degree)
+                    tried += 1
+                    v = score(z)
+                    if v is not None and v > best:
+                        best, x, improved = v, z, True
+            if not improved:
+                step = [st / 2 for st in step]
+                if all(step[i] < floor[i] for i in range(nv) if i != k):
+                    break
+        point = _exact_chart_point(x, k, s, D, q, box)
+        if point is not None:
+            verdict, _ = compare_at(P, point, claim)
+            if verdict in ("above", "below"):
+                return point
+    return None
+
+
+def _exact_chart_point(x, k, s, D, q, box):
+    """The float point x's free coordinates as exact dyadics, coordinate k solved exactly; None
+    when that point is not in the box."""
+    nv = len(box)
+    c = [Q(v) for v in x]
+    weights = list(D) + [Q(1)]
+    degree = [2] * (nv - 1) + [2 * q]
+    for i in range(nv):
+        if i != k and not box[i][0] <= c[i] <= box[i][1]:
+            return None
+    if k != nv - 1 and c[nv - 1] < 0:
+        return None  # tau >= 0 on H
+    rest = sum(weights[i] * c[i] ** degree[i] for i in range(nv) if i != k)
+    T = (1 - rest) / weights[k]
+    if T < 0:
+        return None
+    root = Root(T, degree[k])
+    lo, hi = box[k]
+    si = 1 if s > 0 else -1
+    if not root.between(*((lo, hi) if si == 1 else (-hi, -lo))):
+        return None
+    return c, k, si, root
+
+
 # ---- confirming a leaf ----------------------------------------------------------------------
 
 def _split_coordinate(box, B):
@@ -346,13 +454,18 @@ def _split_coordinate(box, B):
     return k
 
 
+HUNT_AFTER = 64  # pieces after which the leaf's box is hunted for a point where the claim fails
+
+
 def confirm_leaf(P, box, claim, D, q, cap=CAP):
     """("ok", pieces): every piece of a partition of the box either misses H (exact test) or has
     its enclosure inside the claim; ("refuted", point text, value enclosure): P at an exact point
-    of H in the box lies outside the claim; ("undecided", pieces) at the cap."""
+    of H in the box lies outside the claim; ("undecided", pieces) at the cap. The box is hunted
+    (hunt) once past HUNT_AFTER pieces, and the worst piece once more at the cap."""
     heap = [(Q(0), 0, tuple(box))]
     count = 1
     accepted = 0
+    hunted = False
     while heap:
         _, _, b = heapq.heappop(heap)
         if misses(b, D, q):
@@ -367,10 +480,16 @@ def confirm_leaf(P, box, claim, D, q, cap=CAP):
             verdict, value = compare_at(P, pt, claim)
             if verdict in ("above", "below"):
                 return ("refuted", describe(pt), value)
-        if accepted + len(heap) + 2 > cap:
-            return ("undecided", accepted + len(heap) + 1)
-        if all(x == y for x, y in b):
-            return ("undecided", accepted + len(heap) + 1)
+        pieces = accepted + len(heap) + 1
+        at_cap = pieces + 1 > cap or all(x == y for x, y in b)
+        if (pieces > HUNT_AFTER and not hunted) or at_cap:
+            found = hunt(P, box if not hunted else list(b), claim, D, q)
+            hunted = True
+            if found is not None:
+                verdict, value = compare_at(P, found, claim)
+                return ("refuted", describe(found), value)
+        if at_cap:
+            return ("undecided", pieces)
         excess = max(hi - claim[1], claim[0] - lo)
         k = _split_coordinate(b, B)
         a, z = b[k]
