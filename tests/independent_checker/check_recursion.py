@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """An independent checker of pbound's proof logs: the recursion's (rules chain.*, skew.*,
-lti.*) and the tight chain logs (tight.*), written from docs/proof-format.md and
-docs/tight-bounds.md alone, with its own enclosures of U^(j) (leaf_enclosure.py).
+lti.*) and the tight logs of chains (tight.*) and of skew-symmetric systems (tight.skew.*, any q,
+with or without a metric), written from docs/proof-format.md and docs/tight-bounds.md alone,
+with its own enclosures of U^(j) (leaf_enclosure.py, skew_enclosure.py).
 Usage: check_recursion.py [--split widest|smear] LOG...
 (--split: how a tight leaf's box is bisected where this checker's enclosure does not fit in the
 claim: the widest side, the default, or the largest |dU/dw_i| width_i.)
@@ -11,7 +12,7 @@ order is printed ("combined: ..." as pbound check prints it, then its exact ends
 "FAILED: the shards do not combine: ...".
 Exit 0 every log accepted (and the shards combine), 1 a fact fails (its id printed) or the shards
 do not combine, 2 a file is not a proof log (only that error printed), 3 a log uses a rule this
-checker does not implement (tight.skew.*), 4 a tight log whose facts all hold except leaves this
+checker does not implement (none today), 4 a tight log whose facts all hold except leaves this
 checker could not confirm within its cap (neither accepted nor rejected; the first such leaf
 printed)."""
 import os

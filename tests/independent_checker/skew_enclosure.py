@@ -19,6 +19,7 @@ coordinate the piece's centre but one, that one solved from the equation of H: a
 real algebraic number, decided by exact bisection of its isolating interval); a value there
 outside the claim proves the claim false."""
 import heapq
+import itertools
 from fractions import Fraction
 from math import comb
 
@@ -377,7 +378,6 @@ def hunt(P, box, claim, D, q, evaluations=4000):
 
     starts = []
     grid = [0.0, 0.125, 0.375, 0.5, 0.625, 0.875, 1.0]
-    import itertools
     for g in itertools.product(grid, repeat=nv):
         x = [blo[i] + (bhi[i] - blo[i]) * g[i] for i in range(nv)]
         for k in range(nv):

@@ -5,11 +5,13 @@
    its alpha = 3/4 variant (q = 2: witnesses with an irrational tau) and an LTI plant reduced
    in a metric D = (3, 3/4), plus the oscillator in 3 shards, are accepted by both, every leaf
    confirmed; the pieces the worst leaf took are printed, and the shards' combined bounds must
-   be printed alike;
+   be the same exact numbers (a chain shard given with them: both refuse to combine);
 2. a leaf's claim set just beyond U^(j) at a rational point of the hemisphere inside its box (the
    bound's witness, a point near the leaf's centre, a point at infinity tau = 0) is provably
    false: both checkers reject the log at that leaf;
-3. a leaf's claim widened (the bound unchanged) still holds: both accept;
+3. a leaf's claim widened (the bound unchanged) still holds, and a witness moved to a rational
+   point at infinity (tau = 0, x null) with the bound's lower end updated: both accept; a true
+   claim narrower than this checker's whole-box enclosure is confirmed by its bisection;
 4. single-value mutations of the spec, domain, leaf, witness and bound facts (statements
    re-rendered, so that only the named defect remains) are rejected by both at the same fact.
 Environment: PBOUND_BINARY, PBOUND_SOURCE_DIR. Exit non-zero on any mismatch, each printed."""
@@ -336,6 +338,98 @@ def mutations(name, facts):
     return cases
 
 
+def at_infinity(tmp, header, facts, spec, mismatches):
+    """The order-1 witness moved to the rational point (-1, 0, 0) at infinity (tau = 0, x null,
+    U' tends to -7/4 along the ray), the bound's lower end updated: both accept."""
+    mutated = json.loads(json.dumps(facts))
+    wit = next(f for f in mutated if f["rule"] == "tight.skew.witness" and f["data"]["order"] == 1)
+    bound = next(f for f in mutated if f["rule"] == "tight.skew.bound" and f["data"]["order"] == 1)
+    point = [Q(-1), Q(0), Q(0)]
+    v = value_at(spec, 1, point)
+    wit["data"].update({"point": [q_text(x) for x in point], "x": None, "value": q_text(v)})
+    bound["data"]["lower"] = q_text(abs(v))
+    _restate(bound)
+    dst = os.path.join(tmp, "at_infinity.jsonl")
+    write_facts(dst, header, mutated)
+    mine, theirs = run_independent(dst), run_pbound_check(dst)
+    print(f"oscillator: witness at infinity (-1, 0, 0), U' -> {v}: independent exit {mine[0]}, "
+          f"pbound check exit {theirs[0]}")
+    if mine[0] != 0 or theirs[0] != 0:
+        mismatches.append(f"witness at infinity: both must accept\n  mine: {mine[2][-400:]}\n"
+                          f"  pbound: {theirs[2][:400]}")
+
+
+def narrower_true_claim(tmp, header, facts, spec, mismatches):
+    """A true claim narrower than this checker's enclosure of the whole box: the hull of its
+    enclosures of the 2^(n+1) halves-in-every-coordinate of the box (all of them, none dropped
+    for missing H, so the claim holds on the whole box), widened by 2^-40 of its magnitude, on
+    the leaf where that narrows the most. This checker must confirm it by bisection (more than
+    one piece); pbound check's outcome is printed (it bisects the widest side, up to 64 pieces)."""
+    import itertools
+    from skew_enclosure import enclose
+    far = (Q(10 ** 9), Q(-10 ** 9))  # a claim no end fits in: both ends refined
+    best = None
+    for i, f in enumerate(facts):
+        if f["rule"] != "tight.skew.leaf" or f["data"].get("empty"):
+            continue
+        box, P = box_of(f), spec["P"][f["data"]["order"]]
+        lo, hi, _ = enclose(P, box, far)
+        parts = []
+        for sel in itertools.product((0, 1), repeat=len(box)):
+            half = [(a, (a + c) / 2) if t == 0 else ((a + c) / 2, c) for (a, c), t in zip(box, sel)]
+            parts.append(enclose(P, half, far)[:2])
+        L, H = min(x[0] for x in parts), max(x[1] for x in parts)
+        if hi > lo and (best is None or (H - L) / (hi - lo) < best[0]):
+            best = ((H - L) / (hi - lo), i, L, H)
+    _, i, L, H = best
+    eps = max(abs(L), abs(H)) / 2 ** 40
+    mutated = json.loads(json.dumps(facts))
+    mutated[i]["data"]["enclosure"] = [q_text(L - eps), q_text(H + eps)]
+    dst = os.path.join(tmp, "narrower_true.jsonl")
+    write_facts(dst, header, mutated)
+    mine, theirs = run_independent(dst), run_pbound_check(dst)
+    last = mine[2].splitlines()[-1]
+    pieces = int(last.split("pieces per leaf: max ")[1].split(",")[0]) if "max " in last else 0
+    print(f"true claim {float(best[0]):.2f} of the whole-box enclosure's width "
+          f"({facts[i]['id']}): independent exit {mine[0]} ({pieces} pieces), pbound check exit "
+          f"{theirs[0]}")
+    if mine[0] != 0 or pieces < 2:
+        mismatches.append(f"narrower true claim ({facts[i]['id']}): this checker must confirm "
+                          f"it by bisection\n  mine: {mine[2][-400:]}")
+
+
+def known_difference(tmp, header, facts):
+    """Printed, not judged: a leaf whose box misses the hemisphere, its "empty" mark removed
+    (claim [0, 0]). The claim (about the box's points of H) holds vacuously and this checker
+    accepts it; pbound check encloses P_j over the whole box, as its rule's checks say, and
+    rejects it."""
+    mutated = json.loads(json.dumps(facts))
+    leaf = next(f for f in mutated if f["rule"] == "tight.skew.leaf" and f["data"].get("empty"))
+    del leaf["data"]["empty"]
+    dst = os.path.join(tmp, "empty_unmarked.jsonl")
+    write_facts(dst, header, mutated)
+    mine, theirs = run_independent(dst), run_pbound_check(dst)
+    print(f"known difference: {leaf['id']} misses H, not marked empty, claim [0, 0]: independent "
+          f"exit {mine[0]}, pbound check exit {theirs[0]} at {theirs[1]!r}")
+
+
+def mixed_families(tmp, skew_paths, mismatches):
+    """A tight chain shard given with tight skew shards: both say they do not combine."""
+    chain = os.path.join(tmp, "chain_shard.jsonl")
+    ok, err = certify("triple_integrator.json", ["--shard", "1/3", "--max-boxes", "4"], chain)
+    if not ok:
+        mismatches.append(f"chain shard: pbound certify wrote no log: {err}")
+        return
+    paths = [chain] + skew_paths[1:]
+    mine, theirs = run_independent(*paths), run_pbound_check(*paths)
+    print(f"a chain shard with skew shards: independent exit {mine[0]} "
+          f"({[x for x in mine[2].splitlines() if 'combine' in x][:1]}), pbound check exit "
+          f"{theirs[0]}")
+    if mine[0] != 1 or theirs[0] != 1 or "do not combine" not in mine[2]:
+        mismatches.append(f"mixed families: both must refuse to combine\n  mine: "
+                          f"{mine[2][-400:]}\n  pbound: {theirs[2][:400]}")
+
+
 def main():
     t0 = time.time()
     mismatches = []
@@ -383,6 +477,7 @@ def main():
                 mismatches.append(f"shards: independent exit {mine[0]}, pbound check exit "
                                   f"{theirs[0]}, combined {mine_exact} vs {theirs_exact}\n"
                                   f"  {mine[2][:400]}\n  {theirs[2][:400]}")
+            mixed_families(tmp, paths, mismatches)
         else:
             mismatches.append("pbound certify --shard wrote no log")
 
@@ -425,6 +520,10 @@ def main():
                     mismatches.append(f"{name}: widened claim ({facts[i]['id']}): both must "
                                       f"accept\n  mine: {mine[2][-400:]}\n  pbound: "
                                       f"{theirs[2][:400]}")
+            if name == "oscillator":
+                at_infinity(tmp, header, facts, spec, mismatches)
+                narrower_true_claim(tmp, header, facts, spec, mismatches)
+                known_difference(tmp, header, facts)
             for k, (what, i, change) in enumerate(mutations(name, facts)):
                 mutated = json.loads(json.dumps(facts))
                 change(mutated[i])
