@@ -366,6 +366,14 @@ set_tests_properties(independent_checker.tight_shards_combine_or_not_as_pbound_c
   PROPERTIES TIMEOUT 300 LABELS "cli;slow" ENVIRONMENT
   "PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 
+# And on tight skew logs (any q, a metric, shards): honest leaves confirmed with its own exact
+# Taylor forms, false claims and mutations rejected at the fact pbound check rejects.
+add_test(NAME independent_checker.tight_skew_honest_leaves_confirmed_false_claims_rejected_at_pbound_checks_fact
+         COMMAND ${PBOUND_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/independent_checker/test_tight_skew.py)
+set_tests_properties(independent_checker.tight_skew_honest_leaves_confirmed_false_claims_rejected_at_pbound_checks_fact
+  PROPERTIES TIMEOUT 300 LABELS "cli;slow" ENVIRONMENT
+  "PBOUND_BINARY=$<TARGET_FILE:pbound>;PBOUND_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+
 # The layers' links, one line per target: "target folder link;link;..." (the direct links as
 # target_link_libraries gave them), read by tests/test_layers.cpp. And each layer's library
 # linked alone, all of it (whole archive), into a shared library that may leave no symbol

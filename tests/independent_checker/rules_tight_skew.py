@@ -40,6 +40,9 @@ def check_spec(ctx, fact):
         fail("beta must be > 0")
     if "metric" in d and (len(d["metric"]) != n or any(x <= 0 for x in d["metric"])):
         fail("the metric must have n positive entries")
+    reduced = ctx.facts.get("lti_reduction")
+    if "metric" in d and (reduced is None or reduced.rule != "lti.reduction"):
+        fail("a metric is given only after an LTI prefix (lti_reduction)")
     D = d.get("metric", [Q(1)] * n)
     for i in range(n):
         for j in range(n):

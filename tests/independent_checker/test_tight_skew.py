@@ -22,6 +22,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import types
 from fractions import Fraction
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -86,6 +87,7 @@ def problem_of(facts):
     the test only needs exact values of U^(j) at points it picks)."""
     raw = next(f for f in facts if f["rule"] == "tight.skew.spec")
     ctx = _Ctx()
+    ctx.facts = {f["id"]: types.SimpleNamespace(rule=f["rule"]) for f in facts}  # for the metric's LTI prefix
 
     class F:
         data = parse_data(raw["data"], RULES["tight.skew.spec"][0])
