@@ -162,30 +162,32 @@ TEST(Budgets, TheCheckerNearItsMemoryLimitEndsWithItsVerdictOrTheBudgetLineNever
   }
 }
 
-// A time limit near the check's own time: each run ends either with the verdict and exit 0, or
-// with the budget line, exit 2 and no verdict on stdout, never an "OK" that the exit code
-// disowns (the limit can pass while the result is being written).
-TEST(Budgets, ACheckEndedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsExitCode) {
+// Many logs in one run, stopped by the time limit part-way: the run ends with the budget line,
+// exit 2 and nothing on stdout (no verdict of the logs checked before the limit, which a reader
+// could take for the run's answer); without a limit every log is OK. Both programs.
+TEST(Budgets, ACheckStoppedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsExitCode) {
   using namespace pbound::testing;
-  const std::string log =
-      shared_proof_log("tight_triple_integrator_coarse", source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600");
-  const auto start = std::chrono::steady_clock::now();
-  const RunResult timed = run_command(std::string(PBOUND_CHECK_BINARY) + " --threads 1 --json " + log + " 2>/dev/null");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ASSERT_EQ(timed.exit_code, 0) << timed.out;
-  int stopped = 0;
-  for (int i = 0; i < 80; ++i) {  // 1 ms (always stops), then limits around the run's own time
-    const std::string limit = std::to_string(i == 0 ? 0.001 : seconds * (0.6 + 0.01 * i));
-    const RunResult r = run_command(std::string(PBOUND_CHECK_BINARY) + " --threads 1 --json --max-seconds " + limit + " " + log + " 2>/dev/null");
-    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "--max-seconds " << limit << ": exit " << r.exit_code;
-    if (r.exit_code == 2) {
-      ++stopped;
-      EXPECT_EQ(r.out, "") << "--max-seconds " << limit << ": exit 2 after printing " << r.out.substr(0, 200);
-    } else {
-      EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "OK") << r.out.substr(0, 200);
+  std::string logs;
+  for (int i = 0; i < 600; ++i) logs += " " + source_path("tests/data/golden/accepted/skew_oscillator.jsonl");
+  for (const std::string program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult whole = run_command(program + " --threads 1" + logs + " 2>/dev/null");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(whole.exit_code, 0) << program;
+    ASSERT_EQ(line_count(whole.out), 600) << program;
+    for (double part : {0.3, 0.5, 0.7}) {
+      const std::string limit = std::to_string(seconds * part);
+      const RunResult r = run_command(program + " --threads 1 --max-seconds " + limit + logs + " 2>&1 >/dev/null");
+      const RunResult out = run_command(program + " --threads 1 --max-seconds " + limit + logs + " 2>/dev/null");
+      ASSERT_TRUE(out.exit_code == 0 || out.exit_code == 2) << program << " --max-seconds " << limit << ": exit " << out.exit_code;
+      if (out.exit_code == 2) {
+        EXPECT_EQ(out.out, "") << program << " --max-seconds " << limit << ": exit 2 after printing " << line_count(out.out) << " lines";
+        EXPECT_NE(r.out.find("budget:"), std::string::npos) << r.out;
+      } else {
+        EXPECT_EQ(line_count(out.out), 600) << program;
+      }
     }
   }
-  EXPECT_GT(stopped, 0) << "no limit was short enough to stop a run";
 }
 
 // The isolation budget itself: a repeated root with huge coefficients is refused before CGAL

@@ -3,9 +3,11 @@
 // OK; 1: a fact fails; 2: a file is unreadable or malformed.
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "check/check_command.h"
 #include "cli/commands.h"
+#include "cli/run_budget.h"
 #include "proof/emit/rule_docs.h"
 
 namespace pbound {
@@ -25,7 +27,11 @@ void register_check(CLI::App& app, CommandRunner& run) {
         std::cout << rules_markdown();
         return 0;
       }
-      return check::run_check_command(*o, std::cout);
+      std::ostringstream result;  // written only once the time limit can no longer end the run
+      const int code = check::run_check_command(*o, result);
+      end_run_budget();
+      std::cout << result.str();
+      return code;
     };
   });
 }

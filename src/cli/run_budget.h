@@ -26,9 +26,10 @@ struct RunBudget {
 // run (pbound removes its temporary output files there).
 void enforce_run_budget(const RunBudget& budget, const char* program = "pbound", void (*before_exit)() = nullptr);
 
-// The run's result is complete: from now on the time limit no longer ends the process (a result
-// already computed is not turned into exit 2 while it is being written). Call once the command
-// returns, before its output is flushed; if the limit passed first, the process has ended.
+// The run's result is complete: from now on the time limit no longer ends the process. A command
+// that holds its result until then (pbound check, pbound-check) never prints a verdict and exits
+// 2; main calls it again once any command returns, before the final flush of stdout. If the
+// limit passed first, the process has ended. Calling it again does nothing.
 void end_run_budget();
 
 // The instant the time limit ends the process (set by enforce_run_budget), so that long searches
