@@ -41,6 +41,22 @@ inline void write_log_file(const std::string& path, const std::vector<Fact>& fac
   write_proof_log(out, facts);
 }
 
+// An LTI log without its LTI prefix and link (the facts of rules lti.*, and every cite of one):
+// the certificate of the reduced system alone, restated.
+inline std::vector<Fact> without_lti_prefix(std::vector<Fact> log) {
+  std::vector<Fact> out;
+  for (auto& f : log) {
+    if (f.rule.rfind("lti.", 0) == 0) continue;
+    std::vector<std::string> cites;
+    for (const auto& c : f.cites)
+      if (c.rfind("lti_", 0) != 0) cites.push_back(c);
+    f.cites = cites;
+    out.push_back(f);
+  }
+  restate(out);
+  return out;
+}
+
 // The index of the nth fact of `rule` that satisfies `pick` (a test failure, and 0, when none).
 inline std::size_t nth_fact_index(const std::vector<Fact>& log, const std::string& rule, int nth = 0,
                                   const std::function<bool(const Fact&)>& pick = [](const Fact&) { return true; }) {

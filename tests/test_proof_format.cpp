@@ -188,18 +188,8 @@ std::vector<Golden> golden_logs() {
   g.push_back(unreadable("rejected/byte_order_mark", header + "\xEF\xBB\xBF" + facts));
   // A metric D without the LTI reduction that fixes it: every other fact holds of the metric
   // feedback, but the statements name the Euclidean one.
-  g.push_back(rejected("rejected/metric_without_reduction", lti_log("lti_oscillator_rotated"), [](auto& l) {
-    std::vector<Fact> kept;
-    for (auto& f : l) {
-      if (f.rule.rfind("lti.", 0) == 0) continue;
-      std::vector<std::string> cites;
-      for (const auto& c : f.cites)
-        if (c.rfind("lti_", 0) != 0) cites.push_back(c);
-      f.cites = cites;
-      kept.push_back(f);
-    }
-    l = kept;
-  }, "spec"));
+  g.push_back(rejected("rejected/metric_without_reduction", lti_log("lti_oscillator_rotated"),
+                       [](auto& l) { l = without_lti_prefix(l); }, "spec"));
   g.push_back(rejected("rejected/unknown_rule", chain, [](auto& l) { fact(l, "Delta").rule = "chain.magic"; }, "Delta"));
   g.push_back(rejected("rejected/duplicate_id", chain, [](auto& l) { l.insert(l.begin() + 5, l[4]); }, chain[4].id));
   g.push_back(rejected("rejected/cites_a_later_fact", chain, [](auto& l) { fact(l, "Delta").cites.push_back("P[1]"); }, "Delta"));

@@ -125,20 +125,6 @@ TEST(TightSkewMetricLog, AMetricThatIsNotTheReductionsDIsRejectedAtTheLink) {
 // The log without its LTI prefix: every remaining fact is true of the metric feedback, but the
 // spec's statement and the summary name the Euclidean one, so a metric comes only with the
 // reduction that fixes it (the recursion's log of the same plant too).
-std::vector<Fact> without_lti_prefix(std::vector<Fact> log) {
-  std::vector<Fact> out;
-  for (auto& f : log) {
-    if (f.rule.rfind("lti.", 0) == 0) continue;
-    std::vector<std::string> cites;
-    for (const auto& c : f.cites)
-      if (c.rfind("lti_", 0) != 0) cites.push_back(c);
-    f.cites = cites;
-    out.push_back(f);
-  }
-  restate(out);
-  return out;
-}
-
 TEST(TightSkewMetricLog, AMetricWithoutTheReductionThatFixesItIsRejectedAtTheSpec) {
   auto [id, what] = rejection(without_lti_prefix(rotated_log()));
   EXPECT_EQ(id, "tight.skew.spec");

@@ -127,11 +127,16 @@ def check_spec(ctx, fact):
         fail("beta must be > 0")
     if "metric" in d and (len(d["metric"]) != n or any(x <= 0 for x in d["metric"])):
         fail("the metric must have n positive entries")
+    check_metric_from_reduction(ctx, d)
+    d["D"] = d.get("metric", [Q(1)] * n)
+    ctx.spec = d
+
+
+def check_metric_from_reduction(ctx, d):
+    """A metric only after an LTI prefix: the reduction (lti_reduction) that fixes it."""
     reduced = ctx.facts.get("lti_reduction")
     if "metric" in d and (reduced is None or reduced.rule != "lti.reduction"):
         fail("a metric is given only after an LTI prefix (lti_reduction)")
-    d["D"] = d.get("metric", [Q(1)] * n)
-    ctx.spec = d
 
 
 def spec_of(ctx, fact):

@@ -60,9 +60,10 @@ def _spec(ctx, fact):
     return ctx.cited(fact, "tight.spec", "tight.spec").data
 
 
-def _vector(d, name, n):
-    if len(d[name]) != n:
-        fail(f"{name} must have n = {n} entries")
+def vector(d, name, k):
+    """d[name], which must have k entries."""
+    if len(d[name]) != k:
+        fail(f"{name} must have {k} entries")
     return d[name]
 
 
@@ -72,8 +73,8 @@ def check_domain(ctx, fact):
     n = spec["n"]
     if d["reduction"] != "chain.clamp":
         fail(f"reduction {d['reduction']!r} is not chain.clamp")
-    S, dlo, dhi = (_vector(d, f, n) for f in ("S", "domain_lo", "domain_hi"))
-    lo, hi = _vector(d, "lo", n), _vector(d, "hi", n)
+    S, dlo, dhi = (vector(d, f, n) for f in ("S", "domain_lo", "domain_hi"))
+    lo, hi = vector(d, "lo", n), vector(d, "hi", n)
     for i in range(n):
         if S[i] < spec["pieces"][i][-1][0]:
             fail(f"S_{i + 1} = {S[i]} is below the start of sigma_{i + 1}'s last piece")
@@ -83,6 +84,13 @@ def check_domain(ctx, fact):
             fail(f"coordinate {i}: domain_lo <= lo < hi <= domain_hi fails")
     if not ctx.loop.strictly_upper():
         fail("K A K^-1 is not strictly upper triangular (the clamp's premise)")
+    check_slab(d, lo, hi, dlo, dhi)
+    ctx.domain = d
+
+
+def check_slab(d, lo, hi, dlo, dhi):
+    """A domain fact's box [lo, hi]: the whole domain, or the slab its shard names (chain and
+    skew domains alike)."""
     if "shard" not in d:
         if lo != dlo or hi != dhi:
             fail("[lo, hi] is not the whole domain, and no shard is named")
@@ -97,7 +105,6 @@ def check_domain(ctx, fact):
             fail("a slab is the whole domain in every coordinate but the first")
         if (lo[0] == dlo[0]) != (K == 1) or (hi[0] == dhi[0]) != (K == N):
             fail("only slab 1 starts at the domain's lower end, only slab N ends at its upper end")
-    ctx.domain = d
 
 
 def check_leaf(ctx, fact):
@@ -106,7 +113,7 @@ def check_leaf(ctx, fact):
     n = spec["n"]
     if not 0 <= d["order"] <= spec["p"]:
         fail("order is not in 0..p")
-    lo, hi = _vector(d, "lo", n), _vector(d, "hi", n)
+    lo, hi = vector(d, "lo", n), vector(d, "hi", n)
     if any(a > b for a, b in zip(lo, hi)):
         fail("lo > hi in some coordinate")
     result = confirm_leaf(ctx.loop, d["order"], list(zip(lo, hi)), d["enclosure"],
@@ -127,7 +134,7 @@ def check_witness(ctx, fact):
     n = spec["n"]
     if not 0 <= d["order"] <= spec["p"]:
         fail("order is not in 0..p")
-    w, x = _vector(d, "w", n), _vector(d, "x", n)
+    w, x = vector(d, "w", n), vector(d, "x", n)
     if ctx.loop.state_of(w) != x:
         fail("x is not the state whose saturation arguments are w")
     v = ctx.loop.U(w, d["order"])
@@ -193,15 +200,27 @@ def check_bound(ctx, fact):
     # tight.spec checked sigma(0) = 0: its first piece is alpha r).
     if mirror and any(a != -b for a, b in zip(dom["lo"], dom["hi"])):
         fail("a mirror leaf needs a domain symmetric about 0 (lo = -hi)")
+    upper = leaves_upper(ctx, fact, "tight.leaf", order, boxes)
+    wit = [the_witness(ctx, fact, "tight.witness", order)]
+    # The witness bounds the max over this log's box from below only if it lies in it.
+    if not all(a <= w <= b for a, w, b in zip(dom["lo"], wit[0].data["w"], dom["hi"])):
+        fail("the witness lies outside the log's box")
+    verdict(d, upper, abs(wit[0].data["value"]), spec["R"][order - 1], order)
+
+
+def leaves_upper(ctx, fact, leaf_rule, order, boxes):
+    """The cited leaves of `leaf_rule` (each cited once counts once) must be the tree's leaf
+    boxes in preorder, all of this order; returns the max of their |enclosure|, which the
+    bound's `upper` must equal."""
     leaves = []
     seen = set()
     for c in fact.cites:
         f = ctx.facts.get(c)
-        if f is not None and f.rule == "tight.leaf" and c not in seen:
+        if f is not None and f.rule == leaf_rule and c not in seen:
             seen.add(c)
             leaves.append(f)
     if len(leaves) != len(boxes):
-        fail(f"the tree has {len(boxes)} leaves, the fact cites {len(leaves)} tight.leaf facts")
+        fail(f"the tree has {len(boxes)} leaves, the fact cites {len(leaves)} {leaf_rule} facts")
     for k, (f, (blo, bhi)) in enumerate(zip(leaves, boxes)):
         if f.data["order"] != order:
             fail(f"the cited leaf {f.id} is of order {f.data['order']}")
@@ -209,24 +228,29 @@ def check_bound(ctx, fact):
             fail(f"the cited leaf {f.id} is not the tree's leaf {k} (in preorder)")
     upper = max(max(abs(f.data["enclosure"][0]), abs(f.data["enclosure"][1])) for f in leaves) \
         if leaves else Q(0)
-    if d["upper"] != upper:
-        fail(f"upper = {d['upper']} where the max of the leaves' |enclosure| is {upper}")
+    if fact.data["upper"] != upper:
+        fail(f"upper = {fact.data['upper']} where the max of the leaves' |enclosure| is {upper}")
+    return upper
+
+
+def the_witness(ctx, fact, witness_rule, order):
+    """The one cited witness of `witness_rule` of this order."""
     wit = []
     for c in set(fact.cites):
         f = ctx.facts.get(c)
-        if f is not None and f.rule == "tight.witness" and f.data["order"] == order:
+        if f is not None and f.rule == witness_rule and f.data["order"] == order:
             wit.append(f)
     if len(wit) != 1:
-        fail(f"the fact cites {len(wit)} tight.witness facts of order {order}, not one")
-    # The witness bounds the max over this log's box from below only if it lies in it.
-    if not all(a <= w <= b for a, w, b in zip(dom["lo"], wit[0].data["w"], dom["hi"])):
-        fail("the witness lies outside the log's box")
-    lower = abs(wit[0].data["value"])
+        fail(f"the fact cites {len(wit)} {witness_rule} facts of order {order}, not one")
+    return wit[0]
+
+
+def verdict(d, upper, lower, R, order):
+    """A bound's lower (the witness's), R and status against the checked upper."""
     if d["lower"] != lower:
-        fail(f"lower = {d['lower']} where the witness's |value| is {lower}")
+        fail(f"lower = {d['lower']} where the witness's is {lower}")
     if lower > upper:
         fail("lower > upper")
-    R = spec["R"][order - 1]
     if d["R"] != R:
         fail(f"R = {d['R']} where R_{order} = {R}")
     status = "CERTIFIED" if upper <= R else ("VIOLATED" if lower > R else "UNDECIDED")

@@ -16,12 +16,6 @@ from skew_enclosure import confirm_leaf, misses, univariate_range, CAP
 WITNESS_HALVINGS = 512
 
 
-def _vector(d, name, k):
-    if len(d[name]) != k:
-        fail(f"{name} must have {k} entries")
-    return d[name]
-
-
 def check_spec(ctx, fact):
     d = fact.data
     if d["system"] != "skew_symmetric":
@@ -40,9 +34,7 @@ def check_spec(ctx, fact):
         fail("beta must be > 0")
     if "metric" in d and (len(d["metric"]) != n or any(x <= 0 for x in d["metric"])):
         fail("the metric must have n positive entries")
-    reduced = ctx.facts.get("lti_reduction")
-    if "metric" in d and (reduced is None or reduced.rule != "lti.reduction"):
-        fail("a metric is given only after an LTI prefix (lti_reduction)")
+    rules_skew.check_metric_from_reduction(ctx, d)
     D = d.get("metric", [Q(1)] * n)
     for i in range(n):
         for j in range(n):
@@ -80,7 +72,7 @@ def check_domain(ctx, fact):
         fail(f"reduction {d['reduction']!r} is not skew.hemisphere")
     if d["q"] != spec["q"]:
         fail(f"q = {d['q']} where the spec's is {spec['q']}")
-    dlo, dhi, lo, hi = (_vector(d, f, n + 1) for f in ("domain_lo", "domain_hi", "lo", "hi"))
+    dlo, dhi, lo, hi = (rules_tight.vector(d, f, n + 1) for f in ("domain_lo", "domain_hi", "lo", "hi"))
     for i in range(n):
         c = dhi[i]
         if dlo[i] != -c or c <= 0:
@@ -92,20 +84,7 @@ def check_domain(ctx, fact):
     for i in range(n + 1):
         if not (dlo[i] <= lo[i] < hi[i] <= dhi[i]):
             fail(f"coordinate {i}: domain_lo <= lo < hi <= domain_hi fails")
-    if "shard" not in d:
-        if lo != dlo or hi != dhi:
-            fail("[lo, hi] is not the whole domain, and no shard is named")
-    else:
-        sh = d["shard"]
-        if set(sh) != {"k", "n"}:
-            fail("shard is not {k, n}")
-        K, N = integer(sh["k"], "shard k"), integer(sh["n"], "shard n")
-        if not (N >= 2 and 1 <= K <= N):
-            fail("a shard is slab K of N with 1 <= K <= N, N >= 2")
-        if lo[1:] != dlo[1:] or hi[1:] != dhi[1:]:
-            fail("a slab is the whole domain in every coordinate but the first")
-        if (lo[0] == dlo[0]) != (K == 1) or (hi[0] == dhi[0]) != (K == N):
-            fail("only slab 1 starts at the domain's lower end, only slab N ends at its upper end")
+    rules_tight.check_slab(d, lo, hi, dlo, dhi)
     ctx.domain = d
 
 
@@ -116,7 +95,7 @@ def check_leaf(ctx, fact):
     order = d["order"]
     if not 0 <= order <= spec["p"]:
         fail("order is not in 0..p")
-    lo, hi = _vector(d, "lo", n + 1), _vector(d, "hi", n + 1)
+    lo, hi = rules_tight.vector(d, "lo", n + 1), rules_tight.vector(d, "hi", n + 1)
     if any(a > b for a, b in zip(lo, hi)):
         fail("lo > hi in some coordinate")
     box = list(zip(lo, hi))
@@ -164,7 +143,7 @@ def check_witness(ctx, fact):
             fail("a witness at a rational point has no tau and no lower")
         if "value" not in d:
             fail("a witness at a rational point states its value")
-        pt = _vector(d, "point", n + 1)
+        pt = rules_tight.vector(d, "point", n + 1)
         w, tau = pt[:n], pt[n]
         if not 0 <= tau <= 1:
             fail("tau is not in [0, 1]")
@@ -186,7 +165,7 @@ def check_witness(ctx, fact):
         fail("a witness without a point states no value (it states a lower bound)")
     if d["x"] is None or "tau" not in d or "lower" not in d:
         fail("a witness without a point states its state x, an interval tau and a lower bound")
-    x = _vector(d, "x", n)
+    x = rules_tight.vector(d, "x", n)
     tl, th = d["tau"]
     low = d["lower"]
     G = 1 + sum((Di * xi * xi for Di, xi in zip(D, x)), Q(0))
@@ -241,48 +220,15 @@ def check_bound(ctx, fact):
     boxes, mirror = rules_tight._replay(d["tree"], dom["lo"], dom["hi"])
     if mirror:
         fail('a skew log has no mirror leaf "M"')
-    leaves = []
-    seen = set()
-    for c in fact.cites:
-        f = ctx.facts.get(c)
-        if f is not None and f.rule == "tight.skew.leaf" and c not in seen:
-            seen.add(c)
-            leaves.append(f)
-    if len(leaves) != len(boxes):
-        fail(f"the tree has {len(boxes)} leaves, the fact cites {len(leaves)} tight.skew.leaf "
-             f"facts")
-    for k, (f, (blo, bhi)) in enumerate(zip(leaves, boxes)):
-        if f.data["order"] != order:
-            fail(f"the cited leaf {f.id} is of order {f.data['order']}")
-        if f.data["lo"] != blo or f.data["hi"] != bhi:
-            fail(f"the cited leaf {f.id} is not the tree's leaf {k} (in preorder)")
-    upper = max(max(abs(f.data["enclosure"][0]), abs(f.data["enclosure"][1])) for f in leaves)
-    if d["upper"] != upper:
-        fail(f"upper = {d['upper']} where the max of the leaves' |enclosure| is {upper}")
-    wit = []
-    for c in set(fact.cites):
-        f = ctx.facts.get(c)
-        if f is not None and f.rule == "tight.skew.witness" and f.data["order"] == order:
-            wit.append(f)
-    if len(wit) != 1:
-        fail(f"the fact cites {len(wit)} tight.skew.witness facts of order {order}, not one")
+    upper = rules_tight.leaves_upper(ctx, fact, "tight.skew.leaf", order, boxes)
+    wit = [rules_tight.the_witness(ctx, fact, "tight.skew.witness", order)]
     # The witness bounds the max over this log's box from below only if it lies in it (for a
     # tau interval: the box spanned by (x t^q, t) at its two ends).
     s0, s1 = wit[0].data["span"]
     for a, u, v, b in zip(dom["lo"], s0, s1, dom["hi"]):
         if not (a <= min(u, v) and max(u, v) <= b):
             fail("the witness lies outside the log's box")
-    lower = wit[0].data["abs"]
-    if d["lower"] != lower:
-        fail(f"lower = {d['lower']} where the witness's is {lower}")
-    if lower > upper:
-        fail("lower > upper")
-    R = spec["R"][order]
-    if d["R"] != R:
-        fail(f"R = {d['R']} where R_{order} = {R}")
-    status = "CERTIFIED" if upper <= R else ("VIOLATED" if lower > R else "UNDECIDED")
-    if d["status"] != status:
-        fail(f"status {d['status']} where it is {status}")
+    rules_tight.verdict(d, upper, wit[0].data["abs"], spec["R"][order], order)
 
 
 def end_of_log(ctx):

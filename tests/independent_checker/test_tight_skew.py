@@ -25,16 +25,12 @@ import time
 import types
 from fractions import Fraction
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-SOURCE = os.environ.get("PBOUND_SOURCE_DIR", os.path.abspath(os.path.join(HERE, "..", "..")))
-PBOUND = os.environ.get("PBOUND_BINARY", os.path.join(SOURCE, "build", "pbound"))
-CHECKER = os.path.join(HERE, "check_recursion.py")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from form import parse_data, render  # noqa: E402
 from table import RULES  # noqa: E402
 import rules_tight_skew  # noqa: E402
-from test_tight import q_text, just_below, read_facts, write_facts  # noqa: E402
+from test_tight import SOURCE, PBOUND, CHECKER, q_text, just_below, read_facts, write_facts  # noqa: E402
 
 Q = Fraction
 
