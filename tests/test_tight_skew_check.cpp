@@ -173,6 +173,19 @@ TEST(SkewTightLog, ALeafFalselyClaimedEmptyIsRejectedAtTheLeaf) {
   EXPECT_NE(what.find("claimed empty"), std::string::npos) << what;
 }
 
+// A leaf's claim is about its box's points of the hemisphere: a box without any holds every
+// enclosure, marked empty or not; a box that has some must contain the checker's enclosure, even
+// with the mark set (previous test).
+TEST(SkewTightLog, ABoxOffTheHemisphereHoldsAnyClaimMarkedEmptyOrNot) {
+  std::vector<Fact> log = honest_log();
+  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 0, claimed_empty)];
+  leaf.data.erase("empty");
+  leaf.data["enclosure"] = json::array({"1/1000", "1/500"});  // excludes 0, the honest claim: no point of H is here
+  restate(leaf);
+  const check::CheckResult r = check::check_log(log);
+  EXPECT_TRUE(r.ok) << (r.failure ? r.failure->id + ": " + r.failure->what : "");
+}
+
 TEST(SkewTightLog, ALoweredBoundOrAFlippedStatusIsRejectedAtTheBound) {
   std::vector<Fact> log = honest_log();
   Fact& b = log[nth_fact_index(log, "tight.skew.bound")];

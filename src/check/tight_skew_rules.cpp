@@ -106,8 +106,11 @@ void check_leaf(const Fact& f, const Earlier& e) {
   for (std::size_t i = 0; i < lo.size(); ++i) expect(lo[i] <= hi[i], "empty box");
   std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
   expect(claim[0] <= claim[1], "the enclosure has lo > hi");
-  // A box without points of H bounds nothing: any enclosure holds there, once that is proven.
-  if (f.data.value("empty", false) && misses_hemisphere(lo, hi, t.q, t.s.metric)) return;
+  // The claim is about the box's points of H: a box without any holds every claim, once that is
+  // proven. A box marked empty must be one.
+  const bool off_hemisphere = misses_hemisphere(lo, hi, t.q, t.s.metric);
+  if (f.data.value("empty", false)) expect(off_hemisphere, "claimed empty, but the box meets the hemisphere");
+  if (off_hemisphere) return;
   const BoxPolynomial& P = t.P[static_cast<std::size_t>(j)];
   auto fits = [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
     DInterval mine = P.enclose(a, b);
@@ -115,9 +118,9 @@ void check_leaf(const Fact& f, const Earlier& e) {
   };
   if (!holds_on_pieces(lo, hi, kLeafPieces, fits)) {
     DInterval mine = P.enclose(lo, hi);
-    throw Mismatch(std::string(f.data.value("empty", false) ? "claimed empty, but the box meets the hemisphere, and " : "") +
-                   "the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
-                   exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) + " pieces of the box");
+    throw Mismatch("the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
+                   exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) +
+                   " pieces of the box");
   }
 }
 

@@ -396,19 +396,20 @@ def narrower_true_claim(tmp, header, facts, spec, mismatches):
                           f"it by bisection\n  mine: {mine[2][-400:]}")
 
 
-def known_difference(tmp, header, facts):
-    """Printed, not judged: a leaf whose box misses the hemisphere, its "empty" mark removed
-    (claim [0, 0]). The claim (about the box's points of H) holds vacuously and this checker
-    accepts it; pbound check encloses P_j over the whole box, as its rule's checks say, and
-    rejects it."""
+def unmarked_empty_leaf(tmp, header, facts, mismatches):
+    """A leaf whose box misses the hemisphere, its "empty" mark removed (claim [0, 0]): the claim
+    is about the box's points of H, of which there are none, so both checkers accept it."""
     mutated = json.loads(json.dumps(facts))
     leaf = next(f for f in mutated if f["rule"] == "tight.skew.leaf" and f["data"].get("empty"))
     del leaf["data"]["empty"]
     dst = os.path.join(tmp, "empty_unmarked.jsonl")
     write_facts(dst, header, mutated)
     mine, theirs = run_independent(dst), run_pbound_check(dst)
-    print(f"known difference: {leaf['id']} misses H, not marked empty, claim [0, 0]: independent "
-          f"exit {mine[0]}, pbound check exit {theirs[0]} at {theirs[1]!r}")
+    print(f"{leaf['id']} misses H, not marked empty, claim [0, 0]: independent exit {mine[0]}, "
+          f"pbound check exit {theirs[0]}")
+    if mine[0] != 0 or theirs[0] != 0:
+        mismatches.append(f"unmarked empty leaf {leaf['id']}: both must accept\n  mine: "
+                          f"{mine[2][-300:]}\n  pbound: {theirs[2][:300]}")
 
 
 def mixed_families(tmp, skew_paths, mismatches):
@@ -521,7 +522,7 @@ def main():
             if name == "oscillator":
                 at_infinity(tmp, header, facts, spec, mismatches)
                 narrower_true_claim(tmp, header, facts, spec, mismatches)
-                known_difference(tmp, header, facts)
+                unmarked_empty_leaf(tmp, header, facts, mismatches)
             for k, (what, i, change) in enumerate(mutations(name, facts)):
                 mutated = json.loads(json.dumps(facts))
                 change(mutated[i])
