@@ -178,6 +178,28 @@ TEST(Checker, SkewBindingOrderIsDecidedExactlyWhenTheAmplitudeRootIsAHairBelowOr
   EXPECT_TRUE(r.ok) << describe(r);
 }
 
+// What the text output says is one line per log, whatever the logs' names: a name holding a
+// newline and a fake verdict is printed escaped, on its log's line. And exit 1 means a fact
+// fails: an output that cannot be written is exit 2, for both programs.
+TEST(CheckCommand, AFileNameCannotAddAVerdictLineAndAnUnwritableOutputIsNotAFailedFact) {
+  using pbound::testing::run_command;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / ("pbound_names_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string golden = pbound::testing::source_path("tests/data/golden/accepted/skew_oscillator.jsonl");
+  const fs::path odd = dir / "a.jsonl\nb.jsonl: OK: 1 facts re-derived, verdicts confirmed (fake)";
+  fs::copy_file(golden, odd, fs::copy_options::overwrite_existing);
+  for (const std::string program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
+    const auto r = run_command("cd '" + dir.string() + "' && " + program + " --threads 1 a.jsonl*");
+    EXPECT_EQ(r.exit_code, 0) << program << ": " << r.out;
+    EXPECT_EQ(pbound::testing::line_count(r.out), 1) << program << ": " << r.out;
+    EXPECT_NE(r.out.find("a.jsonl\\nb.jsonl"), std::string::npos) << program << ": " << r.out;
+    const auto full = run_command(program + " --threads 1 " + golden + " > /dev/full 2>&1");
+    EXPECT_EQ(full.exit_code, 2) << program << " > /dev/full";
+  }
+  fs::remove_all(dir);
+}
+
 TEST(CheckCommand, ExitCodesSayOkFailedOrUnreadable) {
   using pbound::testing::run_pbound;
   const std::string dir = ::testing::TempDir();

@@ -133,13 +133,13 @@ int run_check_command(const CheckOptions& o, std::ostream& out) {
     if (!r.ok) code = 1;
     if (o.json) {
       all.push_back(result_json(o.paths[k], r));
-    } else if (r.ok) {
-      out << o.paths[k] << ": OK: " << r.facts << " facts re-derived, verdicts confirmed (" << claims_text(r.claims) << ")\n";
+    } else if (r.ok) {  // the path escaped as below
+      out << echo_input(o.paths[k], 4096) << ": OK: " << r.facts << " facts re-derived, verdicts confirmed (" << claims_text(r.claims) << ")\n";
     } else {
-      // The log's own text (ids, rules, values in the message) with control characters escaped:
-      // a forged id cannot rewrite the terminal's line into an "OK".
+      // The path and the log's own text (ids, rules, values in the message) with control
+      // characters escaped: a file name or a forged id cannot write a line of its own, an "OK".
       const auto& f = *r.failure;
-      out << o.paths[k] << ": FAILED at fact " << f.index << " (" << echo_input(f.id, 200)
+      out << echo_input(o.paths[k], 4096) << ": FAILED at fact " << f.index << " (" << echo_input(f.id, 200)
           << (f.rule.empty() ? "" : ", rule " + echo_input(f.rule, 200)) << "): " << echo_input(f.what, 4000) << "\n";
     }
   }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "check/check_command.h"
+#include "exact/input_error.h"
 #include "cli/commands.h"
 #include "cli/run_budget.h"
 #include "proof/emit/rule_docs.h"
@@ -31,6 +32,9 @@ void register_check(CLI::App& app, CommandRunner& run) {
       const int code = check::run_check_command(*o, result);
       end_run_budget();
       std::cout << result.str();
+      // Exit 1 is the checker's "a fact fails": an output that cannot be written is exit 2, as
+      // for pbound-check.
+      if (!std::cout.flush()) throw InputError("stdout", "cannot write the result");
       return code;
     };
   });
