@@ -92,7 +92,7 @@ std::string claims_summary(const nlohmann::json& c) {
   std::string s;
   const std::string gain = gain_text(c);
   if (c.contains("orders")) {  // a tight log: "at lambda = 13/2: order 1 CERTIFIED, sup <= ...; order 2 ..."
-    s = gain.empty() ? "" : gain + ": ";
+    s = gain.empty() || c["orders"].empty() ? gain : gain + ": ";
     bool first = true;
     for (const auto& o : c["orders"]) {
       s += (first ? "" : "; ") + std::string("order ") + std::to_string(o["order"].get<int>()) + " " + o["status"].get<std::string>() +
