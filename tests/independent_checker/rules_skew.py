@@ -159,16 +159,21 @@ def check_controllability(ctx, fact):
         fail(f"the Kalman matrix has rank {r}, the log says {fact.data['rank']}, n = {s['n']}")
 
 
+def check_exponents(alpha, q, m):
+    """2 alpha - 1 = m/q in lowest terms, within the format's range."""
+    gamma = 2 * alpha - 1
+    if q < 1 or m < 0 or gcd(q, m) != 1 or Q(m, q) != gamma:
+        fail(f"2 alpha - 1 = {gamma} is not m/q = {m}/{q} in lowest terms")
+    if gamma > 64 or q > 1024:
+        fail("m/q <= 64 and q <= 1024 are required")
+
+
 def check_field(ctx, fact):
     d = fact.data
     s = spec_of(ctx, fact)
     ctx.cited(fact, "skew_symmetry", "skew.skew_symmetry")
     q, m = d["q"], d["m"]
-    gamma = 2 * s["alpha"] - 1
-    if q < 1 or m < 0 or gcd(q, m) != 1 or Q(m, q) != gamma:
-        fail(f"2 alpha - 1 = {gamma} is not m/q = {m}/{q} in lowest terms")
-    if gamma > 64 or q > 1024:
-        fail("m/q <= 64 and q <= 1024 are required")
+    check_exponents(s["alpha"], q, m)
     nv = s["n"] + 1
     u, field = field_of(s, q, m)
     if parse_terms(d["u"], nv, "u") != u:

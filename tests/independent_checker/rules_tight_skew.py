@@ -5,7 +5,6 @@ whose leaves claim enclosures of P_j (docs/tight-bounds.md, docs/proof-format.md
 is read from the log: the field and P_j = L^j u come from the spec (rules_skew.field_of, lie),
 and every leaf is re-enclosed with this checker's own exact method (skew_enclosure.py)."""
 from fractions import Fraction as Q
-from math import gcd
 
 from form import fail, integer
 import exact as X
@@ -44,11 +43,7 @@ def check_spec(ctx, fact):
     if X.rank(X.kalman(A, b)) != n:
         fail("(A, b) is not controllable: the Kalman matrix has rank below n")
     q, m = d["q"], d["m"]
-    gamma = 2 * d["alpha"] - 1
-    if q < 1 or m < 0 or gcd(q, m) != 1 or Q(m, q) != gamma:
-        fail(f"2 alpha - 1 = {gamma} is not m/q = {m}/{q} in lowest terms")
-    if gamma > 64 or q > 1024:
-        fail("m/q <= 64 and q <= 1024 are required")
+    rules_skew.check_exponents(d["alpha"], q, m)
     d["D"] = D
     # The hemisphere field and U^(0..p) as polynomials in (w, tau) over Q[beta], then at beta.
     u, field = rules_skew.field_of(d, q, m)
