@@ -169,7 +169,8 @@ TEST(Budgets, ACheckStoppedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsE
   using namespace pbound::testing;
   std::string logs;
   for (int i = 0; i < 600; ++i) logs += " " + source_path("tests/data/golden/accepted/skew_oscillator.jsonl");
-  for (const std::string program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
+  const std::string err = ::testing::TempDir() + "/pbound_budget_stderr_" + std::to_string(::getpid());
+  for (const std::string& program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
     const auto start = std::chrono::steady_clock::now();
     const RunResult whole = run_command(program + " --threads 1" + logs + " 2>/dev/null");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -177,8 +178,9 @@ TEST(Budgets, ACheckStoppedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsE
     ASSERT_EQ(line_count(whole.out), 600) << program;
     for (double part : {0.3, 0.5, 0.7}) {
       const std::string limit = std::to_string(seconds * part);
-      const RunResult r = run_command(program + " --threads 1 --max-seconds " + limit + logs + " 2>&1 >/dev/null");
-      const RunResult out = run_command(program + " --threads 1 --max-seconds " + limit + logs + " 2>/dev/null");
+      // One run: its stdout, and its stderr in a file.
+      const RunResult out = run_command(program + " --threads 1 --max-seconds " + limit + logs + " 2>" + err);
+      const RunResult r = run_command("cat " + err);
       ASSERT_TRUE(out.exit_code == 0 || out.exit_code == 2) << program << " --max-seconds " << limit << ": exit " << out.exit_code;
       if (out.exit_code == 2) {
         EXPECT_EQ(out.out, "") << program << " --max-seconds " << limit << ": exit 2 after printing " << line_count(out.out) << " lines";
