@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/run_budget.h"
 #include "exact/budget_error.h"
 #include "exact/isolation_budget.h"
 #include "exact/real_roots.h"
@@ -157,8 +158,12 @@ TEST(Budgets, TheCheckerNearItsMemoryLimitEndsWithItsVerdictOrTheBudgetLineNever
   for (long kb : {120000L, 150000L, 180000L, 210000L, 240000L}) {
     const RunResult r = run_command("ulimit -v " + std::to_string(kb) + "; " + std::string(PBOUND_CHECK_BINARY) + " --threads 8 " + log + " 2>&1");
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "ulimit -v " << kb << ": exit " << r.exit_code << ": " << r.out.substr(0, 300);
-    if (r.exit_code == 0) EXPECT_NE(r.out.find(": OK: "), std::string::npos) << r.out.substr(0, 300);
-    if (r.exit_code == 2) EXPECT_NE(r.out.find("budget:"), std::string::npos) << "ulimit -v " << kb << ": " << r.out.substr(0, 300);
+    if (r.exit_code == 0) {
+      EXPECT_NE(r.out.find(": OK: "), std::string::npos) << r.out.substr(0, 300);
+    }
+    if (r.exit_code == 2) {
+      EXPECT_NE(r.out.find("budget:"), std::string::npos) << "ulimit -v " << kb << ": " << r.out.substr(0, 300);
+    }
   }
 }
 
@@ -189,6 +194,33 @@ TEST(Budgets, ACheckStoppedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsE
         EXPECT_EQ(line_count(out.out), 600) << program;
       }
     }
+  }
+}
+
+// A complete result that stdout does not take (its reader holds the pipe open and never reads):
+// the run still ends, with exit 2 and the budget's one line once the writing allowance has
+// passed, not before it; a reader that reads gets the whole result (the test above). The output
+// (400 logs' JSON, about 190 KB) is larger than a pipe's buffer, so the write blocks.
+TEST(Budgets, AResultStdoutDoesNotTakeEndsTheRunAfterTheWritingAllowanceNotBefore) {
+  using namespace pbound::testing;
+  std::string logs;
+  for (int i = 0; i < 400; ++i) logs += " " + source_path("tests/data/golden/accepted/skew_oscillator.jsonl");
+  const std::string dir = scratch_dir("stalled_reader");
+  const std::string fifo = dir + "/out", err = dir + "/err";
+  ASSERT_EQ(run_command("rm -f " + fifo + " && mkfifo " + fifo).exit_code, 0);
+  for (const std::string& program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
+    const auto start = std::chrono::steady_clock::now();
+    // fd 3 opens the fifo for reading and writing, so the program's open does not wait for a
+    // reader, and nobody reads; timeout turns a hang into exit 124.
+    const RunResult r = run_command("exec 3<>" + fifo + "; timeout 60 " + program + " --json --threads 1 --max-seconds 2" + logs +
+                                    " >" + fifo + " 2>" + err + "; echo $?");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string message = read_text_file(err);
+    EXPECT_EQ(r.out, "2\n") << program << ": " << message;
+    EXPECT_NE(message.find("budget: the result was complete, but stdout did not take all of it within 5 s"), std::string::npos)
+        << program << ": " << message;
+    EXPECT_EQ(line_count(message), 1) << program << ": " << message;
+    EXPECT_GE(seconds, pbound::kMinWritingSeconds) << program;
   }
 }
 

@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
     std::cout << result.str();
     std::cout.flush();
     if (!std::cout) refuse("cannot write the result");
+    pbound::end_output_budget();
     return code;
   } catch (const pbound::InputError& e) {
     std::cerr << "pbound-check: error: " << e.what() << "\n";

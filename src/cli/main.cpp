@@ -66,6 +66,7 @@ int run_pbound(int argc, char** argv, bool coordinator) {
     int code = run ? run() : 2;
     pbound::end_run_budget();
     pbound::finish_stdout();  // a failed write of the result is an error, not exit 0
+    pbound::end_output_budget();
     return code;
   } catch (const pbound::InputError& e) {
     std::cerr << "pbound: error: " << e.what() << "\n";

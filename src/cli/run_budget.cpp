@@ -19,6 +19,7 @@ namespace {
 // Filled before any limit can be reached, so that reporting needs no allocation.
 char g_memory_message[256];
 char g_time_message[256];
+char g_write_message[256];
 void (*g_before_exit)() = nullptr;
 
 [[noreturn]] void stop_with(const char* message) {
@@ -31,10 +32,13 @@ void (*g_before_exit)() = nullptr;
 void out_of_memory() { stop_with(g_memory_message); }
 
 std::optional<std::chrono::steady_clock::time_point> g_deadline;
-// The watchdog and end_run_budget take this lock: either the limit stops the run before its
-// result is complete, or the result ends the watchdog's say, never both.
+// The watchdog, end_run_budget and end_output_budget take this lock: either the limit stops the
+// run before its result is complete, or the result ends the computing limit, never both; the
+// same between the writing allowance and the written result.
+enum class Phase { Computing, Writing, Done };
 std::mutex g_ending;
-bool g_ended = false;
+Phase g_phase = Phase::Computing;
+std::chrono::steady_clock::time_point g_writing_since;
 
 void* gmp_alloc(std::size_t n) {
   void* p = std::malloc(n);
@@ -89,16 +93,38 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(budget.max_seconds));
   g_deadline = deadline;
-  std::thread([deadline] {
+  const double allowance = budget.max_seconds > kMinWritingSeconds ? budget.max_seconds : kMinWritingSeconds;
+  const std::string wsecs = number(allowance);
+  std::snprintf(g_write_message, sizeof g_write_message,
+                "%s: error: budget: the result was complete, but stdout did not take all of it within %s s (is its "
+                "reader still reading?)\n",
+                program, wsecs.c_str());
+  const auto writing = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(allowance));
+  std::thread([deadline, writing] {
     std::this_thread::sleep_until(deadline);
+    std::chrono::steady_clock::time_point written_by;
+    {
+      std::lock_guard<std::mutex> lock(g_ending);
+      if (g_phase == Phase::Computing) stop_with(g_time_message);
+      if (g_phase == Phase::Done) return;
+      written_by = g_writing_since + writing;
+    }
+    std::this_thread::sleep_until(written_by);
     std::lock_guard<std::mutex> lock(g_ending);
-    if (!g_ended) stop_with(g_time_message);
+    if (g_phase == Phase::Writing) stop_with(g_write_message);
   }).detach();
 }
 
 void end_run_budget() {
   std::lock_guard<std::mutex> lock(g_ending);
-  g_ended = true;
+  if (g_phase != Phase::Computing) return;
+  g_phase = Phase::Writing;
+  g_writing_since = std::chrono::steady_clock::now();
+}
+
+void end_output_budget() {
+  std::lock_guard<std::mutex> lock(g_ending);
+  g_phase = Phase::Done;
 }
 
 std::optional<std::chrono::steady_clock::time_point> run_deadline() { return g_deadline; }

@@ -6,7 +6,8 @@
 // them ends with exit code 2 and one line, never a crash, a hang or a half-written file.
 //
 // Time: a watchdog thread; when the limit passes it waits for a file write in progress to
-// finish (output_files.h), removes temporary files, prints the line and exits.
+// finish (output_files.h), removes temporary files, prints the line and exits. Once the result
+// is complete (end_run_budget), the same thread bounds the writing of it to stdout.
 // Memory: RLIMIT_AS (the address space, which bounds the resident memory too); an allocation
 // that fails (operator new, or GMP's, which would otherwise abort) prints the line and exits.
 // Shared by pbound and pbound-check (which has no CLI11: add_budget_options is in
@@ -26,11 +27,19 @@ struct RunBudget {
 // run (pbound removes its temporary output files there).
 void enforce_run_budget(const RunBudget& budget, const char* program = "pbound", void (*before_exit)() = nullptr);
 
-// The run's result is complete: from now on the time limit no longer ends the process. A command
-// that holds its result until then (pbound check, pbound-check) never prints a verdict and exits
-// 2; main calls it again once any command returns, before the final flush of stdout. If the
-// limit passed first, the process has ended. Calling it again does nothing.
+// Writing a complete result gets an allowance of its own, max(--max-seconds, this), so that a
+// reader of stdout that stops reading cannot hang the run, and a fast one is never cut off.
+constexpr double kMinWritingSeconds = 5;
+
+// The run's result is complete: from now on the time limit no longer ends the process; writing
+// the result must end within the writing allowance, counted from this call, or the process
+// ends with exit 2 and one line. A command that holds its result until then (pbound check,
+// pbound-check) never prints a verdict and exits 2 for the time limit; main calls it again once
+// any command returns, before the final flush of stdout. If the limit passed first, the process
+// has ended. Calling it again does nothing.
 void end_run_budget();
+// The result is written (stdout flushed): nothing of the budget ends the process any more.
+void end_output_budget();
 
 // The instant the time limit ends the process (set by enforce_run_budget), so that long searches
 // can stop shortly before it and report what they found; nullopt before it is installed.
