@@ -157,6 +157,23 @@ TEST(ForgedTightLogs, ParametersOutsideTheoremOnesHypothesesAreRejectedAtTheSpec
   expect_rejected(with({Rational(1, 12), Rational(2, 5)}, Rational(1, 2)), "tight.spec", "lambda must be >= 1");
 }
 
+// The tight spec's saturations must be in S(p): the leaves' jets and the mirror leaf rest on
+// it (contiguous pieces agreeing to order p, sigma(0) = 0, a constant zone), so each way of
+// leaving S(p) fails at the spec, before any leaf evaluates the pieces.
+TEST(ForgedTightLogs, ASaturationOutsideSpIsRejectedAtTheSpec) {
+  auto with = [](const std::function<void(json&)>& change) {
+    std::vector<Fact> log = genuine_chain_log();
+    change(fact(log, "tight.spec").data["sigma"][0]);
+    return log;
+  };
+  expect_rejected(with([](json& s) { s[1]["coefficients"][0] = times(s[1]["coefficients"][0], Rational(11, 10)); }), "tight.spec",
+                  "is not C^p at r = ");
+  expect_rejected(with([](json& s) { s[0]["coefficients"][0] = "1/100"; }), "tight.spec", "must be alpha r");
+  expect_rejected(with([](json& s) { s[1]["from"] = times(s[1]["from"], Rational(9, 10)); }), "tight.spec", "contiguous");
+  expect_rejected(with([](json& s) { s.back()["coefficients"].push_back("1/1000"); }), "tight.spec", "positive constant");
+  expect_rejected(with([](json& s) { s[0]["to"] = nullptr; }), "tight.spec", "only the last piece");
+}
+
 TEST(ForgedTightSkewLogs, AnUncontrollablePairOrAMetricAIsNotSkewInIsRejectedAtTheSpec) {
   std::vector<Fact> log = genuine_skew_log();
   ASSERT_TRUE(check::check_log(log).ok);

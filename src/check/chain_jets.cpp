@@ -220,22 +220,9 @@ CheckChain chain_from_spec(const json& d) {
       for (const auto& x : pj.at("coefficients")) pc.c.push_back(rational_of(x, what));
       pos.push_back(pc);
     }
-    // Contiguous from 0 to infinity, constant on the last piece, C^p at every breakpoint, and
-    // odd and C^p at 0 (the even derivatives of order <= p vanish there).
-    if (pos[0].from != 0) throw Mismatch(what + ": the first piece must start at 0");
-    for (std::size_t t = 0; t < pos.size(); ++t) {
-      bool last = t + 1 == pos.size();
-      if (pos[t].to_inf != last) throw Mismatch(what + ": only the last piece may reach infinity");
-      if (!last && !(pos[t].from < pos[t].to && pos[t].to == pos[t + 1].from)) throw Mismatch(what + ": pieces not contiguous");
-      if (!last)
-        for (int o = 0; o <= c.p; ++o)
-          if (QPoly(pos[t].c).derivative(o)(pos[t].to) != QPoly(pos[t + 1].c).derivative(o)(pos[t].to))
-            throw Mismatch(what + ": not C^p at a breakpoint");
-    }
-    for (std::size_t k = 1; k < pos.back().c.size(); ++k)
-      if (pos.back().c[k] != 0) throw Mismatch(what + ": the last piece is not constant");
-    for (int o = 0; o <= c.p; o += 2)
-      if (QPoly(pos[0].c).derivative(o)(Rational(0)) != 0) throw Mismatch(what + ": not odd and C^p at 0");
+    // That the pieces make a saturation of S(p) (contiguous from 0, only the last one
+    // unbounded and constant, C^p, alpha r first) is decided by tight.spec's check
+    // (check/saturation_membership.h), which every later fact's use of these pieces follows.
     std::vector<CheckPiece> line;
     for (std::size_t t = pos.size(); t-- > 0;) {  // r < 0: -P(-r) on [-to, -from]
       CheckPiece m;

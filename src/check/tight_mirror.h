@@ -10,9 +10,10 @@
 namespace pbound::check {
 
 // Throws Mismatch unless the root box [lo, hi] is symmetric about 0 (lo = -hi exactly, with
-// lo_k < 0) and the cited tight.spec makes F_j odd: every saturation is the odd extension of
-// its pieces on r >= 0 with sigma(0) = 0, in the chain's linear loop (the premises of the
-// argument in docs/tight-bounds.md, each re-checked here from the spec, not from the log).
+// lo_k < 0). F_j is odd, the argument's other premise: the chain's loop is linear, the checker
+// builds every saturation on r < 0 as the odd extension of its pieces on r >= 0
+// (chain_from_spec), and sigma(0) = 0 holds because tight.spec's check decided the first piece
+// is alpha r (check/saturation_membership.h).
 void check_chain_mirror(const Earlier& e, const std::vector<Rational>& lo, const std::vector<Rational>& hi, int k);
 
 }  // namespace pbound::check
