@@ -6,6 +6,8 @@
 // test fails when the producer would write them differently today.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -105,9 +107,11 @@ TEST(ProofFormat, EveryRuleIsDocumentedOnceInTheTablesOrder) {
   }
   std::set<std::string> families;
   for (const auto& c : log_claim_table()) EXPECT_TRUE(families.insert(c.family).second) << c.family << " has two end-of-log claims";
-  for (const auto& r : rules)
-    if (r.id.size() > 5 && r.id.substr(r.id.size() - 5) == ".spec")
+  for (const auto& r : rules) {
+    if (r.id.size() > 5 && r.id.substr(r.id.size() - 5) == ".spec") {
       EXPECT_TRUE(families.count(r.id)) << "the log family " << r.id << " has no documented end-of-log claim";
+    }
+  }
 }
 
 // --- golden logs ---------------------------------------------------------------------------
@@ -193,6 +197,7 @@ std::vector<Golden> golden_logs() {
   g.push_back(rejected("rejected/unknown_rule", chain, [](auto& l) { fact(l, "Delta").rule = "chain.magic"; }, "Delta"));
   g.push_back(rejected("rejected/duplicate_id", chain, [](auto& l) { l.insert(l.begin() + 5, l[4]); }, chain[4].id));
   g.push_back(rejected("rejected/cites_a_later_fact", chain, [](auto& l) { fact(l, "Delta").cites.push_back("P[1]"); }, "Delta"));
+  g.push_back(rejected("rejected/missing_cite", skew, [](auto& l) { fact(l, "amplitude").cites = {"spec"}; }, "amplitude"));
   g.push_back(rejected("rejected/nested_unknown_key", chain, [](auto& l) { fact(l, "spec").data["saturations"][0][0]["note"] = "x"; }, "spec"));
   g.push_back(rejected("rejected/missing_field", chain, [](auto& l) { fact(l, "spec").data.erase("mu_max_defaulted"); }, "spec"));
   g.push_back(rejected("rejected/undefined_field", chain, [](auto& l) { fact(l, "alpha_tilde").data["note"] = "x"; }, "alpha_tilde"));
@@ -279,6 +284,41 @@ TEST(ProofFormat, TheCheckerGivesEachGoldenLogItsStoredOutcome) {
       EXPECT_EQ(line_count(r.out), 1) << name << ": " << r.out;
     }
   }
+}
+
+// The document says which facts each rule cites (docs/proof-format.md, "cites"), and that
+// they must be among a fact's cites: so a second checker written from it requires them. The
+// checker must then require them too: every cite of every fact of the accepted golden logs and
+// of a tight log, dropped, fails the log, except those of the problem statements, which the
+// document lists as citing none (they read the LTI prefix by its fixed ids). One drop per rule
+// and kind of cite (the id without its indices).
+TEST(ProofFormat, EveryCiteTheDocumentListsIsRequiredByTheChecker) {
+  std::vector<std::string> paths;
+  for (const auto& e : fs::directory_iterator(golden_dir() / "accepted")) paths.push_back(e.path().string());
+  std::sort(paths.begin(), paths.end());
+  paths.push_back(shared_proof_log("tight_triple_integrator_coarse",
+                                   source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600"));
+  int dropped = 0;
+  for (const std::string& path : paths) {
+    const std::vector<Fact> log = read_log_file(path);
+    ASSERT_TRUE(check::check_log(log).ok) << path;
+    std::set<std::pair<std::string, std::string>> tried;
+    for (std::size_t i = 0; i < log.size(); ++i) {
+      if (rule_doc(log[i].rule).premises.rfind("none", 0) == 0) continue;
+      for (const std::string& c : log[i].cites) {
+        std::string kind = c.substr(0, c.find('['));
+        while (!kind.empty() && std::isdigit(static_cast<unsigned char>(kind.back()))) kind.pop_back();
+        if (!tried.insert({log[i].rule, kind}).second) continue;
+        std::vector<Fact> forged = log;
+        auto& cites = forged[i].cites;
+        cites.erase(std::remove(cites.begin(), cites.end(), c), cites.end());
+        EXPECT_FALSE(check::check_log(forged).ok) << path << ": fact " << log[i].id << " (rule " << log[i].rule << ", cites "
+                                                   << rule_doc(log[i].rule).premises << ") accepted without citing " << c;
+        ++dropped;
+      }
+    }
+  }
+  EXPECT_GE(dropped, 100);
 }
 
 }  // namespace

@@ -208,6 +208,7 @@ void m_rule(const Fact& f, const Earlier& E) {
 
 void amplitude_rule(const Fact& f, const Earlier& E) {
   E.cited(f, "spec");
+  E.cited(f, "hemisphere_field", "skew.field");  // c0 is of the field's feedback: the document lists both premises
   SkewSpec s = spec_of(E);
   int m, q;
   exponents_of(s, m, q);
