@@ -1,6 +1,6 @@
 // The checker's rules for the leaf kinds of tight chain logs beyond the first-order forms
 // (docs/tight-bounds.md): second-order Taylor model leaves (check/chain_leaf.h,
-// check/dyadic_taylor.h) and the mirror leaf of the odd symmetry (check/tight_mirror.h). The
+// check/dyadic_taylor.h) and the mirror leaf of the odd symmetry (check/tight_tree.h, TightRules::odd_feedback). The
 // checker's models contain exact values at rational points, are never wider than the
 // producer's claims beyond rounding (so honest logs pass), and a forged leaf of each kind is
 // rejected at that fact.

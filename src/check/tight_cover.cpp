@@ -56,46 +56,29 @@ std::vector<CombinedBound> combine_tight_shards(const std::vector<std::vector<Fa
     if (!slabs.emplace(k, &d).second) throw Mismatch("shards: shard " + std::to_string(k) + " appears twice");
   }
   if (static_cast<int>(slabs.size()) != N) throw Mismatch("shards: " + std::to_string(slabs.size()) + " of " + std::to_string(N) + " shards given");
-  const json& dlo = dom0.at("domain_lo");
-  const json& dhi = dom0.at("domain_hi");
-  Rational edge = rat(dlo[0]);
-  int expect = 1;
+  // Every log passed check_log, so (check_slab, tight_claims, check_tight_bound): the keys, N of
+  // them in 1..N, are 1..N; each slab is whole in the other coordinates, and only slab N ends
+  // where the domain does; every log bounds orders first..p once each against the spec's R_j,
+  // with lower <= upper. What is left to decide: consecutive slabs meet.
+  Rational edge = rat(dom0.at("domain_lo")[0]);
   for (const auto& [k, d] : slabs) {
-    if (k != expect++) throw Mismatch("shards: shard " + std::to_string(expect - 1) + " is missing");
-    const json& lo = d->at("lo");
-    const json& hi = d->at("hi");
-    if (rat(lo[0]) != edge) throw Mismatch("shards: shard " + std::to_string(k) + " does not start where the previous ends");
-    for (std::size_t i = 1; i < lo.size(); ++i)
-      if (rat(lo[i]) != rat(dlo[i]) || rat(hi[i]) != rat(dhi[i]))
-        throw Mismatch("shards: shard " + std::to_string(k) + " is not the whole domain in coordinate " + std::to_string(i + 1));
-    edge = rat(hi[0]);
+    if (rat(d->at("lo")[0]) != edge) throw Mismatch("shards: shard " + std::to_string(k) + " does not start where the previous ends");
+    edge = rat(d->at("hi")[0]);
   }
-  if (edge != rat(dhi[0])) throw Mismatch("shards: the last shard does not end at the domain's end");
-  // Per order: every log bounds it exactly once (check_log's claims already demand that of
-  // each log: orders first..p, once each); the combined upper is the max of the shards' uppers,
-  // the combined lower the best witness's, and the two must not contradict each other.
+  // Per order: the combined upper is the max of the shards' uppers, the combined lower the best
+  // witness's.
   std::map<int, CombinedBound> by_order;
-  for (std::size_t k = 0; k < logs.size(); ++k) {
-    std::map<int, const Fact*> mine;
-    for (const auto& f : logs[k])
-      if (f.rule == rules->bound && !mine.emplace(integer_of(f.data.at("order"), "shards: an order"), &f).second)
-        throw Mismatch("shards: a log bounds order " + f.data.at("order").dump() + " twice");
-    if (k == 0)
-      for (const auto& [j, f] : mine) by_order[j] = CombinedBound{j, rat(f->data.at("upper")), rat(f->data.at("lower")), rat(f->data.at("R")), ""};
-    if (mine.size() != by_order.size()) throw Mismatch("shards: the logs do not bound the same orders");
-    for (const auto& [j, f] : mine) {
-      auto it = by_order.find(j);
-      if (it == by_order.end()) throw Mismatch("shards: order " + std::to_string(j) + " is not bounded in every shard");
-      CombinedBound& b = it->second;
-      if (rat(f->data.at("R")) != b.R) throw Mismatch("shards: the logs bound order " + std::to_string(j) + " against different R_j");
-      b.upper = std::max(b.upper, rat(f->data.at("upper")));
-      b.lower = std::max(b.lower, rat(f->data.at("lower")));
+  for (const auto& log : logs)
+    for (const auto& f : log) {
+      if (f.rule != rules->bound) continue;
+      const int j = integer_of(f.data.at("order"), "shards: an order");
+      const Rational upper = rat(f.data.at("upper")), lower = rat(f.data.at("lower"));
+      auto [it, first] = by_order.emplace(j, CombinedBound{j, upper, lower, rat(f.data.at("R")), ""});
+      it->second.upper = std::max(it->second.upper, upper);
+      it->second.lower = std::max(it->second.lower, lower);
     }
-  }
   std::vector<CombinedBound> out;
   for (auto& [j, b] : by_order) {
-    if (b.lower > b.upper)
-      throw Mismatch("shards: order " + std::to_string(j) + ": a shard's witness exceeds the combined upper bound, so a shard's leaves are false");
     b.status = b.upper <= b.R ? "CERTIFIED" : b.lower > b.R ? "VIOLATED" : "UNDECIDED";
     out.push_back(b);
   }

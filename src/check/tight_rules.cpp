@@ -16,11 +16,6 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-int order_of(const Fact& f, const CheckChain& c) {
-  const int j = integer_of(data_of(f, "order"), f.id + ": the order");
-  if (j < 0 || j > c.p) throw Mismatch(f.id + ": the order must be in 0..p (the domain reduction holds for j <= p only)");
-  return j;
-}
 const CheckChain& parsed(const json& data) { return parsed_once<CheckChain>(data, chain_from_spec); }
 const CheckChain& spec_of(const Fact& f, const Earlier& e) { return parsed(e.cited(f, "tight.spec").data); }
 
@@ -30,8 +25,8 @@ const CheckChain& spec_of(const Fact& f, const Earlier& e) { return parsed(e.cit
 // domain and the GAS of the loop rest on that structure, so gains given any other way fail.
 void check_spec(const Fact& f, const Earlier&) {
   const CheckChain& c = parsed(f.data);
-  if (data_of(f, "system") != "integrator_chain") throw Mismatch(f.id + ": not an integrator_chain");
-  for (const Rational& R : rationals_of(data_of(f, "R"), c.p, f.id + " R"))
+  if (field(f.data, "system") != "integrator_chain") throw Mismatch(f.id + ": not an integrator_chain");
+  for (const Rational& R : rationals_of(field(f.data, "R"), c.p, f.id + " R"))
     if (R <= 0) throw Mismatch(f.id + ": every R_j must be positive");
   std::vector<SaturationTuple> tuples;
   for (int i = 0; i < c.n; ++i) {
@@ -39,9 +34,9 @@ void check_spec(const Fact& f, const Earlier&) {
     for (const auto& pc : c.sigma_pos[i]) pieces.push_back({pc.from, pc.to_inf ? Bound() : Bound(pc.to), QPoly(pc.c)});
     tuples.push_back(decide_membership(pieces, c.p));
   }
-  const Rational lambda = rational_of(data_of(f, "lambda"), f.id + " lambda");
-  ChainGains g = theorem1_gains(tuples, rationals_of(data_of(f, "mu_max"), c.n - 1, f.id + " mu_max"),
-                                rational_of(data_of(f, "R0"), f.id + " R0"), lambda);
+  const Rational lambda = rational_of(field(f.data, "lambda"), f.id + " lambda");
+  ChainGains g = theorem1_gains(tuples, rationals_of(field(f.data, "mu_max"), c.n - 1, f.id + " mu_max"),
+                                rational_of(field(f.data, "R0"), f.id + " R0"), lambda);
   for (int i = 0; i < c.n; ++i)
     if (g.k[i] != c.k[i]) throw Mismatch(f.id + ": k_" + std::to_string(i + 1) + " is not Theorem 1's gain at lambda = " + exact_string(lambda));
   if (g.a != c.a) throw Mismatch(f.id + ": the a_i are not Theorem 1's at lambda = " + exact_string(lambda));
@@ -52,15 +47,15 @@ void check_spec(const Fact& f, const Earlier&) {
 // sup over all states is the max over any box containing [-S_i, S_i] in each w_i.
 void check_domain(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
-  if (data_of(f, "reduction") != "chain.clamp") throw Mismatch(f.id + ": unknown domain reduction");
+  if (field(f.data, "reduction") != "chain.clamp") throw Mismatch(f.id + ": unknown domain reduction");
   // The clamp's premise (step 2 of the argument): in r = K x each r_i' involves only r_l, l > i,
   // and u, so K A K^-1 is strictly upper triangular. Theorem 1's gains (checked with the spec)
   // have it by construction; it is decided again here because the reduction rests on it.
   for (int i = 0; i < c.n; ++i)
     for (int col = 0; col <= i; ++col)
       if (c.Ar[i][col] != 0) throw Mismatch(f.id + ": K A K^-1 is not strictly upper triangular, so the clamp does not hold");
-  std::vector<Rational> S = rationals_of(data_of(f, "S"), c.n, f.id + " S");
-  std::vector<Rational> dlo = rationals_of(data_of(f, "domain_lo"), c.n, f.id), dhi = rationals_of(data_of(f, "domain_hi"), c.n, f.id);
+  std::vector<Rational> S = rationals_of(field(f.data, "S"), c.n, f.id + " S");
+  std::vector<Rational> dlo = rationals_of(field(f.data, "domain_lo"), c.n, f.id), dhi = rationals_of(field(f.data, "domain_hi"), c.n, f.id);
   for (int i = 0; i < c.n; ++i) {
     const auto& last = c.sigma_pos[i].back();
     if (S[i] < last.from) throw Mismatch(f.id + ": sigma_" + std::to_string(i + 1) + " is not constant beyond S");
@@ -71,11 +66,11 @@ void check_domain(const Fact& f, const Earlier& e) {
 
 void check_leaf(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
-  int j = order_of(f, c);
-  std::vector<Rational> lo = rationals_of(data_of(f, "lo"), c.n, f.id), hi = rationals_of(data_of(f, "hi"), c.n, f.id);
+  int j = integer_in(f.data, "order", 0, c.p);
+  std::vector<Rational> lo = rationals_of(field(f.data, "lo"), c.n, f.id), hi = rationals_of(field(f.data, "hi"), c.n, f.id);
   for (int i = 0; i < c.n; ++i)
     if (!(lo[i] <= hi[i])) throw Mismatch(f.id + ": empty box");
-  std::vector<Rational> claim = rationals_of(data_of(f, "enclosure"), 2, f.id + " enclosure");
+  std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
   auto fits = [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
     DInterval mine = enclose_leaf(c, j, a, b, claim[0], claim[1]);
     return claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1];
@@ -89,16 +84,16 @@ void check_leaf(const Fact& f, const Earlier& e) {
 
 void check_witness(const Fact& f, const Earlier& e) {
   const CheckChain& c = spec_of(f, e);
-  int j = order_of(f, c);
-  std::vector<Rational> w = rationals_of(data_of(f, "w"), c.n, f.id + " w"), x;
+  int j = integer_in(f.data, "order", 0, c.p);
+  std::vector<Rational> w = rationals_of(field(f.data, "w"), c.n, f.id + " w"), x;
   Rational v = exact_chain(c, j, w, x);
-  if (x != rationals_of(data_of(f, "x"), c.n, f.id + " x")) throw Mismatch(f.id + ": the state x(w) differs");
-  if (v != rational_of(data_of(f, "value"), f.id + " value")) throw Mismatch(f.id + ": U^(j) at the witness is " + exact_string(v));
+  if (x != rationals_of(field(f.data, "x"), c.n, f.id + " x")) throw Mismatch(f.id + ": the state x(w) differs");
+  if (v != rational_of(field(f.data, "value"), f.id + " value")) throw Mismatch(f.id + ": U^(j) at the witness is " + exact_string(v));
 }
 
 void check_bound(const Fact& f, const Earlier& e) {
   const CheckChain& c = parsed(named_fact(e, "tight.spec").data);
-  int j = order_of(f, c);
+  int j = integer_in(f.data, "order", 0, c.p);
   std::optional<Rational> Rj;  // order 0 (not bounded for chains) is compared with 0
   if (j >= 1) Rj = rationals_of(e.get("tight.spec").data.at("R"), c.p, "R")[j - 1];
   check_tight_bound(f, e, chain_tight_rules(), j, c.n, Rj);

@@ -65,11 +65,6 @@ const SkewTight& spec_of(const Fact& f, const Earlier& e) {
   e.cited(f, "tight.skew.spec");
   return parsed(named_fact(e, "tight.skew.spec").data);
 }
-int order_of(const Fact& f, const SkewTight& t) {
-  int j = integer(f.data, "order");
-  expect(j >= 0 && j <= t.s.p, "the order must be in 0..p");
-  return j;
-}
 std::vector<Rational> point_of(const Fact& f, const char* key, const SkewTight& t) {
   return rationals_of(field(f.data, key), static_cast<std::size_t>(t.s.n + 1), f.id + " " + key);
 }
@@ -101,7 +96,7 @@ void check_domain(const Fact& f, const Earlier& e) {
 
 void check_leaf(const Fact& f, const Earlier& e) {
   const SkewTight& t = spec_of(f, e);
-  const int j = order_of(f, t);
+  const int j = integer_in(f.data, "order", 0, t.s.p);
   std::vector<Rational> lo = point_of(f, "lo", t), hi = point_of(f, "hi", t);
   for (std::size_t i = 0; i < lo.size(); ++i) expect(lo[i] <= hi[i], "empty box");
   std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
@@ -190,7 +185,7 @@ void check_algebraic_witness(const Fact& f, const SkewTight& t, int j) {
 
 void check_witness(const Fact& f, const Earlier& e) {
   const SkewTight& t = spec_of(f, e);
-  const int j = order_of(f, t);
+  const int j = integer_in(f.data, "order", 0, t.s.p);
   if (field(f.data, "point").is_null()) return check_algebraic_witness(f, t, j);
   expect(!f.data.contains("lower") && !f.data.contains("tau"),
          "a witness at a rational point gives its value and its point, not a lower bound or a tau interval");
@@ -216,7 +211,7 @@ void check_witness(const Fact& f, const Earlier& e) {
 
 void check_bound(const Fact& f, const Earlier& e) {
   const SkewTight& t = parsed(named_fact(e, "tight.skew.spec").data);  // through the cited domain
-  const int j = order_of(f, t);
+  const int j = integer_in(f.data, "order", 0, t.s.p);
   check_tight_bound(f, e, skew_tight_rules(), j, t.s.n + 1, t.s.R[static_cast<std::size_t>(j)]);
 }
 }  // namespace

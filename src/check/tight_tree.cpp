@@ -4,16 +4,10 @@
 #include <map>
 
 #include "check/read_exact.h"
-#include "check/tight_mirror.h"
 
 namespace pbound::check {
 
 using nlohmann::json;
-
-const json& data_of(const Fact& f, const char* key) {
-  if (!f.data.is_object() || !f.data.contains(key)) throw Mismatch(f.id + ": missing data '" + key + "'");
-  return f.data[key];
-}
 
 namespace {
 Rational abs_max(const Rational& a, const Rational& b) { return std::max(abs_q(a), abs_q(b)); }
@@ -22,7 +16,7 @@ using Box = std::pair<std::vector<Rational>, std::vector<Rational>>;
 
 // A chain witness names its point: the saturation arguments w.
 Box chain_witness_box(const Fact& w, const Earlier&, std::size_t n) {
-  std::vector<Rational> v = rationals_of(data_of(w, "w"), n, w.id + " w");
+  std::vector<Rational> v = rationals_of(field(w.data, "w"), n, w.id + " w");
   return {v, v};
 }
 
@@ -30,11 +24,11 @@ Box chain_witness_box(const Fact& w, const Earlier&, std::size_t n) {
 // point (x tau^q, tau) then lies in the box spanned by the two ends, each w_i = x_i tau^q being
 // monotone in tau > 0.
 Box skew_witness_box(const Fact& w, const Earlier& e, std::size_t n) {
-  if (!data_of(w, "point").is_null()) {
-    std::vector<Rational> v = rationals_of(data_of(w, "point"), n, w.id + " point");
+  if (!field(w.data, "point").is_null()) {
+    std::vector<Rational> v = rationals_of(field(w.data, "point"), n, w.id + " point");
     return {v, v};
   }
-  const std::vector<Rational> x = rationals_of(data_of(w, "x"), n - 1, w.id + " x"), tau = rationals_of(data_of(w, "tau"), 2, w.id + " tau");
+  const std::vector<Rational> x = rationals_of(field(w.data, "x"), n - 1, w.id + " x"), tau = rationals_of(field(w.data, "tau"), 2, w.id + " tau");
   const auto q = static_cast<unsigned long>(integer(named_fact(e, "tight.skew.domain").data, "q"));
   Box b{std::vector<Rational>(n), std::vector<Rational>(n)};
   for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -47,13 +41,13 @@ Box skew_witness_box(const Fact& w, const Earlier& e, std::size_t n) {
 }  // namespace
 
 const TightRules& chain_tight_rules() {
-  static const TightRules r{"tight_chain", "tight.spec", "tight.domain", "tight.leaf", "tight.witness", "tight.bound", false, 1,
-                            check_chain_mirror, chain_witness_box};
+  static const TightRules r{"tight_chain", "tight.spec", "tight.domain", "tight.leaf", "tight.witness", "tight.bound", false, 1, true,
+                            chain_witness_box};
   return r;
 }
 const TightRules& skew_tight_rules() {
   static const TightRules r{"tight_skew", "tight.skew.spec", "tight.skew.domain", "tight.skew.leaf", "tight.skew.witness",
-                            "tight.skew.bound", true, 0, nullptr, skew_witness_box};
+                            "tight.skew.bound", true, 0, false, skew_witness_box};
   return r;
 }
 const TightRules* tight_rules_for_spec(const std::string& spec_rule) {
@@ -70,8 +64,8 @@ const Fact& named_fact(const Earlier& e, const std::string& id) {
 
 std::pair<std::vector<Rational>, std::vector<Rational>> check_slab(const Fact& f, int n) {
   const auto N = static_cast<std::size_t>(n);
-  std::vector<Rational> dlo = rationals_of(data_of(f, "domain_lo"), N, f.id), dhi = rationals_of(data_of(f, "domain_hi"), N, f.id);
-  std::vector<Rational> lo = rationals_of(data_of(f, "lo"), N, f.id), hi = rationals_of(data_of(f, "hi"), N, f.id);
+  std::vector<Rational> dlo = rationals_of(field(f.data, "domain_lo"), N, f.id), dhi = rationals_of(field(f.data, "domain_hi"), N, f.id);
+  std::vector<Rational> lo = rationals_of(field(f.data, "lo"), N, f.id), hi = rationals_of(field(f.data, "hi"), N, f.id);
   for (std::size_t i = 0; i < N; ++i)
     if (!(dlo[i] <= lo[i] && lo[i] < hi[i] && hi[i] <= dhi[i])) throw Mismatch(f.id + ": the box is not in the domain");
   if (!f.data.contains("shard")) {
@@ -97,7 +91,7 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   const auto N = static_cast<std::size_t>(n);
   std::vector<Rational> lo = rationals_of(dom.data.at("lo"), N, dom.id), hi = rationals_of(dom.data.at("hi"), N, dom.id);
   // Replay the tree: the cited leaves, in order, must be its leaves' boxes exactly.
-  const json& tree = data_of(f, "tree");
+  const json& tree = field(f.data, "tree");
   if (!tree.is_array()) throw Mismatch(f.id + ": the tree is not a list");
   std::vector<const Fact*> leaves;
   const Fact* witness = nullptr;
@@ -119,7 +113,7 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
     if (node == "L") {
       if (next_leaf >= leaves.size()) throw Mismatch(f.id + ": more tree leaves than cited leaves");
       const Fact& L = *leaves[next_leaf++];
-      if (integer_of(data_of(L, "order"), L.id + ": the order") != j) throw Mismatch(L.id + ": a leaf of another order");
+      if (integer_of(field(L.data, "order"), L.id + ": the order") != j) throw Mismatch(L.id + ": a leaf of another order");
       if (rationals_of(L.data.at("lo"), N, L.id) != a || rationals_of(L.data.at("hi"), N, L.id) != b)
         throw Mismatch(L.id + ": its box is not the tree's leaf box");
       std::vector<Rational> en = rationals_of(L.data.at("enclosure"), 2, L.id);
@@ -140,11 +134,13 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   };
   if (tree.size() >= 2 && tree[1] == "M") {  // the root's lower half mirrors its upper half
     const json& root = tree[0];
-    if (!r.mirror) throw Mismatch(f.id + ": a mirror leaf, but " + r.system + " logs have no symmetry rule");
+    if (!r.odd_feedback) throw Mismatch(f.id + ": a mirror leaf, but " + r.system + " logs have no symmetry rule");
     if (!root.is_array() || root.size() != 2) throw Mismatch(f.id + ": malformed tree node");
     const int k = integer_of(root[0], f.id + ": the mirror's coordinate");
     if (rational_of(root[1], f.id + " split") != 0) throw Mismatch(f.id + ": a mirror leaf needs the root split at 0");
-    r.mirror(e, lo, hi, k);
+    if (k < 0 || k >= n) throw Mismatch("mirror leaf: no such coordinate");
+    for (std::size_t i = 0; i < N; ++i)  // so lo_k < 0 too: lo < hi in every coordinate (check_slab)
+      if (lo[i] != -hi[i]) throw Mismatch("mirror leaf: the box is not symmetric about 0");
     std::vector<Rational> upper_half = lo;
     upper_half[static_cast<std::size_t>(k)] = 0;
     pos = 2;
@@ -153,8 +149,8 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
     replay(lo, hi, 0);
   }
   if (pos != tree.size() || next_leaf != leaves.size()) throw Mismatch(f.id + ": the tree and the cited leaves differ");
-  if (upper != rational_of(data_of(f, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
-  if (integer_of(data_of(*witness, "order"), witness->id + ": the order") != j) throw Mismatch(f.id + ": the witness is of another order");
+  if (upper != rational_of(field(f.data, "upper"), f.id)) throw Mismatch(f.id + ": upper is not the max over the leaves, " + exact_string(upper));
+  if (integer_of(field(witness->data, "order"), witness->id + ": the order") != j) throw Mismatch(f.id + ": the witness is of another order");
   // The witness's value bounds the max over this log's box from below only if it lies there
   // (a shard's box is its slab).
   const auto [wa, wb] = r.witness_box(*witness, e, N);
@@ -165,12 +161,12 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   const bool claims_lower = r.witness_may_claim_lower && witness->data.contains("lower");
   Rational lower = claims_lower ? rational_of(witness->data.at("lower"), witness->id)
                                 : abs_q(rational_of(witness->data.at("value"), witness->id));
-  if (lower != rational_of(data_of(f, "lower"), f.id))
+  if (lower != rational_of(field(f.data, "lower"), f.id))
     throw Mismatch(f.id + (claims_lower ? ": lower is not the witness's lower" : ": lower is not |U^(j)| at the witness"));
   if (lower > upper) throw Mismatch(f.id + ": lower is above upper: the witness's value exceeds the bound over the covered box");
   const Rational R = Rj ? *Rj : Rational(0);
-  if (Rj && rational_of(data_of(f, "R"), f.id) != R) throw Mismatch(f.id + ": R_j differs from the spec");
-  const json& status = data_of(f, "status");
+  if (Rj && rational_of(field(f.data, "R"), f.id) != R) throw Mismatch(f.id + ": R_j differs from the spec");
+  const json& status = field(f.data, "status");
   // (a shard's verdict covers its slab only; combine_tight_shards gives the whole domain's)
   std::string expect = upper <= R ? "CERTIFIED" : lower > R ? "VIOLATED" : "UNDECIDED";
   if (status != expect) throw Mismatch(f.id + ": the status should be " + expect);

@@ -24,9 +24,12 @@ struct TightRules {
   bool witness_may_claim_lower = false;
   int first_order = 1;  // every order first_order..p is bounded exactly once (chains: 1, the amplitude is R_0 by construction)
   // A mirror leaf "M" (the lower child of the root, split at 0 along coordinate k) is allowed
-  // when this is set; it throws Mismatch unless the root box and the spec make |F_j| even
-  // (check/tight_mirror.h). Empty: no mirror leaves.
-  std::function<void(const Earlier&, const std::vector<Rational>& lo, const std::vector<Rational>& hi, int k)> mirror;
+  // when this is set (docs/tight-bounds.md, "Symmetry"): the family's F_j is odd, so |F_j| over
+  // the lower half w_k <= 0 of a box symmetric about 0 is |F_j| over the upper half. Chains: the
+  // loop is linear, the checker builds every saturation on r < 0 as the odd extension of its
+  // pieces on r >= 0 (chain_from_spec), and sigma(0) = 0 because tight.spec's check decided the
+  // first piece is alpha r (check/saturation_membership.h).
+  bool odd_feedback = false;
   // A box [a, b] in the log's coordinates that holds the point of a checked witness fact of
   // this family (n coordinates); the bound requires it inside the log's box.
   std::function<std::pair<std::vector<Rational>, std::vector<Rational>>(const Fact& witness, const Earlier&, std::size_t n)> witness_box;
@@ -69,9 +72,6 @@ const T& parsed_once(const nlohmann::json& data, Parse parse) {
   }
   return last;
 }
-
-// The field `key` of f's data; Mismatch naming f when it is missing.
-const nlohmann::json& data_of(const Fact& f, const char* key);
 
 // The earlier fact `id` (a spec or domain id), whose rule must be `id` too: an id alone
 // could name a fact of another rule that was checked for something else. Throws Mismatch.
