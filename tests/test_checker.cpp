@@ -189,7 +189,7 @@ TEST(CheckCommand, AFileNameCannotAddAVerdictLineAndAnUnwritableOutputIsNotAFail
   const std::string golden = pbound::testing::source_path("tests/data/golden/accepted/skew_oscillator.jsonl");
   const fs::path odd = dir / "a.jsonl\nb.jsonl: OK: 1 facts re-derived, verdicts confirmed (fake)";
   fs::copy_file(golden, odd, fs::copy_options::overwrite_existing);
-  for (const std::string program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
+  for (const std::string& program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
     const auto r = run_command("cd '" + dir.string() + "' && " + program + " --threads 1 a.jsonl*");
     EXPECT_EQ(r.exit_code, 0) << program << ": " << r.out;
     EXPECT_EQ(pbound::testing::line_count(r.out), 1) << program << ": " << r.out;
@@ -263,8 +263,11 @@ TEST(CheckCommand, TheSummaryGivesTheGainOfItsVerdictsExactlyOrMarkedApproximate
     if (rest[0] == '=') EXPECT_EQ(parse_rational(shown), parse_rational(claims[name].get<std::string>())) << text.out;
     else EXPECT_EQ(rest[0], '~') << text.out;
     if (claims.contains("orders")) {  // a tight log: the gain is its spec's
-      for (const auto& f : pbound::testing::read_log_file(log))
-        if (f.rule == "tight.spec" || f.rule == "tight.skew.spec") EXPECT_EQ(claims[name], f.data.at(name)) << log;
+      for (const auto& f : pbound::testing::read_log_file(log)) {
+        if (f.rule == "tight.spec" || f.rule == "tight.skew.spec") {
+          EXPECT_EQ(claims[name], f.data.at(name)) << log;
+        }
+      }
     }
   }
 }
@@ -316,15 +319,15 @@ TEST(CheckCommand, TightShardsThatTileTheDomainCombineAndARepeatedMissingOrForei
 }  // namespace
 
 namespace {
-TEST(CheckerSturm, MultiplicitiesAndSignsAgreeWithKnownFactorizations) {
+TEST(CheckerSturm, DistinctRootCountsSquareFreePartsAndSignsAgreeWithKnownFactorizations) {
   using pbound::testing::q;
   const QPoly x = QPoly::monomial(q(1), 1);
   auto lin = [&](Rational r) { return x - QPoly::constant(r); };
-  // (x - 1)^2 (x + 2)^3 (x - 3): roots 1 (twice), -2 (three times), 3.
+  // (x - 1)^2 (x + 2)^3 (x - 3): distinct roots 1, -2, 3; its square-free part has them once.
   QPoly p = lin(q(1)) * lin(q(1)) * lin(q(-2)) * lin(q(-2)) * lin(q(-2)) * lin(q(3));
-  EXPECT_EQ(check::roots_with_multiplicity(p, std::nullopt, std::nullopt), 6);
-  EXPECT_EQ(check::roots_with_multiplicity(p, q(0), q(2)), 2);
-  EXPECT_EQ(check::roots_with_multiplicity(p, std::nullopt, q(-2)), 3);
+  EXPECT_EQ(check::roots_in_open(p, std::nullopt, std::nullopt), 3);
+  EXPECT_EQ(check::roots_in_open(p, q(0), q(2)), 1);
+  EXPECT_EQ(check::square_free_part(p), lin(q(1)) * lin(q(-2)) * lin(q(3)));
   // (x - 1)^2 touches 0 without crossing; (x - 1)^3 crosses.
   QPoly touch = lin(q(1)) * lin(q(1)), cross = touch * lin(q(1));
   EXPECT_TRUE(check::nonnegative_on(touch, q(0), q(2)));

@@ -7,6 +7,7 @@
 #include "check/chain_series.h"
 #include "check/checker.h"
 #include "check/read_exact.h"
+#include "check/saturation_membership.h"
 #include "exact/linear_algebra.h"
 #include "exact/poly.h"
 
@@ -179,13 +180,10 @@ std::vector<DTaylor> taylor_model(const CheckPiece& piece, int index, int n, con
 CheckChain chain_from_spec(const json& d) {
   CheckChain c;
   if (!d.is_object() || d.value("system", "") != "integrator_chain") throw Mismatch("tight.spec: not an integrator_chain");
-  if (!d.contains("n") || !d.contains("p")) throw Mismatch("tight.spec: n and p must be integers");
-  c.n = integer_of(d["n"], "tight.spec: n");
-  c.p = integer_of(d["p"], "tight.spec: p");
+  c.n = integer(d, "n");
+  c.p = integer(d, "p");
   if (c.n < 1 || c.n > 8 || c.p < 0 || c.p > 16) throw Mismatch("tight.spec: n or p out of range");
-  if (!d.contains("k") || !d["k"].is_array() || d["k"].size() != static_cast<std::size_t>(c.n))
-    throw Mismatch("tight.spec: k must have n rows");
-  for (const auto& row : d["k"]) c.k.push_back(rationals_of(row, c.n, "tight.spec k"));
+  c.k = matrix(d, "k", static_cast<std::size_t>(c.n), static_cast<std::size_t>(c.n));
   c.a = rationals_of(d.at("a"), c.n, "tight.spec a");
   try {
     c.Kinv = inverse(c.k);
@@ -209,15 +207,12 @@ CheckChain chain_from_spec(const json& d) {
   for (int i = 0; i < c.n; ++i) {
     std::vector<CheckPiece> pos;
     const std::string what = "tight.spec sigma_" + std::to_string(i + 1);
-    if (!sig[i].is_array() || sig[i].empty()) throw Mismatch(what + ": no pieces");
-    for (const auto& pj : sig[i]) {
-      expect_keys(pj, {"from", "to", "coefficients"}, what + ": a piece");
+    for (const SaturationPieceQ& q : read_saturation(sig[i], nullptr, what)) {
       CheckPiece pc;
-      pc.from = rational_of(pj.at("from"), what);
-      pc.to_inf = pj.at("to").is_null();
-      if (!pc.to_inf) pc.to = rational_of(pj.at("to"), what);
-      if (!pj.at("coefficients").is_array() || pj.at("coefficients").empty()) throw Mismatch(what + ": empty polynomial");
-      for (const auto& x : pj.at("coefficients")) pc.c.push_back(rational_of(x, what));
+      pc.from = q.from;
+      pc.to_inf = !q.to;
+      if (q.to) pc.to = *q.to;
+      pc.c = q.poly.coefficients();
       pos.push_back(pc);
     }
     // That the pieces make a saturation of S(p) (contiguous from 0, only the last one

@@ -13,11 +13,7 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-struct Piece {
-  Rational from;
-  Bound to;  // nullopt: +infinity
-  QPoly poly;
-};
+using Piece = SaturationPieceQ;
 
 struct ChainSpec {
   int n = 0, p = 0;
@@ -39,20 +35,7 @@ ChainSpec read_spec(const Fact& spec) {
   if (d.contains("lambda")) s.lambda = rational(d, "lambda");
   const json& sats = field(d, "saturations");
   expect(sats.is_array() && static_cast<int>(sats.size()) == s.n, "\"saturations\" must list n saturations");
-  for (const auto& pieces : sats) {
-    expect(pieces.is_array() && !pieces.empty(), "a saturation must be a non-empty list of pieces");
-    std::vector<Piece> sig;
-    for (const auto& pc : pieces) {
-      expect_keys(pc, {"from", "to", "coefficients"}, "a saturation piece");
-      Piece x;
-      x.from = rational(pc, "from");
-      const json& to = field(pc, "to");
-      if (!(to.is_string() && to.get<std::string>() == "inf")) x.to = rational_of(to, "\"to\"");
-      x.poly = poly(pc, "coefficients");
-      sig.push_back(x);
-    }
-    s.sigma.push_back(sig);
-  }
+  for (const auto& pieces : sats) s.sigma.push_back(read_saturation(pieces, "inf", "a saturation"));
   return s;
 }
 
@@ -231,9 +214,7 @@ void saturation_rule(const Fact& f, const Earlier& E) {
   const ChainSpec s = spec_of(E);
   const int i = integer_in(f.data, "level", 1, s.n);
   const auto& P = s.sigma[static_cast<std::size_t>(i - 1)];
-  std::vector<SaturationPieceQ> pieces;
-  for (const auto& pc : P) pieces.push_back({pc.from, pc.to, pc.poly});
-  const SaturationTuple t = decide_membership(pieces, s.p);
+  const SaturationTuple t = decide_membership(P, s.p);
   SaturationTuple d = params_of(f);
   expect_equal(d.alpha, t.alpha, "alpha");
   expect_equal(d.sigma_max, t.sigma_max, "sigma_max");

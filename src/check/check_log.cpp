@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <optional>
-#include <set>
 #include <system_error>
 #include <thread>
 
@@ -131,7 +130,6 @@ CheckResult check_log(const std::vector<Fact>& facts, int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
   CheckResult result;
   Earlier earlier;
-  std::set<std::string> seen;
   auto fail = [&](std::size_t index, const Fact* f, const std::string& what) {
     result.failure = Failure{index, f ? f->id : "(end of log)", f ? f->rule : "", what};
     return result;
@@ -163,7 +161,7 @@ CheckResult check_log(const std::vector<Fact>& facts, int threads) {
   };
   // What the format fixes about a fact's place in the log, before its rule is run.
   auto misplaced = [&](std::size_t i, const Fact& f) -> std::optional<std::string> {
-    if (!seen.insert(f.id).second) return std::string("duplicate fact id");
+    if (earlier.has(f.id)) return std::string("duplicate fact id");  // every fact before passed and is in earlier
     for (const auto& c : f.cites)
       if (!earlier.has(c)) return "cites " + c + ", which is not an earlier fact";
     if (i != spec_at && (f.rule == "chain.spec" || f.rule == "skew.spec" || f.rule == "tight.spec" || f.rule == "tight.skew.spec"))

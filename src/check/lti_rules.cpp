@@ -12,18 +12,6 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-RationalMatrix matrix(const json& obj, const std::string& key, std::size_t rows, std::size_t cols) {
-  const json& v = field(obj, key);
-  expect(v.is_array() && v.size() == rows, "\"" + key + "\" must have " + std::to_string(rows) + " rows");
-  RationalMatrix M;
-  for (const auto& row : v) {
-    json r = {{"row", row}};
-    M.push_back(rationals(r, "row"));
-    expect(M.back().size() == cols, "\"" + key + "\" must have " + std::to_string(cols) + " columns");
-  }
-  return M;
-}
-
 RationalMatrix mul(const RationalMatrix& X, const RationalMatrix& Y) {
   RationalMatrix Z(X.size(), std::vector<Rational>(Y.empty() ? 0 : Y[0].size()));
   for (std::size_t i = 0; i < X.size(); ++i)
@@ -64,7 +52,8 @@ QPoly mirrored(const QPoly& p) {  // p(-s)
 }
 
 // Every root of p lies on the imaginary axis: p(s) = s^k h(s^2) up to the sign symmetry
-// p(-s) = +-p(s), and h has all its roots real and <= 0 (counted with multiplicity).
+// p(-s) = +-p(s), and h has all its roots real and <= 0: its square-free part (the same roots,
+// once each) has as many distinct roots in (-inf, 0] as its degree.
 bool roots_on_imaginary_axis(const QPoly& p) {
   QPoly m = mirrored(p);
   if (!(m == p || m == p * Rational(-1))) return false;
@@ -75,7 +64,8 @@ bool roots_on_imaginary_axis(const QPoly& p) {
   for (std::size_t i = k; i < c.size(); i += 2) h.push_back(c[i]);
   QPoly H(h);
   if (H.degree() <= 0) return true;
-  return roots_with_multiplicity(H, std::nullopt, Rational(0)) == H.degree();
+  const QPoly sf = square_free_part(H);
+  return roots_in_open(sf, std::nullopt, Rational(0)) + (sf(Rational(0)) == 0 ? 1 : 0) == sf.degree();
 }
 
 struct LtiSystem {

@@ -30,6 +30,14 @@ std::vector<Rational> rationals_of(const json& v, std::size_t size, const std::s
   return out;
 }
 
+std::vector<std::vector<Rational>> matrix(const json& obj, const std::string& key, std::size_t rows, std::size_t cols) {
+  const json& v = field(obj, key);
+  expect(v.is_array() && v.size() == rows, "\"" + key + "\" must have " + std::to_string(rows) + " rows");
+  std::vector<std::vector<Rational>> M;
+  for (const auto& row : v) M.push_back(rationals_of(row, cols, "a row of \"" + key + "\""));
+  return M;
+}
+
 const json& field(const json& obj, const std::string& key) {
   if (!obj.is_object() || !obj.contains(key)) throw Mismatch("missing field \"" + key + "\"");
   return obj[key];

@@ -20,6 +20,8 @@ Rational rational_of(const nlohmann::json& v, const std::string& what);
 int integer_of(const nlohmann::json& v, const std::string& what);
 // A list of exactly `size` rationals.
 std::vector<Rational> rationals_of(const nlohmann::json& v, std::size_t size, const std::string& what);
+// The field `key` of obj: a list of `rows` lists of `cols` rationals each.
+std::vector<std::vector<Rational>> matrix(const nlohmann::json& obj, const std::string& key, std::size_t rows, std::size_t cols);
 
 // The same, read from the field `key` of an object.
 const nlohmann::json& field(const nlohmann::json& obj, const std::string& key);

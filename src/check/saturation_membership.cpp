@@ -5,6 +5,17 @@
 
 namespace pbound::check {
 
+std::vector<SaturationPieceQ> read_saturation(const nlohmann::json& pieces, const nlohmann::json& infinity, const std::string& what) {
+  expect(pieces.is_array() && !pieces.empty(), what + ": a saturation must be a non-empty list of pieces");
+  std::vector<SaturationPieceQ> out;
+  for (const auto& pc : pieces) {
+    expect_keys(pc, {"from", "to", "coefficients"}, what + ": a piece");
+    const nlohmann::json& to = field(pc, "to");
+    out.push_back({rational(pc, "from"), to == infinity ? Bound() : Bound(rational_of(to, what + ": \"to\"")), poly(pc, "coefficients")});
+  }
+  return out;
+}
+
 SaturationTuple decide_membership(const std::vector<SaturationPieceQ>& P, int p) {
   expect(!P.empty(), "a saturation needs at least one piece");
   expect(P.front().from == 0, "the first piece must start at 0");

@@ -5,6 +5,8 @@
 // rules, which both rest on it (Theorem 1's gains use the 4-tuple; the clamp of the domain uses
 // the constant zone).
 #include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "check/sturm.h"
@@ -23,6 +25,11 @@ struct SaturationTuple {
   std::size_t linear_end = 0;        // pieces 0..linear_end are alpha r (L is their end)
   std::size_t saturation_begin = 0;  // pieces saturation_begin.. are sigma_max (S is its start)
 };
+
+// A saturation's pieces on r >= 0 as a spec gives them, [{from, to, coefficients}], the
+// unbounded last piece's `to` spelled `infinity` ("inf" in chain.spec, null in tight.spec).
+// Throws Mismatch naming `what`. Whether they make a saturation is decide_membership's.
+std::vector<SaturationPieceQ> read_saturation(const nlohmann::json& pieces, const nlohmann::json& infinity, const std::string& what);
 
 // Decides exactly: pieces contiguous from 0 with only the last unbounded; the first piece
 // alpha r (alpha > 0); the last a positive constant; derivatives 0..p equal at every

@@ -11,13 +11,7 @@ SkewSpec read_skew_spec(const json& d) {
   s.n = integer(d, "n");
   s.p = integer(d, "p");
   expect(s.n >= 1 && s.p >= 0, "n must be >= 1 and p >= 0");
-  const json& A = field(d, "A");
-  expect(A.is_array() && static_cast<int>(A.size()) == s.n, "A must have n rows");
-  for (std::size_t i = 0; i < A.size(); ++i) {
-    json row = {{"row", A[i]}};
-    s.A.push_back(rationals(row, "row"));
-    expect(static_cast<int>(s.A.back().size()) == s.n, "A must be square");
-  }
+  s.A = matrix(d, "A", static_cast<std::size_t>(s.n), static_cast<std::size_t>(s.n));
   s.b = rationals(d, "b");
   expect(static_cast<int>(s.b.size()) == s.n, "b must have n entries");
   s.R = rationals(d, "R");
@@ -29,6 +23,13 @@ SkewSpec read_skew_spec(const json& d) {
     for (const auto& w : s.metric) expect(w > 0, "the metric must be positive definite");
   }
   return s;
+}
+
+void expect_theorem2_parameters(const SkewSpec& s) {
+  expect(static_cast<int>(s.R.size()) == s.p + 1, "R must have p + 1 entries (orders 0..p)");
+  for (const auto& r : s.R) expect(r > 0, "every R_j must be positive");
+  expect(s.alpha >= Rational(1, 2), "alpha must be >= 1/2");
+  if (s.beta) expect(*s.beta > 0, "beta must be positive");
 }
 
 void expect_skew_symmetric(const SkewSpec& s) {

@@ -26,6 +26,10 @@ struct SkewSpec {
 // n, p, A, b, R, alpha, beta (optional), metric (optional) of a spec fact's data. Throws Mismatch.
 SkewSpec read_skew_spec(const nlohmann::json& data);
 
+// Mismatch unless the spec's parameters meet Theorem 2's: R_0..R_p all positive, alpha >= 1/2,
+// beta (when given) positive.
+void expect_theorem2_parameters(const SkewSpec& s);
+
 // Mismatch unless A'D + DA = 0 (x'DAx = 0), exactly: the hemisphere field rests on it.
 void expect_skew_symmetric(const SkewSpec& s);
 

@@ -88,10 +88,7 @@ Rational monomial_sup_power(const Exponents& e, int q, const SkewSpec& s) {
 void spec_rule(const Fact& f, const Earlier& E) {
   SkewSpec s = read_skew_spec(f.data);
   expect_metric_only_from_a_reduction(s, E);
-  expect(static_cast<int>(s.R.size()) == s.p + 1, "R must have p + 1 entries");
-  for (const auto& r : s.R) expect(r > 0, "every R_j must be positive");
-  expect(s.alpha >= Rational(1, 2), "alpha must be >= 1/2");
-  if (s.beta) expect(*s.beta > 0, "beta must be positive");
+  expect_theorem2_parameters(s);
 }
 
 void skew_symmetry_rule(const Fact& f, const Earlier& E) {

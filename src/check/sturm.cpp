@@ -95,20 +95,6 @@ int roots_in_open(const QPoly& p, const Bound& a, const Bound& b) {
   return n;
 }
 
-int roots_with_multiplicity(const QPoly& p, const Bound& a, const Bound& b) {
-  // Yun's factors f_i (roots of multiplicity exactly i): sum over i of i times the roots of f_i.
-  std::vector<QPoly> f = yun_factors(p);
-  int total = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    if (f[i].degree() <= 0) continue;
-    int n = roots_in_open(f[i], a, b);
-    if (a && f[i](*a) == 0) ++n;
-    if (b && f[i](*b) == 0) ++n;
-    total += static_cast<int>(i + 1) * n;
-  }
-  return total;
-}
-
 bool nonnegative_on(const QPoly& Q, const Rational& a, const Bound& b) {
   if (Q.is_zero()) return true;
   if (b && *b == a) return Q(a) >= 0;

@@ -13,10 +13,6 @@ using Bound = std::optional<Rational>;  // nullopt: -infinity as a lower end, +i
 // The number of distinct real roots of p in the open interval (a, b). Precondition: p != 0, a < b.
 int roots_in_open(const QPoly& p, const Bound& a, const Bound& b);
 
-// The number of real roots of p in [a, b] (ends may be infinite) counted with multiplicity.
-// Precondition: p != 0.
-int roots_with_multiplicity(const QPoly& p, const Bound& a, const Bound& b);
-
 // Q(r) >= 0 for every r in [a, b] (a finite; b finite or +infinity). Precondition: a <= b.
 bool nonnegative_on(const QPoly& Q, const Rational& a, const Bound& b);
 

@@ -71,15 +71,9 @@ void check_leaf(const Fact& f, const Earlier& e) {
   for (int i = 0; i < c.n; ++i)
     if (!(lo[i] <= hi[i])) throw Mismatch(f.id + ": empty box");
   std::vector<Rational> claim = rationals_of(field(f.data, "enclosure"), 2, f.id + " enclosure");
-  auto fits = [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
-    DInterval mine = enclose_leaf(c, j, a, b, claim[0], claim[1]);
-    return claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1];
-  };
-  if (!holds_on_pieces(lo, hi, kLeafPieces, fits)) {
-    DInterval mine = enclose_leaf(c, j, lo, hi, claim[0], claim[1]);
-    throw Mismatch(f.id + ": the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
-                   exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) + " pieces of the box");
-  }
+  require_claim_on_pieces(lo, hi, claim[0], claim[1], [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
+    return enclose_leaf(c, j, a, b, claim[0], claim[1]);
+  });
 }
 
 void check_witness(const Fact& f, const Earlier& e) {

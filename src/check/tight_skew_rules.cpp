@@ -38,10 +38,8 @@ SkewTight derive(const json& data) {
   expect(field(data, "system") == "skew_symmetric", "not a skew_symmetric system");
   t.s = read_skew_spec(data);
   const SkewSpec& s = t.s;
-  expect(static_cast<int>(s.R.size()) == s.p + 1, "R must have p + 1 entries (orders 0..p)");
-  for (const auto& r : s.R) expect(r > 0, "every R_j must be positive");
-  expect(s.alpha >= Rational(1, 2), "alpha must be >= 1/2");
-  expect(s.beta && *s.beta > 0, "beta must be given and positive");
+  expect_theorem2_parameters(s);
+  expect(s.beta.has_value(), "beta must be given");
   expect_skew_symmetric(s);  // x'DAx = 0 (D the metric, or I): what makes the loop the polynomial field
   // Theorem 2's other hypothesis (the closed loop is GAS): (A, b) controllable.
   expect(rank(kalman_matrix(s.A, s.b)) == s.n, "(A, b) is not controllable (Theorem 2)");
@@ -107,16 +105,9 @@ void check_leaf(const Fact& f, const Earlier& e) {
   if (f.data.value("empty", false)) expect(off_hemisphere, "claimed empty, but the box meets the hemisphere");
   if (off_hemisphere) return;
   const BoxPolynomial& P = t.P[static_cast<std::size_t>(j)];
-  auto fits = [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
-    DInterval mine = P.enclose(a, b);
-    return claim[0] <= mine.lo.exact() && mine.hi.exact() <= claim[1];
-  };
-  if (!holds_on_pieces(lo, hi, kLeafPieces, fits)) {
-    DInterval mine = P.enclose(lo, hi);
-    throw Mismatch("the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
-                   exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) +
-                   " pieces of the box");
-  }
+  require_claim_on_pieces(lo, hi, claim[0], claim[1], [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
+    return P.enclose(a, b);
+  });
 }
 
 // Q(t) = U(x t^q, t): U along the ray of the state x, as a polynomial in tau (the checker's own

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "check/checker.h"
+#include "check/dyadic_interval.h"
 #include "exact/rational.h"
 
 namespace pbound::check {
@@ -34,22 +35,31 @@ struct TightRules {
   // this family (n coordinates); the bound requires it inside the log's box.
   std::function<std::pair<std::vector<Rational>, std::vector<Rational>>(const Fact& witness, const Earlier&, std::size_t n)> witness_box;
 };
-// A leaf's claim is about every point of its box, so it holds when it holds on pieces that
-// cover the box: `fits(lo, hi)` (an enclosure over [lo, hi] inside the claim) on the box, or,
-// recursively, on its two halves split at the midpoint of the widest side, up to `pieces` pieces
-// in all (docs/tight-bounds.md, "Slack policy": a finer method than the checker's own whole-box
-// enclosure only costs time).
+// A leaf's claim [claim_lo, claim_hi] is about every point of its box, so it holds when it
+// holds on pieces that cover the box: `enclose(a, b)` (a DInterval containing U^(j) over
+// [a, b]) inside the claim on the box, or, recursively, on its two halves split at the midpoint
+// of the widest side, up to kLeafPieces pieces in all (docs/tight-bounds.md, "Slack policy": a
+// finer method than the checker's own whole-box enclosure only costs time). Throws Mismatch
+// with the whole box's enclosure otherwise.
 constexpr int kLeafPieces = 64;
-template <class Fits>
-bool holds_on_pieces(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int pieces, const Fits& fits) {
-  if (fits(lo, hi)) return true;
-  std::size_t widest = 0;
-  for (std::size_t i = 1; i < lo.size(); ++i)
-    if (hi[i] - lo[i] > hi[widest] - lo[widest]) widest = i;
-  if (pieces < 2 || hi[widest] == lo[widest]) return false;
-  std::vector<Rational> mid_hi = hi, mid_lo = lo;
-  mid_hi[widest] = mid_lo[widest] = (lo[widest] + hi[widest]) / 2;
-  return holds_on_pieces(lo, mid_hi, pieces / 2, fits) && holds_on_pieces(mid_lo, hi, pieces - pieces / 2, fits);
+template <class Enclose>
+void require_claim_on_pieces(const std::vector<Rational>& lo, const std::vector<Rational>& hi, const Rational& claim_lo,
+                             const Rational& claim_hi, const Enclose& enclose) {
+  std::function<bool(const std::vector<Rational>&, const std::vector<Rational>&, int)> holds = [&](const auto& a, const auto& b, int pieces) {
+    const DInterval mine = enclose(a, b);
+    if (claim_lo <= mine.lo.exact() && mine.hi.exact() <= claim_hi) return true;
+    std::size_t widest = 0;
+    for (std::size_t i = 1; i < a.size(); ++i)
+      if (b[i] - a[i] > b[widest] - a[widest]) widest = i;
+    if (pieces < 2 || b[widest] == a[widest]) return false;
+    std::vector<Rational> mid_hi = b, mid_lo = a;
+    mid_hi[widest] = mid_lo[widest] = (a[widest] + b[widest]) / 2;
+    return holds(a, mid_hi, pieces / 2) && holds(mid_lo, b, pieces - pieces / 2);
+  };
+  if (holds(lo, hi, kLeafPieces)) return;
+  const DInterval mine = enclose(lo, hi);
+  throw Mismatch("the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
+                 exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) + " pieces of the box");
 }
 
 const TightRules& chain_tight_rules();
