@@ -16,6 +16,7 @@
 #include "proof/emit/proof_log_writer.h"
 #include "proof/format/rules.h"
 #include "proof/format/statement.h"
+#include "exact/rational_convert.h"
 
 namespace pbound::testing {
 

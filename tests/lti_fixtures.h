@@ -7,6 +7,7 @@
 #include "exact/linear_algebra.h"
 #include "exact/rational.h"
 #include "test_support.h"
+#include "exact/matrix_algebra.h"
 
 namespace pbound::testing::lti {
 

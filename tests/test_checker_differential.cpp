@@ -15,6 +15,7 @@
 #include "optimize/tight_certify.h"
 #include "proof/emit/tight_facts.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

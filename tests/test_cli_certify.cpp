@@ -9,6 +9,7 @@
 #include "proof/emit/proof_log_writer.h"
 #include "exact/rational.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 using pbound::testing::run_pbound;
 using pbound::testing::write_spec_file;

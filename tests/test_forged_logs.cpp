@@ -22,6 +22,7 @@
 #include "input/spec.h"
 #include "forge.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

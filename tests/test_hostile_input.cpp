@@ -17,6 +17,7 @@
 #include "optimize/search_domain.h"
 #include "optimize/sup_search.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 using namespace pbound;
 using pbound::testing::q;

@@ -16,6 +16,7 @@
 
 #include "json/exact_field.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 using nlohmann::json;
 using pbound::Rational;

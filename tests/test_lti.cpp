@@ -17,6 +17,8 @@
 #include "input/spec.h"
 #include "lti_fixtures.h"
 #include "test_support.h"
+#include "exact/matrix_algebra.h"
+#include "exact/rational_convert.h"
 
 using namespace pbound;
 using pbound::testing::q;

@@ -19,6 +19,7 @@
 #include "optimize/tight_skew.h"
 #include "catalog/examples.h"
 #include "test_support.h"
+#include "exact/matrix_algebra.h"
 
 namespace pbound {
 namespace {

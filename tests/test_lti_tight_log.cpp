@@ -12,6 +12,7 @@
 #include "exact/rational.h"
 #include "forge.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

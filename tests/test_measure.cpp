@@ -10,6 +10,7 @@
 #include "catalog/failing_feedbacks.h"
 #include "numeric/jets.h"
 #include "optimize/sup_search.h"
+#include "exact/rational_convert.h"
 
 using namespace pbound;
 using pbound::testing::q;

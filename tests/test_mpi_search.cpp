@@ -15,6 +15,7 @@
 
 #include "exact/rational.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

@@ -8,6 +8,7 @@
 
 #include "json/exact_field.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 using namespace pbound;
 using nlohmann::json;

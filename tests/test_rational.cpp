@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 using namespace pbound;
 using pbound::testing::q;

@@ -13,6 +13,7 @@
 #include "proof/emit/tight_facts.h"
 #include "catalog/examples.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

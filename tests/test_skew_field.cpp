@@ -9,6 +9,7 @@
 #include "exact/nth_root.h"
 #include "skew_series.h"
 #include "test_support.h"
+#include "exact/poly_producer.h"
 
 using namespace pbound;
 using pbound::testing::q;

@@ -6,6 +6,7 @@
 #include "input/spec.h"
 #include "input/spec_json.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 using namespace pbound;
 using nlohmann::json;

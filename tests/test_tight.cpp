@@ -17,6 +17,7 @@
 #include "certify/skew_certificate.h"
 #include "catalog/examples.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

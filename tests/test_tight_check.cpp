@@ -14,6 +14,7 @@
 #include "check/tight_cover.h"
 #include "forge.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

@@ -19,6 +19,7 @@
 #include "catalog/examples.h"
 #include "forge.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

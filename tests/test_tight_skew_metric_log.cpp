@@ -17,6 +17,7 @@
 #include "input/spec.h"
 #include "forge.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

@@ -19,6 +19,7 @@
 #include "optimize/tight_tune.h"
 #include "catalog/examples.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

@@ -15,6 +15,7 @@
 #include "input/design_spec.h"
 #include "input/spec.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 namespace {

@@ -5,6 +5,7 @@
 #include "exact/algebraic.h"
 #include "exact/bell.h"
 #include "exact/input_error.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

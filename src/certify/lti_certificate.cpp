@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "exact/feedback_text.h"
+#include "exact/matrix_algebra.h"
 
 
 namespace pbound {

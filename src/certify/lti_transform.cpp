@@ -5,6 +5,7 @@
 #include "exact/half_plane.h"
 #include "exact/input_error.h"
 #include "exact/matrix_poly.h"
+#include "exact/matrix_algebra.h"
 
 namespace pbound {
 

@@ -7,6 +7,7 @@
 #include "exact/sign_conditions.h"
 #include "exact/input_error.h"
 #include "exact/isolation_budget.h"
+#include "exact/matrix_algebra.h"
 
 namespace pbound {
 

@@ -9,6 +9,8 @@
 #include "exact/nth_root.h"
 #include "certify/hemisphere_bound.h"
 #include "certify/sphere_sup.h"
+#include "exact/poly_producer.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -12,6 +12,7 @@
 #include "input/design_spec.h"
 #include "input/sha256.h"
 #include "input/spec_json.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -12,6 +12,7 @@
 #include "numeric/tape.h"
 #include "optimize/measure_run.h"
 #include "input/spec_json.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -4,6 +4,7 @@
 #include "certify/chain_certificate.h"
 #include "catalog/examples.h"
 #include "cli/reproduce.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

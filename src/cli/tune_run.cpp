@@ -10,6 +10,7 @@
 #include "optimize/decay_rate.h"
 #include "optimize/lti_tight.h"
 #include "input/spec.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

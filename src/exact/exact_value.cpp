@@ -1,4 +1,5 @@
 #include "exact/exact_value.h"
+#include "exact/rational_convert.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,5 @@
 #include "exact/extremum.h"
+#include "exact/rational_convert.h"
 
 #include <stdexcept>
 

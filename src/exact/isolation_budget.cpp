@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "exact/budget_error.h"
+#include "exact/poly_producer.h"
 
 namespace pbound {
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "exact/linear_algebra.h"
+#include "exact/matrix_algebra.h"
 
 namespace pbound {
 

@@ -1,4 +1,5 @@
 #include "exact/matrix_poly.h"
+#include "exact/matrix_algebra.h"
 
 #include <stdexcept>
 

@@ -53,8 +53,4 @@ class MPoly {
   std::map<Exponents, QPoly> terms_;
 };
 
-// The Lie derivative sum_i (dP/dv_i) F_i of P along the polynomial vector field F (one
-// component per variable): the time derivative of P along the solutions of v' = F(v).
-MPoly lie_derivative(const MPoly& P, const std::vector<MPoly>& field);
-
 }  // namespace pbound

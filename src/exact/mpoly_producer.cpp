@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "exact/mpoly.h"
+#include "exact/poly_producer.h"
 
 namespace pbound {
 

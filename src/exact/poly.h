@@ -70,8 +70,4 @@ QPoly positive_remainder(const QPoly& a, const QPoly& b);
 // denominators; returns d.
 Integer common_denominator(const std::vector<Rational>& c, std::vector<Integer>& numerators);
 
-// Primitive integer polynomial with the same roots (content removed, positive leading term
-// not enforced). Used by exact root isolation.
-std::vector<Integer> integer_multiple(const QPoly& p);
-
 }  // namespace pbound

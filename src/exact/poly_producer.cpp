@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "exact/poly.h"
+#include "exact/poly_producer.h"
 
 namespace pbound {
 

@@ -4,6 +4,7 @@
 
 #include "exact/input_error.h"
 #include "exact/rational.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

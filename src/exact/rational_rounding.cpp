@@ -3,6 +3,7 @@
 #include <mpfr.h>
 
 #include "exact/rational.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "exact/isolation_budget.h"
+#include "exact/poly_producer.h"
 
 namespace pbound {
 

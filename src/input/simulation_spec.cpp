@@ -1,4 +1,5 @@
 #include "input/simulation_spec.h"
+#include "exact/rational_convert.h"
 
 #include <cmath>
 #include <random>

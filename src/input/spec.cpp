@@ -4,6 +4,7 @@
 #include "input/nearest_name.h"
 #include "input/spec_json.h"
 #include "input/units.h"
+#include "exact/rational_convert.h"
 
 #include <algorithm>
 #include <fstream>

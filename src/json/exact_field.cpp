@@ -1,4 +1,5 @@
 #include "json/exact_field.h"
+#include "exact/rational_convert.h"
 
 #include <cmath>
 

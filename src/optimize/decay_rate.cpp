@@ -7,6 +7,7 @@
 
 #include "exact/half_plane.h"
 #include "exact/matrix_poly.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -11,6 +11,8 @@
 #include "exact/input_error.h"
 #include "optimize/lti_tight.h"
 #include "optimize/tight_tune.h"
+#include "exact/matrix_algebra.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -1,4 +1,5 @@
 #include "optimize/lti_tight.h"
+#include "exact/matrix_algebra.h"
 
 
 namespace pbound {

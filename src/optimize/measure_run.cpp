@@ -7,6 +7,7 @@
 #include "numeric/jets.h"
 #include "optimize/certified_loop.h"
 #include "input/spec.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -8,6 +8,7 @@
 #include "numeric/jets.h"
 #include "numeric/saturation_jet.h"
 #include "numeric/scalar_traits.h"
+#include "exact/matrix_algebra.h"
 
 namespace pbound {
 

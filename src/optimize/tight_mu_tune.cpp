@@ -1,4 +1,5 @@
 #include "optimize/tight_mu_tune.h"
+#include "exact/rational_convert.h"
 
 #include <algorithm>
 #include <nlopt.hpp>

@@ -5,6 +5,7 @@
 
 #include "exact/input_error.h"
 #include "interval/interval_root.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 

@@ -1,4 +1,5 @@
 #include "optimize/tight_tune.h"
+#include "exact/rational_convert.h"
 
 #include <chrono>
 #include <optional>

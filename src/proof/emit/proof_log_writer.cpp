@@ -34,7 +34,10 @@ std::string proof_log_header() {
 
 void write_proof_log(std::ostream& out, const std::vector<Fact>& facts) {
   out << proof_log_header() << "\n";
-  for (const auto& f : facts) out << fact_to_json(f).dump() << "\n";
+  for (const auto& f : facts) {
+    const nlohmann::json line = {{"id", f.id}, {"rule", f.rule}, {"statement", f.statement}, {"cites", f.cites}, {"data", f.data}};
+    out << line.dump() << "\n";
+  }
 }
 
 std::string ProofLog::jsonl() const {

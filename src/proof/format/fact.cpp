@@ -4,10 +4,6 @@
 
 namespace pbound {
 
-nlohmann::json fact_to_json(const Fact& f) {
-  return {{"id", f.id}, {"rule", f.rule}, {"statement", f.statement}, {"cites", f.cites}, {"data", f.data}};
-}
-
 Fact fact_from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw std::invalid_argument("a fact must be a JSON object");
   auto text = [&](const char* key) {

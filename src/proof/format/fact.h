@@ -24,8 +24,6 @@ struct Fact {
   std::string statement;
 };
 
-nlohmann::json fact_to_json(const Fact& f);
-
 // Throws std::invalid_argument naming what is missing or of the wrong type.
 Fact fact_from_json(const nlohmann::json& j);
 
