@@ -199,9 +199,10 @@ TEST(Budgets, ACheckStoppedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsE
 
 // A complete result that stdout does not take (its reader holds the pipe open and never reads):
 // the run still ends, with exit 2 and the budget's one line once the writing allowance has
-// passed, not before it; a reader that reads gets the whole result (the test above). The output
-// (400 logs' JSON, about 190 KB) is larger than a pipe's buffer, so the write blocks.
-TEST(Budgets, AResultStdoutDoesNotTakeEndsTheRunAfterTheWritingAllowanceNotBefore) {
+// passed without stdout taking a byte, not before it. A reader that reads slowly, the whole
+// result taking longer than the allowance, gets all of it and exit 0. The output (400 logs'
+// JSON, about 190 KB) is larger than a pipe's buffer, so the writes block.
+TEST(Budgets, AStalledReaderEndsTheRunAfterTheWritingAllowanceAndASlowOneGetsTheWholeResult) {
   using namespace pbound::testing;
   std::string logs;
   for (int i = 0; i < 400; ++i) logs += " " + source_path("tests/data/golden/accepted/skew_oscillator.jsonl");
@@ -209,18 +210,29 @@ TEST(Budgets, AResultStdoutDoesNotTakeEndsTheRunAfterTheWritingAllowanceNotBefor
   const std::string fifo = dir + "/out", err = dir + "/err";
   ASSERT_EQ(run_command("rm -f " + fifo + " && mkfifo " + fifo).exit_code, 0);
   for (const std::string& program : {std::string(PBOUND_CHECK_BINARY), std::string(PBOUND_BINARY) + " check"}) {
-    const auto start = std::chrono::steady_clock::now();
+    const std::string command = program + " --json --threads 1 --max-seconds 2" + logs;
+    const RunResult whole = run_command(command + " 2>/dev/null");
+    ASSERT_EQ(whole.exit_code, 0) << program;
+    ASSERT_GT(whole.out.size(), 150000u) << program;
+    auto start = std::chrono::steady_clock::now();
     // fd 3 opens the fifo for reading and writing, so the program's open does not wait for a
     // reader, and nobody reads; timeout turns a hang into exit 124.
-    const RunResult r = run_command("exec 3<>" + fifo + "; timeout 60 " + program + " --json --threads 1 --max-seconds 2" + logs +
-                                    " >" + fifo + " 2>" + err + "; echo $?");
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const RunResult stalled = run_command("exec 3<>" + fifo + "; timeout 60 " + command + " >" + fifo + " 2>" + err + "; echo $?");
+    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string message = read_text_file(err);
-    EXPECT_EQ(r.out, "2\n") << program << ": " << message;
-    EXPECT_NE(message.find("budget: the result was complete, but stdout did not take all of it within 5 s"), std::string::npos)
+    EXPECT_EQ(stalled.out, "2\n") << program << ": " << message;
+    EXPECT_NE(message.find("budget: the result was complete, but stdout took none of it for 5 s"), std::string::npos)
         << program << ": " << message;
     EXPECT_EQ(line_count(message), 1) << program << ": " << message;
     EXPECT_GE(seconds, pbound::kMinWritingSeconds) << program;
+    // 2 KiB every 0.1 s: about 10 s for the whole result, twice the allowance.
+    start = std::chrono::steady_clock::now();
+    const RunResult slow = run_command("{ timeout 60 " + command + " 2>" + err + "; echo $? > " + dir + "/code; } | " +
+                                       "{ n=0; while c=$(dd bs=2048 count=1 2>/dev/null | wc -c) && [ $c -gt 0 ]; do n=$((n + c)); sleep 0.1; done; echo $n; }");
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(read_text_file(dir + "/code"), "0\n") << program << ": " << read_text_file(err);
+    EXPECT_EQ(slow.out, std::to_string(whole.out.size()) + "\n") << program;
+    EXPECT_GT(seconds, pbound::kMinWritingSeconds) << program << ": the slow reader was not slower than the allowance";
   }
 }
 

@@ -66,9 +66,7 @@ int main(int argc, char** argv) {
     std::ostringstream result;  // written only once the time limit can no longer end the run
     const int code = pbound::check::run_check_command(options, result);
     pbound::end_run_budget();
-    std::cout << result.str();
-    std::cout.flush();
-    if (!std::cout) refuse("cannot write the result");
+    if (!std::cout.flush() || !pbound::write_result(result.str())) refuse("cannot write the result");
     pbound::end_output_budget();
     return code;
   } catch (const pbound::InputError& e) {

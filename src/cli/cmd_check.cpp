@@ -31,10 +31,9 @@ void register_check(CLI::App& app, CommandRunner& run) {
       std::ostringstream result;  // written only once the time limit can no longer end the run
       const int code = check::run_check_command(*o, result);
       end_run_budget();
-      std::cout << result.str();
       // Exit 1 is the checker's "a fact fails": an output that cannot be written is exit 2, as
       // for pbound-check.
-      if (!std::cout.flush()) throw InputError("stdout", "cannot write the result");
+      if (!std::cout.flush() || !write_result(result.str())) throw InputError("stdout", "cannot write the result");
       return code;
     };
   });

@@ -4,6 +4,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -38,7 +40,7 @@ std::optional<std::chrono::steady_clock::time_point> g_deadline;
 enum class Phase { Computing, Writing, Done };
 std::mutex g_ending;
 Phase g_phase = Phase::Computing;
-std::chrono::steady_clock::time_point g_writing_since;
+std::chrono::steady_clock::time_point g_writing_since;  // or the last piece stdout took
 
 void* gmp_alloc(std::size_t n) {
   void* p = std::malloc(n);
@@ -96,22 +98,26 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
   const double allowance = budget.max_seconds > kMinWritingSeconds ? budget.max_seconds : kMinWritingSeconds;
   const std::string wsecs = number(allowance);
   std::snprintf(g_write_message, sizeof g_write_message,
-                "%s: error: budget: the result was complete, but stdout did not take all of it within %s s (is its "
-                "reader still reading?)\n",
+                "%s: error: budget: the result was complete, but stdout took none of it for %s s (is its reader "
+                "still reading?)\n",
                 program, wsecs.c_str());
   const auto writing = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(allowance));
   std::thread([deadline, writing] {
     std::this_thread::sleep_until(deadline);
-    std::chrono::steady_clock::time_point written_by;
     {
       std::lock_guard<std::mutex> lock(g_ending);
       if (g_phase == Phase::Computing) stop_with(g_time_message);
-      if (g_phase == Phase::Done) return;
-      written_by = g_writing_since + writing;
     }
-    std::this_thread::sleep_until(written_by);
-    std::lock_guard<std::mutex> lock(g_ending);
-    if (g_phase == Phase::Writing) stop_with(g_write_message);
+    for (;;) {  // writing: each piece stdout takes renews the allowance
+      std::chrono::steady_clock::time_point stalled_at;
+      {
+        std::lock_guard<std::mutex> lock(g_ending);
+        if (g_phase == Phase::Done) return;
+        stalled_at = g_writing_since + writing;
+        if (std::chrono::steady_clock::now() >= stalled_at) stop_with(g_write_message);
+      }
+      std::this_thread::sleep_until(stalled_at);
+    }
   }).detach();
 }
 
@@ -120,6 +126,19 @@ void end_run_budget() {
   if (g_phase != Phase::Computing) return;
   g_phase = Phase::Writing;
   g_writing_since = std::chrono::steady_clock::now();
+}
+
+bool write_result(const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(1, text.data() + done, std::min<std::size_t>(text.size() - done, 1 << 16));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+    std::lock_guard<std::mutex> lock(g_ending);
+    g_writing_since = std::chrono::steady_clock::now();
+  }
+  return true;
 }
 
 void end_output_budget() {

@@ -14,6 +14,7 @@
 // budget_options.h).
 #include <chrono>
 #include <optional>
+#include <string>
 
 namespace pbound {
 
@@ -27,17 +28,21 @@ struct RunBudget {
 // run (pbound removes its temporary output files there).
 void enforce_run_budget(const RunBudget& budget, const char* program = "pbound", void (*before_exit)() = nullptr);
 
-// Writing a complete result gets an allowance of its own, max(--max-seconds, this), so that a
-// reader of stdout that stops reading cannot hang the run, and a fast one is never cut off.
+// Writing a complete result gets an allowance of its own, max(--max-seconds, this), renewed by
+// each piece stdout takes: a reader that stops reading cannot hang the run, and a slow one that
+// keeps reading is never cut off.
 constexpr double kMinWritingSeconds = 5;
 
-// The run's result is complete: from now on the time limit no longer ends the process; writing
-// the result must end within the writing allowance, counted from this call, or the process
-// ends with exit 2 and one line. A command that holds its result until then (pbound check,
-// pbound-check) never prints a verdict and exits 2 for the time limit; main calls it again once
-// any command returns, before the final flush of stdout. If the limit passed first, the process
-// has ended. Calling it again does nothing.
+// The run's result is complete: from now on the time limit no longer ends the process; stdout
+// must take some of the result within the writing allowance, counted from this call and from
+// each piece write_result writes, or the process ends with exit 2 and one line. A command that
+// holds its result until then (pbound check, pbound-check) never prints a verdict and exits 2
+// for the time limit; main calls it again once any command returns, before the final flush of
+// stdout. If the limit passed first, the process has ended. Calling it again does nothing.
 void end_run_budget();
+// Writes text to stdout (fd 1: flush std::cout first) in pieces, each renewing the writing
+// allowance; false when stdout refuses it. Call after end_run_budget.
+bool write_result(const std::string& text);
 // The result is written (stdout flushed): nothing of the budget ends the process any more.
 void end_output_budget();
 
