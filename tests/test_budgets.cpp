@@ -199,8 +199,8 @@ TEST(Budgets, ACheckStoppedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsE
 
 // A complete result that stdout does not take (its reader holds the pipe open and never reads):
 // the run still ends, with exit 2 and the budget's one line once the writing allowance has
-// passed without stdout taking a byte, not before it. A reader that reads slowly, the whole
-// result taking longer than the allowance, gets all of it and exit 0. The output (400 logs'
+// passed without stdout taking a byte, not before it. A reader that reads slowly, taking less
+// than a pipe's page for longer than the allowance, gets all of it and exit 0. The output (400 logs'
 // JSON, about 190 KB) is larger than a pipe's buffer, so the writes block.
 TEST(Budgets, AStalledReaderEndsTheRunAfterTheWritingAllowanceAndASlowOneGetsTheWholeResult) {
   using namespace pbound::testing;
@@ -225,10 +225,13 @@ TEST(Budgets, AStalledReaderEndsTheRunAfterTheWritingAllowanceAndASlowOneGetsThe
         << program << ": " << message;
     EXPECT_EQ(line_count(message), 1) << program << ": " << message;
     EXPECT_GE(seconds, pbound::kMinWritingSeconds) << program;
-    // 2 KiB every 0.1 s: about 10 s for the whole result, twice the allowance.
+    // 100 bytes every 0.5 s for 8 s, then the rest at once: in the slow part no write returns
+    // (the pipe is full and no page of it is emptied), only the bytes the reader takes show
+    // that it reads.
     start = std::chrono::steady_clock::now();
     const RunResult slow = run_command("{ timeout 60 " + command + " 2>" + err + "; echo $? > " + dir + "/code; } | " +
-                                       "{ n=0; while c=$(dd bs=2048 count=1 2>/dev/null | wc -c) && [ $c -gt 0 ]; do n=$((n + c)); sleep 0.1; done; echo $n; }");
+                                       "{ n=0; i=0; while [ $i -lt 16 ]; do c=$(dd bs=100 count=1 2>/dev/null | wc -c); n=$((n + c)); "
+                                       "sleep 0.5; i=$((i + 1)); done; c=$(wc -c); echo $((n + c)); }");
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(read_text_file(dir + "/code"), "0\n") << program << ": " << read_text_file(err);
     EXPECT_EQ(slow.out, std::to_string(whole.out.size()) + "\n") << program;

@@ -1,6 +1,7 @@
 #include "cli/run_budget.h"
 
 #include <gmp.h>
+#include <sys/ioctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -41,6 +42,13 @@ enum class Phase { Computing, Writing, Done };
 std::mutex g_ending;
 Phase g_phase = Phase::Computing;
 std::chrono::steady_clock::time_point g_writing_since;  // or the last piece stdout took
+
+// The bytes written into stdout that its reader has not taken yet, when stdout is a pipe;
+// -1 otherwise.
+int unread_in_stdout() {
+  int n = 0;
+  return ::ioctl(1, FIONREAD, &n) == 0 ? n : -1;
+}
 
 void* gmp_alloc(std::size_t n) {
   void* p = std::malloc(n);
@@ -108,15 +116,20 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
       std::lock_guard<std::mutex> lock(g_ending);
       if (g_phase == Phase::Computing) stop_with(g_time_message);
     }
-    for (;;) {  // writing: each piece stdout takes renews the allowance
-      std::chrono::steady_clock::time_point stalled_at;
+    // Writing: what stdout takes renews the allowance. A write into a pipe returns only once
+    // all of it is in the pipe, so the bytes the reader has taken from the pipe count too.
+    int last_unread = unread_in_stdout();
+    for (;;) {
       {
         std::lock_guard<std::mutex> lock(g_ending);
         if (g_phase == Phase::Done) return;
-        stalled_at = g_writing_since + writing;
-        if (std::chrono::steady_clock::now() >= stalled_at) stop_with(g_write_message);
+        const auto now = std::chrono::steady_clock::now();
+        const int unread = unread_in_stdout();
+        if (unread >= 0 && unread < last_unread) g_writing_since = now;
+        last_unread = unread;
+        if (now >= g_writing_since + writing) stop_with(g_write_message);
       }
-      std::this_thread::sleep_until(stalled_at);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }).detach();
 }
@@ -131,7 +144,7 @@ void end_run_budget() {
 bool write_result(const std::string& text) {
   std::size_t done = 0;
   while (done < text.size()) {
-    const ssize_t n = ::write(1, text.data() + done, std::min<std::size_t>(text.size() - done, 1 << 16));
+    const ssize_t n = ::write(1, text.data() + done, std::min<std::size_t>(text.size() - done, 4096));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
     done += static_cast<std::size_t>(n);

@@ -28,9 +28,10 @@ struct RunBudget {
 // run (pbound removes its temporary output files there).
 void enforce_run_budget(const RunBudget& budget, const char* program = "pbound", void (*before_exit)() = nullptr);
 
-// Writing a complete result gets an allowance of its own, max(--max-seconds, this), renewed by
-// each piece stdout takes: a reader that stops reading cannot hang the run, and a slow one that
-// keeps reading is never cut off.
+// Writing a complete result gets an allowance of its own, max(--max-seconds, this), renewed
+// whenever stdout takes some of it (a write returns, or the reader of a pipe takes bytes from
+// it): a reader that stops reading cannot hang the run, and a slow one that keeps reading is
+// never cut off.
 constexpr double kMinWritingSeconds = 5;
 
 // The run's result is complete: from now on the time limit no longer ends the process; stdout
