@@ -225,6 +225,9 @@ TEST(Budgets, AStalledReaderEndsTheRunAfterTheWritingAllowanceAndASlowOneGetsThe
         << program << ": " << message;
     EXPECT_EQ(line_count(message), 1) << program << ": " << message;
     EXPECT_GE(seconds, pbound::kMinWritingSeconds) << program;
+    // stderr the same stalled pipe (2>&1): the line cannot be written, the run ends all the same.
+    const RunResult both = run_command("exec 3<>" + fifo + "; timeout 60 " + command + " >" + fifo + " 2>&1; echo $?");
+    EXPECT_EQ(both.out, "2\n") << program << " with 2>&1 into the stalled pipe";
     // 100 bytes every 0.5 s for 8 s, then the rest at once: in the slow part no write returns
     // (the pipe is full and no page of it is emptied), only the bytes the reader takes show
     // that it reads.

@@ -289,11 +289,11 @@ TEST(ProofFormat, TheCheckerGivesEachGoldenLogItsStoredOutcome) {
 
 // The document says which facts each rule cites (docs/proof-format.md, "cites"), and that
 // they must be among a fact's cites: so a second checker written from it requires them. The
-// checker must then require them too: every cite of every fact of the accepted golden logs and
-// of a tight log, dropped, fails the log, except those of the problem statements, which the
-// document lists as citing none (they read the LTI prefix by its fixed ids). One drop per rule
-// and kind of cite (the id without its indices).
-TEST(ProofFormat, EveryCiteTheDocumentListsIsRequiredByTheChecker) {
+// checker must then require them too: every cite the producer writes in the accepted golden
+// logs and in a tight log, dropped, fails the log at that fact, except those of the problem
+// statements, which the document lists as citing none (they read the LTI prefix by its fixed
+// ids). One drop per rule and kind of cite (the id without its indices).
+TEST(ProofFormat, EveryCiteOfAnAcceptedLogIsRequiredAtItsFact) {
   std::vector<std::string> paths;
   for (const auto& e : fs::directory_iterator(golden_dir() / "accepted")) paths.push_back(e.path().string());
   std::sort(paths.begin(), paths.end());
@@ -313,8 +313,12 @@ TEST(ProofFormat, EveryCiteTheDocumentListsIsRequiredByTheChecker) {
         std::vector<Fact> forged = log;
         auto& cites = forged[i].cites;
         cites.erase(std::remove(cites.begin(), cites.end(), c), cites.end());
-        EXPECT_FALSE(check::check_log(forged).ok) << path << ": fact " << log[i].id << " (rule " << log[i].rule << ", cites "
-                                                   << rule_doc(log[i].rule).premises << ") accepted without citing " << c;
+        const check::CheckResult r = check::check_log(forged);
+        EXPECT_FALSE(r.ok) << path << ": fact " << log[i].id << " (rule " << log[i].rule << ", cites "
+                           << rule_doc(log[i].rule).premises << ") accepted without citing " << c;
+        if (!r.ok) {
+          EXPECT_EQ(r.failure->id, log[i].id) << path << ": without its cite " << c << ": " << r.failure->what;
+        }
         ++dropped;
       }
     }

@@ -1,6 +1,7 @@
 #include "cli/run_budget.h"
 
 #include <gmp.h>
+#include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -25,10 +26,15 @@ char g_time_message[256];
 char g_write_message[256];
 void (*g_before_exit)() = nullptr;
 
+// The line goes to stderr only if stderr can take it within 100 ms: stderr may be the same
+// stalled pipe as stdout (2>&1), and a blocked write would hang the run it ends.
 [[noreturn]] void stop_with(const char* message) {
   if (g_before_exit) g_before_exit();
-  ssize_t ignored = ::write(2, message, std::strlen(message));
-  (void)ignored;
+  pollfd err{2, POLLOUT, 0};
+  if (::poll(&err, 1, 100) == 1 && (err.revents & POLLOUT)) {
+    ssize_t ignored = ::write(2, message, std::strlen(message));
+    (void)ignored;
+  }
   ::_exit(2);
 }
 
@@ -146,6 +152,11 @@ bool write_result(const std::string& text) {
   while (done < text.size()) {
     const ssize_t n = ::write(1, text.data() + done, std::min<std::size_t>(text.size() - done, 4096));
     if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {  // a non-blocking stdout: wait until it takes more
+      pollfd out{1, POLLOUT, 0};
+      ::poll(&out, 1, 100);
+      continue;
+    }
     if (n <= 0) return false;
     done += static_cast<std::size_t>(n);
     std::lock_guard<std::mutex> lock(g_ending);
