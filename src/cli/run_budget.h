@@ -30,8 +30,8 @@ void enforce_run_budget(const RunBudget& budget, const char* program = "pbound",
 
 // Writing a complete result gets an allowance of its own, max(--max-seconds, this), renewed
 // whenever stdout takes some of it (a write returns, or the reader of a pipe takes bytes from
-// it): a reader that stops reading cannot hang the run, and a slow one that keeps reading is
-// never cut off.
+// it): a reader that stops reading cannot hang the run, and a slow one that keeps reading a
+// pipe is never cut off (on a socket or a terminal, only returning writes show progress).
 constexpr double kMinWritingSeconds = 5;
 
 // The run's result is complete: from now on the time limit no longer ends the process; stdout
