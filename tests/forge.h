@@ -86,6 +86,33 @@ inline void shrink_enclosure_to_lower_half(Fact& leaf) {
   leaf.data["enclosure"][1] = exact_string(Rational(lo + (hi - lo) / 2));
 }
 
+// Skew logs: the first leaf of the witness's order whose box holds the witness's point (w, tau),
+// a point of the hemisphere; its claim raised above the witness's exact value, so that it is false
+// at that point whatever the checker's method. Returns the leaf's index.
+inline std::size_t shrink_a_leaf_below_the_witness(std::vector<Fact>& log) {
+  const Fact* witness = nullptr;
+  for (const Fact& f : log)
+    if (f.rule == "tight.skew.witness" && f.data["point"].is_array()) witness = witness ? witness : &f;
+  if (!witness) throw std::logic_error("no witness with a rational point");
+  const int order = witness->data["order"].get<int>();
+  const Rational v = parse_rational(witness->data["value"]);
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    Fact& f = log[i];
+    if (f.rule != "tight.skew.leaf" || f.data["order"].get<int>() != order) continue;
+    bool holds = true;
+    for (std::size_t k = 0; k < f.data["lo"].size(); ++k) {
+      const Rational x = parse_rational(witness->data["point"][k]);
+      holds = holds && parse_rational(f.data["lo"][k]) <= x && x <= parse_rational(f.data["hi"][k]);
+    }
+    if (!holds) continue;
+    const Rational up = parse_rational(f.data["enclosure"][1]);
+    f.data["enclosure"] = {exact_string(Rational(v + abs_q(v) / 1000 + Rational(1, 1L << 40))), exact_string(Rational(abs_q(up) + abs_q(v) + 1))};
+    restate(f);
+    return i;
+  }
+  throw std::logic_error("no leaf holds the witness");
+}
+
 // A leaf's box [lo, hi] from its data, its two halves split at the midpoint of the widest side
 // (the split the checker's bisection makes), and its centre.
 struct LeafBox {

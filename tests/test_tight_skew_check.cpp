@@ -7,7 +7,9 @@
 // producer's polynomials, since the producer's tight search is for q = 1 here.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <random>
 
 #include "certify/skew_certificate.h"
 #include "check/checker.h"
@@ -87,42 +89,145 @@ TEST(SkewTightLog, ADroppedLeafIsRejectedAtItsBound) {
 
 TEST(SkewTightLog, AShrunkEnclosureIsRejectedAtItsLeaf) {
   std::vector<Fact> log = honest_log();
-  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 2, [](const Fact& f) { return !claimed_empty(f); })];
-  shrink_enclosure_to_lower_half(leaf);
+  const std::string id_of_leaf = log[shrink_a_leaf_below_the_witness(log)].id;
   auto [id, what] = rejection(log);
-  EXPECT_EQ(id, leaf.id);
+  EXPECT_EQ(id, id_of_leaf);
   EXPECT_NE(what.find("does not contain"), std::string::npos) << what;
 }
 
-// A leaf's claim is about every point of its box: a true claim narrower than the checker's
-// enclosure of the whole box (the union of its enclosures of the two halves) is accepted; a claim
-// above the polynomial's exact value at the box's centre is false and rejected at that leaf.
+// A rational point of the round hemisphere |w|^2 + tau^2 = 1 inside the box, if the one found
+// there lies in it: the box's centre projected stereographically from (0, .., 0, -1), the image
+// rounded to a short rational and mapped back (inverse stereographic maps are rational).
+std::optional<std::vector<Rational>> round_hemisphere_point_in(const LeafBox& box) {
+  std::vector<Rational> c = centre(box);
+  double norm = 0;
+  for (const Rational& x : c) norm += x.get_d() * x.get_d();
+  norm = std::sqrt(norm);
+  if (!(norm > 0)) return std::nullopt;
+  const std::size_t n = c.size() - 1;
+  const double tau = c[n].get_d() / norm;
+  std::vector<Rational> u(n);
+  Rational u2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = Rational(static_cast<long>(std::llround(c[i].get_d() / norm / (1 + tau) * (1L << 40))), 1L << 40);
+    u[i].canonicalize();
+    u2 += u[i] * u[i];
+  }
+  std::vector<Rational> v(n + 1);
+  for (std::size_t i = 0; i < n; ++i) v[i] = 2 * u[i] / (1 + u2);
+  v[n] = (1 - u2) / (1 + u2);
+  for (std::size_t i = 0; i <= n; ++i)
+    if (v[i] < box.lo[i] || v[i] > box.hi[i]) return std::nullopt;
+  return v;
+}
+
+// A leaf's claim is about every point of its box on the hemisphere: a true claim narrower than
+// the checker's enclosure of the whole box (the union of its enclosures of the two halves, or its
+// enclosure of the box narrowed to the hemisphere) is accepted; a claim above the polynomial's
+// exact value at a point of the hemisphere in the box is false and rejected at that leaf.
 TEST(SkewTightLog, ATrueClaimNarrowerThanTheWholeBoxEnclosureIsAcceptedAndAFalseOneIsNot) {
   const SkewCertificate cert = skew_certificate(parse_skew_problem(load_example("harmonic_oscillator")));
   const std::vector<Fact>& log = honest_log();
-  int narrowed = 0;
-  for (std::size_t i = 0; i < log.size() && narrowed < 3; ++i) {
+  int by_halves = 0, by_hemisphere = 0, falsified = 0;
+  for (std::size_t i = 0; i < log.size(); ++i) {
     const Fact& f = log[i];
     if (f.rule != "tight.skew.leaf" || claimed_empty(f)) continue;
     const int j = f.data["order"].get<int>();
     check::BoxPolynomial P(cert.U[j], cert.beta_used);
     const LeafBox box = leaf_box(f);
+    const check::DInterval whole = P.enclose(box.lo, box.hi);
+    auto narrower = [&](const Rational& lo, const Rational& hi) { return !(lo <= whole.lo.exact() && whole.hi.exact() <= hi); };
+    const auto accepted_with = [&](const Rational& lo, const Rational& hi) {
+      std::vector<Fact> forged = log;
+      forged[i].data["enclosure"] = {exact_string(lo), exact_string(hi)};
+      restate(forged[i]);
+      return check::check_log(forged).ok;
+    };
     const auto [left, right] = halves(box);
-    const check::DInterval whole = P.enclose(box.lo, box.hi), a = P.enclose(left.lo, left.hi), b = P.enclose(right.lo, right.hi);
+    const check::DInterval a = P.enclose(left.lo, left.hi), b = P.enclose(right.lo, right.hi);
     const Rational u_lo = std::min(a.lo.exact(), b.lo.exact()), u_hi = std::max(a.hi.exact(), b.hi.exact());
-    if (u_lo <= whole.lo.exact() && whole.hi.exact() <= u_hi) continue;  // the halves gain nothing here
-    std::vector<Fact> forged = log;
-    forged[i].data["enclosure"] = {exact_string(u_lo), exact_string(u_hi)};
-    restate(forged[i]);
-    EXPECT_TRUE(check::check_log(forged).ok) << f.id;
-    const Rational v = cert.U[j](centre(box), cert.beta_used);
-    forged = log;
-    forged[i].data["enclosure"] = {exact_string(v + abs_q(v) / 1000 + Rational(1, 1L << 40)), exact_string(u_hi + 1)};
-    restate(forged[i]);
-    EXPECT_EQ(rejection(forged).first, f.id);
-    ++narrowed;
+    if (by_halves < 3 && narrower(u_lo, u_hi)) {
+      EXPECT_TRUE(accepted_with(u_lo, u_hi)) << f.id << " halves";
+      ++by_halves;
+    }
+    std::vector<Rational> lo = box.lo, hi = box.hi;
+    ASSERT_TRUE(check::contract_to_hemisphere(lo, hi, 1)) << f.id;  // the leaf is not claimed empty: it passed
+    const check::DInterval on_h = P.enclose(lo, hi);
+    if (by_hemisphere < 3 && narrower(on_h.lo.exact(), on_h.hi.exact())) {
+      EXPECT_TRUE(accepted_with(on_h.lo.exact(), on_h.hi.exact())) << f.id << " narrowed to the hemisphere";
+      ++by_hemisphere;
+    }
+    const std::optional<std::vector<Rational>> point = round_hemisphere_point_in(box);
+    if (falsified < 3 && point) {
+      const Rational v = cert.U[j](*point, cert.beta_used);
+      std::vector<Fact> forged = log;
+      forged[i].data["enclosure"] = {exact_string(v + abs_q(v) / 1000 + Rational(1, 1L << 40)), exact_string(u_hi + 1)};
+      restate(forged[i]);
+      EXPECT_EQ(rejection(forged).first, f.id);
+      ++falsified;
+    }
   }
-  EXPECT_GT(narrowed, 0);
+  EXPECT_GT(by_halves, 0);
+  EXPECT_GT(by_hemisphere, 0);
+  EXPECT_GT(falsified, 0);
+}
+
+// contract_to_hemisphere keeps every point of the hemisphere |w|_D^2 + tau^(2q) = 1 that lies in
+// the box: exact points (w, tau) with tau^q = s for (y, s) a rational point of the unit sphere
+// and w_i = y_i / d_i in the metric D_i = d_i^2, in random boxes around them, one-sided or not.
+TEST(HemisphereContraction, EveryPointOfTheHemisphereInTheBoxStaysInTheNarrowedBox) {
+  std::mt19937 rng(20261225);
+  auto small = [&](int den) { return Rational(static_cast<long>(rng() % (2 * den + 1)) - den, den); };
+  int narrowed = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const std::size_t n = 1 + rng() % 3;
+    const int q = 1 + static_cast<int>(rng() % 3);
+    std::vector<Rational> metric, d(n, Rational(1));
+    if (rng() % 2) {
+      for (std::size_t i = 0; i < n; ++i) d[i] = Rational(1 + static_cast<long>(rng() % 4), 1 + static_cast<long>(rng() % 3));
+      for (std::size_t i = 0; i < n; ++i) metric.push_back(d[i] * d[i]);
+    }
+    std::vector<Rational> u(n);  // inverse stereographic: (2u, 1 - |u|^2) / (1 + |u|^2)
+    Rational u2 = 0;
+    for (auto& x : u) x = small(7), u2 += x * x;
+    const Rational s = abs_q((1 - u2) / (1 + u2));
+    std::vector<Rational> w(n);
+    for (std::size_t i = 0; i < n; ++i) w[i] = 2 * u[i] / (1 + u2) / d[i];
+    std::vector<Rational> lo(n + 1), hi(n + 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      lo[i] = w[i] - abs_q(small(16)) / 4;
+      hi[i] = rng() % 5 ? w[i] + abs_q(small(16)) / 4 : w[i];
+    }
+    Rational t_lo = abs_q(small(8)) / 2, t_hi = abs_q(small(8)) / 2;  // tau's box: ends with t_lo^q <= s <= t_hi^q
+    if (s == 0) t_lo = 0;  // the equator
+    while (power(t_lo, static_cast<unsigned long>(q)) > s) t_lo /= 2;
+    while (power(t_hi, static_cast<unsigned long>(q)) < s) t_hi = t_hi * 2 + Rational(1, 8);
+    lo[n] = t_lo, hi[n] = std::min(t_hi, Rational(1));
+    const std::vector<Rational> lo0 = lo, hi0 = hi;
+    const bool meets = check::contract_to_hemisphere(lo, hi, q, metric);
+    std::string inputs = "q = " + std::to_string(q) + ", s = " + exact_string(s) + ", box";
+    for (std::size_t i = 0; i <= n; ++i) inputs += " [" + exact_string(lo0[i]) + ", " + exact_string(hi0[i]) + "]";
+    for (const Rational& x : metric) inputs += ", D " + exact_string(x);
+    ASSERT_TRUE(meets) << inputs;
+    for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(lo[i] <= w[i] && w[i] <= hi[i]) << inputs << ": w_" << i + 1 << " = " << exact_string(w[i]);
+    const auto qq = static_cast<unsigned long>(q);
+    ASSERT_TRUE(lo[n] >= 0 && power(lo[n], qq) <= s && s <= power(hi[n], qq)) << inputs << ": tau^q = " << exact_string(s);
+    if (lo != lo0 || hi != hi0) ++narrowed;
+  }
+  EXPECT_GT(narrowed, 1000);  // it narrows, not only keeps
+}
+
+// The narrowing reaches the roots the other terms leave: with w_1 in [9/10, 1], tau^4 <= 19/100
+// on |w|^2 + tau^4 = 1, and with tau in [0, 1/2] and w_2 in [0, 1/10], w_1 >= (1 - 1/16 - 1/100)^(1/2).
+TEST(HemisphereContraction, NarrowsEachCoordinateToTheRootOfWhatTheOthersLeave) {
+  std::vector<Rational> lo = {q(9, 10), q(0), q(0)}, hi = {q(1), q(1, 10), q(1)};
+  ASSERT_TRUE(check::contract_to_hemisphere(lo, hi, 2));
+  const Rational tau4 = power(hi[2], 4);
+  EXPECT_TRUE(tau4 >= q(19, 100) && tau4 - q(19, 100) < Rational(1, 1L << 50)) << exact_string(hi[2]);
+  lo = {q(0), q(0), q(0)}, hi = {q(1), q(1, 10), q(1, 2)};
+  ASSERT_TRUE(check::contract_to_hemisphere(lo, hi, 2));
+  const Rational w1sq = lo[0] * lo[0], bound = 1 - q(1, 16) - q(1, 100);
+  EXPECT_TRUE(w1sq <= bound && bound - w1sq < Rational(1, 1L << 50)) << exact_string(lo[0]);
 }
 
 TEST(SkewTightLog, AMovedBoxEdgeIsRejected) {

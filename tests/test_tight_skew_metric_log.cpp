@@ -159,10 +159,9 @@ TEST(TightSkewMetricLog, ALeafOnTheMetricHemisphereClaimedEmptyIsRejectedAtTheLe
 
 TEST(TightSkewMetricLog, AShrunkLeafEnclosureIsRejectedAtTheLeaf) {
   std::vector<Fact> log = rotated_log();
-  Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 3, [](const Fact& f) { return !claimed_empty(f); })];
-  shrink_enclosure_to_lower_half(leaf);
+  const std::string id_of_leaf = log[shrink_a_leaf_below_the_witness(log)].id;
   auto [id, what] = rejection(log);
-  EXPECT_EQ(id, leaf.id);
+  EXPECT_EQ(id, id_of_leaf);
   EXPECT_NE(what.find("does not contain"), std::string::npos) << what;
 }
 

@@ -5,7 +5,7 @@
 // at the box's midpoint c, intersected with the natural interval extension. Even powers of an
 // interval containing 0 start at 0, as in the producer (optimize/tight_skew.h), so that, term by
 // term, the checker's enclosure lies inside the producer's double-precision one.
-// And the exact test that a box holds no point of the hemisphere |w|_D^2 + tau^(2q) = 1.
+// And the exact narrowing of a box to the hemisphere |w|_D^2 + tau^(2q) = 1.
 #include <vector>
 
 #include "check/dyadic_interval.h"
@@ -35,10 +35,14 @@ class BoxPolynomial {
   int nv_ = 0, degree_ = 0;
 };
 
-// True when no v in [lo, hi] (variables w_1..w_n, tau) has |w|_D^2 + tau^(2q) = 1, |w|_D^2 =
-// sum D_i w_i^2 (metric: the D_i > 0; empty: D = I): the exact range of that sum over the box
-// misses 1. Decided in exact rationals.
-bool misses_hemisphere(const std::vector<Rational>& lo, const std::vector<Rational>& hi, int q,
-                       const std::vector<Rational>& metric = {});
+// Narrows [lo, hi] (variables w_1..w_n, tau) to a box that still holds every point of it on the
+// hemisphere |w|_D^2 + tau^(2q) = 1 (|w|_D^2 = sum D_i w_i^2, the D_i > 0; empty metric: D = I):
+// each D_i w_i^2 (and tau^(2q)) lies within 1 minus the exact range of the other terms, so |w_i|
+// lies between rational roots rounded outward (2^-64). False when the box is proven to hold no
+// such point (then lo, hi are unspecified). Decided in exact rationals.
+bool contract_to_hemisphere(std::vector<Rational>& lo, std::vector<Rational>& hi, int q,
+                            const std::vector<Rational>& metric = {});
+// True when contract_to_hemisphere proves that no point of [lo, hi] is on the hemisphere.
+bool misses_hemisphere(std::vector<Rational> lo, std::vector<Rational> hi, int q, const std::vector<Rational>& metric = {});
 
 }  // namespace pbound::check

@@ -105,7 +105,8 @@ void check_leaf(const Fact& f, const Earlier& e) {
   if (f.data.value("empty", false)) expect(off_hemisphere, "claimed empty, but the box meets the hemisphere");
   if (off_hemisphere) return;
   const BoxPolynomial& P = t.P[static_cast<std::size_t>(j)];
-  require_claim_on_pieces(lo, hi, claim[0], claim[1], [&](const std::vector<Rational>& a, const std::vector<Rational>& b) {
+  require_claim_on_pieces(lo, hi, claim[0], claim[1], [&](std::vector<Rational> a, std::vector<Rational> b) -> std::optional<DInterval> {
+    if (!contract_to_hemisphere(a, b, t.q, t.s.metric)) return std::nullopt;  // no point of H in this piece
     return P.enclose(a, b);
   });
 }

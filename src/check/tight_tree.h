@@ -35,19 +35,20 @@ struct TightRules {
   // this family (n coordinates); the bound requires it inside the log's box.
   std::function<std::pair<std::vector<Rational>, std::vector<Rational>>(const Fact& witness, const Earlier&, std::size_t n)> witness_box;
 };
-// A leaf's claim [claim_lo, claim_hi] is about every point of its box, so it holds when it
-// holds on pieces that cover the box: `enclose(a, b)` (a DInterval containing U^(j) over
-// [a, b]) inside the claim on the box, or, recursively, on its two halves split at the midpoint
-// of the widest side, up to kLeafPieces pieces in all (docs/tight-bounds.md, "Slack policy": a
-// finer method than the checker's own whole-box enclosure only costs time). Throws Mismatch
-// with the whole box's enclosure otherwise.
+// A leaf's claim [claim_lo, claim_hi] is about every point of its box (of its domain, for skew
+// systems the hemisphere), so it holds when it holds on pieces that cover the box:
+// `enclose(a, b)` (a DInterval containing U^(j) over the points of [a, b] in the domain, or
+// nullopt when [a, b] is proven to hold none) inside the claim on the box, or, recursively, on
+// its two halves split at the midpoint of the widest side, up to kLeafPieces pieces in all
+// (docs/tight-bounds.md, "Slack policy": a finer method than the checker's own whole-box
+// enclosure only costs time). Throws Mismatch with the whole box's enclosure otherwise.
 constexpr int kLeafPieces = 64;
 template <class Enclose>
 void require_claim_on_pieces(const std::vector<Rational>& lo, const std::vector<Rational>& hi, const Rational& claim_lo,
                              const Rational& claim_hi, const Enclose& enclose) {
   std::function<bool(const std::vector<Rational>&, const std::vector<Rational>&, int)> holds = [&](const auto& a, const auto& b, int pieces) {
-    const DInterval mine = enclose(a, b);
-    if (claim_lo <= mine.lo.exact() && mine.hi.exact() <= claim_hi) return true;
+    const std::optional<DInterval> mine = enclose(a, b);
+    if (!mine || (claim_lo <= mine->lo.exact() && mine->hi.exact() <= claim_hi)) return true;
     std::size_t widest = 0;
     for (std::size_t i = 1; i < a.size(); ++i)
       if (b[i] - a[i] > b[widest] - a[widest]) widest = i;
@@ -57,7 +58,8 @@ void require_claim_on_pieces(const std::vector<Rational>& lo, const std::vector<
     return holds(a, mid_hi, pieces / 2) && holds(mid_lo, b, pieces - pieces / 2);
   };
   if (holds(lo, hi, kLeafPieces)) return;
-  const DInterval mine = enclose(lo, hi);
+  const std::optional<DInterval> whole = enclose(lo, hi);  // not nullopt: the whole box would have held
+  const DInterval& mine = *whole;
   throw Mismatch("the claimed enclosure does not contain the checker's [" + exact_string(mine.lo.exact()) + ", " +
                  exact_string(mine.hi.exact()) + "], nor do those of " + std::to_string(kLeafPieces) + " pieces of the box");
 }

@@ -155,7 +155,7 @@ const std::vector<RuleDoc>& rule_docs() {
       {"tight.skew.leaf", "docs/tight-bounds.md",
        "P_j over the leaf box's points of the hemisphere lies in the enclosure (empty: the box misses the hemisphere)",
        "tight.skew.spec",
-       "0 <= order <= p; lo <= hi; the box is off the hemisphere when the exact range of |w|_D^2 + tau^(2q) = sum D_i w_i^2 + tau^(2q) over it misses 1; if empty: the box is off the hemisphere; else the box is off the hemisphere (any claim holds), or the claimed enclosure contains the checker's own enclosure of P_order over the box, or, where that does not fit, those of the pieces of the box bisected on its widest side, up to 64 pieces (docs/tight-bounds.md, slack policy)."},
+       "0 <= order <= p; lo <= hi; the box is off the hemisphere when the exact range of |w|_D^2 + tau^(2q) = sum D_i w_i^2 + tau^(2q) over it misses 1; if empty: the box is off the hemisphere; else the box is off the hemisphere (any claim holds), or the claimed enclosure contains the checker's own enclosure of P_order over the box narrowed to the hemisphere (each |w_i|, and tau, between the roots of 1 minus the exact range of the other terms, rounded outward), or, where that does not fit, those of the pieces of the box bisected on its widest side, up to 64 pieces, each narrowed the same way and holding any claim when off the hemisphere (docs/tight-bounds.md, slack policy)."},
       {"tight.skew.witness", "docs/tight-bounds.md",
        "P_j at an exact rational point of the hemisphere (a lower bound on the sup); the state x = w / tau^q when tau > 0; for q > 1 " "and an irrational tau, a proven rational lower bound on |U^(j)| at the state x instead",
        "tight.skew.spec",
