@@ -21,7 +21,7 @@ struct MeasureOptions {
 void register_measure(CLI::App& app, CommandRunner& run) {
   auto o = std::make_shared<MeasureOptions>();
   auto* cmd = app.add_subcommand("measure", "Search the actual sup of |U^(j)| (a lower bound) and compare with the certificate");
-  cmd->add_option("spec", o->spec_path, "spec file (JSON)")->required();
+  cmd->add_option("spec", o->spec_path, "spec or design file (JSON)")->required();
   auto* lam = cmd->add_option("--lambda", o->lambda, "integrator chains: the gain lambda >= 1")->check(non_empty_value());
   cmd->add_option("--beta", o->beta, "skew-symmetric systems: the gain beta > 0")->excludes(lam)->check(non_empty_value());
   cmd->add_flag("--json", o->json, "print one JSON object");
