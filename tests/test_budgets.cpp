@@ -155,7 +155,8 @@ TEST(Budgets, TheCheckerNearItsMemoryLimitEndsWithItsVerdictOrTheBudgetLineNever
   using namespace pbound::testing;
   const std::string log =
       shared_proof_log("tight_triple_integrator_coarse", source_path("examples/triple_integrator.json") + " --tight --gap 0.5 --max-boxes 600");
-  for (long kb : {120000L, 150000L, 180000L, 210000L, 240000L}) {
+  // The lowest limits leave no room for the time limit's own thread: the budget line, not an abort.
+  for (long kb : {12000L, 16000L, 24000L, 40000L, 120000L, 150000L, 180000L, 210000L, 240000L}) {
     const RunResult r = run_command("ulimit -v " + std::to_string(kb) + "; " + std::string(PBOUND_CHECK_BINARY) + " --threads 8 " + log + " 2>&1");
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "ulimit -v " << kb << ": exit " << r.exit_code << ": " << r.out.substr(0, 300);
     if (r.exit_code == 0) {
@@ -164,6 +165,33 @@ TEST(Budgets, TheCheckerNearItsMemoryLimitEndsWithItsVerdictOrTheBudgetLineNever
     if (r.exit_code == 2) {
       EXPECT_NE(r.out.find("budget:"), std::string::npos) << "ulimit -v " << kb << ": " << r.out.substr(0, 300);
     }
+  }
+}
+
+// The branch-and-bound's worker threads and the time limit's thread may not fit a small memory
+// limit (--max-memory, or one the process was started with): a worker that cannot start leaves
+// its boxes to this thread, the missing watchdog ends the run with the budget line; never an
+// abort. Each run ends CERTIFIED (the paper's triple integrator) or with exit 2 and one line.
+TEST(Budgets, TheTightSearchNearItsMemoryLimitEndsWithItsResultOrTheBudgetLineNeverACrash) {
+  const std::string spec = pbound::testing::source_path("examples/triple_integrator.json");
+  auto expect_result_or_budget_line = [](const RunResult& r, const std::string& what) {
+    if (r.exit_code == 127 && r.out.find("error while loading shared libraries") != std::string::npos) return;  // before main
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << what << ": exit " << r.exit_code << ": " << r.out.substr(0, 300);
+    if (r.exit_code == 0) {
+      EXPECT_NE(r.out.find("status: CERTIFIED"), std::string::npos) << what << ": " << r.out.substr(0, 300);
+    }
+    if (r.exit_code == 2) {
+      EXPECT_EQ(line_count(r.out), 1) << what << ": " << r.out.substr(0, 300);
+      EXPECT_NE(r.out.find("budget:"), std::string::npos) << what << ": " << r.out.substr(0, 300);
+    }
+  };
+  for (int mib : {80, 100, 150}) {
+    const std::string args = "certify " + spec + " --tight --quiet --threads 8 --max-memory " + std::to_string(mib);
+    expect_result_or_budget_line(run_pbound(args, kTimeout), args);
+  }
+  for (long kb : {16000L, 40000L, 60000L, 100000L}) {
+    const std::string args = "certify " + spec + " --tight --quiet --threads 8";
+    expect_result_or_budget_line(run_pbound(args, kTimeout, kb), "ulimit -v " + std::to_string(kb) + ": " + args);
   }
 }
 

@@ -328,3 +328,32 @@ TEST(ProofFormat, EveryCiteOfAnAcceptedLogIsRequiredAtItsFact) {
 
 }  // namespace
 }  // namespace pbound
+
+namespace pbound {
+namespace {
+// The format's integers are JSON integers: a monomial's exponents written 1.0 or -0.0 compare
+// equal to the derived ones as JSON values, but they are not of the format's type, and a second
+// checker refuses them; so does pbound's, at that fact.
+TEST(ProofFormat, ExponentsWrittenAsFloatsAreRejectedAtTheirFact) {
+  std::ifstream in(source_path("tests/data/golden/accepted/skew_oscillator.jsonl"));
+  const std::vector<Fact> honest = read_proof_log(in);
+  ASSERT_TRUE(check::check_log(honest).ok);
+  for (const json& replacement : {json(1.0), json(-0.0), json(0.0)}) {
+    std::vector<Fact> log = honest;
+    Fact* M = nullptr;
+    for (Fact& f : log)
+      if (f.rule == "skew.M" && !M) M = &f;
+    ASSERT_NE(M, nullptr);
+    json& ex = M->data["per_beta_power"][0]["terms"][0]["exponents"];
+    bool replaced = false;
+    for (json& e : ex)
+      if (!replaced && e.get<int>() == (replacement.get<double>() == 1.0 ? 1 : 0)) e = replacement, replaced = true;
+    ASSERT_TRUE(replaced) << ex.dump();
+    restate(*M);
+    const auto [id, what] = rejection(log);
+    EXPECT_EQ(id, M->id) << replacement.dump() << ": " << what;
+    EXPECT_NE(what.find("not integers"), std::string::npos) << what;
+  }
+}
+}  // namespace
+}  // namespace pbound

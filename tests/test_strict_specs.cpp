@@ -90,3 +90,33 @@ TEST(StrictSpecs, ANonzeroDiagonalEntryIsNamedOnce) {
   expect_one_line_refusal(r, "diagonal", "diagonal entry A[0][0] = 1 must be 0");
   EXPECT_EQ(r.out.find("but"), std::string::npos) << r.out;
 }
+
+// Nesting 40 000 arrays deep (80 KB) once cost 2.3 GiB before its refusal: each open level held
+// its path. Refused at once, at the top level or inside a field; a plain deep-enough spec passes.
+TEST(StrictSpecs, NestingBeyondTheDepthLimitIsRefusedInOneLineWithoutGrowingMemory) {
+  const std::string deep(40000, '[');
+  expect_one_line_refusal(run_pbound("certify " + write_spec_file("deep_top", deep + std::string(40000, ']')), 30, 1L << 20),
+                          "top level", "nested more than 64");
+  const std::string in_field = R"({"system": {"type": "integrator_chain", "n": 3}, "p": 2, "R": ["2", "20", "18"],
+    "saturation": {"type": "paper_quartic"}, "units": )" + deep + std::string(40000, ']') + "}";
+  expect_one_line_refusal(run_pbound("certify " + write_spec_file("deep_field", in_field), 30, 1L << 20), "in a field", "nested more than 64");
+  const RunResult ok = run_pbound("certify " + write_spec_file("shallow", kChain), 30);
+  EXPECT_EQ(ok.exit_code, 0) << ok.out.substr(0, 300);
+}
+
+// Tight bounds of chains stop at 8 integrators (the interval gradients' size): a longer chain
+// asked for them is bad input, named, not an internal error.
+TEST(StrictSpecs, ATightChainLongerThanEightIsRefusedInOneLineNamingN) {
+  const std::string nine = write_spec_file("chain9", R"({"system": {"type": "integrator_chain", "n": 9}, "p": 1, "R": ["1", "1"],
+    "saturation": {"type": "hermite", "p": 2, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})");
+  expect_one_line_refusal(run_pbound("certify " + nine + " --tight", 60), "n = 9 --tight", "n: is 9: tight bounds");
+  const RunResult recursion = run_pbound("certify " + nine, 60);
+  EXPECT_EQ(recursion.exit_code, 0) << recursion.out.substr(0, 300);
+}
+
+// A range check lets NaN through (every comparison with it is false): --max-seconds nan is refused.
+TEST(StrictSpecs, ANaNTimeLimitIsRefusedInOneLine) {
+  for (const char* v : {"nan", "NaN", "-nan"})
+    expect_one_line_refusal(run_pbound("certify " + write_spec_file("nan_budget", kChain) + " --max-seconds " + v, 30),
+                            std::string("--max-seconds ") + v, "--max-seconds");
+}

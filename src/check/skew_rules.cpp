@@ -184,7 +184,9 @@ void m_rule(const Fact& f, const Earlier& E) {
       const json& term = terms[t++];
       expect_keys(term, {"exponents", "coefficient", "sup_power", "sup_upper", "root", "exact"}, "a term of a bounded polynomial");
       const json& ex = field(term, "exponents");
-      expect(ex.is_array() && ex == json(e), "the bounded polynomial of beta^" + std::to_string(k) + " has another monomial");
+      expect(ex.is_array() && std::all_of(ex.begin(), ex.end(), [](const json& x) { return x.is_number_integer(); }),
+             "a monomial's exponents are not integers");
+      expect(ex == json(e), "the bounded polynomial of beta^" + std::to_string(k) + " has another monomial");
       expect_equal(rational(term, "coefficient"), c, "a coefficient of the bounded polynomial");
       Rational sup = monomial_sup_power(e, q, s);
       expect_equal(rational(term, "sup_power"), sup, "a monomial's sup^(2q)");

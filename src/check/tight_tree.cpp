@@ -7,6 +7,11 @@
 
 namespace pbound::check {
 
+namespace {
+// The replay recurses once per split: deeper trees are refused before the stack is at risk.
+constexpr int kMaxTreeDepth = 4000;
+}  // namespace
+
 using nlohmann::json;
 
 namespace {
@@ -108,7 +113,9 @@ void check_tight_bound(const Fact& f, const Earlier& e, const TightRules& r, int
   Rational upper = 0;
   std::function<void(std::vector<Rational>, std::vector<Rational>, int)> replay = [&](std::vector<Rational> a,
                                                                                     std::vector<Rational> b, int depth) {
-    if (depth > 4000 || pos >= tree.size()) throw Mismatch(f.id + ": the tree ends early");
+    if (depth > kMaxTreeDepth)
+      throw Mismatch(f.id + ": the tree is more than " + std::to_string(kMaxTreeDepth) + " splits deep (the format's limit)");
+    if (pos >= tree.size()) throw Mismatch(f.id + ": the tree ends early");
     const json& node = tree[pos++];
     if (node == "L") {
       if (next_leaf >= leaves.size()) throw Mismatch(f.id + ": more tree leaves than cited leaves");

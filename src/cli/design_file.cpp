@@ -24,7 +24,15 @@ std::string exact_name(const CertifiedLoop& c) { return c.chain ? "recursion" : 
 std::string read_bytes(const fs::path& p, bool& ok) {
   std::ifstream in(p, std::ios::binary);
   ok = static_cast<bool>(in);
-  return ok ? std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()) : std::string();
+  if (!ok) return {};
+  try {  // libstdc++ throws from the buffer on a read error
+    std::string bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>{});
+    ok = !in.bad();
+    return bytes;
+  } catch (const std::exception&) {
+    ok = false;
+    return {};
+  }
 }
 
 // The record against what was proven now, order by order: identical, or what differs.
@@ -45,9 +53,13 @@ std::string proof_log_note(const DesignRecord& d, const std::string& spec_path) 
   if (d.proof_log_path.empty()) return "";
   fs::path p = d.proof_log_path;
   if (p.is_relative()) p = fs::path(spec_path).parent_path() / p;
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (ec || !fs::exists(st)) return "; its proof log " + p.string() + " is not there";
+  if (!fs::is_regular_file(st)) return "; its proof log " + p.string() + " is not a regular file (not read)";  // a pipe or device never ends
   bool ok = false;
   std::string bytes = read_bytes(p, ok);
-  if (!ok) return "; its proof log " + p.string() + " is not there";
+  if (!ok) return "; its proof log " + p.string() + " cannot be read";
   if (sha256_hex(bytes) != d.proof_log_sha256) return "; its proof log " + p.string() + " has changed since (SHA-256 differs)";
   return "; its proof log " + p.string() + " matches the recorded SHA-256 (pbound check re-derives it independently)";
 }

@@ -1,6 +1,9 @@
 #include "cli/run_budget.h"
 
 #include <gmp.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/resource.h>
@@ -15,6 +18,7 @@
 #include <mutex>
 #include <new>
 #include <string>
+#include <system_error>
 #include <thread>
 
 namespace pbound {
@@ -93,6 +97,11 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
     if (rl.rlim_max != RLIM_INFINITY && rl.rlim_max < want) rl.rlim_cur = rl.rlim_max;
     ::setrlimit(RLIMIT_AS, &rl);
   }
+#ifdef __GLIBC__
+  // Each thread's malloc arena reserves 64 MiB of address space; under a small limit those
+  // reservations fail and every allocation retries them (runs 10 to 90 times slower): one arena.
+  if (effective_mib < 1024) mallopt(M_ARENA_MAX, 1);
+#endif
   std::snprintf(g_memory_message, sizeof g_memory_message,
                 "%s: error: budget: stopped at the memory limit of %ld MiB (%s); the exact computation this "
                 "input asks for is larger (lower p, n or the numbers' sizes, or raise --max-memory)\n",
@@ -116,7 +125,11 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
                 "still reading?)\n",
                 program, wsecs.c_str());
   const auto writing = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(allowance));
-  std::thread([deadline, writing] {
+  // Under a tight inherited limit (ulimit -v) the watchdog's stack may not fit: without it no
+  // time limit holds, so the run ends here with the one line.
+  std::thread watchdog;
+  try {
+    watchdog = std::thread([deadline, writing] {
     std::this_thread::sleep_until(deadline);
     {
       std::lock_guard<std::mutex> lock(g_ending);
@@ -137,7 +150,15 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-  }).detach();
+    });
+  } catch (const std::system_error&) {
+    std::snprintf(g_time_message, sizeof g_time_message,
+                  "%s: error: budget: the memory limit leaves no room for the thread that enforces --max-seconds "
+                  "(raise --max-memory or the limit this process was started with)\n",
+                  program);
+    stop_with(g_time_message);
+  }
+  watchdog.detach();
 }
 
 void end_run_budget() {

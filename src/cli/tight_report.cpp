@@ -44,8 +44,9 @@ std::optional<std::chrono::steady_clock::time_point> search_deadline() {
 }
 
 void print_progress(const std::string& what, const BnbProgress& p) {
-  std::cerr << fmt::format("tight: {}: {} boxes, upper {:.8g}, lower {:.8g}, gap {:.3g}%, {:.0f} s\n", what, p.boxes, p.upper,
-                           p.lower, p.upper > 0 ? 100 * (p.upper - p.lower) / p.upper : 0.0, p.seconds);
+  const double gap = p.upper > 0 ? 100 * (p.upper - p.lower) / p.upper : 0.0;  // undefined with an infinite upper end
+  std::cerr << fmt::format("tight: {}: {} boxes, upper {:.8g}, lower {:.8g}, gap {}, {:.0f} s\n", what, p.boxes, p.upper, p.lower,
+                           std::isfinite(gap) ? fmt::format("{:.3g}%", gap) : std::string("-"), p.seconds);
 }
 }  // namespace
 

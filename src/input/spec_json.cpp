@@ -13,6 +13,7 @@ using nlohmann::json;
 namespace {
 // The binary subtype that marks a number literal ('d' for decimal).
 constexpr std::uint8_t kLiteralSubtype = 0x64;
+constexpr std::size_t kMaxDepth = 64;
 
 // nlohmann's SAX interface: every value arrives with its literal text, before any double is
 // formed, so the DOM is built here. Paths name values as the spec errors do ("saturation[1].L").
@@ -89,6 +90,10 @@ class ExactDomBuilder {
     return true;
   }
   bool open(json empty, bool is_object) {
+    // A spec is a few levels deep; each open level holds its path, so unbounded depth would cost
+    // memory quadratic in it before any field is read.
+    if (frames_.size() >= kMaxDepth)
+      throw InputError("spec", "is nested more than " + std::to_string(kMaxDepth) + " arrays or objects deep");
     std::string path = child_path();
     json* where = place(std::move(empty));
     frames_.push_back({where, is_object, path, {}, 0});

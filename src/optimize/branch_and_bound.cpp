@@ -9,8 +9,9 @@
 #include <exception>
 #include <optional>
 #include <queue>
-#include <tuple>
+#include <system_error>
 #include <thread>
+#include <tuple>
 
 namespace pbound {
 
@@ -142,9 +143,19 @@ void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluat
   if (T == 1 || kids.size() < 2) {
     work(0);
   } else {
+    // A thread the system cannot start (no address space left for its stack under --max-memory)
+    // leaves its share to this one: the same boxes, evaluated in order.
     std::vector<std::thread> pool;
-    for (int t = 1; t < T; ++t) pool.emplace_back(work, t);
+    std::vector<int> not_started;
+    for (int t = 1; t < T; ++t) {
+      try {
+        pool.emplace_back(work, t);
+      } catch (const std::system_error&) {
+        not_started.push_back(t);
+      }
+    }
     work(0);
+    for (int t : not_started) work(t);
     for (auto& th : pool) th.join();
   }
   for (auto& e : errors)

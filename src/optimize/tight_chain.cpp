@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "exact/input_error.h"
 #include "exact/linear_algebra.h"
 #include "numeric/jets.h"
 #include "numeric/saturation_jet.h"
@@ -235,8 +236,8 @@ ChainTightObjective::ChainTightObjective(const ChainFeedback& f, const std::vect
     : box_(f, S_sigma), f_(f), loop_(chain_closed_loop(f, p)), argument_loop_(in_argument_coordinates(loop_, f)),
       order_(order) {
   if (f.n > IntervalGrad::kMaxDim)
-    throw std::invalid_argument("tight bounds: n = " + std::to_string(f.n) + " exceeds the supported " +
-                                std::to_string(IntervalGrad::kMaxDim));
+    throw InputError("n", "is " + std::to_string(f.n) + ": tight bounds (the branch-and-bound) support chains of at most " +
+                              std::to_string(IntervalGrad::kMaxDim) + " integrators; the recursion's certificate has no such limit");
   for (const Rational& s : S_sigma) hi_.push_back(Interval::enclose(s).hi());
 }
 
