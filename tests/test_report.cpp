@@ -305,5 +305,20 @@ TEST(ReportCli, TightSectionShowsProvenBoundsAndATunedBracket) {
   EXPECT_NE(html.find("refuted by an exact witness"), std::string::npos);
 }
 
+// A report refused for its input (exit 2) leaves no folder it created; a folder that was there
+// stays.
+TEST(ReportCommand, ARefusedReportLeavesNoFolderItMadeAndKeepsOneThatWasThere) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("pbound_refused_report_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string bad = testing::write_spec_file("report_null", "null");
+  const testing::RunResult r = run_pbound("report " + bad + " -o " + dir.string(), 60);
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_FALSE(fs::exists(dir)) << dir;
+  fs::create_directories(dir);
+  EXPECT_EQ(run_pbound("report " + bad + " -o " + dir.string(), 60).exit_code, 2);
+  EXPECT_TRUE(fs::is_directory(dir)) << dir;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pbound

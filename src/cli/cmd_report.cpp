@@ -97,13 +97,19 @@ void register_report(CLI::App& app, CommandRunner& run) {
       if (o->measure.search.max_evals < 100 || o->measure.search.max_evals > 100000000)
         throw InputError("--max-evals", "must be in [100, 1e8]");
       std::error_code ec;
+      const bool existed = fs::exists(o->dir, ec);
       fs::create_directories(o->dir, ec);
       if (ec || !fs::is_directory(o->dir)) throw InputError("--output", "cannot create the folder '" + o->dir + "'");
-      std::vector<std::string> stems = figure_stems(o->specs);
-      std::vector<ReportSection> sections;
-      for (std::size_t i = 0; i < o->specs.size(); ++i) sections.push_back(build_section(o->specs[i], *o, stems[i]));
-      fs::path index = fs::path(o->dir) / "index.html";
-      write_files_atomically({{index.string(), report_html(sections), "-o"}}, o->specs);
+      const fs::path index = fs::path(o->dir) / "index.html";
+      try {
+        std::vector<std::string> stems = figure_stems(o->specs);
+        std::vector<ReportSection> sections;
+        for (std::size_t i = 0; i < o->specs.size(); ++i) sections.push_back(build_section(o->specs[i], *o, stems[i]));
+        write_files_atomically({{index.string(), report_html(sections), "-o"}}, o->specs);
+      } catch (...) {
+        if (!existed) fs::remove_all(o->dir, ec);  // a refused report leaves no folder it made
+        throw;
+      }
       std::cout << "report written to " << index.string() << "\n";
       return 0;
     };

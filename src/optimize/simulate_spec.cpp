@@ -89,9 +89,12 @@ SimulationResult simulate_spec(const json& spec, const CertifiedLoop& c, const S
 std::string bounds_verdict_text(const SimulationResult& r, const CertifiedLoop& c) {
   const bool within = within_certified_bounds(r, c);
   if (r.converged) return std::string("every run within the certified bounds: ") + (within ? "yes" : "NO");
-  return fmt::format("the runs have NOT converged by t_end = {:g} (measured decay rate of |x| over the second half: {:.3g}{}); "
+  // +inf: no run recorded two times in its second half (a huge gain takes very few steps).
+  const std::string rate = r.measured_decay_rate == INFINITY ? std::string("not measurable, too few recorded times")
+                                                             : fmt::format("{:.3g}{}", r.measured_decay_rate, r.measured_decay_rate < 0 ? ", |x| grows" : "");
+  return fmt::format("the runs have NOT converged by t_end = {:g} (measured decay rate of |x| over the second half: {}); "
                      "within the certified bounds up to t_end: {}, which says nothing about later times (raise --t-end)",
-                     r.t_end, r.measured_decay_rate, r.measured_decay_rate < 0 ? ", |x| grows" : "", within ? "yes" : "NO");
+                     r.t_end, rate, within ? "yes" : "NO");
 }
 
 bool within_certified_bounds(const SimulationResult& r, const CertifiedLoop& c) {
