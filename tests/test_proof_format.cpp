@@ -176,7 +176,13 @@ std::vector<Golden> golden_logs() {
 
   const std::string text = as_text(chain), header = text.substr(0, text.find('\n') + 1), facts = text.substr(header.size());
   g.push_back(unreadable("rejected/no_header", facts));
-  g.push_back(unreadable("rejected/unknown_version", "{\"format\":\"pbound-proof-log\",\"producer\":\"pbound 0.9.0\",\"version\":3}\n" + facts));
+  g.push_back(unreadable("rejected/unknown_version", "{\"format\":\"pbound-proof-log\",\"producer\":\"pbound 0.9.0\",\"version\":" +
+                                                         std::to_string(kProofLogVersion + 1) + "}\n" + facts));
+  // The oldest version read: the same facts under a version 2 header (version 3 only added fields).
+  g.push_back({"accepted/chain_triple_integrator_version_2",
+               "{\"format\":\"pbound-proof-log\",\"producer\":\"pbound 0.9.0\",\"version\":" + std::to_string(kOldestProofLogVersion) +
+                   "}\n" + facts,
+               0, ""});
   g.push_back(unreadable("rejected/not_json", header + "{\"id\": \"spec\",\n" + facts));
   g.push_back(unreadable("rejected/unknown_fact_key", header + facts.substr(0, facts.find('\n') - 1) + ",\"note\":\"x\"}\n" +
                                                           facts.substr(facts.find('\n') + 1)));

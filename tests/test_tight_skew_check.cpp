@@ -15,6 +15,7 @@
 #include "check/checker.h"
 #include "check/hemisphere_enclosure.h"
 #include "optimize/tight_certify.h"
+#include "optimize/tight_skew.h"
 #include "proof/emit/tight_facts.h"
 #include "proof/emit/proof_log_writer.h"
 #include "catalog/examples.h"
@@ -134,7 +135,10 @@ TEST(SkewTightLog, ATrueClaimNarrowerThanTheWholeBoxEnclosureIsAcceptedAndAFalse
     if (f.rule != "tight.skew.leaf" || claimed_empty(f)) continue;
     const int j = f.data["order"].get<int>();
     check::BoxPolynomial P(cert.U[j], cert.beta_used);
-    const LeafBox box = leaf_box(f);
+    LeafBox box = leaf_box(f);  // the box the claim is judged on: the narrowed one, when recorded
+    if (f.data.contains("narrowed_lo"))
+      for (std::size_t k = 0; k < box.lo.size(); ++k)
+        box.lo[k] = parse_rational(f.data["narrowed_lo"][k]), box.hi[k] = parse_rational(f.data["narrowed_hi"][k]);
     const check::DInterval whole = P.enclose(box.lo, box.hi);
     auto narrower = [&](const Rational& lo, const Rational& hi) { return !(lo <= whole.lo.exact() && whole.hi.exact() <= hi); };
     const auto accepted_with = [&](const Rational& lo, const Rational& hi) {
@@ -427,5 +431,110 @@ TEST(SkewTightCheckerQ2, BoxEnclosuresContainTheExactValuesAtPointsOfTheBox) {
   }
 }
 
+}  // namespace
+}  // namespace pbound
+
+namespace pbound {
+namespace {
+using namespace pbound::testing;
+using nlohmann::json;
+
+// The leaves record the box their enclosure is of, narrowed to the hemisphere; the log passes
+// (both orders CERTIFIED, above). A recorded box that leaves out a point of H in the leaf's box
+// (an end moved past the point of the witness), lies outside the leaf's box, or comes with one end
+// only is rejected at that leaf.
+TEST(SkewTightLog, ANarrowedBoxThatLeavesOutAPointOfTheHemisphereIsRejectedAtItsLeaf) {
+  const std::vector<Fact>& log = honest_log();
+  const auto narrowed = [](const Fact& f) { return f.rule == "tight.skew.leaf" && f.data.contains("narrowed_lo"); };
+  ASSERT_GT(std::count_if(log.begin(), log.end(), narrowed), 0);
+  // The witness's point lies in some leaf of its order: move that leaf's narrowed lower end in tau
+  // (or its box's, when it records none) just above the point's tau.
+  const Fact* witness = nullptr;
+  for (const Fact& f : log)
+    if (f.rule == "tight.skew.witness" && f.data["point"].is_array() && !witness) witness = &f;
+  ASSERT_NE(witness, nullptr);
+  const std::size_t N = witness->data["point"].size();
+  const Rational tau = parse_rational(witness->data["point"][N - 1]);
+  ASSERT_GT(tau, 0);
+  bool moved = false;
+  for (std::size_t i = 0; i < log.size() && !moved; ++i) {
+    const Fact& f = log[i];
+    if (f.rule != "tight.skew.leaf" || f.data["order"] != witness->data["order"] || claimed_empty(f)) continue;
+    bool holds = true;
+    for (std::size_t k = 0; k < N; ++k) {
+      const Rational x = parse_rational(witness->data["point"][k]);
+      holds = holds && parse_rational(f.data["lo"][k]) <= x && x <= parse_rational(f.data["hi"][k]);
+    }
+    if (!holds) continue;
+    std::vector<Fact> forged = log;
+    json& d = forged[i].data;
+    if (!d.contains("narrowed_lo")) d["narrowed_lo"] = d["lo"], d["narrowed_hi"] = d["hi"];
+    const Rational top = parse_rational(d["narrowed_hi"][N - 1]);
+    if (!(tau < top)) continue;
+    d["narrowed_lo"][N - 1] = exact_string(Rational((tau + top) / 2));
+    restate(forged[i]);
+    const auto [id, what] = rejection(forged);
+    EXPECT_EQ(id, f.id) << what;
+    EXPECT_NE(what.find("meets the hemisphere"), std::string::npos) << what;
+    moved = true;
+  }
+  EXPECT_TRUE(moved);
+
+  const std::size_t i = nth_fact_index(log, "tight.skew.leaf", 0, narrowed);
+  std::vector<Fact> outside = log;
+  outside[i].data["narrowed_hi"][0] = exact_string(Rational(parse_rational(log[i].data["hi"][0]) + 1));
+  restate(outside[i]);
+  auto [id, what] = rejection(outside);
+  EXPECT_EQ(id, log[i].id);
+  EXPECT_NE(what.find("not inside the leaf's box"), std::string::npos) << what;
+
+  std::vector<Fact> one_end = log;
+  one_end[i].data.erase("narrowed_hi");
+  restate(one_end[i]);
+  EXPECT_EQ(rejection(one_end).first, log[i].id);
+}
+
+// The same property for the narrowing as the search computes it (optimize/tight_skew.h): every
+// exact point of H in a random box stays in the narrowed box, and each slab it cuts off, closed,
+// misses H by the checker's exact test.
+TEST(HemisphereContraction, TheSearchsNarrowedBoxKeepsEveryPointAndItsCutOffSlabsMissTheHemisphere) {
+  std::mt19937 rng(20261226);
+  auto small = [&](int den) { return Rational(static_cast<long>(rng() % (2 * den + 1)) - den, den); };
+  int cut = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const std::size_t n = 1 + rng() % 3;
+    std::vector<Rational> u(n);  // a rational point of the unit sphere (w, tau), q = 1, tau >= 0
+    Rational u2 = 0;
+    for (auto& x : u) x = small(7), u2 += x * x;
+    std::vector<Rational> v(n + 1);
+    for (std::size_t i = 0; i < n; ++i) v[i] = 2 * u[i] / (1 + u2);
+    v[n] = abs_q((1 - u2) / (1 + u2));
+    std::vector<double> lo(n + 1), hi(n + 1);
+    for (std::size_t i = 0; i <= n; ++i) {
+      lo[i] = std::nextafter(v[i].get_d() - abs_q(small(16)).get_d() / 4, -HUGE_VAL);
+      hi[i] = std::nextafter(v[i].get_d() + abs_q(small(16)).get_d() / 4, HUGE_VAL);
+    }
+    lo[n] = std::max(lo[n], 0.0);
+    const auto N = narrow_to_hemisphere(lo, hi, 1, std::vector<Interval>(n, Interval(1.0)));
+    ASSERT_TRUE(N.has_value()) << trial;
+    std::vector<Rational> L(lo.begin(), lo.end()), H(hi.begin(), hi.end());
+    for (std::size_t i = 0; i <= n; ++i) {
+      const Rational a = N->first[i], b = N->second[i];
+      ASSERT_TRUE(Rational(lo[i]) <= a && a <= v[i] && v[i] <= b && b <= Rational(hi[i])) << trial << " coordinate " << i;
+      std::vector<Rational> below = H, above = L;
+      below[i] = a;
+      above[i] = b;
+      if (a > Rational(lo[i])) {
+        EXPECT_TRUE(check::misses_hemisphere(L, below, 1)) << trial << " below, coordinate " << i;
+        ++cut;
+      }
+      if (b < Rational(hi[i])) {
+        EXPECT_TRUE(check::misses_hemisphere(above, H, 1)) << trial << " above, coordinate " << i;
+        ++cut;
+      }
+    }
+  }
+  EXPECT_GT(cut, 500);
+}
 }  // namespace
 }  // namespace pbound

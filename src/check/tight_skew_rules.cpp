@@ -104,6 +104,25 @@ void check_leaf(const Fact& f, const Earlier& e) {
   const bool off_hemisphere = misses_hemisphere(lo, hi, t.q, t.s.metric);
   if (f.data.value("empty", false)) expect(off_hemisphere, "claimed empty, but the box meets the hemisphere");
   if (off_hemisphere) return;
+  // A leaf may record the box its claim was enclosed over, narrower than its own: the claim is
+  // then judged on that box, once every slab it cuts off the leaf's box is proven to miss H
+  // (exactly), so that no point of H in the leaf's box is left out.
+  if (f.data.contains("narrowed_lo") || f.data.contains("narrowed_hi")) {
+    const std::vector<Rational> a = point_of(f, "narrowed_lo", t), b = point_of(f, "narrowed_hi", t);
+    for (std::size_t i = 0; i < lo.size(); ++i) {
+      const std::string coordinate = i + 1 == lo.size() ? std::string("tau") : "w_" + std::to_string(i + 1);
+      expect(lo[i] <= a[i] && a[i] <= b[i] && b[i] <= hi[i], "the narrowed box is not inside the leaf's box in " + coordinate);
+      std::vector<Rational> below = hi, above = lo;
+      below[i] = a[i];
+      above[i] = b[i];
+      expect(a[i] == lo[i] || misses_hemisphere(lo, below, t.q, t.s.metric),
+             "the part of the box below the narrowed box in " + coordinate + " meets the hemisphere");
+      expect(b[i] == hi[i] || misses_hemisphere(above, hi, t.q, t.s.metric),
+             "the part of the box above the narrowed box in " + coordinate + " meets the hemisphere");
+    }
+    lo = a;
+    hi = b;
+  }
   const BoxPolynomial& P = t.P[static_cast<std::size_t>(j)];
   require_claim_on_pieces(lo, hi, claim[0], claim[1], [&](std::vector<Rational> a, std::vector<Rational> b) -> std::optional<DInterval> {
     if (!contract_to_hemisphere(a, b, t.q, t.s.metric)) return std::nullopt;  // no point of H in this piece

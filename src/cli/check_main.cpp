@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (a == "--version") {
-      std::cout << "pbound-check " << PBOUND_VERSION << " (reads " << pbound::kProofLogFormat << " version " << pbound::kProofLogVersion
-                << ")\n";
+      std::cout << "pbound-check " << PBOUND_VERSION << " (reads " << pbound::kProofLogFormat << " versions "
+                << pbound::kOldestProofLogVersion << " to " << pbound::kProofLogVersion << ")\n";
       return 0;
     }
     if (a == "--json") options.json = true;

@@ -42,30 +42,72 @@ Interval eval(const Poly& P, const std::vector<Interval>& v) {
   return s;
 }
 
+}  // namespace
+
+std::optional<std::pair<std::vector<double>, std::vector<double>>> narrow_to_hemisphere(
+    const std::vector<double>& lo, const std::vector<double>& hi, int q, const std::vector<Interval>& D) {
+  const std::size_t N = lo.size();
+  std::vector<Interval> B(N), term(N);
+  for (std::size_t i = 0; i < N; ++i) B[i] = Interval(lo[i], hi[i]);
+  for (int pass = 0; pass < 2; ++pass) {
+    Interval sum(0.0);
+    for (std::size_t i = 0; i < N; ++i) {
+      term[i] = i + 1 == N ? ipow(B[i], 2 * q) : D[i] * ipow(B[i], 2);
+      sum += term[i];
+    }
+    if (sum.hi() < 1.0 || sum.lo() > 1.0) return std::nullopt;
+    for (std::size_t i = 0; i < N; ++i) {
+      const unsigned long k = i + 1 == N ? static_cast<unsigned long>(2 * q) : 2;
+      Interval least(0.0), most(0.0);  // the other terms' smallest and largest sums, outward
+      for (std::size_t l = 0; l < N; ++l)
+        if (l != i) least += Interval(term[l].lo()), most += Interval(term[l].hi());
+      const Interval weight = i + 1 == N ? Interval(1.0) : D[i];
+      const double room = ((Interval(1.0) - Interval(least.lo())) / weight).hi();      // >= |v_i|^k on H
+      const double floor_room = ((Interval(1.0) - Interval(most.hi())) / weight).lo();  // <= |v_i|^k on H
+      const double outer = root_interval(Interval(0.0, std::max(0.0, room)), k).hi();
+      const double inner = floor_room > 0 ? root_interval(Interval(0.0, floor_room), k).lo() : 0.0;
+      double a = std::max(B[i].lo(), -outer), b = std::min(B[i].hi(), outer);
+      if (a >= 0) a = std::max(a, inner);
+      else if (b <= 0) b = std::min(b, -inner);
+      if (a > b) return std::nullopt;
+      B[i] = Interval(a, b);
+    }
+  }
+  std::pair<std::vector<double>, std::vector<double>> out{lo, hi};
+  for (std::size_t i = 0; i < N; ++i) {  // a moved end one double further out, inside [lo, hi]
+    if (B[i].lo() > lo[i]) out.first[i] = std::max(lo[i], std::nextafter(B[i].lo(), -HUGE_VAL));
+    if (B[i].hi() < hi[i]) out.second[i] = std::min(hi[i], std::nextafter(B[i].hi(), HUGE_VAL));
+  }
+  return out;
+}
+
+namespace {
 class SkewTightEvaluator : public TightEvaluator {
  public:
   SkewTightEvaluator(const Poly& p, const std::vector<Poly>& g, const std::vector<Interval>& D, int n, int q)
       : p_(p), g_(g), D_(D), n_(n), q_(q) {}
 
+  // P_j over the box's points of H: over the box narrowed to H (narrow_to_hemisphere, the box a
+  // leaf's fact records), by the mean-value form at its midpoint.
   Interval enclose(const std::vector<double>& lo, const std::vector<double>& hi, Interval* at_mid) override {
-    std::vector<Interval> B(n_ + 1);
     std::vector<double> c(n_ + 1);
-    for (int i = 0; i <= n_; ++i) {
-      B[i] = Interval(lo[i], hi[i]);
-      c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
-    }
+    for (int i = 0; i <= n_; ++i) c[i] = lo[i] + 0.5 * (hi[i] - lo[i]);
     if (at_mid) *at_mid = at_point(c);
-    Interval g = ipow(B[n_], 2 * q_);  // |w|_D^2 + tau^(2q) over the box
-    for (int i = 0; i < n_; ++i) g += D_[i] * ipow(B[i], 2);
     smear_.clear();
-    if (g.hi() < 1.0 || g.lo() > 1.0) return Interval(0.0);  // no point of the hemisphere here
-    std::vector<Interval> C(c.begin(), c.end());
+    const auto narrowed = narrow_to_hemisphere(lo, hi, q_, D_);
+    if (!narrowed) return Interval(0.0);  // no point of the hemisphere here
+    std::vector<Interval> B(n_ + 1), C(n_ + 1);
+    for (int i = 0; i <= n_; ++i) {
+      const double a = narrowed->first[i], b = narrowed->second[i];
+      B[i] = Interval(a, b);
+      C[i] = Interval(a + 0.5 * (b - a));
+    }
     Interval mv = eval(p_, C);
     smear_.assign(n_ + 1, 0.0);
     for (int i = 0; i <= n_; ++i) {
       Interval gi = eval(g_[i], B);
       mv += gi * (B[i] - C[i]);
-      smear_[i] = std::max(std::fabs(gi.lo()), std::fabs(gi.hi())) * (hi[i] - lo[i]);
+      smear_[i] = std::max(std::fabs(gi.lo()), std::fabs(gi.hi())) * (B[i].hi() - B[i].lo());
     }
     Interval out;
     if (!intersect(mv, eval(p_, B), out)) out = hull(mv, eval(p_, B));  // disjoint would be a bug: stay safe

@@ -11,7 +11,8 @@
 // Search variables: v = (w_1..w_n, tau) in the box [-1, 1]^n x [0, 1]. A box whose interval of
 // |w|^2 + tau^(2q) misses 1 holds no point of H: its enclosure is reported as [0, 0] (a bound
 // over the empty set), so it is closed at once. Otherwise the enclosure is the mean-value form
-// of P_j over the box with the exact partial derivatives enclosed by interval evaluation.
+// of P_j, with the exact partial derivatives enclosed by interval evaluation, over the box
+// narrowed to H (narrow_to_hemisphere, below), which the leaf's fact records.
 // Points: v is projected onto H along tau (tau = (1 - |w|^2)^(1/(2q)), rigorous), and the exact
 // value is taken at an exact point of H near it (point()):
 //   q = 1: a rational point of H (inverse stereographic projection of a dyadic point), a state
@@ -27,6 +28,15 @@
 #include "optimize/tight_objective.h"
 
 namespace pbound {
+
+// The box [lo, hi] of (w_1..w_n, tau) narrowed to a box inside it that holds every point of it
+// on the hemisphere |w|_D^2 + tau^(2q) = 1 (D: the metric's weights, enclosed; one per w_i): on H
+// each term D_i w_i^2 (and tau^(2q)) is 1 minus the others, so |w_i| (and tau) lies between the
+// roots of 1 minus the others' range (outward rounded; two passes). An end it moves lies one
+// double beyond that root, so each slab it cuts off the box misses H even closed, which a
+// checker proves exactly (rule tight.skew.leaf). nullopt when the box holds no point of H.
+std::optional<std::pair<std::vector<double>, std::vector<double>>> narrow_to_hemisphere(
+    const std::vector<double>& lo, const std::vector<double>& hi, int q, const std::vector<Interval>& D);
 
 // The exact point of the closed hemisphere that a search point stands for.
 struct SkewPoint {

@@ -95,8 +95,8 @@ def check_header(value):
     if value["format"] != "pbound-proof-log":
         raise NotAProofLog(f"format {value['format']!r} is not pbound-proof-log")
     v = value["version"]
-    if isinstance(v, bool) or not isinstance(v, int) or v != 2:
-        raise NotAProofLog(f"version {v!r} is not read by this checker (it reads 2)")
+    if isinstance(v, bool) or not isinstance(v, int) or v not in (2, 3):
+        raise NotAProofLog(f"version {v!r} is not read by this checker (it reads 2 and 3)")
     if not isinstance(value["producer"], str):
         raise NotAProofLog("producer is not a string")
 

@@ -98,6 +98,20 @@ def check_leaf(ctx, fact):
     if d.get("empty") and misses(box, D, q):
         ctx.leaf_pieces[fact.id] = 1
         return
+    if "narrowed_lo" in d or "narrowed_hi" in d:
+        # The claim is judged on the narrower box the leaf records, once each slab that box cuts
+        # off the leaf's box is shown to hold no point of H (exact test on the closed slab).
+        a, b = rules_tight.vector(d, "narrowed_lo", n + 1), rules_tight.vector(d, "narrowed_hi", n + 1)
+        for i in range(n + 1):
+            if not lo[i] <= a[i] <= b[i] <= hi[i]:
+                fail(f"coordinate {i}: the narrowed box is not inside the leaf's box")
+            below = [box[k] if k != i else (lo[i], a[i]) for k in range(n + 1)]
+            above = [box[k] if k != i else (b[i], hi[i]) for k in range(n + 1)]
+            if a[i] != lo[i] and not misses(below, D, q):
+                fail(f"coordinate {i}: the part of the box below the narrowed box meets the hemisphere")
+            if b[i] != hi[i] and not misses(above, D, q):
+                fail(f"coordinate {i}: the part of the box above the narrowed box meets the hemisphere")
+        box = list(zip(a, b))
     # Not claimed empty, or claimed so and not provably empty: the claim must hold at every
     # point of H in the box (pieces that miss H are confirmed by the same exact test).
     result = confirm_leaf(spec["P"][order], box, d["enclosure"], D, q)

@@ -1,6 +1,7 @@
 #include "proof/emit/tight_facts.h"
 
 #include "proof/emit/proof_log_writer.h"
+#include "optimize/tight_skew.h"
 
 #include <fmt/format.h>
 #include <functional>
@@ -175,8 +176,19 @@ std::vector<Fact> tight_skew_facts(const SkewCertificate& cert, const Rational& 
     }
     const int qh = cert.field.q;
     const std::vector<Rational>& metric = cert.problem.metric;
-    cover_facts(out, "tight.skew", t, witness, [qh, &metric](const BnbLeaf& L, json& d) {
-      if (misses_hemisphere(L.lo, L.hi, qh, metric)) d["empty"] = true;  // its enclosure bounds nothing
+    std::vector<Interval> weights;
+    for (int i = 0; i < cert.problem.n; ++i) weights.push_back(Interval::enclose(metric_weight(metric, i)));
+    cover_facts(out, "tight.skew", t, witness, [qh, &metric, &weights](const BnbLeaf& L, json& d) {
+      if (misses_hemisphere(L.lo, L.hi, qh, metric)) {
+        d["empty"] = true;  // its enclosure bounds nothing
+        return;
+      }
+      // The box the enclosure is of (the search's, optimize/tight_skew.h), when narrower.
+      const auto narrowed = narrow_to_hemisphere(L.lo, L.hi, qh, weights);
+      if (narrowed && (narrowed->first != L.lo || narrowed->second != L.hi)) {
+        d["narrowed_lo"] = doubles(narrowed->first);
+        d["narrowed_hi"] = doubles(narrowed->second);
+      }
     });
   }
   return out;

@@ -40,9 +40,11 @@ void read_header(const nlohmann::json& j) {
   if (j["format"] != kProofLogFormat) throw std::invalid_argument("the format is not " + std::string(kProofLogFormat));
   if (!j.contains("version") || !j["version"].is_number_integer())
     throw std::invalid_argument("the header has no integer version");
-  if (j["version"] != kProofLogVersion)
-    throw std::invalid_argument("format version " + j["version"].dump() + " is not one this checker reads (it reads version " +
-                                std::to_string(kProofLogVersion) + ")");
+  const bool known = j["version"].is_number_unsigned() && j["version"].get<unsigned long long>() >= kOldestProofLogVersion &&
+                     j["version"].get<unsigned long long>() <= kProofLogVersion;
+  if (!known)
+    throw std::invalid_argument("format version " + j["version"].dump() + " is not one this checker reads (it reads versions " +
+                                std::to_string(kOldestProofLogVersion) + " to " + std::to_string(kProofLogVersion) + ")");
   if (!j.contains("producer") || !j["producer"].is_string()) throw std::invalid_argument("the header does not name its producer");
   for (const auto& [key, value] : j.items())
     if (key != "format" && key != "version" && key != "producer") throw std::invalid_argument("the header has an unknown field \"" + key + "\"");

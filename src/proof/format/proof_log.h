@@ -11,10 +11,13 @@
 namespace pbound {
 
 // The format's first line, which every log carries and the checker requires:
-//   {"format": "pbound-proof-log", "version": 2, "producer": "pbound X.Y.Z"}
-// A checker reads the versions it knows and refuses the others (docs/proof-format.md).
+//   {"format": "pbound-proof-log", "version": 3, "producer": "pbound X.Y.Z"}
+// A checker reads the versions it knows and refuses the others (docs/proof-format.md): this one
+// writes kProofLogVersion and reads kOldestProofLogVersion..kProofLogVersion (version 2 is
+// version 3 without the fields version 3 added, so it is read by the same rules).
 constexpr const char* kProofLogFormat = "pbound-proof-log";
-constexpr int kProofLogVersion = 2;
+constexpr int kProofLogVersion = 3;
+constexpr int kOldestProofLogVersion = 2;
 
 // Reads a JSON-lines proof log: the header line first (std::invalid_argument when it is
 // missing, of another format or of a version this reader does not know), then the facts.
