@@ -90,6 +90,23 @@ TEST(OutputFiles, UnusablePathsAreRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(entries(d), 0);  // the first, valid file was not written either
 }
 
+// A name the file system cannot create (longer than a name may be, or in /proc, which root may
+// "write" by its permissions) is refused before the computation, and the probe leaves no file.
+TEST(OutputFiles, ANameTheFileSystemCannotCreateIsRefusedBeforeTheComputation) {
+  const std::string d = fresh_dir("uncreatable");
+  const std::string spec = source_path("examples/triple_integrator.json");
+  for (const std::string& log : {d + "/" + std::string(300, 'a') + ".jsonl", std::string("/proc/pbound_x.jsonl")}) {
+    const RunResult r = run_pbound("certify " + spec + " --proof-log " + log, 60);
+    EXPECT_EQ(r.exit_code, 2) << log.substr(0, 80) << ": " << r.out.substr(0, 300);
+    EXPECT_EQ(line_count(r.out), 1) << r.out.substr(0, 300);
+    const bool named = r.out.find("no file can be created there") != std::string::npos || r.out.find("is not writable") != std::string::npos;
+    EXPECT_TRUE(named) << r.out.substr(0, 300);  // "not writable" for /proc when not run as root
+  }
+  EXPECT_EQ(entries(d), 0);
+  ASSERT_EQ(run_pbound("certify " + spec + " --proof-log " + d + "/log.jsonl", 60).exit_code, 0);
+  EXPECT_EQ(entries(d), 2);  // the log and its .md, no probe left
+}
+
 // A write that fails halfway (here: the file size limit, as a full disk would) throws
 // OutputError, removes its temporary files and leaves the earlier files untouched.
 TEST(OutputFiles, AFailedWriteLeavesTheEarlierFilesIntactAndNoTemporaryFile) {

@@ -65,6 +65,18 @@ void check_path(const OutputFile& f) {
     throw InputError(f.option, shown + ": the folder '" + echo_input(folder) + "' does not exist");
   if (::access(folder.c_str(), W_OK | X_OK) != 0)
     throw InputError(f.option, shown + ": the folder '" + echo_input(folder) + "' is not writable");
+  // What access() does not say (a name too long, a read-only or virtual file system, root on a
+  // folder it may not write): create the temporary file the write will use, and remove it.
+  std::string probe = folder + "/." + name_of(f.path) + ".tmp-XXXXXX";
+  std::vector<char> buf(probe.begin(), probe.end());
+  buf.push_back('\0');
+  std::lock_guard<std::recursive_mutex> lock(write_lock());  // a budget stop in between removes it
+  const int fd = ::mkstemp(buf.data());
+  if (fd < 0) throw InputError(f.option, shown + ": no file can be created there: " + std::string(std::strerror(errno)));
+  pending().push_back(buf.data());
+  ::close(fd);
+  ::unlink(buf.data());
+  pending().pop_back();
 }
 
 std::string errno_text(int e) { return std::strerror(e); }
