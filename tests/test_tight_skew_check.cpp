@@ -176,6 +176,18 @@ TEST(SkewTightLog, ATrueClaimNarrowerThanTheWholeBoxEnclosureIsAcceptedAndAFalse
   EXPECT_GT(falsified, 0);
 }
 
+// A random rational point (y_1..y_n, s) of the unit sphere of R^(n+1) with s >= 0: the inverse
+// stereographic image (2u, 1 - |u|^2) / (1 + |u|^2) of u with entries in [-1, 1] of denominator 7.
+std::vector<Rational> random_sphere_point(std::mt19937& rng, std::size_t n) {
+  std::vector<Rational> u(n);
+  Rational u2 = 0;
+  for (auto& x : u) x = Rational(static_cast<long>(rng() % 15) - 7, 7), u2 += x * x;
+  std::vector<Rational> v(n + 1);
+  for (std::size_t i = 0; i < n; ++i) v[i] = 2 * u[i] / (1 + u2);
+  v[n] = abs_q((1 - u2) / (1 + u2));
+  return v;
+}
+
 // contract_to_hemisphere keeps every point of the hemisphere |w|_D^2 + tau^(2q) = 1 that lies in
 // the box: exact points (w, tau) with tau^q = s for (y, s) a rational point of the unit sphere
 // and w_i = y_i / d_i in the metric D_i = d_i^2, in random boxes around them, one-sided or not.
@@ -191,12 +203,10 @@ TEST(HemisphereContraction, EveryPointOfTheHemisphereInTheBoxStaysInTheNarrowedB
       for (std::size_t i = 0; i < n; ++i) d[i] = Rational(1 + static_cast<long>(rng() % 4), 1 + static_cast<long>(rng() % 3));
       for (std::size_t i = 0; i < n; ++i) metric.push_back(d[i] * d[i]);
     }
-    std::vector<Rational> u(n);  // inverse stereographic: (2u, 1 - |u|^2) / (1 + |u|^2)
-    Rational u2 = 0;
-    for (auto& x : u) x = small(7), u2 += x * x;
-    const Rational s = abs_q((1 - u2) / (1 + u2));
+    const std::vector<Rational> y = random_sphere_point(rng, n);
+    const Rational s = y[n];
     std::vector<Rational> w(n);
-    for (std::size_t i = 0; i < n; ++i) w[i] = 2 * u[i] / (1 + u2) / d[i];
+    for (std::size_t i = 0; i < n; ++i) w[i] = y[i] / d[i];
     std::vector<Rational> lo(n + 1), hi(n + 1);
     for (std::size_t i = 0; i < n; ++i) {
       lo[i] = w[i] - abs_q(small(16)) / 4;
@@ -503,12 +513,7 @@ TEST(HemisphereContraction, TheSearchsNarrowedBoxKeepsEveryPointAndItsCutOffSlab
   int cut = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     const std::size_t n = 1 + rng() % 3;
-    std::vector<Rational> u(n);  // a rational point of the unit sphere (w, tau), q = 1, tau >= 0
-    Rational u2 = 0;
-    for (auto& x : u) x = small(7), u2 += x * x;
-    std::vector<Rational> v(n + 1);
-    for (std::size_t i = 0; i < n; ++i) v[i] = 2 * u[i] / (1 + u2);
-    v[n] = abs_q((1 - u2) / (1 + u2));
+    const std::vector<Rational> v = random_sphere_point(rng, n);  // (w, tau) on H, q = 1
     std::vector<double> lo(n + 1), hi(n + 1);
     for (std::size_t i = 0; i <= n; ++i) {
       lo[i] = std::nextafter(v[i].get_d() - abs_q(small(16)).get_d() / 4, -HUGE_VAL);
