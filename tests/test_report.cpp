@@ -314,6 +314,8 @@ TEST(ReportCommand, ARefusedReportLeavesNoFolderItMadeAndKeepsOneThatWasThere) {
   const testing::RunResult r = run_pbound("report " + bad + " -o " + dir.string(), 60);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_FALSE(fs::exists(dir)) << dir;
+  EXPECT_EQ(run_pbound("report " + bad + " -o " + (dir / "a" / "b").string() + "/", 60).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir)) << dir << ": the folders it made, nested, are removed too";
   fs::create_directories(dir);
   EXPECT_EQ(run_pbound("report " + bad + " -o " + dir.string(), 60).exit_code, 2);
   EXPECT_TRUE(fs::is_directory(dir)) << dir;

@@ -502,39 +502,84 @@ TEST(SkewTightLog, ANarrowedBoxThatLeavesOutAPointOfTheHemisphereIsRejectedAtIts
   one_end[i].data.erase("narrowed_hi");
   restate(one_end[i]);
   EXPECT_EQ(rejection(one_end).first, log[i].id);
+
+  // On a box off the hemisphere too: a leaf claimed empty records none, and one not claimed empty
+  // has its narrowed box checked all the same.
+  const std::size_t e = nth_fact_index(log, "tight.skew.leaf", 0, claimed_empty);
+  std::vector<Fact> empty_with_box = log;
+  empty_with_box[e].data["narrowed_lo"] = log[e].data["lo"];
+  empty_with_box[e].data["narrowed_hi"] = log[e].data["hi"];
+  restate(empty_with_box[e]);
+  const auto [eid, ewhat] = rejection(empty_with_box);
+  EXPECT_EQ(eid, log[e].id);
+  EXPECT_NE(ewhat.find("records no narrowed box"), std::string::npos) << ewhat;
+  std::vector<Fact> inverted = log;
+  inverted[e].data.erase("empty");
+  inverted[e].data["narrowed_lo"] = log[e].data["hi"];
+  inverted[e].data["narrowed_hi"] = log[e].data["lo"];
+  restate(inverted[e]);
+  const auto [iid, iwhat] = rejection(inverted);
+  EXPECT_EQ(iid, log[e].id);
+  EXPECT_NE(iwhat.find("not inside the leaf's box"), std::string::npos) << iwhat;
 }
 
-// The same property for the narrowing as the search computes it (optimize/tight_skew.h): every
-// exact point of H in a random box stays in the narrowed box, and each slab it cuts off, closed,
-// misses H by the checker's exact test.
+// The same property for the narrowing as the search computes it (optimize/tight_skew.h), for
+// q = 1, 2, 3, with and without a metric: every exact point of H in a random box stays in the
+// narrowed box (tau^q = s compared exactly), each slab it cuts off, closed, misses H by the
+// checker's exact test, and it narrows as far as the checker's exact contraction, up to rounding.
 TEST(HemisphereContraction, TheSearchsNarrowedBoxKeepsEveryPointAndItsCutOffSlabsMissTheHemisphere) {
   std::mt19937 rng(20261226);
-  auto small = [&](int den) { return Rational(static_cast<long>(rng() % (2 * den + 1)) - den, den); };
+  auto width = [&] { return static_cast<double>(rng() % 17) / 64; };
   int cut = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     const std::size_t n = 1 + rng() % 3;
-    const std::vector<Rational> v = random_sphere_point(rng, n);  // (w, tau) on H, q = 1
+    const int q = 1 + static_cast<int>(rng() % 3);
+    std::vector<Rational> metric, d(n, Rational(1));
+    if (rng() % 2) {
+      for (std::size_t i = 0; i < n; ++i) d[i] = Rational(1 + static_cast<long>(rng() % 4), 1 + static_cast<long>(rng() % 3));
+      for (std::size_t i = 0; i < n; ++i) metric.push_back(d[i] * d[i]);
+    }
+    const std::vector<Rational> y = random_sphere_point(rng, n);  // w_i = y_i / d_i, tau^q = s = y_n
+    const Rational s = y[n];
+    std::vector<Rational> v(n + 1);
+    for (std::size_t i = 0; i < n; ++i) v[i] = y[i] / d[i];
+    v[n] = std::pow(s.get_d(), 1.0 / q);  // near tau; the box's tau ends are checked exactly below
     std::vector<double> lo(n + 1), hi(n + 1);
     for (std::size_t i = 0; i <= n; ++i) {
-      lo[i] = std::nextafter(v[i].get_d() - abs_q(small(16)).get_d() / 4, -HUGE_VAL);
-      hi[i] = std::nextafter(v[i].get_d() + abs_q(small(16)).get_d() / 4, HUGE_VAL);
+      lo[i] = std::nextafter(std::nextafter(v[i].get_d() - width(), -HUGE_VAL), -HUGE_VAL);
+      hi[i] = std::nextafter(std::nextafter(v[i].get_d() + width(), HUGE_VAL), HUGE_VAL);
     }
     lo[n] = std::max(lo[n], 0.0);
-    const auto N = narrow_to_hemisphere(lo, hi, 1, std::vector<Interval>(n, Interval(1.0)));
-    ASSERT_TRUE(N.has_value()) << trial;
-    std::vector<Rational> L(lo.begin(), lo.end()), H(hi.begin(), hi.end());
+    const auto qq = static_cast<unsigned long>(q);
+    if (!(power(Rational(lo[n]), qq) <= s && s <= power(Rational(hi[n]), qq))) continue;  // tau itself outside
+    std::vector<Interval> D;
+    for (std::size_t i = 0; i < n; ++i) D.push_back(Interval::enclose(metric.empty() ? Rational(1) : metric[i]));
+    const auto N = narrow_to_hemisphere(lo, hi, q, D);
+    std::string inputs = "trial " + std::to_string(trial) + ", q = " + std::to_string(q) + ", box";
+    for (std::size_t i = 0; i <= n; ++i) inputs += " [" + std::to_string(lo[i]) + ", " + std::to_string(hi[i]) + "]";
+    ASSERT_TRUE(N.has_value()) << inputs;
+    std::vector<Rational> L(lo.begin(), lo.end()), H(hi.begin(), hi.end()), cl = L, ch = H;
+    ASSERT_TRUE(check::contract_to_hemisphere(cl, ch, q, metric)) << inputs;
     for (std::size_t i = 0; i <= n; ++i) {
       const Rational a = N->first[i], b = N->second[i];
-      ASSERT_TRUE(Rational(lo[i]) <= a && a <= v[i] && v[i] <= b && b <= Rational(hi[i])) << trial << " coordinate " << i;
+      ASSERT_TRUE(Rational(lo[i]) <= a && a <= b && b <= Rational(hi[i])) << inputs << ", coordinate " << i;
+      if (i < n) ASSERT_TRUE(a <= v[i] && v[i] <= b) << inputs << ", w_" << i + 1 << " cut off";
+      else ASSERT_TRUE(power(a, qq) <= s && s <= power(b, qq)) << inputs << ", tau cut off";
+      // Compared through the monotone x -> sign(x) |x|^k of the coordinate's term (k = 2, or 2q for
+      // tau): the roots are steep near 0, where a rounding of the root's argument moves them far.
+      const unsigned long k = i < n ? 2 : 2 * qq;
+      auto term = [&](const Rational& x) { return x < 0 ? Rational(-power(x, k)) : power(x, k); };
+      EXPECT_LE(Rational(term(cl[i]) - term(a)).get_d(), 1e-9) << inputs << ": the search narrows less than the checker from below, coordinate " << i;
+      EXPECT_LE(Rational(term(b) - term(ch[i])).get_d(), 1e-9) << inputs << ": the search narrows less than the checker from above, coordinate " << i;
       std::vector<Rational> below = H, above = L;
       below[i] = a;
       above[i] = b;
       if (a > Rational(lo[i])) {
-        EXPECT_TRUE(check::misses_hemisphere(L, below, 1)) << trial << " below, coordinate " << i;
+        EXPECT_TRUE(check::misses_hemisphere(L, below, q, metric)) << inputs << ", below, coordinate " << i;
         ++cut;
       }
       if (b < Rational(hi[i])) {
-        EXPECT_TRUE(check::misses_hemisphere(above, H, 1)) << trial << " above, coordinate " << i;
+        EXPECT_TRUE(check::misses_hemisphere(above, H, q, metric)) << inputs << ", above, coordinate " << i;
         ++cut;
       }
     }

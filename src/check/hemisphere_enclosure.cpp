@@ -70,7 +70,7 @@ DInterval BoxPolynomial::enclose(const std::vector<Rational>& lo, const std::vec
 }
 
 namespace {
-// A rational on the given side of y^(1/k) (y >= 0, k >= 1) within 2^-64 of it: the integer k-th
+// A rational on the given side of y^(1/k) (y >= 0, k >= 1) within 2^-63 of it: the integer k-th
 // root of y 2^(64 k), rounded that way, over 2^64.
 Rational root_bound(const Rational& y, int k, Dir side) {
   if (y <= 0) return 0;

@@ -102,12 +102,16 @@ void check_leaf(const Fact& f, const Earlier& e) {
   // The claim is about the box's points of H: a box without any holds every claim, once that is
   // proven. A box marked empty must be one.
   const bool off_hemisphere = misses_hemisphere(lo, hi, t.q, t.s.metric);
-  if (f.data.value("empty", false)) expect(off_hemisphere, "claimed empty, but the box meets the hemisphere");
-  if (off_hemisphere) return;
+  const bool narrowed = f.data.contains("narrowed_lo") || f.data.contains("narrowed_hi");
+  if (f.data.value("empty", false)) {
+    expect(off_hemisphere, "claimed empty, but the box meets the hemisphere");
+    expect(!narrowed, "a leaf claimed empty records no narrowed box");
+  }
+  if (off_hemisphere && !narrowed) return;
   // A leaf may record the box its claim was enclosed over, narrower than its own: the claim is
   // then judged on that box, once every slab it cuts off the leaf's box is proven to miss H
   // (exactly), so that no point of H in the leaf's box is left out.
-  if (f.data.contains("narrowed_lo") || f.data.contains("narrowed_hi")) {
+  if (narrowed) {
     const std::vector<Rational> a = point_of(f, "narrowed_lo", t), b = point_of(f, "narrowed_hi", t);
     for (std::size_t i = 0; i < lo.size(); ++i) {
       const std::string coordinate = i + 1 == lo.size() ? std::string("tau") : "w_" + std::to_string(i + 1);

@@ -97,6 +97,11 @@ void register_report(CLI::App& app, CommandRunner& run) {
       if (o->measure.search.max_evals < 100 || o->measure.search.max_evals > 100000000)
         throw InputError("--max-evals", "must be in [100, 1e8]");
       std::error_code ec;
+      fs::path made = fs::absolute(o->dir, ec).lexically_normal();
+      if (made.filename().empty()) made = made.parent_path();  // "a/b/" names a/b
+      fs::path first_made = made;  // the outermost folder this run creates, if any
+      while (first_made.has_parent_path() && first_made.parent_path() != first_made && !fs::exists(first_made.parent_path(), ec))
+        first_made = first_made.parent_path();
       const bool existed = fs::exists(o->dir, ec);
       fs::create_directories(o->dir, ec);
       if (ec || !fs::is_directory(o->dir)) throw InputError("--output", "cannot create the folder '" + o->dir + "'");
@@ -107,7 +112,12 @@ void register_report(CLI::App& app, CommandRunner& run) {
         for (std::size_t i = 0; i < o->specs.size(); ++i) sections.push_back(build_section(o->specs[i], *o, stems[i]));
         write_files_atomically({{index.string(), report_html(sections), "-o"}}, o->specs);
       } catch (...) {
-        if (!existed) fs::remove_all(o->dir, ec);  // a refused report leaves no folder it made
+        // A refused report leaves no folder it made: each one, innermost first, if still empty
+        // (fs::remove never removes a folder with anything in it).
+        if (!existed)
+          for (fs::path p = made;; p = p.parent_path()) {
+            if (!fs::remove(p, ec) || p == first_made || !p.has_parent_path() || p.parent_path() == p) break;
+          }
         throw;
       }
       std::cout << "report written to " << index.string() << "\n";

@@ -48,7 +48,7 @@ void register_simulate(CLI::App& app, CommandRunner& run) {
   auto* cmd = app.add_subcommand("simulate", "Closed-loop trajectories with U, U', ..., U^(p) from the jets");
   cmd->add_option("spec", o->spec_path, "spec or design file (JSON)")->required();
   cmd->add_option("--x0", o->req.x0, "initial state a,b,... (repeat for several; default: the documented set)");
-  auto* te = cmd->add_option("--t-end", o->t_end, "horizon (default: the spec's simulation.t_end, else 12 / the local decay rate, within [20, 1e5], times 4 until the runs converge)");
+  auto* te = cmd->add_option("--t-end", o->t_end, "horizon (default: the spec's simulation.t_end, else 12 / the local decay rate, within [20, 1e5], times 4 until the runs converge; 100 for a loop no certificate holds)");
   cmd->add_option("--dt", o->req.record_dt, "also record t = dt, 2 dt, ... (dense output); every integrator step is always recorded");
   cmd->add_option("--csv", o->csv, "write run,t,x1..xn,U,U1..Up to FILE");
   cmd->add_flag("--json", o->json, "print one JSON object (the summary; trajectories go to --csv)");

@@ -150,6 +150,8 @@ void check_output(const fs::path& path) {
 
 std::string convergence_note(const SimulationResult& sim) {
   if (sim.converged) return "";
+  if (sim.measured_decay_rate == INFINITY)  // no run recorded two times in its second half
+    return fmt::format("Not converged by t = {:g}: too few recorded times to measure a decay rate", sim.t_end);
   if (!(sim.measured_decay_rate > 0))
     return fmt::format("Not converged by t = {:g}: |x| grows (measured decay rate {:.3g} over the second half)", sim.t_end,
                        sim.measured_decay_rate);

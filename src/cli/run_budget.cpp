@@ -80,6 +80,32 @@ std::string number(double x) {
 }
 }  // namespace
 
+namespace {
+// The watchdog: the time limit while computing, then the writing allowance (run_budget.h).
+void watch(std::chrono::steady_clock::time_point deadline, std::chrono::steady_clock::duration writing) {
+  std::this_thread::sleep_until(deadline);
+  {
+    std::lock_guard<std::mutex> lock(g_ending);
+    if (g_phase == Phase::Computing) stop_with(g_time_message);
+  }
+  // Writing: what stdout takes renews the allowance. A write into a pipe returns only once
+  // all of it is in the pipe, so the bytes the reader has taken from the pipe count too.
+  int last_unread = unread_in_stdout();
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(g_ending);
+      if (g_phase == Phase::Done) return;
+      const auto now = std::chrono::steady_clock::now();
+      const int unread = unread_in_stdout();
+      if (unread >= 0 && unread < last_unread) g_writing_since = now;
+      last_unread = unread;
+      if (now >= g_writing_since + writing) stop_with(g_write_message);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
+}  // namespace
+
 void enforce_run_budget(const RunBudget& budget, const char* program, void (*before_exit)()) {
   g_before_exit = before_exit;
   // Memory: never raise a limit the caller already set lower (ulimit -v).
@@ -127,30 +153,8 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
   const auto writing = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(allowance));
   // Under a tight inherited limit (ulimit -v) the watchdog's stack may not fit: without it no
   // time limit holds, so the run ends here with the one line.
-  std::thread watchdog;
   try {
-    watchdog = std::thread([deadline, writing] {
-    std::this_thread::sleep_until(deadline);
-    {
-      std::lock_guard<std::mutex> lock(g_ending);
-      if (g_phase == Phase::Computing) stop_with(g_time_message);
-    }
-    // Writing: what stdout takes renews the allowance. A write into a pipe returns only once
-    // all of it is in the pipe, so the bytes the reader has taken from the pipe count too.
-    int last_unread = unread_in_stdout();
-    for (;;) {
-      {
-        std::lock_guard<std::mutex> lock(g_ending);
-        if (g_phase == Phase::Done) return;
-        const auto now = std::chrono::steady_clock::now();
-        const int unread = unread_in_stdout();
-        if (unread >= 0 && unread < last_unread) g_writing_since = now;
-        last_unread = unread;
-        if (now >= g_writing_since + writing) stop_with(g_write_message);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    });
+    std::thread(watch, deadline, writing).detach();
   } catch (const std::system_error&) {
     std::snprintf(g_time_message, sizeof g_time_message,
                   "%s: error: budget: the memory limit leaves no room for the thread that enforces --max-seconds "
@@ -158,7 +162,6 @@ void enforce_run_budget(const RunBudget& budget, const char* program, void (*bef
                   program);
     stop_with(g_time_message);
   }
-  watchdog.detach();
 }
 
 void end_run_budget() {

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <numeric>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "distributed/mpi_box_farm.h"
@@ -37,19 +38,23 @@ void watch_for_termination() {
   sigemptyset(&set);
   sigaddset(&set, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &set, nullptr);  // before MPI_Init: its threads inherit the mask
-  std::thread([set] {
-    int sig = 0;
-    sigwait(&set, &sig);
-    if (g_rank == 0) {
-      static const char msg[] =
-          "pbound: error: MPI: the job was stopped before the run ended (a rank died, or the job was cancelled); "
-          "no result and no output file were written\n";
-      ssize_t ignored = ::write(2, msg, sizeof msg - 1);
-      (void)ignored;
-      if (g_before_exit) g_before_exit();
-    }
-    _exit(1);
-  }).detach();
+  try {
+    std::thread([set] {
+      int sig = 0;
+      sigwait(&set, &sig);
+      if (g_rank == 0) {
+        static const char msg[] =
+            "pbound: error: MPI: the job was stopped before the run ended (a rank died, or the job was cancelled); "
+            "no result and no output file were written\n";
+        ssize_t ignored = ::write(2, msg, sizeof msg - 1);
+        (void)ignored;
+        if (g_before_exit) g_before_exit();
+      }
+      _exit(1);
+    }).detach();
+  } catch (const std::system_error&) {  // no room for the thread: SIGTERM keeps its default action
+    pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+  }
 }
 
 void silence_output() {

@@ -146,7 +146,9 @@ void evaluate(std::vector<Child>& kids, std::vector<std::unique_ptr<TightEvaluat
     // A thread the system cannot start (no address space left for its stack under --max-memory)
     // leaves its share to this one: the same boxes, evaluated in order.
     std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(T));  // no allocation between starting threads and joining them
     std::vector<int> not_started;
+    not_started.reserve(static_cast<std::size_t>(T));
     for (int t = 1; t < T; ++t) {
       try {
         pool.emplace_back(work, t);

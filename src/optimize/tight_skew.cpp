@@ -65,7 +65,7 @@ std::optional<std::pair<std::vector<double>, std::vector<double>>> narrow_to_hem
       const double room = ((Interval(1.0) - Interval(least.lo())) / weight).hi();      // >= |v_i|^k on H
       const double floor_room = ((Interval(1.0) - Interval(most.hi())) / weight).lo();  // <= |v_i|^k on H
       const double outer = root_interval(Interval(0.0, std::max(0.0, room)), k).hi();
-      const double inner = floor_room > 0 ? root_interval(Interval(0.0, floor_room), k).lo() : 0.0;
+      const double inner = floor_room > 0 ? root_interval(Interval(floor_room), k).lo() : 0.0;  // rounded down
       double a = std::max(B[i].lo(), -outer), b = std::min(B[i].hi(), outer);
       if (a >= 0) a = std::max(a, inner);
       else if (b <= 0) b = std::min(b, -inner);

@@ -95,12 +95,19 @@ def check_leaf(ctx, fact):
         fail("lo > hi in some coordinate")
     box = list(zip(lo, hi))
     D, q = spec["D"], spec["q"]
-    if d.get("empty") and misses(box, D, q):
+    if d.get("empty"):
+        # The rule: a leaf claimed empty misses H (exact test) and records no narrowed box.
+        if "narrowed_lo" in d or "narrowed_hi" in d:
+            fail("a leaf claimed empty records no narrowed box")
+        if not misses(box, D, q):
+            fail("claimed empty, but the box meets the hemisphere")
         ctx.leaf_pieces[fact.id] = 1
         return
     if "narrowed_lo" in d or "narrowed_hi" in d:
         # The claim is judged on the narrower box the leaf records, once each slab that box cuts
         # off the leaf's box is shown to hold no point of H (exact test on the closed slab).
+        if "narrowed_lo" not in d or "narrowed_hi" not in d:
+            fail("narrowed_lo and narrowed_hi come together")
         a, b = rules_tight.vector(d, "narrowed_lo", n + 1), rules_tight.vector(d, "narrowed_hi", n + 1)
         for i in range(n + 1):
             if not lo[i] <= a[i] <= b[i] <= hi[i]:
@@ -112,13 +119,12 @@ def check_leaf(ctx, fact):
             if b[i] != hi[i] and not misses(above, D, q):
                 fail(f"coordinate {i}: the part of the box above the narrowed box meets the hemisphere")
         box = list(zip(a, b))
-    # Not claimed empty, or claimed so and not provably empty: the claim must hold at every
-    # point of H in the box (pieces that miss H are confirmed by the same exact test).
+    # The claim must hold at every point of H in the box (pieces that miss H are confirmed by
+    # the same exact test).
     result = confirm_leaf(spec["P"][order], box, d["enclosure"], D, q)
     if result[0] == "refuted":
         _, point, (vlo, vhi) = result
-        what = "a box claimed empty that is not: " if d.get("empty") else ""
-        fail(f"{what}U^({order}) at the point {point} of the hemisphere in the box is in "
+        fail(f"U^({order}) at the point {point} of the hemisphere in the box is in "
              f"[{vlo}, {vhi}] ~ {float(vlo):.17g}, outside the claimed enclosure")
     ctx.leaf_pieces[fact.id] = result[1]
     if result[0] == "undecided":
