@@ -188,7 +188,8 @@ void print_chain_report(std::ostream& out, const ChainCertificate& c) {
     out << "   (coefficients rounded up for display; exact in --json)\n";
   }
   const auto& lm = c.lambda_min;
-  out << "\nSmallest lambda >= 1 with P_j(1/lambda) <= R_j for every j:\n";
+  out << (pr.against_min_R ? "\nSmallest lambda >= 1 with P_j(1/lambda) <= min(R_1..R_p) for every j >= 1:\n"
+                           : "\nSmallest lambda >= 1 with P_j(1/lambda) <= R_j for every j:\n");
   if (lm.is_one) {
     out << "  lambda_min = 1 (every inequality holds at lambda = 1)\n";
   } else {
