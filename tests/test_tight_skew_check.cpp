@@ -188,6 +188,30 @@ std::vector<Rational> random_sphere_point(std::mt19937& rng, std::size_t n) {
   return v;
 }
 
+// A random exact point of a random hemisphere |w|_D^2 + tau^(2q) = 1: n in 1..3, q in 1..3, half
+// the time a metric D_i = d_i^2 (d_i rational), w_i = y_i / d_i and tau^q = s for (y, s) a
+// random rational point of the unit sphere with s >= 0.
+struct HemispherePoint {
+  std::size_t n;
+  int q;
+  std::vector<Rational> metric, w;
+  Rational s;  // tau^q
+};
+HemispherePoint random_hemisphere_point(std::mt19937& rng) {
+  HemispherePoint h;
+  h.n = 1 + rng() % 3;
+  h.q = 1 + static_cast<int>(rng() % 3);
+  std::vector<Rational> d(h.n, Rational(1));
+  if (rng() % 2) {
+    for (std::size_t i = 0; i < h.n; ++i) d[i] = Rational(1 + static_cast<long>(rng() % 4), 1 + static_cast<long>(rng() % 3));
+    for (std::size_t i = 0; i < h.n; ++i) h.metric.push_back(d[i] * d[i]);
+  }
+  const std::vector<Rational> y = random_sphere_point(rng, h.n);
+  h.s = y[h.n];
+  for (std::size_t i = 0; i < h.n; ++i) h.w.push_back(y[i] / d[i]);
+  return h;
+}
+
 // contract_to_hemisphere keeps every point of the hemisphere |w|_D^2 + tau^(2q) = 1 that lies in
 // the box: exact points (w, tau) with tau^q = s for (y, s) a rational point of the unit sphere
 // and w_i = y_i / d_i in the metric D_i = d_i^2, in random boxes around them, one-sided or not.
@@ -196,17 +220,12 @@ TEST(HemisphereContraction, EveryPointOfTheHemisphereInTheBoxStaysInTheNarrowedB
   auto small = [&](int den) { return Rational(static_cast<long>(rng() % (2 * den + 1)) - den, den); };
   int narrowed = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    const std::size_t n = 1 + rng() % 3;
-    const int q = 1 + static_cast<int>(rng() % 3);
-    std::vector<Rational> metric, d(n, Rational(1));
-    if (rng() % 2) {
-      for (std::size_t i = 0; i < n; ++i) d[i] = Rational(1 + static_cast<long>(rng() % 4), 1 + static_cast<long>(rng() % 3));
-      for (std::size_t i = 0; i < n; ++i) metric.push_back(d[i] * d[i]);
-    }
-    const std::vector<Rational> y = random_sphere_point(rng, n);
-    const Rational s = y[n];
-    std::vector<Rational> w(n);
-    for (std::size_t i = 0; i < n; ++i) w[i] = y[i] / d[i];
+    const HemispherePoint h = random_hemisphere_point(rng);
+    const std::size_t n = h.n;
+    const int q = h.q;
+    const std::vector<Rational>& metric = h.metric;
+    const std::vector<Rational>& w = h.w;
+    const Rational& s = h.s;
     std::vector<Rational> lo(n + 1), hi(n + 1);
     for (std::size_t i = 0; i < n; ++i) {
       lo[i] = w[i] - abs_q(small(16)) / 4;
@@ -532,18 +551,13 @@ TEST(HemisphereContraction, TheSearchsNarrowedBoxKeepsEveryPointAndItsCutOffSlab
   auto width = [&] { return static_cast<double>(rng() % 17) / 64; };
   int cut = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const std::size_t n = 1 + rng() % 3;
-    const int q = 1 + static_cast<int>(rng() % 3);
-    std::vector<Rational> metric, d(n, Rational(1));
-    if (rng() % 2) {
-      for (std::size_t i = 0; i < n; ++i) d[i] = Rational(1 + static_cast<long>(rng() % 4), 1 + static_cast<long>(rng() % 3));
-      for (std::size_t i = 0; i < n; ++i) metric.push_back(d[i] * d[i]);
-    }
-    const std::vector<Rational> y = random_sphere_point(rng, n);  // w_i = y_i / d_i, tau^q = s = y_n
-    const Rational s = y[n];
-    std::vector<Rational> v(n + 1);
-    for (std::size_t i = 0; i < n; ++i) v[i] = y[i] / d[i];
-    v[n] = std::pow(s.get_d(), 1.0 / q);  // near tau; the box's tau ends are checked exactly below
+    const HemispherePoint h = random_hemisphere_point(rng);
+    const std::size_t n = h.n;
+    const int q = h.q;
+    const std::vector<Rational>& metric = h.metric;
+    const Rational& s = h.s;
+    std::vector<Rational> v = h.w;
+    v.push_back(Rational(std::pow(s.get_d(), 1.0 / q)));  // near tau; the box's tau ends are checked exactly below
     std::vector<double> lo(n + 1), hi(n + 1);
     for (std::size_t i = 0; i <= n; ++i) {
       lo[i] = std::nextafter(std::nextafter(v[i].get_d() - width(), -HUGE_VAL), -HUGE_VAL);
