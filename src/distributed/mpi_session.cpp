@@ -49,6 +49,10 @@ void watch_for_termination() {
         ssize_t ignored = ::write(2, msg, sizeof msg - 1);
         (void)ignored;
         if (g_before_exit) g_before_exit();
+        // The launcher forwards stderr through a pipe that it may stop reading once it sees
+        // this process end: give it time to read the line first (it sends SIGKILL only after
+        // a grace period of its own, about a second for Open MPI).
+        ::usleep(200000);
       }
       _exit(1);
     }).detach();
