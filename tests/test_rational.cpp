@@ -55,6 +55,36 @@ TEST(DecimalString, PrintsShortNumbersExactly) {
   EXPECT_EQ(decimal_string(q(123456789), 3, Rounding::Up), "124000000");
 }
 
+// The readable form denotes exactly the number decimal_string prints, and it is written with
+// an exponent exactly when |x| >= 1e15 or |x| < 1e-6 (decided on the exact value printed).
+TEST(ReadableDecimal, DenotesTheSameNumberAndUsesAnExponentExactlyOutsideTheFixedRange) {
+  std::mt19937 rng(17);
+  const Rational low = parse_rational("1e-6"), high = parse_rational("1e15");
+  for (int trial = 0; trial < 3000; ++trial) {
+    Rational x = pbound::testing::random_rational(rng, 1000000007, 999983);
+    const int scale = static_cast<int>(rng() % 61) - 30;
+    x *= parse_rational("1e" + std::to_string(scale));
+    const int digits = 1 + static_cast<int>(rng() % 16);
+    for (Rounding dir : {Rounding::Up, Rounding::Down, Rounding::Nearest}) {
+      const std::string fixed = decimal_string(x, digits, dir), readable = readable_decimal(x, digits, dir);
+      const Rational value = parse_rational(fixed);
+      ASSERT_EQ(parse_rational(readable), value) << "x=" << x << " digits=" << digits << " fixed=" << fixed << " readable=" << readable;
+      const bool outside = value != 0 && (abs_q(value) >= high || abs_q(value) < low);
+      ASSERT_EQ(readable.find('e') != std::string::npos, outside) << "x=" << x << " digits=" << digits << " readable=" << readable;
+      if (!outside) {
+        ASSERT_EQ(readable, fixed);
+      }
+    }
+  }
+  EXPECT_EQ(readable_decimal(Rational(0)), "0");
+  EXPECT_EQ(readable_decimal(parse_rational("30575257818345500000000"), 15), "3.05752578183455e+22");
+  EXPECT_EQ(readable_decimal(parse_rational("-1.432842336e-22"), 10), "-1.432842336e-22");
+  EXPECT_EQ(readable_decimal(parse_rational("1e15"), 3), "1e+15");
+  EXPECT_EQ(readable_decimal(parse_rational("999999999999999"), 15), "999999999999999");
+  EXPECT_EQ(readable_decimal(parse_rational("0.000001"), 3), "0.000001");
+  EXPECT_EQ(readable_decimal(parse_rational("0.00000099"), 3), "9.9e-7");
+}
+
 TEST(RoundDyadic, IsOnTheRequestedSideAndWithinTheRequestedPrecision) {
   std::mt19937 rng(5);
   for (int t = 0; t < 2000; ++t) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "exact/rational_convert.h"
 #include "json/exact_field.h"
 
 namespace pbound {
@@ -44,7 +45,14 @@ json rational_json(const Rational& r, Rounding dir) {
   put_exact(j, "value", r, dir);
   return j;
 }
-std::string dec(const Rational& r) { return decimal_string(r, 10); }
+std::string dec(const Rational& r) { return readable_decimal(r, 10); }
+// A gain written exactly, followed by its readable form when that needs an exponent (a lambda
+// of 1e22 is 23 digits long): "= " when the readable form is the same number, "~ " otherwise.
+std::string exact_gain(const Rational& r) {
+  const std::string readable = readable_decimal(r, 15);
+  if (readable.find('e') == std::string::npos) return exact_string(r);
+  return exact_string(r) + " (" + (parse_rational(readable) == r ? "= " : "~ ") + readable + ")";
+}
 }  // namespace
 
 json chain_report_json(const ChainCertificate& c) {
@@ -182,7 +190,7 @@ void print_chain_report(std::ostream& out, const ChainCertificate& c) {
     bool first = true;
     for (std::size_t k = 0; k < cf.size(); ++k) {
       if (cf[k] == 0) continue;
-      out << (first ? " " : " + ") << decimal_string(cf[k], 6, Rounding::Up) << (k == 1 ? " s" : fmt::format(" s^{}", k));
+      out << (first ? " " : " + ") << readable_decimal(cf[k], 6, Rounding::Up) << (k == 1 ? " s" : fmt::format(" s^{}", k));
       first = false;
     }
     out << "   (coefficients rounded up for display; exact in --json)\n";
@@ -193,20 +201,20 @@ void print_chain_report(std::ostream& out, const ChainCertificate& c) {
   if (lm.is_one) {
     out << "  lambda_min = 1 (every inequality holds at lambda = 1)\n";
   } else {
-    out << "  lambda_min ~ " << decimal_string(lm.exact.lo, 15, Rounding::Down) << " (order " << lm.binding_order
+    out << "  lambda_min ~ " << readable_decimal(lm.exact.lo, 15, Rounding::Down) << " (order " << lm.binding_order
         << " binds)\n"
         << "  exact: the root of " << (lm.exact.poly.degree() <= 6 ? lm.exact.poly.to_string("lambda") : "a degree-" + std::to_string(lm.exact.poly.degree()) + " polynomial (see --json)")
-        << "\n         in [" << decimal_string(lm.exact.lo, 16, Rounding::Down) << ", "
-        << decimal_string(lm.exact.hi, 16, Rounding::Up) << "]\n";
-    out << "  certified rational upper approximation: lambda = " << exact_string(lm.upper) << "\n";
+        << "\n         in [" << readable_decimal(lm.exact.lo, 16, Rounding::Down) << ", "
+        << readable_decimal(lm.exact.hi, 16, Rounding::Up) << "]\n";
+    out << "  certified rational upper approximation: lambda = " << exact_gain(lm.upper) << "\n";
   }
-  out << "\nVerdict at lambda = " << (pr.lambda ? exact_string(*pr.lambda) : exact_string(c.lambda_used) + " (lambda_min, rounded up)")
+  out << "\nVerdict at lambda = " << (pr.lambda ? exact_gain(*pr.lambda) : exact_gain(c.lambda_used) + " (lambda_min, rounded up)")
       << ":\n";
   for (const auto& v : c.verdicts)
     out << fmt::format("  order {}: P_{}(1/lambda) = {} {} R = {}   {}\n", v.order, v.order,
-                       decimal_string(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", exact_string(v.R),
+                       readable_decimal(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", exact_string(v.R),
                        v.holds ? "holds" : "FAILS");
-  out << "\nFeedback (Theorem 1, original coordinates), lambda = " << exact_string(c.feedback.lambda) << ":\n  "
+  out << "\nFeedback (Theorem 1, original coordinates), lambda = " << exact_gain(c.feedback.lambda) << ":\n  "
       << c.feedback.formula() << "\n";
   for (int i = 0; i < c.feedback.n; ++i) {
     out << "  h_" << i + 1 << " = (";

@@ -14,6 +14,7 @@
 #include "cli/output_files.h"
 #include "cli/tight_report.h"
 #include "cli/tune_run.h"
+#include "exact/rational_convert.h"
 #include "json/exact_field.h"
 #include "json/exact_json.h"
 #include "input/spec.h"
@@ -33,7 +34,7 @@ struct TuneOptions {
 void print_tuned(const TuneOutcome& out) {
   const TightTuneResult& r = *out.tight;
   const std::string& gain = out.tuned.gain_name;
-  const std::string certificate_gain = decimal_string(out.certificate_gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down);
+  const std::string certificate_gain = readable_decimal(out.certificate_gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down);
   std::cout << "Tuning " << gain << " on tight certificates (" << r.steps << " gains judged, "
             << fmt::format("{:.1f}", r.seconds) << " s)\n";
   std::cout << "  " << out.certificate_name << ": " << certificate_gain
@@ -43,21 +44,21 @@ void print_tuned(const TuneOutcome& out) {
               << (r.status == TightStatus::Certified ? "" : ", no gain certified on tight certificates yet (the " + out.certificate_name + " above is certified)")
               << "\n";
   if (r.status != TightStatus::Certified) {
-    std::cout << "  status: " << status_name(r.status) << " at " << gain << " = " << decimal_string(r.gain, 12)
+    std::cout << "  status: " << status_name(r.status) << " at " << gain << " = " << readable_decimal(r.gain, 12)
               << (r.stopped_by_budget ? " (raise --max-seconds)\n" : " (each order below says what would decide it)\n");
     for (const auto& t : r.orders) print_tight_order(std::cout, t);
     if (r.refuted) {
-      std::cout << "  refuted " << gain << ":   " << decimal_string(*r.refuted, 12) << "\n";
+      std::cout << "  refuted " << gain << ":   " << readable_decimal(*r.refuted, 12) << "\n";
       print_tight_order(std::cout, *r.refuting);
     }
     return;
   }
-  std::cout << "  certified " << gain << ": " << decimal_string(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)
+  std::cout << "  certified " << gain << ": " << readable_decimal(r.gain, 12, gain == "lambda" ? Rounding::Up : Rounding::Down)
             << " = " << exact_string(r.gain) << (r.at_floor ? "  (the floor lambda = 1 of Theorem 1's construction)" : "")
             << fmt::format("  (local decay rate {:.4g})", out.decay_rate) << "\n";
   for (const auto& t : r.orders) print_tight_order(std::cout, t);
   if (r.refuted) {
-    std::cout << "  refuted " << gain << ":   " << decimal_string(*r.refuted, 12) << "  ("
+    std::cout << "  refuted " << gain << ":   " << readable_decimal(*r.refuted, 12) << "  ("
               << fmt::format("{:.3g}", std::fabs(Rational((r.gain - *r.refuted) / r.gain).get_d()) * 100) << "% more aggressive)\n";
     print_tight_order(std::cout, *r.refuting);
   } else if (!r.at_floor) {
@@ -74,7 +75,7 @@ std::string mu_text(const std::vector<Rational>& mu) {
 void print_mu_tuned(const TuneOutcome& out) {
   const MuTuneResult& r = *out.mu;
   auto lam = [](const TightTuneResult& t) {
-    return t.status == TightStatus::Certified ? decimal_string(t.gain, 12, Rounding::Up) : std::string("none");
+    return t.status == TightStatus::Certified ? readable_decimal(t.gain, 12, Rounding::Up) : std::string("none");
   };
   std::cout << "Tuning mu^max and lambda on " << (out.report.value("method", "tight") == "tight" ? "tight certificates" : "the recursion (Assertion 2)") << ", by " << (out.report.value("objective", "") == "gain" ? "lambda" : "the local decay rate") << " (" << r.candidates << " designs judged)\n";
   std::cout << "  spec's mu^max " << mu_text(r.spec_mu) << ": lambda = " << lam(r.at_spec)
@@ -82,12 +83,12 @@ void print_mu_tuned(const TuneOutcome& out) {
   std::cout << "  best mu^max   " << mu_text(r.mu) << ": lambda = " << lam(r.best)
             << fmt::format("  (local decay rate {:.4g})", out.decay_rate) << "\n";
   if (r.best.refuted)
-    std::cout << "  refuted at that mu^max: lambda = " << decimal_string(*r.best.refuted, 12) << "\n";
+    std::cout << "  refuted at that mu^max: lambda = " << readable_decimal(*r.best.refuted, 12) << "\n";
   for (const auto& t : r.best.orders) print_tight_order(std::cout, t);
 }
 
 std::string decay_text(const DecayEnclosure& d) {
-  return "[" + decimal_string(d.lower, 8, Rounding::Down) + ", " + decimal_string(d.upper, 8, Rounding::Up) + "]";
+  return "[" + readable_decimal(d.lower, 8, Rounding::Down) + ", " + readable_decimal(d.upper, 8, Rounding::Up) + "]";
 }
 
 void print_form_tuned(const TuneOutcome& out) {
@@ -104,14 +105,14 @@ void print_form_tuned(const TuneOutcome& out) {
     for (const auto& t : r.orders) print_tight_order(std::cout, t);
     return;
   }
-  std::cout << "  certified beta: " << decimal_string(r.beta, 12, Rounding::Down) << " = " << exact_string(r.beta) << "\n";
+  std::cout << "  certified beta: " << readable_decimal(r.beta, 12, Rounding::Down) << " = " << exact_string(r.beta) << "\n";
   std::cout << "  invariant_form: " << mu_text(r.theta) << "\n";
   std::cout << "  local decay rate in " << decay_text(r.decay) << " (exact enclosure: slowest eigenvalue of the linearization at 0)\n";
   for (const auto& t : r.orders) print_tight_order(std::cout, t);
   for (const auto& v : r.verdicts)
-    std::cout << "  order " << v.order << ": bound " << decimal_string(v.value, 8, Rounding::Up) << " <= R = " << exact_string(v.R) << "\n";
+    std::cout << "  order " << v.order << ": bound " << readable_decimal(v.value, 8, Rounding::Up) << " <= R = " << exact_string(v.R) << "\n";
   if (r.refuted) {
-    std::cout << "  " << (r.refuting ? "refuted" : "not certified") << " at beta = " << decimal_string(*r.refuted, 12)
+    std::cout << "  " << (r.refuting ? "refuted" : "not certified") << " at beta = " << readable_decimal(*r.refuted, 12)
               << " (the same linearization)\n";
     if (r.refuting) print_tight_order(std::cout, *r.refuting);
   }
@@ -122,12 +123,12 @@ void print_tune(const TuneOutcome& out) {
   else if (out.mu) print_mu_tuned(out);
   else if (out.tight) print_tuned(out);
   else if (out.tuned.gain_name == "lambda")
-    std::cout << "smallest lambda certified by the recursion (Assertion 2): " << decimal_string(out.tuned.gain, 12, Rounding::Up) << "\n";
+    std::cout << "smallest lambda certified by the recursion (Assertion 2): " << readable_decimal(out.tuned.gain, 12, Rounding::Up) << "\n";
   else if (out.report.contains("decay_optimal"))
     std::cout << "beta with the largest local decay rate, below the hemisphere certificate's largest (Theorem 2): "
-              << decimal_string(out.tuned.gain, 12, Rounding::Down) << "  (certified: every smaller beta is)\n";
+              << readable_decimal(out.tuned.gain, 12, Rounding::Down) << "  (certified: every smaller beta is)\n";
   else
-    std::cout << "largest beta certified by the hemisphere certificate (Theorem 2): " << decimal_string(out.tuned.gain, 12, Rounding::Down) << "\n";
+    std::cout << "largest beta certified by the hemisphere certificate (Theorem 2): " << readable_decimal(out.tuned.gain, 12, Rounding::Down) << "\n";
 }
 
 // The design file: the spec at the tuned gain (and mu^max), certified again there; with

@@ -44,7 +44,7 @@ std::string compare_with_record(const CertifiedLoop& c, const DesignRecord& d) {
     const std::string status = status_name(now.status);
     if (o.upper != now.upper || o.status != status)
       diff += fmt::format("{}order {}: recorded {} (upper {}), now {} (upper {})", diff.empty() ? "" : "; ", o.order, o.status,
-                          decimal_string(o.upper, 10, Rounding::Up), status, decimal_string(now.upper, 10, Rounding::Up));
+                          readable_decimal(o.upper, 10, Rounding::Up), status, readable_decimal(now.upper, 10, Rounding::Up));
   }
   return diff.empty() ? "the same bounds as the design records" : "differs from the design's record: " + diff;
 }

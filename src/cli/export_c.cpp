@@ -162,10 +162,10 @@ std::string summary(const CertifiedLoop& c, const nlohmann::json& spec, const CE
   if (c.chain) {
     s += " * lambda:      " + c.gain_value + (c.chain->problem.lambda ? " (given)" : " (rational upper approximation of lambda_min)") + "\n";
     if (!c.chain->lambda_min.is_one)
-      s += " * lambda_min:  ~ " + decimal_string(c.chain->lambda_min.upper, 15, Rounding::Up) + " (the recursion's smallest)\n";
+      s += " * lambda_min:  ~ " + readable_decimal(c.chain->lambda_min.upper, 15, Rounding::Up) + " (the recursion's smallest)\n";
   } else {
     s += " * beta:        " + c.gain_value + (c.skew->problem.beta ? " (given)" : " (rational lower approximation of beta_max)") + "\n";
-    s += " * beta_max:    ~ " + decimal_string(c.skew->beta_max.lower, 15, Rounding::Down) + " (the hemisphere certificate's largest)\n";
+    s += " * beta_max:    ~ " + readable_decimal(c.skew->beta_max.lower, 15, Rounding::Down) + " (the hemisphere certificate's largest)\n";
   }
   s += " * feedback:    " + c.loop.description + "\n *\n";
   s += " * order  signal   R_j (spec)      certified bound on sup_t |U^(j)(t)|  source        holds\n";

@@ -8,6 +8,7 @@
 #include "cli/lti_report.h"
 #include "cli/simulation_text.h"
 #include "cli/skew_report.h"
+#include "exact/rational_convert.h"
 
 namespace pbound {
 
@@ -54,15 +55,15 @@ std::string certificate_summary(const CertifiedLoop& c) {
     row("certificate", "Theorem 1 (nested saturations; Assertion 2 expanded exactly)");
     row("lambda used", c.gain_value + (c.chain->problem.lambda ? " (the spec's or the given one)" : " (the smallest certified)"));
     const LambdaMin& lm = c.chain->lambda_min;
-    row("smallest certified lambda", lm.is_one ? "1" : "~ " + decimal_string(lm.upper, 15, Rounding::Up) +
+    row("smallest certified lambda", lm.is_one ? "1" : "~ " + readable_decimal(lm.upper, 15, Rounding::Up) +
                                                             " (order " + std::to_string(lm.binding_order) + " binds)");
     for (std::size_t j = 0; j < c.chain->bounds.P.size(); ++j)
       row(fmt::format("P_{}(s), s = 1/lambda", j + 1), poly_decimal(c.chain->bounds.P[j], "s"));
   } else {
     row("certificate", "Theorem 2 (skew-symmetric A; exact bounds on the hemisphere)");
     row("beta used", c.gain_value + (c.skew->problem.beta ? " (the spec's or the given one)" : " (the largest certified)"));
-    row("largest certified beta", "~ " + decimal_string(c.skew->beta_max.lower, 15, Rounding::Down));
-    row("sup |U| &le; c0 beta, c0 &le;", decimal_string(c.skew->amplitude.c0_upper, 12, Rounding::Up));
+    row("largest certified beta", "~ " + readable_decimal(c.skew->beta_max.lower, 15, Rounding::Down));
+    row("sup |U| &le; c0 beta, c0 &le;", readable_decimal(c.skew->amplitude.c0_upper, 12, Rounding::Up));
     for (std::size_t j = 0; j < c.skew->M.size(); ++j)
       row(fmt::format("M_{}(beta)", j + 1), poly_decimal(c.skew->M[j], "beta"));
   }
@@ -142,7 +143,7 @@ std::string tight_html(const ReportSection& s) {
   h += "<table><tr><th>order</th><th>status</th><th>witnessed &ge;</th><th>proven &le;</th><th>R<sub>j</sub></th><th>boxes</th></tr>\n";
   for (const auto& t : s.tight)
     h += fmt::format("<tr><td>U<sup>({})</sup></td><td class=l>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", t.order,
-                     status_name(t.status), decimal_string(t.bnb.lower, 8, Rounding::Down), decimal_string(t.bnb.upper, 8, Rounding::Up),
+                     status_name(t.status), readable_decimal(t.bnb.lower, 8, Rounding::Down), readable_decimal(t.bnb.upper, 8, Rounding::Up),
                      t.order == 0 && t.R == 0 ? std::string("-") : exact_string(t.R), t.bnb.boxes);
   h += "</table>\n";
   if (s.tuned) {
@@ -150,9 +151,9 @@ std::string tight_html(const ReportSection& s) {
     const bool lambda = s.certified.chain.has_value();
     const std::string name = lambda ? "lambda" : "beta";
     if (r.status == TightStatus::Certified) {
-      h += "<p>Tuned on tight certificates: " + name + " = " + decimal_string(r.gain, 10, lambda ? Rounding::Up : Rounding::Down) +
+      h += "<p>Tuned on tight certificates: " + name + " = " + readable_decimal(r.gain, 10, lambda ? Rounding::Up : Rounding::Down) +
            " is certified at every order";
-      if (r.refuted) h += ", and " + decimal_string(*r.refuted, 10) + " is refuted by an exact witness";
+      if (r.refuted) h += ", and " + readable_decimal(*r.refuted, 10) + " is refuted by an exact witness";
       else if (r.at_floor) h += " (the floor lambda = 1 of Theorem 1's construction)";
       h += ".</p>\n";
     } else {

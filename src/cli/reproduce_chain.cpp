@@ -17,7 +17,7 @@ std::vector<Rational> printed(int j) {
 }
 
 Rational eval(const std::vector<Rational>& c, const Rational& s) { return QPoly(c)(s); }
-std::string d(const Rational& r, int digits = 6) { return decimal_string(r, digits); }
+std::string d(const Rational& r, int digits = 6) { return readable_decimal(r, digits); }
 }  // namespace
 
 void reproduce_triple_integrator(std::ostream& out) {
@@ -34,7 +34,7 @@ void reproduce_triple_integrator(std::ostream& out) {
     for (int k = 1; k <= 2 * j; ++k) {
       Rational e = c.bounds.P[j - 1].coefficient(k);
       out << fmt::format("  {:<10} {:>12} {:>14} {:>9}\n", fmt::format("P_{} s^{}", j, k), d(pp[k]),
-                         decimal_string(e, 7, Rounding::Up), d(e / pp[k], 3));
+                         readable_decimal(e, 7, Rounding::Up), d(e / pp[k], 3));
     }
   }
   out << "\nAt lambda = 6.5:\n";
@@ -42,18 +42,18 @@ void reproduce_triple_integrator(std::ostream& out) {
     Rational paper_v = eval(printed(j), s), engine_v = c.verdicts[j - 1].value;
     out << fmt::format("  order {}: R_{} = {:<3}  paper's polynomial {:>8} ({})   engine {:>9} ({})\n", j, j,
                        exact_string(pr.R[j]), d(paper_v, 4), paper_v <= pr.R[j] ? "holds" : "fails",
-                       decimal_string(engine_v, 6, Rounding::Up), c.verdicts[j - 1].holds ? "holds" : "FAILS");
+                       readable_decimal(engine_v, 6, Rounding::Up), c.verdicts[j - 1].holds ? "holds" : "FAILS");
   }
   out << "  The paper states sup|U'| <= 0.9 and sup|U''| <= 18 at lambda = 6.5: its printed polynomials give\n"
       << "  that, but the recursion of Assertion 2 with the constants as the paper defines them does not:\n"
       << "  lambda = 6.5 is NOT certified. The smallest lambda the recursion certifies is "
-      << decimal_string(c.lambda_min.upper, 10, Rounding::Up) << " (order " << c.lambda_min.binding_order
+      << readable_decimal(c.lambda_min.upper, 10, Rounding::Up) << " (order " << c.lambda_min.binding_order
       << " binds).\n";
   ChainProblem variant = pr;
   variant.against_min_R = true;
   ChainCertificate cv = chain_certificate(variant);
   out << "  With the paper's variant (every order against min(R_1, R_2) = 18): lambda_min = "
-      << decimal_string(cv.lambda_min.upper, 10, Rounding::Up) << ".\n\n";
+      << readable_decimal(cv.lambda_min.upper, 10, Rounding::Up) << ".\n\n";
 
   // Why they differ. P_1(s) = mu_tilde_1 s Z_{3,1} with Z_{3,1} = R_0 + mubar_{2,1}(Y_{2,1} + mubar_{1,1} Y_{1,1})
   // and the constant term of every Y_{i,1} (i < n) is Delta S_3/L_3. The s-coefficient of P_1 is

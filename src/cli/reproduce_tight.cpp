@@ -8,6 +8,7 @@
 #include "certify/skew_certificate.h"
 #include "cli/reproduce.h"
 #include "exact/nth_root.h"
+#include "exact/rational_convert.h"
 #include "optimize/decay_rate.h"
 #include "optimize/tight_mu_tune.h"
 #include "optimize/tight_tune.h"
@@ -20,7 +21,7 @@ constexpr int kMuDesigns = 8;  // COBYLA's first steps: most of the improvement 
 
 std::string mu_text(const std::vector<Rational>& mu) {
   std::string s = "(";
-  for (std::size_t i = 0; i < mu.size(); ++i) s += (i ? ", " : "") + decimal_string(mu[i], 7);
+  for (std::size_t i = 0; i < mu.size(); ++i) s += (i ? ", " : "") + readable_decimal(mu[i], 7);
   return s + ")";
 }
 
@@ -30,10 +31,10 @@ void bracket_line(std::ostream& out, const std::string& label, const TightTuneRe
     out << "    " << label << ": not certified within the budget\n";
     return;
   }
-  out << fmt::format("    {:<23}", label + ":") << decimal_string(r.gain, 10, smaller_is_aggressive ? Rounding::Up : Rounding::Down)
+  out << fmt::format("    {:<23}", label + ":") << readable_decimal(r.gain, 10, smaller_is_aggressive ? Rounding::Up : Rounding::Down)
       << " certified" << fmt::format(" (local decay rate {:.4g})", decay);
   if (r.refuted)
-    out << ", " << decimal_string(*r.refuted, 10) << " refuted by an exact witness ("
+    out << ", " << readable_decimal(*r.refuted, 10) << " refuted by an exact witness ("
         << fmt::format("{:.2g}", std::fabs(Rational((r.gain - *r.refuted) / r.gain).get_d()) * 100) << "% bracket)";
   else if (r.at_floor)
     out << " (the floor lambda = 1)";
@@ -53,7 +54,7 @@ void reproduce_tight(std::ostream& out) {
     out << "  Triple integrator, R = (2, 20, 18), mu^max = (1/12, 2/5):\n";
     out << "    paper's lambda:        6.5 (not certified by the recursion with the paper's constants)"
         << fmt::format(" (local decay rate {:.4g})\n", decay(Rational(13, 2)));
-    out << "    recursion's lambda:    " << decimal_string(c.lambda_min.upper, 10, Rounding::Up)
+    out << "    recursion's lambda:    " << readable_decimal(c.lambda_min.upper, 10, Rounding::Up)
         << fmt::format(" (local decay rate {:.4g})\n", decay(c.lambda_min.upper));
     TightTuneResult r = tune_chain_tight(c, req, 0.01);
     bracket_line(out, "tight tuned lambda", r, true, decay(r.gain));
@@ -67,8 +68,8 @@ void reproduce_tight(std::ostream& out) {
     SkewCertificate c = skew_certificate(pr);
     out << "  Harmonic oscillator, R = (2, 2):\n";
     Rational paper_up = (root_upper(Rational(41), 2, 80) - 5) / 4;
-    out << "    paper's beta:          " << decimal_string(paper_up, 10) << fmt::format(" (local decay rate {:.4g})\n", skew_decay_rate(pr, paper_up));
-    out << "    hemisphere beta_max:   " << decimal_string(c.beta_max.lower, 10, Rounding::Down)
+    out << "    paper's beta:          " << readable_decimal(paper_up, 10) << fmt::format(" (local decay rate {:.4g})\n", skew_decay_rate(pr, paper_up));
+    out << "    hemisphere beta_max:   " << readable_decimal(c.beta_max.lower, 10, Rounding::Down)
         << fmt::format(" (local decay rate {:.4g})\n", skew_decay_rate(pr, c.beta_max.lower));
     TightTuneResult r = tune_skew_tight(c, req, 0.01);
     bracket_line(out, "tight tuned beta", r, false, skew_decay_rate(pr, r.gain));

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "exact/rational_convert.h"
 #include "json/exact_field.h"
 #include "input/spec.h"
 
@@ -43,7 +44,7 @@ std::string poly_decimal(const QPoly& P, const std::string& var) {
   const auto& cf = P.coefficients();
   for (std::size_t k = 0; k < cf.size(); ++k) {
     if (cf[k] == 0) continue;
-    s += (s.empty() ? "" : " + ") + decimal_string(cf[k], 8, Rounding::Up) +
+    s += (s.empty() ? "" : " + ") + readable_decimal(cf[k], 8, Rounding::Up) +
          (k == 0 ? "" : k == 1 ? " " + var : " " + var + "^" + std::to_string(k));
   }
   return s.empty() ? "0" : s;
@@ -123,27 +124,27 @@ void print_skew_report(std::ostream& out, const SkewCertificate& c) {
   const auto& a = c.amplitude;
   out << "\nCertified bounds, valid for every beta > 0 (coefficients rounded up for display; exact in --json):\n";
   out << "  sup |U|      = c0 beta, c0 = " << (a.c0_exact ? exact_string(a.c0_upper) : "(" + exact_string(a.c0_power) + ")^(1/" + std::to_string(a.root) + ")")
-      << " ~ " << decimal_string(a.c0_upper, 10, Rounding::Up) << "\n";
+      << " ~ " << readable_decimal(a.c0_upper, 10, Rounding::Up) << "\n";
   for (int j = 1; j <= pr.p; ++j)
     out << fmt::format("  sup |U^({})| <= M_{}(beta) = {}   ({} monomials on the hemisphere)\n", j, j,
                        poly_decimal(c.M[j - 1], "beta"), c.U[j].size());
   const auto& bm = c.beta_max;
   out << "\nLargest beta with every bound <= R_j:\n";
-  out << "  beta_max ~ " << decimal_string(bm.lower, 15, Rounding::Down) << " ("
+  out << "  beta_max ~ " << readable_decimal(bm.lower, 15, Rounding::Down) << " ("
       << (bm.binding_order == 0 ? std::string("the amplitude binds") : "order " + std::to_string(bm.binding_order) + " binds") << ")\n";
   out << "  exact: the root of " << (bm.exact.poly.degree() <= 8 ? bm.exact.poly.to_string("beta") : "a degree-" + std::to_string(bm.exact.poly.degree()) + " polynomial (see --json)")
-      << "\n         in [" << decimal_string(bm.exact.lo, 16, Rounding::Down) << ", " << decimal_string(bm.exact.hi, 16, Rounding::Up) << "]\n";
+      << "\n         in [" << readable_decimal(bm.exact.lo, 16, Rounding::Down) << ", " << readable_decimal(bm.exact.hi, 16, Rounding::Up) << "]\n";
   out << "  certified rational lower approximation: beta = " << exact_string(bm.lower) << "\n";
   out << "\nVerdict at beta = " << (pr.beta ? exact_string(*pr.beta) : exact_string(c.beta_used) + " (beta_max, rounded down)") << ":\n";
   for (const auto& v : c.verdicts) {
     if (v.order == 0) {  // the value shown is an upper bound; the verdict is exact
       out << fmt::format("  amplitude: c0 beta <= {}, R_0 = {}   {} (exact: (c0 beta)^{} {} R_0^{})\n",
-                         decimal_string(v.value, 10, Rounding::Up), exact_string(v.R), v.holds ? "holds" : "FAILS",
+                         readable_decimal(v.value, 10, Rounding::Up), exact_string(v.R), v.holds ? "holds" : "FAILS",
                          c.amplitude.root, v.holds ? "<=" : ">", c.amplitude.root);
       continue;
     }
     out << fmt::format("  {}: {} = {} {} R_{} = {}   {}\n", fmt::format("order {}  ", v.order),
-                       fmt::format("M_{}(beta)    ", v.order), decimal_string(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", v.order, exact_string(v.R),
+                       fmt::format("M_{}(beta)    ", v.order), readable_decimal(v.value, 10, Rounding::Up), v.holds ? "<=" : ">", v.order, exact_string(v.R),
                        v.holds ? "holds" : "FAILS");
   }
   out << "\nFeedback (Theorem 2):\n  " << feedback_formula(pr, c.beta_used) << "\n";

@@ -7,6 +7,7 @@
 
 #include "cli/chain_report.h"
 #include "cli/skew_report.h"
+#include "exact/rational_convert.h"
 #include "input/spec.h"
 #include "cli/output_files.h"
 #include "cli/run_budget.h"
@@ -76,16 +77,16 @@ namespace {
 
 std::string exact_list(const std::vector<Rational>& v) {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + decimal_string(v[i], 8);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + readable_decimal(v[i], 8);
   return "(" + s + ")";
 }
 
 // The exact value in decimals: a rational to 10 digits; an algebraic number (skew systems with
 // q > 1) as a rational enclosure rounded outward.
 std::string value_text(const ExactValue& v) {
-  if (v.is_rational()) return decimal_string(v.rational(), 10);
+  if (v.is_rational()) return readable_decimal(v.rational(), 10);
   QInterval e = v.enclosure(64);
-  return "in [" + decimal_string(e.lo, 12, Rounding::Down) + ", " + decimal_string(e.hi, 12, Rounding::Up) + "]";
+  return "in [" + readable_decimal(e.lo, 12, Rounding::Down) + ", " + readable_decimal(e.hi, 12, Rounding::Up) + "]";
 }
 }  // namespace
 
@@ -128,22 +129,22 @@ void print_tight_order(std::ostream& out, const TightOrder& t) {
   const Rational upper = combined_upper(t);
   if (!t.searched) {
     out << fmt::format("  U^({}): {:<10} max |U^({})| <= {}  (R_{} = {}, by the {} certificate; no search needed for the verdict, {:.2f} s)\n",
-                       t.order, status_name(verdict), t.order, decimal_string(upper, 8, Rounding::Up), t.order,
-                       decimal_string(t.R, 8), t.exact->source, t.seconds);
+                       t.order, status_name(verdict), t.order, readable_decimal(upper, 8, Rounding::Up), t.order,
+                       readable_decimal(t.R, 8), t.exact->source, t.seconds);
     return;
   }
   out << fmt::format("  U^({}): {:<10} max |U^({})| in [{}, {}]  (R_{} = {}, gap {:.3g}, {} boxes, {:.2f} s{})\n", t.order,
-                     status_name(verdict), t.order, decimal_string(t.bnb.lower, 8, Rounding::Down),
-                     decimal_string(upper, 8, Rounding::Up), t.order, decimal_string(t.R, 8),
+                     status_name(verdict), t.order, readable_decimal(t.bnb.lower, 8, Rounding::Down),
+                     readable_decimal(upper, 8, Rounding::Up), t.order, readable_decimal(t.R, 8),
                      relative_gap(upper, t.bnb.lower), t.bnb.boxes, t.seconds,
                      t.bnb.budget_hit ? ", box budget reached" : t.bnb.time_hit ? ", time limit reached" : "");
   if (t.exact && t.status != TightStatus::Certified && t.exact->holds)
     out << "          the " << t.exact->source << " certificate proves max |U^(" << t.order << ")| <= "
-        << decimal_string(t.exact->upper, 10, Rounding::Up) << " <= R_" << t.order
-        << "; the search alone ends " << status_name(t.status) << " with upper " << decimal_string(t.bnb.upper, 8, Rounding::Up) << "\n";
+        << readable_decimal(t.exact->upper, 10, Rounding::Up) << " <= R_" << t.order
+        << "; the search alone ends " << status_name(t.status) << " with upper " << readable_decimal(t.bnb.upper, 8, Rounding::Up) << "\n";
   else if (t.exact && upper == t.exact->upper && t.exact->upper < t.bnb.upper)
     out << "          upper bound from the " << t.exact->source << " certificate (the search's own: "
-        << decimal_string(t.bnb.upper, 8, Rounding::Up) << ")\n";
+        << readable_decimal(t.bnb.upper, 8, Rounding::Up) << ")\n";
   if (t.witness_state.empty())
     out << "          witness at infinity, hemisphere point (w, tau) = " << exact_list(t.witness_point)
         << ": U^(" << t.order << ") tends to " << value_text(t.bnb.witness_value) << " along that direction\n";
@@ -157,14 +158,14 @@ std::string undecided_advice(const TightOrder& t) {
   const Rational upper = combined_upper(t);
   const double R = t.R.get_d(), u = upper.get_d(), l = t.bnb.lower.get_d();
   std::string s = fmt::format("UNDECIDED: {} <= max |U^({})| <= {} straddles R_{} = {}: the proven bound must fall by {:.3g}% to decide.",
-                              decimal_string(t.bnb.lower, 8, Rounding::Down), t.order, decimal_string(upper, 8, Rounding::Up),
-                              t.order, decimal_string(t.R, 8), 100 * (u - R) / u);
+                              readable_decimal(t.bnb.lower, 8, Rounding::Down), t.order, readable_decimal(upper, 8, Rounding::Up),
+                              t.order, readable_decimal(t.R, 8), 100 * (u - R) / u);
   if (t.upper_at_gap) {  // the refinement towards the verdict ran: its measured progress
     const double before = t.upper_at_gap->get_d();
     const long boxes = t.bnb.boxes - t.boxes_at_gap;
     if (!(before > u) || boxes <= 0)
       s += fmt::format(" The refinement's {} boxes did not lower it ({}): more boxes do not help at this rate.", boxes,
-                       decimal_string(*t.upper_at_gap, 8, Rounding::Up));
+                       readable_decimal(*t.upper_at_gap, 8, Rounding::Up));
     else
       s += fmt::format(" Measured: the refinement's {} boxes lowered it from {:.8g} to {:.8g}; at that rate (a linear "
                        "extrapolation) R_{} needs about {:.2g} more boxes{}.",
@@ -207,12 +208,12 @@ void print_chain_tight(const ChainCertificate& cert, const std::vector<TightOrde
   }
   TightStatus all = overall(orders);
   std::cout << fmt::format("Tight bounds (interval branch-and-bound over the ChainBox{}), lambda = {}:\n",
-                           req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.lambda_used, 12));
+                           req.shard ? ", " + shard_text(*req.shard) : "", readable_decimal(cert.lambda_used, 12));
   for (const auto& t : orders) print_tight_order(std::cout, t);
   std::cout << "  status: " << status_name(all) << "\n";
   const Rational s = Rational(1) / cert.lambda_used;
   std::cout << "  (the recursion's bounds P_j(1/lambda):";
-  for (int j = 1; j <= cert.problem.p; ++j) std::cout << " " << decimal_string(cert.bounds.P[j - 1](s), 8, Rounding::Up);
+  for (int j = 1; j <= cert.problem.p; ++j) std::cout << " " << readable_decimal(cert.bounds.P[j - 1](s), 8, Rounding::Up);
   std::cout << ")\n";
   if (!note.empty()) std::cout << "  " << note << "\n";
 }
@@ -247,7 +248,7 @@ void print_skew_tight(const SkewCertificate& cert, const std::vector<TightOrder>
   }
   TightStatus all = overall(orders);
   std::cout << fmt::format("Tight bounds (interval branch-and-bound over the closed hemisphere{}), beta = {}:\n",
-                           req.shard ? ", " + shard_text(*req.shard) : "", decimal_string(cert.beta_used, 12));
+                           req.shard ? ", " + shard_text(*req.shard) : "", readable_decimal(cert.beta_used, 12));
   for (const auto& t : orders) print_tight_order(std::cout, t);
   std::cout << "  status: " << status_name(all) << "\n";
   if (!note.empty()) std::cout << "  " << note << "\n";

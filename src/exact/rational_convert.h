@@ -15,6 +15,11 @@ Rational parse_rational(const std::string& text);
 // The decimal with `digits` significant digits nearest q in the given direction (Up: >= q), exact.
 Rational decimal_round(const Rational& q, int digits, Rounding dir);
 
+// decimal_string(q, digits, dir) for a person to read: the same digits and rounding, written
+// d.ddd e+X when |q| >= 1e15 or |q| < 1e-6 (so that no run of zeros hides the magnitude). The
+// text read back (parse_rational) is exactly the rational that decimal_string's text denotes.
+std::string readable_decimal(const Rational& q, int digits = 12, Rounding dir = Rounding::Nearest);
+
 // A dyadic rational r with r >= q (Up) or r <= q (Down) and |r - q| <= 2^-bits |q|.
 Rational round_dyadic(const Rational& q, int bits, Rounding dir);
 

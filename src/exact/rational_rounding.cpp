@@ -2,6 +2,8 @@
 // makes and the checker never does: decimals, doubles (by MPFR) and dyadic rationals.
 #include <mpfr.h>
 
+#include <string>
+
 #include "exact/rational.h"
 #include "exact/rational_convert.h"
 
@@ -9,6 +11,32 @@ namespace pbound {
 
 // The number decimal_string prints, read back: its digits are exactly the rounded decimal.
 Rational decimal_round(const Rational& q, int digits, Rounding dir) { return parse_rational(decimal_string(q, digits, dir)); }
+
+std::string readable_decimal(const Rational& q, int digits, Rounding dir) {
+  const std::string fixed = decimal_string(q, digits, dir);
+  if (q == 0) return fixed;
+  const bool negative = fixed[0] == '-';
+  const std::string a = negative ? fixed.substr(1) : fixed;
+  std::string significant;  // the digits without leading and trailing zeros
+  long exponent = 0;         // of the first significant digit
+  const std::size_t point = a.find('.');
+  const std::string whole = a.substr(0, point);
+  if (whole != "0") {
+    if (whole.size() < 16) return fixed;  // |q| < 1e15
+    exponent = static_cast<long>(whole.size()) - 1;
+    significant = whole + (point == std::string::npos ? "" : a.substr(point + 1));
+  } else {  // 0.000ddd
+    const std::string frac = a.substr(point + 1);
+    const std::size_t first = frac.find_first_not_of('0');
+    if (first < 6) return fixed;  // |q| >= 1e-6
+    exponent = -static_cast<long>(first) - 1;
+    significant = frac.substr(first);
+  }
+  significant.erase(significant.find_last_not_of('0') + 1);
+  std::string out = significant.substr(0, 1);
+  if (significant.size() > 1) out += "." + significant.substr(1);
+  return (negative ? "-" : "") + out + "e" + (exponent >= 0 ? "+" : "") + std::to_string(exponent);
+}
 
 double nearest_double(const Rational& q) { return rounded_double(q, Rounding::Nearest); }
 

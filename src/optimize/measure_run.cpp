@@ -13,9 +13,9 @@ namespace pbound {
 
 std::string decimal(double v, int digits) { return fmt::format("{:.{}g}", v, digits); }
 std::string decimal_down(double v, int digits) {
-  return std::isfinite(v) ? decimal_string(Rational(v), digits, Rounding::Down) : decimal(v, digits);
+  return std::isfinite(v) ? readable_decimal(Rational(v), digits, Rounding::Down) : decimal(v, digits);
 }
-std::string decimal_up(const Rational& v, int digits) { return decimal_string(v, digits, Rounding::Up); }
+std::string decimal_up(const Rational& v, int digits) { return readable_decimal(v, digits, Rounding::Up); }
 std::string ratio_text(const Rational& certified, double found, int digits) {
   return found > 0 ? decimal(certified.get_d() / found, digits) : "-";
 }

@@ -15,7 +15,7 @@ struct Judged {
 // The progress lines of a trial name its gain.
 TightRequest labelled(const TightRequest& req, const std::string& gain, const Rational& value) {
   TightRequest r = req;
-  r.progress_label = req.progress_label + gain + " = " + decimal_string(value, 10) + ", ";
+  r.progress_label = req.progress_label + gain + " = " + readable_decimal(value, 10) + ", ";
   return r;
 }
 
