@@ -3,9 +3,10 @@
 lti.*) and the tight logs of chains (tight.*) and of skew-symmetric systems (tight.skew.*, any q,
 with or without a metric), written from docs/proof-format.md and docs/tight-bounds.md alone,
 with its own enclosures of U^(j) (leaf_enclosure.py, skew_enclosure.py).
-Usage: check_recursion.py [--split widest|smear] LOG...
+Usage: check_recursion.py [--split widest|smear] [--max-seconds S] LOG...
 (--split: how a tight leaf's box is bisected where this checker's enclosure does not fit in the
-claim: the widest side, the default, or the largest |dU/dw_i| width_i.)
+claim: the widest side, the default, or the largest |dU/dw_i| width_i. --max-seconds: the wall
+time the whole check may take, none by default; when it runs out, one line says so, exit 2.)
 Every file is read before any is checked. When several logs are given and one of them names a
 shard, each is checked alone and then they must combine (shards.py): the combined bound of each
 order is printed ("combined: ..." as pbound check prints it, then its exact ends), or
@@ -16,6 +17,7 @@ checker does not implement (none today), 4 a tight log whose facts all hold exce
 checker could not confirm within its cap (neither accepted nor rejected; the first such leaf
 printed)."""
 import os
+import signal
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -36,17 +38,50 @@ def worse(a, b):
     return max((a, b), key=PRECEDENCE.index)
 
 
+class OutOfTime(BaseException):  # not an Exception: no handler of the checks may take it
+    pass
+
+
+def out_of_time(signum, frame):
+    raise OutOfTime()
+
+
 def main(argv):
+    try:
+        try:
+            return run(argv)
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+    except OutOfTime:
+        sys.stdout.flush()
+        print("check_recursion: error: the time budget (--max-seconds) ran out before the check "
+              "ended: no verdict", file=sys.stderr)
+        return 2
+
+
+def run(argv):
     if len(argv) < 2:
         print("usage: check_recursion.py LOG...", file=sys.stderr)
         return 2
     paths = argv[1:]
-    if paths[:1] == ["--split"] and len(paths) >= 2:
-        if paths[1] not in SPLITS:
-            print(f"check_recursion: error: --split takes {' or '.join(SPLITS)}", file=sys.stderr)
-            return 2
-        rules_tight.SPLIT[0] = paths[1]
+    while paths[:1] in (["--split"], ["--max-seconds"]) and len(paths) >= 2:
+        option, value = paths[0], paths[1]
         paths = paths[2:]
+        if option == "--split":
+            if value not in SPLITS:
+                print(f"check_recursion: error: --split takes {' or '.join(SPLITS)}", file=sys.stderr)
+                return 2
+            rules_tight.SPLIT[0] = value
+            continue
+        try:
+            seconds = float(value)
+        except ValueError:
+            seconds = -1.0
+        if not 0 < seconds < 1e9:  # NaN fails too
+            print("check_recursion: error: --max-seconds takes a positive number of seconds", file=sys.stderr)
+            return 2
+        signal.signal(signal.SIGALRM, out_of_time)
+        signal.setitimer(signal.ITIMER_REAL, seconds)
     if not paths:
         print("usage: check_recursion.py LOG...", file=sys.stderr)
         return 2

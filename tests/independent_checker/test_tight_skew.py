@@ -5,7 +5,8 @@
    its alpha = 3/4 variant (q = 2: witnesses with an irrational tau) and an LTI plant reduced
    in a metric D = (3, 3/4), plus the oscillator in 3 shards, are accepted by both, every leaf
    confirmed; the pieces the worst leaf took are printed, and the shards' combined bounds must
-   be the same exact numbers (a chain shard given with them: both refuse to combine);
+   be the same exact numbers (a chain shard given with them: both refuse to combine); with a
+   time budget too small for the oscillator's log this checker ends with one line and exit 2;
 2. a leaf's claim set just beyond U^(j) at a rational point of the hemisphere inside its box (the
    bound's witness, a point near the leaf's centre, a point at infinity tau = 0) is provably
    false: both checkers reject the log at that leaf;
@@ -451,6 +452,17 @@ def main():
             if "pieces per leaf: max " in last:
                 worst.append(int(last.split("pieces per leaf: max ")[1].split(",")[0]))
             honest[name] = path
+
+        # The time budget: too small a one ends the check with one line and exit 2 (no
+        # verdict), an ample one changes nothing.
+        if "oscillator" in honest:
+            for seconds, want in (("0.001", 2), ("600", 0)):
+                code, _, out, _ = run_independent("--max-seconds", seconds, honest["oscillator"])
+                lines = out.splitlines()
+                ok = code == want and (want == 0 or (len(lines) == 1 and "time budget" in out))
+                print(f"--max-seconds {seconds}: exit {code}: {lines[-1] if lines else ''}")
+                if not ok:
+                    mismatches.append(f"--max-seconds {seconds}: exit {code}, want {want}\n  {out[:400]}")
 
         # Shards: each accepted, and the combination printed alike.
         spec, n = SHARDS
