@@ -3,7 +3,10 @@
 // megabytes of stderr. Every child process runs under a wall-clock and a memory cap.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -83,16 +86,22 @@ TEST(Budgets, ExpansionThatOutgrowsTheTimeBudgetStopsWithOneLine) {
 }
 
 // Reproducer 3: skew systems with a fractional alpha (2 alpha - 1 = 127/128) ran for minutes.
-// Variants: another dimension, another order, another fraction.
+// Variants: another dimension, another order, another fraction. Each run ends (answer or
+// refusal) well within ten times its 3 s budget: the budget is enforced on this path.
 TEST(Budgets, SkewSystemWithFractionalAlphaEndsWithinItsTimeBudget) {
   struct Case { std::string A, b; int p; const char* alpha; };
+  int k = 0;
   for (const Case& c : {Case{kTwoFrequencies, R"(["0","1","0","1"])", 12, "255/256"},
                         Case{R"([["0","5"],["-5","0"]])", R"(["0","1"])", 8, "255/256"},
                         Case{R"([["0","5"],["-5","0"]])", R"(["0","1"])", 12, "383/256"}}) {
     std::string spec = write_spec_file("budget_skew", skew_spec(c.A, c.b, c.p, c.alpha));
-    const std::string log = ::testing::TempDir() + "/pbound_budget_skew.jsonl";
+    const std::string log = ::testing::TempDir() + "/pbound_budget_skew_" + std::to_string(::getpid()) + "_" + std::to_string(k++) + ".jsonl";
+    std::remove(log.c_str());
+    const auto start = std::chrono::steady_clock::now();
     RunResult r = run_pbound("certify " + spec + " --max-seconds 3 --proof-log " + log, kTimeout, kMemoryKb);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::string what = "skew p = " + std::to_string(c.p) + ", alpha = " + c.alpha;
+    EXPECT_LT(seconds, 30.0) << what << ": the 3 s budget did not stop the run";
     if (r.exit_code == 0) {  // an answer within the budget: its proof log must pass the checker
       RunResult k = run_pbound("check " + log, kTimeout, kMemoryKb);
       EXPECT_EQ(k.exit_code, 0) << what << ": " << k.out.substr(0, 400);
@@ -210,19 +219,25 @@ TEST(Budgets, ACheckStoppedByItsTimeLimitPrintsNoVerdictAndAFinishedOneKeepsItsE
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_EQ(whole.exit_code, 0) << program;
     ASSERT_EQ(line_count(whole.out), 600) << program;
-    for (double part : {0.3, 0.5, 0.7}) {
+    // 0.02 last, only when none of the others was stopped (a machine that got much faster
+    // between the runs): some run must be stopped, or the limit is not enforced.
+    int stopped = 0;
+    for (double part : {0.3, 0.5, 0.7, 0.02}) {
+      if (part == 0.02 && stopped > 0) break;
       const std::string limit = std::to_string(seconds * part);
       // One run: its stdout, and its stderr in a file.
       const RunResult out = run_command(program + " --threads 1 --max-seconds " + limit + logs + " 2>" + err);
       const RunResult r = run_command("cat " + err);
       ASSERT_TRUE(out.exit_code == 0 || out.exit_code == 2) << program << " --max-seconds " << limit << ": exit " << out.exit_code;
       if (out.exit_code == 2) {
+        ++stopped;
         EXPECT_EQ(out.out, "") << program << " --max-seconds " << limit << ": exit 2 after printing " << line_count(out.out) << " lines";
         EXPECT_NE(r.out.find("budget:"), std::string::npos) << r.out;
       } else {
         EXPECT_EQ(line_count(out.out), 600) << program;
       }
     }
+    EXPECT_GT(stopped, 0) << program << ": no run was stopped by a limit below the whole check's " << seconds << " s";
   }
 }
 

@@ -235,14 +235,27 @@ TEST(ChainCertificate, SingleIntegratorBoundIsR0SquaredTimesSigmaBarOverLambda) 
   EXPECT_EQ(c.lambda_min.upper, q(27, 2));  // 27/4 s <= 1/2 at s = 2/27: rational, exact
 }
 
-TEST(ChainCertificate, PaperVariantComparesEveryOrderWithMinR) {
+// The variant compares every order j >= 1 with min(R_1..R_p), never with R_0 (here the
+// smallest): R = (1/2, 5, 18) puts both orders against 5, so order 2 binds sooner than against
+// 18 and lambda_min grows; the certified lambda meets both constraints exactly.
+TEST(ChainCertificate, PaperVariantComparesEveryOrderWithMinROfTheDerivatives) {
   ChainProblem pr = paper_triple_integrator();
-  pr.R = {q(2), q(1), q(18)};
+  pr.R = {q(1, 2), q(5), q(18)};
   ChainCertificate own = chain_certificate(pr);
   pr.against_min_R = true;
   ChainCertificate variant = chain_certificate(pr);
-  EXPECT_EQ(variant.verdicts[1].R, q(1));
-  EXPECT_GE(variant.lambda_min.upper, own.lambda_min.upper);
+  ASSERT_EQ(variant.verdicts.size(), 2u);
+  EXPECT_EQ(variant.verdicts[0].R, q(5));
+  EXPECT_EQ(variant.verdicts[1].R, q(5));
+  EXPECT_EQ(own.verdicts[1].R, q(18));
+  const Rational lambda = variant.lambda_min.upper;
+  EXPECT_GT(lambda, own.lambda_min.upper);
+  for (int j = 1; j <= 2; ++j) EXPECT_LE(variant.bounds.P[j - 1](1 / lambda), q(5)) << "order " << j << " at lambda = " << lambda;
+  // Just below it some order exceeds 5: lambda is the smallest to 15 digits.
+  const Rational below = lambda * (1 - Rational(1, Integer("1000000000000")));
+  bool exceeded = false;
+  for (int j = 1; j <= 2; ++j) exceeded = exceeded || variant.bounds.P[j - 1](1 / below) > q(5);
+  EXPECT_TRUE(exceeded) << "lambda = " << lambda;
 }
 
 TEST(ChainCertificate, ProofLogCitesOnlyEarlierFactsAndCoversEveryPolynomial) {

@@ -70,7 +70,5 @@ TEST(ChainEdgeCases, AcceptedChainSpecFinishesOrIsRefusedInReasonableTime) {
   std::string spec = write_spec_file("h30n11", R"({"system": {"type": "integrator_chain", "n": 11}, "p": 16, "R": )" + R +
                                               R"(, "saturation": {"type": "hermite", "p": 30, "sigma_max": "2",)"
                                               R"( "L": "1", "S": "2", "alpha": "1"}})");
-  RunResult r = run_pbound("certify " + spec, 120);
-  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2)
-      << "exit code " << r.exit_code << " (124 = still running after 120 s)\n" << r.out.substr(0, 300);
+  pbound::testing::expect_checked_answer_or_refusal(spec, "n = 11, p = 16, hermite S(30)", 120, 0);
 }

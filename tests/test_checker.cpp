@@ -7,14 +7,17 @@
 #include <algorithm>
 #include <functional>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "certify/chain_certificate.h"
+#include "certify/lti_certificate.h"
 #include "certify/skew_certificate.h"
 #include "check/checker.h"
 #include "check/sturm.h"
 #include "exact/real_roots.h"
 #include "proof/emit/chain_facts.h"
+#include "proof/emit/lti_facts.h"
 #include "proof/emit/skew_facts.h"
 #include "catalog/examples.h"
 #include "input/spec.h"
@@ -52,22 +55,31 @@ void expect_rejected_at(std::vector<Fact> facts, const std::function<void(std::v
 
 std::string plus_one(const std::string& q) { return exact_string(parse_rational(q) + 1); }
 
+// Every shipped spec but the paper's two failing feedbacks (which have no certificate) has a
+// chain, skew or lti certificate whose log the checker accepts whole.
 TEST(Checker, AcceptsTheLogOfEveryShippedExampleWithACertificate) {
-  int checked = 0;
+  const std::set<std::string> failing = {"ssy_double_integrator", "oscillator_saturated"};
+  int specs = 0, checked = 0;
   for (const auto& e : std::filesystem::directory_iterator(examples_dir())) {
     if (e.path().extension() != ".json") continue;  // the specs (examples/python/ holds scripts)
+    ++specs;
     json spec = load_spec_file(e.path().string());
     std::string type = system_type(spec);
     std::vector<Fact> facts;
     if (type == "integrator_chain") facts = chain_log(parse_chain_problem(spec));
     else if (type == "skew_symmetric") facts = skew_log(parse_skew_problem(spec));
-    else continue;  // the failing feedbacks have no certificate
+    else if (type == "lti") facts = lti_proof_log(lti_certificate(parse_lti_problem(spec))).facts();
+    else {
+      EXPECT_TRUE(failing.count(type)) << e.path() << ": system type " << type << " has no branch here";
+      continue;
+    }
     check::CheckResult r = check::check_log(facts);
     EXPECT_TRUE(r.ok) << e.path() << ": " << describe(r);
     EXPECT_EQ(r.facts, facts.size());
     ++checked;
   }
-  EXPECT_GE(checked, 5);
+  EXPECT_EQ(checked, specs - 2);
+  EXPECT_GE(checked, 11);
 }
 
 TEST(Checker, ConfirmsTheChainClaimsExactly) {
@@ -261,8 +273,13 @@ TEST(CheckCommand, TheSummaryGivesTheGainOfItsVerdictsExactlyOrMarkedApproximate
     ASSERT_NE(at, std::string::npos) << text.out;
     const std::string rest = text.out.substr(at + name.size() + 4);
     const std::string shown = rest.substr(2, rest.find_first_of(";):") - 2);
-    if (rest[0] == '=') EXPECT_EQ(parse_rational(shown), parse_rational(claims[name].get<std::string>())) << text.out;
-    else EXPECT_EQ(rest[0], '~') << text.out;
+    // Exact ("=") when the claimed gain's text is short (at most 24 characters), else "~" and
+    // its 15 significant digits, nearest.
+    const std::string claimed = claims[name].get<std::string>();
+    const Rational gain = parse_rational(claimed);
+    EXPECT_EQ(rest[0], claimed.size() <= 24 ? '=' : '~') << claimed << ": " << text.out;
+    if (rest[0] == '=') EXPECT_EQ(parse_rational(shown), gain) << text.out;
+    else EXPECT_LE(abs_q(Rational(parse_rational(shown) - gain)), abs_q(gain) * Rational(1, Integer("100000000000000"))) << claimed << ": " << text.out;
     if (claims.contains("orders")) {  // a tight log: the gain is its spec's
       for (const auto& f : pbound::testing::read_log_file(log)) {
         if (f.rule == "tight.spec" || f.rule == "tight.skew.spec") {

@@ -54,11 +54,12 @@ TEST(CertifyCli, JsonHasBoundsLambdaMinAndFeedback) {
   EXPECT_EQ(j["bounds"][1]["holds"], false);
   EXPECT_EQ(j["status"], "NOT_CERTIFIED");
   EXPECT_TRUE(j.contains("lambda_min") && j.contains("lambda_min_root") && j.contains("feedback") && j.contains("constants"));
-  // lambda_min (the certified rational) is above the exact root and close to it; its float is above it too.
+  // lambda_min (the certified rational) is above the exact root (at or above its isolating
+  // interval's upper end) and close to it; its float is above it too.
   pbound::Rational up = pbound::parse_rational(j["lambda_min"].get<std::string>());
   pbound::Rational hi = pbound::parse_rational(j["lambda_min_root"]["isolating_interval"][1].get<std::string>());
-  EXPECT_GE(up, pbound::parse_rational(j["lambda_min_root"]["isolating_interval"][0].get<std::string>()));
-  EXPECT_LT(pbound::Rational(up - hi) / hi, pbound::Rational(1, 1000000000));
+  EXPECT_GE(up, hi);
+  EXPECT_LT(pbound::Rational(up - hi) / hi, pbound::Rational(1, pbound::Integer("1000000000000")));
   EXPECT_GE(pbound::Rational(j["lambda_min_float"].get<double>()), up);
   EXPECT_EQ(j["constants"]["Delta"]["value"], "25/63");
 }
@@ -110,7 +111,21 @@ TEST(CertifyCli, WithoutLambdaItReportsTheSmallestLambda) {
 TEST(CertifyCli, HermiteAndPiecewiseSaturationsAreAccepted) {
   std::string hermite = with(R"({"type": "paper_quartic"})",
                              R"({"type":"hermite","p":3,"sigma_max":"3/2","L":"1","S":"2","alpha":"1"})");
-  EXPECT_EQ(run_pbound("certify " + write_spec_file("hermite", hermite)).exit_code, 0);
+  // The hermite parameters are the ones used (its 4-tuple is read back), and the checker, which
+  // re-derives the 4-tuple from the pieces exactly, accepts the log.
+  const std::string hermite_log = ::testing::TempDir() + "/pbound_cli_hermite_" + std::to_string(::getpid()) + ".jsonl";
+  auto h = run_pbound("certify " + write_spec_file("hermite", hermite) + " --json --proof-log " + hermite_log);
+  ASSERT_EQ(h.exit_code, 0) << h.out;
+  const auto hj = nlohmann::json::parse(h.out);
+  ASSERT_FALSE(hj["saturations"].empty());
+  for (const auto& sat : hj["saturations"]) {
+    EXPECT_EQ(sat["sigma_max"], "3/2") << sat.dump();
+    EXPECT_EQ(sat["L"], "1") << sat.dump();
+    EXPECT_EQ(sat["S"], "2") << sat.dump();
+    EXPECT_EQ(sat["alpha"], "1") << sat.dump();
+  }
+  auto hk = run_pbound("check " + hermite_log);
+  EXPECT_EQ(hk.exit_code, 0) << hk.out;
   std::string pw = with(R"({"type": "paper_quartic"})",
                         R"({"type":"piecewise","pieces":[{"from":"0","to":"1","coefficients":["0","1"]},
                             {"from":"1","to":"3/2","coefficients":["-4","15","-18","10","-2"]},

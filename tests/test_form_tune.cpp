@@ -196,10 +196,16 @@ TEST(FormTuneCli, TunedDesignIsCertifiedAgainAndItsProofLogChecks) {
     auto t = run_pbound("tune " + spec + " -o " + design + " --json", 120);
     ASSERT_EQ(t.exit_code, 0) << t.out;
     const std::string log = dir + "/design" + std::to_string(frame) + ".jsonl";
-    auto c = run_pbound("certify " + design + " --proof-log " + log, 120);
+    auto c = run_pbound("certify " + design + " --proof-log " + log + " --json", 120);
     ASSERT_EQ(c.exit_code, 0) << c.out;
+    EXPECT_EQ(nlohmann::json::parse(c.out)["status"], "CERTIFIED") << c.out;
     auto k = run_pbound("check " + log + " --json", 120);
     ASSERT_EQ(k.exit_code, 0) << k.out;
+    // The checker's own reading of the log: every claimed verdict holds.
+    const nlohmann::json checked = nlohmann::json::parse(k.out);
+    EXPECT_EQ(checked["status"], "OK") << k.out;
+    ASSERT_FALSE(checked["claims"]["verdicts"].empty()) << k.out;
+    for (const auto& v : checked["claims"]["verdicts"]) EXPECT_TRUE(v["holds"].get<bool>()) << "order " << v["order"] << ": " << k.out;
     auto tight = run_pbound("tune " + spec + " --tight --quiet --json", 300);
     ASSERT_EQ(tight.exit_code, 0) << tight.out;
     nlohmann::json j = nlohmann::json::parse(tight.out);

@@ -25,6 +25,7 @@ using pbound::testing::RunResult;
 using pbound::testing::run_pbound;
 using pbound::testing::write_spec_file;
 using pbound::testing::source_path;
+using pbound::testing::expect_checked_answer_or_refusal;
 
 namespace {
 
@@ -33,22 +34,6 @@ std::string oscillator_spec(const std::string& A01, const std::string& R0, const
   return R"({"system": {"type": "skew_symmetric", "A": [["0", ")" + A01 + R"("], ["-)" + A01 +
          R"(", "0"]], "b": ["0", "1"]}, "p": 1, "R": [")" + R0 + R"(", ")" + R1 + R"("], "alpha": ")" + alpha +
          R"("})";
-}
-
-// "exit code 2 with one line, or a correct answer in reasonable time": never 1 (internal error),
-// 124 (hang) or a signal; and an answer is checked: certify writes its proof log, which the
-// independent checker must accept.
-void expect_checked_answer_or_refusal(const std::string& spec, const std::string& what, int timeout, long memory_kb) {
-  const std::string log = ::testing::TempDir() + "/pbound_hostile_" + std::to_string(::getpid()) + ".jsonl";
-  RunResult r = run_pbound("certify " + spec + " --proof-log " + log, timeout, memory_kb);
-  if (r.exit_code == 2) {
-    EXPECT_EQ(pbound::testing::line_count(r.out), 1) << what << ": a refusal is one line\n" << r.out.substr(0, 400);
-    return;
-  }
-  ASSERT_EQ(r.exit_code, 0) << what << ": exit code " << r.exit_code << " (124 = still running after the time limit)\n"
-                            << r.out.substr(0, 400);
-  RunResult c = run_pbound("check " + log, timeout, memory_kb);
-  EXPECT_EQ(c.exit_code, 0) << what << ": the answer's proof log fails the independent checker\n" << c.out.substr(0, 400);
 }
 
 }  // namespace
@@ -98,8 +83,12 @@ TEST(HostileInput, SearchWitnessIsAlwaysAFiniteState) {
   o.max_evals = 300;
   o.starts = 1;
   SearchReport rep = search_sup(loop, ChainBox(cert.feedback, S), o);
-  for (const auto& r : rep.orders)
+  ASSERT_EQ(rep.orders.size(), 2u);  // U' and U'': no order dropped
+  for (const auto& r : rep.orders) {
+    EXPECT_TRUE(std::isfinite(r.sup_found) && r.sup_found >= 0) << "order " << r.order << ": sup found " << r.sup_found;
+    EXPECT_TRUE(r.witness.empty() || r.witness.size() == 3u) << "order " << r.order << ": a witness of " << r.witness.size() << " coordinates";
     for (double w : r.witness) EXPECT_TRUE(std::isfinite(w)) << "order " << r.order << ": witness coordinate " << w;
+  }
 }
 
 // The same through the CLI: measure_run.cpp verified_lower builds Interval(NaN) and the run ends

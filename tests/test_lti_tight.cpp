@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 
 #include "numeric/closed_loop.h"
 #include "numeric/jets.h"
@@ -19,6 +20,7 @@
 #include "optimize/tight_skew.h"
 #include "catalog/examples.h"
 #include "test_support.h"
+#include "exact/rational_convert.h"
 #include "exact/matrix_algebra.h"
 
 namespace pbound {
@@ -210,21 +212,32 @@ TEST(LtiTight, MetricHemispherePointsAreExactAndEnclosuresContainTheirValues) {
   }
 }
 
-// No system type silently ignores --tight: every shipped example either prints a tight section
-// (text) / a "tight" key (JSON), or exits 2 with one line.
+// No system type silently ignores --tight: every shipped example with a certificate gets a
+// tight search (a "tight" key, and a searched bracket lower <= upper for every order), and
+// prints a tight section in text; the two failing feedbacks of the paper's Remark 1, which have
+// no certificate, exit 2 with one line.
 TEST(LtiTight, EveryShippedExampleHonoursOrRefusesTight) {
+  const std::set<std::string> refused = {"ssy_double_integrator.json", "oscillator_saturated.json"};
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(examples_dir())) {
     if (entry.path().extension() != ".json") continue;
     ++seen;
     const std::string path = entry.path().string();
     RunResult j = run_pbound("certify " + path + " --tight --json --quiet --gap 0.3 --max-boxes 1000", 120);
-    if (j.exit_code == 2) {
+    if (refused.count(entry.path().filename().string())) {
+      EXPECT_EQ(j.exit_code, 2) << path << ": " << j.out;
       EXPECT_EQ(line_count(j.out), 1) << path << ": " << j.out;
       continue;
     }
     ASSERT_EQ(j.exit_code, 0) << path << ": " << j.out;
-    EXPECT_TRUE(nlohmann::json::parse(j.out).contains("tight")) << path;
+    const nlohmann::json out = nlohmann::json::parse(j.out);
+    ASSERT_TRUE(out.contains("tight")) << path;
+    EXPECT_TRUE(out["tight"].contains("status")) << path;
+    ASSERT_FALSE(out["bounds"].empty()) << path;
+    for (const auto& b : out["bounds"]) {
+      ASSERT_TRUE(b.contains("search_status") && b.contains("lower") && b.contains("upper")) << path << ": order " << b["order"];
+      EXPECT_LE(parse_rational(b["lower"].get<std::string>()), parse_rational(b["upper"].get<std::string>())) << path << ": order " << b["order"];
+    }
     if (entry.path().filename().string().rfind("lti_", 0) != 0) continue;  // the text report, for the lti examples
     RunResult t = run_pbound("certify " + path + " --tight --gap 0.3 --max-boxes 1000", 120);
     ASSERT_EQ(t.exit_code, 0) << path << ": " << t.out;

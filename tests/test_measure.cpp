@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "certify/chain_certificate.h"
+#include "certify/skew_certificate.h"
 #include "closed_loops_for_tests.h"
 #include "catalog/failing_feedbacks.h"
 #include "numeric/jets.h"
@@ -65,6 +66,11 @@ TEST(SupSearch, SkewSupIsApproachedAtInfinityNearFiveBeta) {
   SearchReport rep = search_sup(L, Compactified{2}, small_budget());
   EXPECT_GE(rep.orders[0].sup_found, 1.75 * (1 - 1e-6));
   EXPECT_TRUE(rep.orders[0].at_infinity_cap);
+  // A value found is a value of |U'|, so it cannot exceed Theorem 2's certified bound M_1(beta).
+  SkewProblem pr = pbound::testing::paper_oscillator_problem();
+  pr.beta = q(7, 20);
+  const SkewCertificate cert = skew_certificate(pr);
+  EXPECT_LE(rep.orders[0].sup_found, cert.M[0](q(7, 20)).get_d() * (1 + 1e-12)) << "M_1(7/20) = " << cert.M[0](q(7, 20));
 }
 
 TEST(SupSearch, SSYFeedbackDerivativeGrowsWithTheRadius) {

@@ -168,17 +168,14 @@ TEST(SpecMutation, EveryMutatedSpecIsAcceptedOrRefusedWithOneLineInProcess) {
   EXPECT_GT(refused, kMutants / 2);
 }
 
-TEST(SpecMutation, MutatedSpecsThroughTheBinaryEndWithExitZeroOrTwoAndOneLine) {
+TEST(SpecMutation, MutatedSpecsThroughTheBinaryEndWithACheckedAnswerOrOneLine) {
   auto seeds = corpus();
   std::mt19937 rng(kSeed + 1);
   for (int i = 0; i < 24; ++i) {
     std::string text = mutate(seeds[static_cast<std::size_t>(i) % seeds.size()], rng);
     std::string path = write_spec_file("mutant_cli", text);
-    RunResult r = run_pbound("certify " + path + " --max-seconds 5", 60, 6L << 20);
-    ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 2) << "mutant " << i << ": exit " << r.exit_code << "\n"
-                                                       << r.out.substr(0, 400) << "\n" << text.substr(0, 600);
-    if (r.exit_code == 2) {
-      ASSERT_EQ(line_count(r.out), 1) << "mutant " << i << ": " << r.out.substr(0, 400);
-    }
+    // An answer's proof log must pass the checker; a refusal is one line.
+    pbound::testing::expect_checked_answer_or_refusal(path, "mutant " + std::to_string(i) + ":\n" + text.substr(0, 600), 60, 6L << 20,
+                                                      "--max-seconds 5");
   }
 }

@@ -73,6 +73,24 @@ inline int line_count(const std::string& s) { return static_cast<int>(std::count
 
 inline std::string source_path(const std::string& rel) { return std::string(PBOUND_SOURCE_DIR) + "/" + rel; }
 
+// "Exit code 2 with one line, or a correct answer in reasonable time": never 1 (internal
+// error), 124 (hang) or a signal; and an answer is checked: certify writes its proof log, which
+// the independent checker must accept. options: more arguments of certify.
+inline void expect_checked_answer_or_refusal(const std::string& spec, const std::string& what, int timeout, long memory_kb,
+                                             const std::string& options = "") {
+  const std::string log = ::testing::TempDir() + "/pbound_answer_" + std::to_string(::getpid()) + ".jsonl";
+  std::remove(log.c_str());
+  RunResult r = run_pbound("certify " + spec + " " + options + " --proof-log " + log, timeout, memory_kb);
+  if (r.exit_code == 2) {
+    EXPECT_EQ(line_count(r.out), 1) << what << ": a refusal is one line\n" << r.out.substr(0, 400);
+    return;
+  }
+  ASSERT_EQ(r.exit_code, 0) << what << ": exit code " << r.exit_code << " (124 = still running after the time limit)\n"
+                            << r.out.substr(0, 400);
+  RunResult c = run_pbound("check " + log, timeout, memory_kb);
+  EXPECT_EQ(c.exit_code, 0) << what << ": the answer's proof log fails the independent checker\n" << c.out.substr(0, 400);
+}
+
 // A proof log several tests read, written once for the whole test run rather than once per
 // test process: `pbound certify ARGS --proof-log FILE` into the build tree's fixture folder
 // (emptied whenever pbound is rebuilt), written to a temporary name and renamed, so that tests

@@ -4,8 +4,10 @@
 // is caught; shards are combined only when their slabs tile the domain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <optional>
+#include <tuple>
 
 #include "check/chain_jets.h"
 #include "check/chain_leaf.h"
@@ -46,13 +48,27 @@ TEST(TightChecker, AnHonestLogPasses) {
   EXPECT_EQ(failure(honest_log()), std::nullopt);
 }
 
-TEST(TightChecker, ADroppedLeafIsCaught) {
+// Every forgery below is restated (forge.h) so that its statement says what its data say: the
+// checker must reject it at the fact the defect is in, for that defect, not at the statement.
+TEST(TightChecker, ADroppedLeafIsRejectedAtItsBoundForTheTreesLeaves) {
   std::vector<Fact> log = honest_log();
   std::size_t i = index_of(log, "tight.leaf", 3);
-  std::string id = log[i].id;
+  const std::string id = log[i].id;
   log.erase(log.begin() + static_cast<long>(i));
-  for (auto& f : log) f.cites.erase(std::remove(f.cites.begin(), f.cites.end(), id), f.cites.end());
-  EXPECT_NE(failure(log), std::nullopt);
+  std::string bound_id;
+  for (auto& f : log) {
+    const auto n = f.cites.size();
+    f.cites.erase(std::remove(f.cites.begin(), f.cites.end(), id), f.cites.end());
+    if (f.cites.size() != n) bound_id = f.id;
+  }
+  ASSERT_FALSE(bound_id.empty()) << "no fact cited " << id;
+  const auto [fid, what] = rejection(log);
+  EXPECT_EQ(fid, bound_id) << what;
+  // The replay pairs the tree's leaves with the cited ones in order: the next leaf is then at
+  // the dropped one's place, or the tree has a leaf more.
+  EXPECT_TRUE(what.find("the tree and the cited leaves differ") != std::string::npos ||
+              what.find("its box is not the tree's leaf box") != std::string::npos)
+      << what;
 }
 
 TEST(TightChecker, AShrunkEnclosureIsCaught) {
@@ -64,35 +80,60 @@ TEST(TightChecker, AShrunkEnclosureIsCaught) {
   EXPECT_NE(f->find("does not contain"), std::string::npos) << *f;
 }
 
-TEST(TightChecker, AMovedBoxEdgeIsCaught) {
+// The leaf's box then covers less than the tree's leaf box: the bound that cites it fails.
+TEST(TightChecker, AMovedBoxEdgeIsRejectedAtTheBoundThatCitesTheLeaf) {
   std::vector<Fact> log = honest_log();
   Fact& leaf = log[index_of(log, "tight.leaf", 2)];
   Rational lo = parse_rational(leaf.data["lo"][0]), hi = parse_rational(leaf.data["hi"][0]);
-  leaf.data["hi"][0] = exact_string(Rational((lo + hi) / 2));  // the leaf now covers less
-  EXPECT_NE(failure(log), std::nullopt);
+  leaf.data["hi"][0] = exact_string(Rational((lo + hi) / 2));
+  const std::string leaf_id = leaf.id;
+  std::string bound_id;
+  for (const auto& f : log)
+    if (f.rule == "tight.bound" && std::find(f.cites.begin(), f.cites.end(), leaf_id) != f.cites.end()) bound_id = f.id;
+  ASSERT_FALSE(bound_id.empty());
+  const auto [fid, what] = rejection(log);
+  EXPECT_EQ(fid, bound_id) << what;
+  EXPECT_NE(what.find(leaf_id + ": its box is not the tree's leaf box"), std::string::npos) << what;
 }
 
-TEST(TightChecker, AChangedWitnessIsCaught) {
+TEST(TightChecker, AChangedWitnessValueOrPointIsRejectedAtTheWitness) {
   std::vector<Fact> log = honest_log();
   Fact& w = log[index_of(log, "tight.witness")];
+  const std::string wid = w.id;
   Rational v = parse_rational(w.data["value"]);
   w.data["value"] = exact_string(Rational(v * Rational(11, 10)));
-  EXPECT_NE(failure(log), std::nullopt);
+  auto [fid, what] = rejection(log);
+  EXPECT_EQ(fid, wid) << what;
+  EXPECT_NE(what.find("U^(j) at the witness is " + exact_string(v)), std::string::npos) << what;
   std::vector<Fact> log2 = honest_log();
   Fact& w2 = log2[index_of(log2, "tight.witness")];
   w2.data["w"][0] = exact_string(Rational(parse_rational(w2.data["w"][0]) + Rational(1, 1024)));
-  EXPECT_NE(failure(log2), std::nullopt);
+  std::tie(fid, what) = rejection(log2);
+  EXPECT_EQ(fid, wid) << what;
 }
 
-TEST(TightChecker, ALoweredBoundOrAFalseVerdictIsCaught) {
+TEST(TightChecker, ALoweredBoundOrAFalseVerdictIsRejectedAtTheBoundForThatDefect) {
   std::vector<Fact> log = honest_log();
   Fact& b = log[index_of(log, "tight.bound")];
-  b.data["upper"] = exact_string(Rational(parse_rational(b.data["upper"]) / 2));
-  EXPECT_NE(failure(log), std::nullopt);
-  std::vector<Fact> log2 = honest_log();
-  Fact& b2 = log2[index_of(log2, "tight.bound", 1)];  // U'': UNDECIDED at this budget
-  b2.data["status"] = b2.data["status"] == "CERTIFIED" ? "VIOLATED" : "CERTIFIED";
-  EXPECT_NE(failure(log2), std::nullopt);
+  const Rational upper = parse_rational(b.data["upper"]);
+  b.data["upper"] = exact_string(Rational(upper / 2));
+  auto [fid, what] = rejection(log);
+  EXPECT_EQ(fid, b.id) << what;
+  EXPECT_NE(what.find("upper is not the max over the leaves, " + exact_string(upper)), std::string::npos) << what;
+  // Each order's status replaced by each of the two others: rejected at its bound, which names
+  // the status its bracket and R_j give.
+  for (int order = 0; order < 2; ++order) {
+    const Fact& honest = honest_log()[index_of(honest_log(), "tight.bound", order)];
+    const std::string status = honest.data["status"];
+    for (const char* forged : {"CERTIFIED", "VIOLATED", "UNDECIDED"}) {
+      if (status == forged) continue;
+      std::vector<Fact> log3 = honest_log();
+      log3[index_of(log3, "tight.bound", order)].data["status"] = forged;
+      std::tie(fid, what) = rejection(log3);
+      EXPECT_EQ(fid, honest.id) << status << " -> " << forged << ": " << what;
+      EXPECT_NE(what.find("the status should be " + status), std::string::npos) << status << " -> " << forged << ": " << what;
+    }
+  }
 }
 
 TEST(TightChecker, DyadicArithmeticEnclosesExactResults) {

@@ -280,8 +280,20 @@ TEST(TightSkewQ, CliCertifiesAndTunesAQGreaterThanOneSpec) {
   for (const char* k : {"witness", "lower", "upper", "witness_value_enclosure", "witness_tau"})
     EXPECT_TRUE(b.contains(k)) << k;
   EXPECT_LE(parse_rational(b["lower"].get<std::string>()), parse_rational(b["upper"].get<std::string>()));
+  // tune: a certified beta, and just above it a refuted one whose order exceeds its R by an
+  // exact witness (its lower bound above R_j).
   RunResult t = run_pbound("tune " + spec + " --tight --json --quiet", 60);
   ASSERT_EQ(t.exit_code, 0) << t.out;
+  nlohmann::json tj = nlohmann::json::parse(t.out);
+  EXPECT_EQ(tj["status"], "CERTIFIED") << t.out;
+  ASSERT_TRUE(tj.contains("refuted")) << t.out;
+  const Rational beta = parse_rational(tj["beta"].get<std::string>());
+  const Rational refuted = parse_rational(tj["refuted"]["beta"].get<std::string>());
+  EXPECT_GT(refuted, beta) << t.out;
+  EXPECT_EQ(tj["refuted"]["status"], "VIOLATED") << t.out;
+  const int order = tj["refuted"]["order"].get<int>();
+  const nlohmann::json R = nlohmann::json::parse(read_text_file(spec))["R"];
+  EXPECT_GT(parse_rational(tj["refuted"]["lower"].get<std::string>()), parse_rational(R[order].get<std::string>())) << t.out;
 }
 
 }  // namespace

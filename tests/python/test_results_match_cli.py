@@ -48,7 +48,8 @@ def test_exact_values_are_the_cli_exact_strings_as_fractions():
     assert c.lambda_min_float == cli["lambda_min_float"] and type(c.lambda_min_float) is float
     root = c.lambda_min_root
     assert root.polynomial == [fractions.Fraction(x) for x in cli["lambda_min_root"]["polynomial"]]
-    assert root.isolating_interval[0] <= c.lambda_min  # lambda_min is rounded up from the root
+    # lambda_min is rounded up from the root: at or above its isolating interval, and close.
+    assert root.isolating_interval[1] <= c.lambda_min <= root.isolating_interval[1] * (1 + fractions.Fraction(1, 10**12))
     for order, b in zip(c.orders[1:], cli["bounds"]):
         assert order.value == fractions.Fraction(b["value"]) and order.holds == b["holds"]
         assert order.coefficients == [fractions.Fraction(x) for x in b["coefficients"]]
