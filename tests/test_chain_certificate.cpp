@@ -281,6 +281,10 @@ TEST(ChainCertificate, DefaultMuMaxMeetsThePaperConstraintsAndMatchesItsChoice) 
   auto sp = check_membership(paper_quartic(), 2, "s").params;
   auto mu = default_mu_max(std::vector<SaturationParams>(3, sp));
   EXPECT_EQ(mu, (std::vector<Rational>{q(1, 12), q(2, 5)}));
+  // n = 6: each mu_i^max = (5/12) L_{mu_{i+1}} = (5/12) mu_{i+1}^max L alpha / sigma_max, and
+  // L alpha / sigma_max = 1/2 for the paper's sigma, so each is 5/24 of the next.
   auto mu6 = default_mu_max(std::vector<SaturationParams>(6, sp));
+  EXPECT_EQ(sp.L * sp.alpha / sp.sigma_max, q(1, 2));
+  EXPECT_EQ(mu6, (std::vector<Rational>{q(125, 165888), q(25, 6912), q(5, 288), q(1, 12), q(2, 5)}));
   EXPECT_NO_THROW(check_mu_constraints(mu6, std::vector<SaturationParams>(6, sp)));
 }

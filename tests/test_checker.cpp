@@ -327,11 +327,8 @@ TEST(CheckCommand, TightShardsThatTileTheDomainCombineAndARepeatedMissingOrForei
       EXPECT_EQ(b["status"], "CERTIFIED") << both.out;
       EXPECT_LE(parse_rational(b["lower"]), parse_rational(b["upper"]));
     }
-    for (const std::string& refused : {parts[0] + " " + parts[0], parts[1] + " " + recursion}) {
-      auto r = run_pbound("check " + refused, 120);
-      EXPECT_EQ(r.exit_code, 1) << refused << "\n" << r.out;
-      EXPECT_NE(r.out.find("the shards do not combine"), std::string::npos) << r.out;
-    }
+    for (const std::string& refused : {parts[0] + " " + parts[0], parts[1] + " " + recursion})
+      pbound::testing::expect_each_log_ok_and_no_combination(refused);
   }
 }
 }  // namespace

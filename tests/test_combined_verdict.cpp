@@ -7,6 +7,8 @@
 
 #include <regex>
 
+#include "numeric/closed_loop.h"
+#include "numeric/jets.h"
 #include "optimize/certified_loop.h"
 #include "optimize/lti_tight.h"
 #include "optimize/tight_tune.h"
@@ -51,6 +53,13 @@ TEST(CombinedVerdict, TuningTheMassSpringIsCertifiedAndRefutedNeighbourIsExact) 
   ASSERT_TRUE(r.refuted && r.refuting);
   EXPECT_EQ(r.refuting->status, TightStatus::Violated);
   EXPECT_GT(r.refuting->bnb.lower, r.refuting->R);
+  // The refutation recomputed apart from the search: exact rational jets of the loop at the
+  // refuted beta, at the witness state, exceed R_j.
+  const TightOrder& v = *r.refuting;
+  ASSERT_FALSE(v.witness_state.empty()) << "a refutation at infinity";
+  JetEvaluator<Rational> jet(skew_closed_loop(c.skew->problem, *r.refuted), v.order);
+  const Rational value = jet.derivatives(v.witness_state)[static_cast<std::size_t>(v.order)];
+  EXPECT_GT(abs_q(value), v.R) << "U^(" << v.order << ") = " << value << " at beta = " << *r.refuted;
 }
 
 TEST(CombinedVerdict, CertifyTightLinesShowTheirOwnTimeAndTheDecidingCertificate) {

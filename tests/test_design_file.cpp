@@ -88,6 +88,7 @@ TEST(DesignFile, AProofLogIsBoundByItsSha256) {
   EXPECT_EQ(d["design"]["proof_log"]["path"], "d.jsonl");  // relative to the design: they move together
   EXPECT_EQ(d["design"]["proof_log"]["sha256"], sha256_hex(read_text(log)));
   auto ok = run_pbound("simulate " + design, 60);
+  EXPECT_EQ(ok.exit_code, 0) << ok.out;
   EXPECT_NE(ok.out.find("matches the recorded SHA-256"), std::string::npos) << ok.out;
   std::ofstream(log, std::ios::app) << "\n";
   auto changed = run_pbound("simulate " + design, 60);

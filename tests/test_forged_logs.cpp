@@ -343,9 +343,7 @@ TEST(ForgedShards, TheCommandRefusesShardsThatDoNotTileWithExitOne) {
   std::string p1 = ::testing::TempDir() + "/pbound_forged_shard1.jsonl", p3 = ::testing::TempDir() + "/pbound_forged_shard3.jsonl";
   write_log_file(p1, logs[0]);
   write_log_file(p3, logs[2]);
-  RunResult r = run_pbound("check " + p1 + " " + p3, 120);
-  EXPECT_EQ(r.exit_code, 1) << r.out;
-  EXPECT_NE(r.out.find("the shards do not combine"), std::string::npos) << r.out;
+  pbound::testing::expect_each_log_ok_and_no_combination(p1 + " " + p3, "2 of 3 shards given");
 }
 
 // A shard of 1 would be the whole domain, so a slab relabelled "1 of 1" would bound the whole

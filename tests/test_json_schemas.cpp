@@ -235,9 +235,10 @@ TEST(JsonSchemas, SimulateOutputOfEveryExampleMatchesItsSchemaAndTheNamingRule) 
 // check's claims are the proof log's own data (exact strings, no floats): schema only.
 TEST(JsonSchemas, CheckOutputOfEveryExamplesLogMatchesItsSchema) {
   std::vector<std::string> files;
-  auto check = [&](const std::string& logs, const std::string& name) {
+  // Every honest log (and the shards together) is accepted, exit 0; the tampered one fails, 1.
+  auto check = [&](const std::string& logs, const std::string& name, int exit_code = 0) {
     RunOutput r = run_to_file("check " + logs + " --json", name);
-    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << logs;
+    EXPECT_EQ(r.exit_code, exit_code) << logs;
     files.push_back(r.out_path);
   };
   const std::string dir = scratch_dir();
@@ -268,7 +269,7 @@ TEST(JsonSchemas, CheckOutputOfEveryExamplesLogMatchesItsSchema) {
     std::ofstream out(dir + "/tampered.jsonl");
     for (const auto& l : lines) out << l << "\n";
   }
-  check(dir + "/tampered.jsonl", "tampered.check");
+  check(dir + "/tampered.jsonl", "tampered.check", 1);
   EXPECT_EQ(read_json(files.back())["status"], "FAILED");
   expect_valid("check.schema.json", files);
 }
@@ -288,18 +289,19 @@ TEST(JsonSchemas, TheSchemasRefuseWhatTheyDoNotDescribe) {
   bad_specs[0]["saturaton"] = bad_specs[0]["saturation"];
   bad_specs[1]["p"] = "2";
   bad_specs[2]["R"][0] = "two";
-  auto refused = [&](const std::string& schema, const json& j, const std::string& name) {
+  // The validator's exit status: 0 valid, 1 refused (2: it could not run, which neither is).
+  auto validate = [&](const std::string& schema, const json& j, const std::string& name) {
     const std::string path = scratch_dir() + "/" + name + ".json";
     std::ofstream(path) << j.dump();
     const std::string cmd = std::string(PBOUND_PYTHON3) + " " + source_path("tests/validate_json.py") + " " +
                             source_path("docs/schemas") + " " + schema + " " + path + " > /dev/null 2>&1";
     const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) && WEXITSTATUS(status) == 1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
-  for (std::size_t i = 0; i < bad.size(); ++i) EXPECT_TRUE(refused("certify.schema.json", bad[i], "bad" + std::to_string(i))) << i;
+  for (std::size_t i = 0; i < bad.size(); ++i) EXPECT_EQ(validate("certify.schema.json", bad[i], "bad" + std::to_string(i)), 1) << i;
   for (std::size_t i = 0; i < bad_specs.size(); ++i)
-    EXPECT_TRUE(refused("spec.schema.json", bad_specs[i], "bad_spec" + std::to_string(i))) << i;
-  EXPECT_FALSE(refused("certify.schema.json", good, "good"));
+    EXPECT_EQ(validate("spec.schema.json", bad_specs[i], "bad_spec" + std::to_string(i)), 1) << i;
+  EXPECT_EQ(validate("certify.schema.json", good, "good"), 0);
 }
 
 // The naming-rule check itself can fail: a rounded decimal as text, an upper bound whose float

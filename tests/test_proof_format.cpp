@@ -78,8 +78,8 @@ TEST(ProofFormat, IntervalStatementsRoundTheirEndsOutward) {
     const Rational a = parse_rational(text.substr(open + 1, comma - open - 1)), b = parse_rational(text.substr(comma + 2, close - comma - 2));
     EXPECT_LE(a, lower) << text << " for lower = " << exact_string(lower);
     EXPECT_GE(b, upper) << text << " for upper = " << exact_string(upper);
-    EXPECT_LE(lower - a, abs_q(lower) / Rational(100000000)) << text << " for lower = " << exact_string(lower);
-    EXPECT_LE(b - upper, abs_q(upper) / Rational(100000000)) << text << " for upper = " << exact_string(upper);
+    EXPECT_LE(lower - a, abs_q(lower) / Rational(1000000000)) << text << " for lower = " << exact_string(lower);
+    EXPECT_LE(b - upper, abs_q(upper) / Rational(1000000000)) << text << " for upper = " << exact_string(upper);
   }
 }
 

@@ -15,6 +15,8 @@
 #include <vector>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include "exact/rational.h"
 
 namespace pbound::testing {
@@ -135,6 +137,19 @@ inline std::vector<std::vector<double>> random_states(int n, std::size_t count, 
     xs.push_back(x);
   }
   return xs;
+}
+
+// `pbound check --json LOGS` where every log holds alone but the shards do not combine: exit 1,
+// each log OK, and the combination refused (its "error" names why), not a failed fact.
+inline void expect_each_log_ok_and_no_combination(const std::string& logs, const std::string& why = "") {
+  RunResult r = run_pbound("check " + logs + " --json", 120);
+  EXPECT_EQ(r.exit_code, 1) << logs << "\n" << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  ASSERT_TRUE(j.contains("logs") && !j["logs"].empty()) << r.out;
+  for (const auto& l : j["logs"]) EXPECT_EQ(l["status"], "OK") << l.dump();
+  ASSERT_TRUE(j.contains("combined") && j["combined"].contains("error")) << r.out;
+  EXPECT_NE(j["combined"]["error"].get<std::string>().find(why), std::string::npos) << r.out;
 }
 
 }  // namespace pbound::testing
