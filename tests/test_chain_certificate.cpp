@@ -169,11 +169,10 @@ TEST(ChainCertificate, BoundsHoldAtExactDerivativesOfRandomStatesIncludingHugeOn
     for (int t = 0; t < 400; ++t) {
       auto x = random_state(rng, pr.n, t % 4);
       auto d = exact_derivatives(c.feedback, x);
-      ASSERT_LE(abs_q(d[0]), pr.R[0]) << "variant " << variant << " t=" << t;
+      ASSERT_LE(abs_q(d[0]), pr.R[0]) << "variant " << variant << " t=" << t << " state " << pbound::testing::text_of(x);
       for (int j = 1; j <= 2; ++j) {
         Rational bound = c.bounds.P[j - 1](1 / c.lambda_used);
-        ASSERT_LE(abs_q(d[j]), bound) << "variant " << variant << " order " << j << " state " << x[0] << ", " << x[1]
-                                      << ", " << x[2] << " value " << d[j].get_d() << " bound " << bound.get_d();
+        ASSERT_LE(abs_q(d[j]), bound) << "variant " << variant << " order " << j << " state " << pbound::testing::text_of(x) << " value " << d[j].get_d() << " bound " << bound.get_d();
       }
     }
   }

@@ -89,8 +89,8 @@ TEST(CheckerDifferential, RandomChainLogsClaimBoundsThatExactJetsNeverExceed) {
         if (s % 3 == 0)  // near the witness, where the sup is nearly attained
           for (int i = 0; i < pr.n; ++i) x[static_cast<std::size_t>(i)] = t.witness_state[i] + q(pick(rng) - 1, 1000);
         std::vector<Rational> D = jets.derivatives(x);
-        ASSERT_LE(abs_q(D[static_cast<std::size_t>(j)]), upper) << "trial " << trial << " order " << j << " state " << exact_string(x[0]);
-        ASSERT_LE(abs_q(D[0]), pr.R[0]);
+        ASSERT_LE(abs_q(D[static_cast<std::size_t>(j)]), upper) << "trial " << trial << " order " << j << " state " << pbound::testing::text_of(x);
+        ASSERT_LE(abs_q(D[0]), pr.R[0]) << "trial " << trial << " state " << pbound::testing::text_of(x);
       }
       ++orders_checked;
     }
@@ -143,8 +143,9 @@ TEST(CheckerDifferential, RandomSkewLogsClaimBoundsThatIntervalJetsNeverExceed) 
         EXPECT_GE(abs(e).hi(), lower * (1 - 1e-12)) << "trial " << trial << " order " << j;
       }
       for (int s = 0; s < 300; ++s) {
-        Interval e = enclose(random_state(rng, pr.n))[static_cast<std::size_t>(j)];
-        ASSERT_LE(abs(e).lo(), up) << "trial " << trial << " order " << j;
+        const auto x = random_state(rng, pr.n);
+        Interval e = enclose(x)[static_cast<std::size_t>(j)];
+        ASSERT_LE(abs(e).lo(), up) << "trial " << trial << " order " << j << " state " << pbound::testing::text_of(x);
       }
       ++orders_checked;
     }

@@ -121,9 +121,7 @@ TEST(RationalJet, ChainFeedbackEqualsChainRuleDerivationAtRandomRationalStates) 
     Vec x = random_state(rng, 3, trial < 150 ? 40 : 400, 13);
     auto want = derivatives_direct(L, nested_direct(f, x), x);
     Vec got = jet.derivatives(x);
-    ASSERT_EQ(got[0], want[0]) << trial;
-    ASSERT_EQ(got[1], want[1]) << trial;
-    ASSERT_EQ(got[2], want[2]) << trial;
+    for (int j = 0; j <= 2; ++j) ASSERT_EQ(got[j], want[j]) << "trial " << trial << " order " << j << " at x = " << pbound::testing::text_of(x);
     if (got[2] != 0) ++nonlinear_hits;
   }
   EXPECT_GT(nonlinear_hits, 30);  // the sample really exercises non-saturated pieces
@@ -154,8 +152,7 @@ TEST(RationalJet, SkewFeedbackWithIntegerAlphaAtRandomStates) {
     Vec x = random_state(rng, 2, 30, 7);
     auto want = derivatives_direct(L, decay_direct(pr, q(1, 3), x), x);
     Vec got = jet.derivatives(x);
-    ASSERT_EQ(got[1], want[1]);
-    ASSERT_EQ(got[2], want[2]);
+    for (int j = 1; j <= 2; ++j) ASSERT_EQ(got[j], want[j]) << "trial " << trial << " order " << j << " at x = " << pbound::testing::text_of(x);
   }
 }
 

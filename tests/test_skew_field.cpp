@@ -73,7 +73,7 @@ void expect_lie_derivatives_match(const RationalMatrix& A, const std::vector<Rat
       ASSERT_TRUE(v.has_value());
       auto ref = pbound::testing::feedback_derivatives<Rational>(A, b, alpha, beta, x, G_minus_alpha(x, f.q, alpha), p);
       for (int j = 0; j <= p; ++j)
-        EXPECT_EQ(U[j](*v, beta), ref[j]) << "order " << j << " at beta " << beta << ", x[0] = " << x[0];
+        EXPECT_EQ(U[j](*v, beta), ref[j]) << "order " << j << " at beta " << beta << ", x = " << pbound::testing::text_of(x);
     }
   }
 }

@@ -71,6 +71,25 @@ inline std::string write_spec_file(const std::string& name, const std::string& t
   return path;
 }
 
+// A point or a box's ends written out for a failure message: exact rationals as p/q, doubles
+// to 17 significant digits (both read back exactly).
+inline std::string element_text(const Rational& x) { return x.get_str(); }
+inline std::string element_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+template <class Vector>
+std::string text_of(const Vector& v) {
+  std::string s = "(";
+  bool first = true;
+  for (const auto& x : v) {
+    s += (first ? "" : ", ") + element_text(x);
+    first = false;
+  }
+  return s + ")";
+}
+
 inline int line_count(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 inline std::string source_path(const std::string& rel) { return std::string(PBOUND_SOURCE_DIR) + "/" + rel; }

@@ -48,7 +48,7 @@ TEST(Tape, ExactEvaluationOfTheRecordedTapeIsTheExactJet) {
     for (const auto& x : random_states(loop.n, 300, 5)) {
       std::vector<Rational> want = jet.derivatives(x), got = evaluate(tape, x);
       ASSERT_EQ(got.size(), want.size());
-      for (std::size_t j = 0; j < want.size(); ++j) ASSERT_EQ(got[j], want[j]) << ex << " order " << j;
+      for (std::size_t j = 0; j < want.size(); ++j) ASSERT_EQ(got[j], want[j]) << ex << " order " << j << " at x = " << pbound::testing::text_of(x);
       saturated += want[1] == 0;
     }
     EXPECT_GT(saturated, 10) << ex << ": the outer saturation's constant piece was never met";
@@ -74,8 +74,8 @@ TEST(Tape, DoubleEvaluationOfASkewTapeLiesInTheIntervalJet) {
       std::vector<Interval> want = jet.derivatives(xi);
       for (std::size_t j = 0; j < want.size(); ++j) {
         const double slack = 1e-12 * std::max(std::fabs(want[j].lo()), std::fabs(want[j].hi())) + 1e-300;
-        EXPECT_GE(got[j], want[j].lo() - slack) << ex << " order " << j;
-        EXPECT_LE(got[j], want[j].hi() + slack) << ex << " order " << j;
+        EXPECT_GE(got[j], want[j].lo() - slack) << ex << " order " << j << " at x = " << pbound::testing::text_of(x);
+        EXPECT_LE(got[j], want[j].hi() + slack) << ex << " order " << j << " at x = " << pbound::testing::text_of(x);
       }
     }
   }

@@ -53,8 +53,8 @@ TEST(TightEnclosure, ContainsExactValuesAtPointsOfTheBox) {
       Interval e = ev->enclose(lo, hi);
       for (int k = 0; k < 3; ++k) {
         for (int i = 0; i < 3; ++i) v[i] = lo[i] + t(rng) * (hi[i] - lo[i]);
-        EXPECT_TRUE(e.contains(obj.exact(v))) << "order " << order << " trial " << trial;
-        EXPECT_TRUE(ev->at_point(v).contains(obj.exact(v)));
+        EXPECT_TRUE(e.contains(obj.exact(v))) << "order " << order << " trial " << trial << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi) << " point " << pbound::testing::text_of(v);
+        EXPECT_TRUE(ev->at_point(v).contains(obj.exact(v))) << "order " << order << " point " << pbound::testing::text_of(v);
       }
     }
   }

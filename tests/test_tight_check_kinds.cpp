@@ -106,8 +106,8 @@ TEST(TightCheckKinds, TheCheckersTaylorModelContainsExactValuesOnSinglePieceBoxe
         for (int i = 0; i < chain().n; ++i)
           w[i] = k == 0 ? lo[i] : k == 1 ? hi[i] : lo[i] + (hi[i] - lo[i]) * Rational(static_cast<long>(1000 * u(rng)), 1000);
         Rational v = check::exact_chain(chain(), j, w, x);
-        EXPECT_LE(e.lo.exact(), v) << "order " << j << " trial " << trial;
-        EXPECT_GE(e.hi.exact(), v) << "order " << j << " trial " << trial;
+        EXPECT_LE(e.lo.exact(), v) << "order " << j << " trial " << trial << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi) << " point " << pbound::testing::text_of(w);
+        EXPECT_GE(e.hi.exact(), v) << "order " << j << " trial " << trial << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi) << " point " << pbound::testing::text_of(w);
       }
     }
 }
@@ -144,8 +144,8 @@ TEST(TightCheckKinds, TheCheckersTaylorModelIsNoWiderThanTheProducersBeyondTheSl
       const Interval producer = model->range();
       const check::DInterval mine = check::enclose_chain_taylor(c, j, lo, hi, *pieces);
       const double slack = std::ldexp(std::max(std::fabs(producer.lo()), std::fabs(producer.hi())), -30);
-      EXPECT_LE(Rational(producer.lo() - slack), mine.lo.exact()) << "order " << j << " trial " << trial;
-      EXPECT_GE(Rational(producer.hi() + slack), mine.hi.exact()) << "order " << j << " trial " << trial;
+      EXPECT_LE(Rational(producer.lo() - slack), mine.lo.exact()) << "order " << j << " trial " << trial << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi);
+      EXPECT_GE(Rational(producer.hi() + slack), mine.hi.exact()) << "order " << j << " trial " << trial << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi);
       ++compared;
     }
   }

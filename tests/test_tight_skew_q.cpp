@@ -147,8 +147,8 @@ TEST(TightSkewQ, TheEmptinessTestNeverDropsABoxHoldingAHemispherePoint) {
         if (!inside) continue;
         ++held;
         Interval e = ev->enclose(lo, hi);
-        EXPECT_GE(value.compare(Rational(e.lo())), 0) << "alpha " << alpha << " order " << order << " point " << k;
-        EXPECT_LE(value.compare(Rational(e.hi())), 0) << "alpha " << alpha << " order " << order << " point " << k;
+        EXPECT_GE(value.compare(Rational(e.lo())), 0) << "alpha " << alpha << " order " << order << " point " << k << " (y " << pbound::testing::text_of(y) << ", z " << z << ") box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi);
+        EXPECT_LE(value.compare(Rational(e.hi())), 0) << "alpha " << alpha << " order " << order << " point " << k << " (y " << pbound::testing::text_of(y) << ", z " << z << ") box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi);
       }
       EXPECT_GE(held, 50);
     }

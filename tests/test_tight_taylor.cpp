@@ -119,8 +119,8 @@ TEST(TightTaylor, ChainModelsContainExactValuesOnBoxesInOnePiecePerLevel) {
         std::vector<double> v(n);
         for (int i = 0; i < n; ++i) v[i] = k == 0 ? lo[i] : k == 1 ? hi[i] : lo[i] + std::ldexp(std::round(std::ldexp(u(rng), 16)), -16) * (hi[i] - lo[i]);
         Rational exact = obj.exact(v).rational();
-        EXPECT_TRUE(range.contains(exact)) << "order " << cs.order << " trial " << trial << " point " << k;
-        EXPECT_TRUE(e.contains(exact)) << "order " << cs.order << " trial " << trial << " point " << k;
+        EXPECT_TRUE(range.contains(exact)) << "order " << cs.order << " trial " << trial << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi) << " point " << pbound::testing::text_of(v);
+        EXPECT_TRUE(e.contains(exact)) << "order " << cs.order << " trial " << trial << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi) << " point " << pbound::testing::text_of(v);
       }
     }
   }

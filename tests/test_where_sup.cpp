@@ -33,9 +33,7 @@ TEST(ChainClamp, FarStatesAndTheirClampedImagesHaveEqualDerivativesExactly) {
     for (int i = 0; i < 3; ++i) ASSERT_LE(abs_q(w[i]), q(2));
     if (c != x) ++moved;
     auto a = jet.derivatives(x), b = jet.derivatives(c);
-    ASSERT_EQ(a[0], b[0]) << t;
-    ASSERT_EQ(a[1], b[1]) << t;
-    ASSERT_EQ(a[2], b[2]) << t;
+    for (int j = 0; j <= 2; ++j) ASSERT_EQ(a[j], b[j]) << "t = " << t << " order " << j << " at x = " << pbound::testing::text_of(x) << ", clamped " << pbound::testing::text_of(c);
     if (a[1] != 0) ++nonzero;
   }
   EXPECT_GT(moved, 300);   // the states really were outside the box
