@@ -350,6 +350,57 @@ TEST(CheckerSturm, DistinctRootCountsSquareFreePartsAndSignsAgreeWithKnownFactor
   EXPECT_TRUE(check::nonnegative_on(cross, q(1), std::nullopt));
   EXPECT_FALSE(check::positive_on_half_open(touch, q(0), q(2)));
 }
+
+// The checker's sign decisions against an exact ground truth: random products of linear factors
+// with rational roots (multiplicities 1 to 3), a sign, and sometimes x^2 + 1, on random intervals
+// whose ends often sit on roots. On [a, b] the sign of Q is constant between consecutive roots,
+// so Q's values at a, b, the roots inside and the midpoints between them decide both questions.
+TEST(CheckerSturm, SignDecisionsAgreeWithTheSignsAtRootsEndsAndMidpointsOfKnownFactorizations) {
+  using pbound::testing::q;
+  const QPoly x = QPoly::monomial(q(1), 1);
+  std::mt19937 rng(23);
+  auto grid = [&] { return q(static_cast<long>(rng() % 13) - 6, 2); };  // -3, -5/2, ..., 3
+  int crossing = 0, decided_false = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    QPoly Q = QPoly::constant(rng() % 2 ? q(1) : q(-3, 2));
+    std::vector<Rational> roots;
+    std::string text = exact_string(Q(q(0)));
+    for (int k = static_cast<int>(rng() % 4); k > 0; --k) {
+      const Rational r = grid();
+      const int mult = 1 + static_cast<int>(rng() % 3);
+      for (int m = 0; m < mult; ++m) Q = Q * (x - QPoly::constant(r));
+      roots.push_back(r);
+      crossing += mult % 2;
+      text += " (x - " + exact_string(r) + ")^" + std::to_string(mult);
+    }
+    if (rng() % 4 == 0) {
+      Q = Q * (x * x + QPoly::constant(q(1)));
+      text += " (x^2 + 1)";
+    }
+    Rational a = grid(), b = grid();
+    if (b < a) std::swap(a, b);
+    if (a == b) b = a + q(1, 3);
+    // The points that decide: a, b, the roots strictly inside, and the midpoints between them.
+    std::vector<Rational> pts = {a, b};
+    for (const Rational& r : roots)
+      if (a < r && r < b) pts.push_back(r);
+    std::sort(pts.begin(), pts.end());
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    const std::size_t ends = pts.size();
+    for (std::size_t i = 0; i + 1 < ends; ++i) pts.push_back((pts[i] + pts[i + 1]) / 2);
+    bool nonnegative = true, positive = Q(b) > 0;
+    for (const Rational& t : pts) {
+      nonnegative = nonnegative && Q(t) >= 0;
+      if (t > a) positive = positive && Q(t) > 0;
+    }
+    const std::string what = "Q = " + text + " on [" + exact_string(a) + ", " + exact_string(b) + "]";
+    EXPECT_EQ(check::nonnegative_on(Q, a, b), nonnegative) << what;
+    EXPECT_EQ(check::positive_on_half_open(Q, a, b), positive) << what << " (half open at a)";
+    decided_false += !nonnegative + !positive;
+  }
+  EXPECT_GT(crossing, 1000);
+  EXPECT_GT(decided_false, 1000);
+}
 }  // namespace
 
 namespace {
