@@ -102,7 +102,7 @@ TEST(ExportC, TheCompiledChainControllerIsTheExactFeedbackTo1e12) {
     }
     double floor = 1e-13 * terms.get_d() * f.a.back().get_d() * 1.5;
     double err = std::fabs(u[k] - exact.get_d());
-    EXPECT_LE(err, 1e-12 * std::fabs(exact.get_d()) + floor) << "state " << k << " u = " << u[k] << " exact " << exact.get_d();
+    EXPECT_LE(err, 1e-12 * std::fabs(exact.get_d()) + floor) << "state " << k << " " << pbound::testing::text_of(states[k]) << " u = " << u[k] << " exact " << exact.get_d();
     if (err > 1e-12 * std::fabs(exact.get_d()) + floor) break;
   }
   EXPECT_GT(linear, 1000);
@@ -125,7 +125,7 @@ void expect_skew_controller_matches(const std::string& example) {
     // b'x cancels when its terms have opposite signs: an absolute floor of 1e-16 (|u| < 1), plus
     // the enclosure's own width (a few ulps of the terms, since every operation rounds outward).
     double tol = 1e-12 * std::fabs(mid) + 1e-16 + (exact.hi() - exact.lo());
-    EXPECT_LE(err, tol) << example << " state " << k;
+    EXPECT_LE(err, tol) << example << " state " << k << " " << pbound::testing::text_of(states[k]);
     if (err > tol) break;
   }
 }

@@ -96,7 +96,7 @@ void expect_compiled_derivatives_match(const std::string& example, const std::st
       const double tol = rel * (1 + std::fabs(mid)) + (want[j].hi() - want[j].lo());
       const double err = std::max(std::fabs(got - want[j].lo()), std::fabs(got - want[j].hi()));
       worst = std::max(worst, err / (1 + std::fabs(mid)));
-      ASSERT_LE(err, tol) << example << " " << type << " state " << k << " order " << j << ": " << got << " vs " << mid;
+      ASSERT_LE(err, tol) << example << " " << type << " state " << k << " " << pbound::testing::text_of(states[k]) << " order " << j << ": " << got << " vs " << mid;
     }
     ASSERT_EQ(rows[k][0], rows[k][1]) << "feedback() and derivatives()[0] differ";
   }

@@ -144,9 +144,10 @@ TEST(TightChecker, DyadicArithmeticEnclosesExactResults) {
     check::DInterval A = check::DInterval::from(a), B = check::DInterval::from(b);
     using Case = std::pair<check::DInterval, Rational>;
     for (const auto& [r, e] : {Case{A + B, a + b}, Case{A - B, a - b}, Case{A * B, a * b}}) {
-      EXPECT_LE(r.lo.exact(), Rational(e));
-      EXPECT_GE(r.hi.exact(), Rational(e));
-      EXPECT_LE(Rational(r.hi.exact() - r.lo.exact()), abs_q(Rational(e)) * Rational(1, 1L << 58) + Rational(1, 1L << 62));
+      EXPECT_LE(r.lo.exact(), Rational(e)) << "a = " << a << ", b = " << b << ", exact " << e;
+      EXPECT_GE(r.hi.exact(), Rational(e)) << "a = " << a << ", b = " << b << ", exact " << e;
+      EXPECT_LE(Rational(r.hi.exact() - r.lo.exact()), abs_q(Rational(e)) * Rational(1, 1L << 58) + Rational(1, 1L << 62))
+          << "a = " << a << ", b = " << b << ", exact " << e;
     }
   }
 }
@@ -177,8 +178,8 @@ TEST(TightChecker, TheCheckersEnclosureContainsExactValuesAtRationalPointsOfTheB
           w[i] = lo[i] + t * (hi[i] - lo[i]);
         }
         Rational v = check::exact_chain(c, j, w, x);
-        EXPECT_LE(e.lo.exact(), v) << "order " << j << " trial " << trial;
-        EXPECT_GE(e.hi.exact(), v) << "order " << j << " trial " << trial;
+        EXPECT_LE(e.lo.exact(), v) << "order " << j << " box " << text_of(lo) << " to " << text_of(hi) << " point " << text_of(w);
+        EXPECT_GE(e.hi.exact(), v) << "order " << j << " box " << text_of(lo) << " to " << text_of(hi) << " point " << text_of(w);
       }
     }
 }

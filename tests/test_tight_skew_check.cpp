@@ -454,8 +454,8 @@ TEST(SkewTightCheckerQ2, BoxEnclosuresContainTheExactValuesAtPointsOfTheBox) {
       }
       check::DInterval e = P.enclose(lo, hi);
       Rational exact = cert.U[j](v, cert.beta_used);
-      EXPECT_LE(e.lo.exact(), exact);
-      EXPECT_GE(e.hi.exact(), exact);
+      EXPECT_LE(e.lo.exact(), exact) << "order " << j << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi) << " point " << pbound::testing::text_of(v);
+      EXPECT_GE(e.hi.exact(), exact) << "order " << j << " box " << pbound::testing::text_of(lo) << " to " << pbound::testing::text_of(hi) << " point " << pbound::testing::text_of(v);
     }
   }
 }
