@@ -12,8 +12,10 @@
 
 #include "certify/chain_certificate.h"
 #include "certify/lti_certificate.h"
+#include "certify/saturation.h"
 #include "certify/skew_certificate.h"
 #include "check/checker.h"
+#include "check/saturation_membership.h"
 #include "check/sturm.h"
 #include "exact/real_roots.h"
 #include "proof/emit/chain_facts.h"
@@ -360,7 +362,7 @@ TEST(CheckerSturm, SignDecisionsAgreeWithTheSignsAtRootsEndsAndMidpointsOfKnownF
   const QPoly x = QPoly::monomial(q(1), 1);
   std::mt19937 rng(23);
   auto grid = [&] { return q(static_cast<long>(rng() % 13) - 6, 2); };  // -3, -5/2, ..., 3
-  int crossing = 0, decided_false = 0;
+  int crossing = 0, decided_false = 0, isolating = 0, several = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     QPoly Q = QPoly::constant(rng() % 2 ? q(1) : q(-3, 2));
     std::vector<Rational> roots;
@@ -394,12 +396,66 @@ TEST(CheckerSturm, SignDecisionsAgreeWithTheSignsAtRootsEndsAndMidpointsOfKnownF
       if (t > a) positive = positive && Q(t) > 0;
     }
     const std::string what = "Q = " + text + " on [" + exact_string(a) + ", " + exact_string(b) + "]";
+    std::vector<Rational> distinct = roots;
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    int in_open = 0, in_closed = 0;
+    for (const Rational& r : distinct) {
+      in_open += a < r && r < b;
+      in_closed += a <= r && r <= b;
+    }
+    if (Q.degree() > 0) EXPECT_EQ(check::roots_in_open(Q, a, b), in_open) << what;
+    EXPECT_EQ(check::isolates_one_root(check::Algebraic{Q, a, b}), in_closed == 1) << what;
+    isolating += in_closed == 1;
+    several += in_closed >= 2;
     EXPECT_EQ(check::nonnegative_on(Q, a, b), nonnegative) << what;
     EXPECT_EQ(check::positive_on_half_open(Q, a, b), positive) << what << " (half open at a)";
     decided_false += !nonnegative + !positive;
   }
   EXPECT_GT(crossing, 1000);
   EXPECT_GT(decided_false, 1000);
+  EXPECT_GT(isolating, 300);
+  EXPECT_GT(several, 100);
+}
+
+// decide_membership rejects each defect alone: a hermite transition of order p - 1 is C^(p-1)
+// but not C^p at its ends, and adding c ((r - L)(r - S))^k (k >= p + 1, even) to a C^p
+// transition keeps every derivative 0..p at both breakpoints while it lifts the middle above
+// sigma_max (c > 0) or pushes it below 0 (c < 0).
+TEST(CheckerSaturation, MembershipFailsForEachDefectAloneAndHoldsWithoutIt) {
+  using pbound::testing::q;
+  auto pieces_of = [](const Saturation& sat) {
+    std::vector<check::SaturationPieceQ> out;
+    for (const auto& pc : sat.pieces()) out.push_back({pc.from, pc.to ? check::Bound(*pc.to) : check::Bound(), pc.poly});
+    return out;
+  };
+  auto failure = [](const std::vector<check::SaturationPieceQ>& P, int p) -> std::string {
+    try {
+      check::decide_membership(P, p);
+      return "";
+    } catch (const check::Mismatch& e) {
+      return e.what();
+    }
+  };
+  const QPoly x = QPoly::monomial(q(1), 1);
+  for (int p = 1; p <= 4; ++p) {
+    const Rational sigma_max = q(3, 2), L = q(1), S = q(2);
+    const auto good = pieces_of(hermite_saturation(p, sigma_max, L, S, q(1), "s"));
+    EXPECT_EQ(failure(good, p), "") << "p = " << p;
+    const auto rough = pieces_of(hermite_saturation(p - 1, sigma_max, L, S, q(1), "s"));
+    EXPECT_NE(failure(rough, p).find("is not C^p at r = "), std::string::npos) << "p = " << p << ": " << failure(rough, p);
+    EXPECT_NE(failure(rough, p).find("(order " + std::to_string(p) + ")"), std::string::npos) << "p = " << p << ": " << failure(rough, p);
+    // ((r - L)(r - S))^k, k >= p + 1 even: positive inside (L, S), zero to order p at both ends.
+    QPoly bump = QPoly::constant(q(1));
+    for (int k = 0; k < p + 1 + (p + 1) % 2; ++k) bump = bump * (x - QPoly::constant(L)) * (x - QPoly::constant(S));
+    ASSERT_EQ(good.size(), 3u);
+    for (const auto& [c, why] : {std::pair<Rational, std::string>{q(1000000), "sigma exceeds sigma_max on a transition piece"},
+                                 {q(-1000000), "sigma is not positive on a transition piece"}}) {
+      auto bad = good;
+      bad[1].poly = bad[1].poly + bump * QPoly::constant(c);
+      EXPECT_EQ(failure(bad, p), why) << "p = " << p << ", c = " << c;
+    }
+  }
 }
 }  // namespace
 
