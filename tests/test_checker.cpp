@@ -14,6 +14,7 @@
 #include "certify/lti_certificate.h"
 #include "certify/saturation.h"
 #include "certify/skew_certificate.h"
+#include "check/chain_gains.h"
 #include "check/checker.h"
 #include "check/saturation_membership.h"
 #include "check/sturm.h"
@@ -416,6 +417,34 @@ TEST(CheckerSturm, SignDecisionsAgreeWithTheSignsAtRootsEndsAndMidpointsOfKnownF
   EXPECT_GT(decided_false, 1000);
   EXPECT_GT(isolating, 300);
   EXPECT_GT(several, 100);
+}
+
+// Theorem 1's hypotheses, each at its boundary: the value itself is refused for a strict
+// inequality (accepted for lambda >= 1) and the rational just inside is accepted, with the
+// other parameters valid. Tuples (sigma_max, L, S, alpha) = (1, 1, 2, 1): L_{mu_i} = mu_i^max.
+TEST(CheckerGains, EachHypothesisOfTheoremOneHoldsExactlyUpToItsBoundary) {
+  using pbound::testing::q;
+  check::SaturationTuple t;
+  t.sigma_max = q(1), t.L = q(1), t.S = q(2), t.alpha = q(1);
+  const std::vector<check::SaturationTuple> sigma(3, t);
+  const Rational eps = Rational(1, Integer("1000000000000"));
+  auto refusal = [&](std::vector<Rational> mu, Rational R0, Rational lambda) -> std::string {
+    try {
+      check::theorem1_gains(sigma, mu, R0, lambda);
+      return "";
+    } catch (const check::Mismatch& e) {
+      return e.what();
+    }
+  };
+  // mu_2^max < 1/2; mu_1^max < L_{mu_2} / 2 = mu_2^max / 2; lambda >= 1; R_0 > 0; mu > 0.
+  const Rational mu2 = q(2, 5);
+  EXPECT_EQ(refusal({mu2 / 2 - eps, mu2}, q(1), q(1)), "");
+  EXPECT_EQ(refusal({q(1, 10), q(1, 2) - eps}, q(1), q(7, 2)), "");
+  EXPECT_NE(refusal({q(1, 10), q(1, 2)}, q(1), q(7, 2)).find("mu_{n-1}^max must be < 1/2"), std::string::npos);
+  EXPECT_NE(refusal({mu2 / 2, mu2}, q(1), q(7, 2)).find("mu_i^max must be < L_{mu_{i+1}}/2"), std::string::npos);
+  EXPECT_NE(refusal({q(0), mu2}, q(1), q(7, 2)).find("mu_max must be positive"), std::string::npos);
+  EXPECT_NE(refusal({q(1, 10), mu2}, q(1), q(1) - eps).find("lambda must be >= 1"), std::string::npos);
+  EXPECT_NE(refusal({q(1, 10), mu2}, q(0), q(7, 2)).find("R_0 must be positive"), std::string::npos);
 }
 
 // decide_membership rejects each defect alone: a hermite transition of order p - 1 is C^(p-1)
