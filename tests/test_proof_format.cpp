@@ -25,6 +25,7 @@
 #include "proof/emit/skew_facts.h"
 #include "catalog/examples.h"
 #include "input/spec.h"
+#include "proof/format/exact_number.h"
 #include "proof/format/statement.h"
 #include <random>
 #include "forge.h"
@@ -81,6 +82,29 @@ TEST(ProofFormat, IntervalStatementsRoundTheirEndsOutward) {
     EXPECT_LE(lower - a, abs_q(lower) / Rational(1000000000)) << text << " for lower = " << exact_string(lower);
     EXPECT_LE(b - upper, abs_q(upper) / Rational(1000000000)) << text << " for upper = " << exact_string(upper);
   }
+}
+
+// The format's exact numbers: the canonical text of any rational is read back exactly, and
+// every other spelling of it (a sign, leading zeros, a denominator 1, a common factor, a
+// decimal, an exponent, spaces) is refused.
+TEST(ProofFormat, ExactNumbersAreReadOnlyInTheirCanonicalForm) {
+  std::mt19937 rng(29);
+  for (int t = 0; t < 2000; ++t) {
+    Rational r = pbound::testing::random_rational(rng, t % 2 ? 1000000007L : 30, t % 3 ? 999983L : 1);
+    const std::string text = exact_string(r);
+    ASSERT_EQ(read_exact_number(text), r) << text;
+    const Integer num = r.get_num(), den = r.get_den();
+    const std::string sign = num < 0 ? "-" : "", abs_num = Integer(abs(num)).get_str();
+    std::vector<std::string> others = {"+" + text, " " + text, text + " ", sign + "0" + abs_num, text + "/1",
+                                       sign + Integer(2 * abs(num)).get_str() + "/" + Integer(2 * den).get_str(), text + ".0",
+                                       text + "e0"};
+    if (den != 1) others.push_back(sign + abs_num + "/0" + den.get_str());
+    if (den != 1) others.push_back(sign + abs_num + "/-" + den.get_str());
+    if (num == 0) others.push_back("-0");
+    for (const std::string& other : others) EXPECT_THROW(read_exact_number(other), std::invalid_argument) << "'" << other << "' for " << text;
+  }
+  for (const char* bad : {"", "-", "/", "1/", "/2", "0/5", "--1", "1//2", "1/2/3", "0x10", "1e3", "6.5", "inf", "nan", "3/1", "-0/7"})
+    EXPECT_THROW(read_exact_number(bad), std::invalid_argument) << "'" << bad << "'";
 }
 
 TEST(ProofFormat, EveryRuleHasOneCheckerAndEveryCheckerARule) {
