@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <tuple>
 
@@ -133,6 +134,43 @@ TEST(TightChecker, ALoweredBoundOrAFalseVerdictIsRejectedAtTheBoundForThatDefect
       EXPECT_EQ(fid, honest.id) << status << " -> " << forged << ": " << what;
       EXPECT_NE(what.find("the status should be " + status), std::string::npos) << status << " -> " << forged << ": " << what;
     }
+  }
+}
+
+// The bound's replay of its tree, one defect at a time (each restated): rejected at the bound,
+// for that defect. The honest log's trees start with a mirror split: [k, 0], "M", ...; its R_2
+// is 18.
+TEST(TightChecker, EachDefectOfABoundsTreeOrCitationsIsRejectedAtTheBoundForIt) {
+  using Edit = std::function<void(std::vector<Fact>&, Fact&)>;
+  auto bound_of = [](std::vector<Fact>& log, int order) -> Fact& { return log[nth_fact_index(log, "tight.bound", order - 1)]; };
+  const std::vector<std::pair<std::string, Edit>> defects = {
+      {"a split point outside its box",
+       [](std::vector<Fact>&, Fact& b) {
+         for (auto& node : b.data["tree"])
+           if (node.is_array() && node[1] != "0") {  // a split at the box's end: the child's ends
+             node[1] = "3";                          // are within +-3 (the domain's |w_i| <= 2 box)
+             return;
+           }
+       }},
+      {"split along a missing coordinate", [](std::vector<Fact>&, Fact& b) { b.data["tree"][2][0] = 3; }},
+      {"a mirror leaf needs the root split at 0", [](std::vector<Fact>&, Fact& b) { b.data["tree"][0][1] = "1/2"; }},
+      {"the tree ends early", [](std::vector<Fact>&, Fact& b) { b.data["tree"].erase(b.data["tree"].size() - 1); }},
+      {"the tree and the cited leaves differ", [](std::vector<Fact>&, Fact& b) { b.data["tree"].push_back("L"); }},
+      {"a leaf of another order",
+       [&](std::vector<Fact>& log, Fact& b) { b.cites[1] = log[nth_fact_index(log, "tight.leaf", 0, [](const Fact& f) { return f.data["order"] == 1; })].id; }},
+      {"no witness cited", [](std::vector<Fact>&, Fact& b) { b.cites.pop_back(); }},
+      {"the witness is of another order", [](std::vector<Fact>&, Fact& b) { b.cites.back() = "tight.witness[1]"; }},
+      {"R_j differs from the spec", [](std::vector<Fact>&, Fact& b) { b.data["R"] = "21"; }},
+  };
+  for (const auto& [why, edit] : defects) {
+    std::vector<Fact> log = honest_log();
+    Fact& b = bound_of(log, 2);  // U'': the facts of order 1 come before it
+    ASSERT_EQ(b.data["tree"][1], "M");
+    ASSERT_EQ(b.cites.back(), "tight.witness[2]");
+    edit(log, b);
+    const auto [fid, what] = rejection(log);
+    EXPECT_EQ(fid, "tight.bound[2]") << why << ": " << what;
+    EXPECT_NE(what.find(why), std::string::npos) << why << ": " << what;
   }
 }
 
