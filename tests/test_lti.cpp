@@ -217,12 +217,13 @@ TEST(LtiCertificate, HiddenOscillatorBoundsContainIntervalJetsOfTheOriginalLoop)
   std::uniform_real_distribution<double> u(-1, 1);
   for (int t = 0; t < 200; ++t) {
     double scale = std::pow(10.0, t % 7 - 2);
-    std::vector<Interval> x;
-    for (int i = 0; i < 3; ++i) x.emplace_back(u(rng) * scale);
+    std::vector<double> xd;
+    for (int i = 0; i < 3; ++i) xd.push_back(u(rng) * scale);
+    std::vector<Interval> x(xd.begin(), xd.end());
     auto D = jet.derivatives(x);
     for (int j = 0; j <= 2; ++j) {
       double hi = std::max(std::fabs(D[j].lo()), std::fabs(D[j].hi()));
-      EXPECT_LE(hi, skew_bound(*c.skew, j, beta).get_d() * (1 + 1e-12)) << "order " << j << " at scale " << scale;
+      EXPECT_LE(hi, skew_bound(*c.skew, j, beta).get_d() * (1 + 1e-12)) << "order " << j << " at x = " << pbound::testing::text_of(xd);
       EXPECT_LE(skew_bound(*c.skew, j, beta), c.skew->problem.R[j]);
     }
   }
@@ -249,12 +250,14 @@ TEST(LtiCertificate, SimpleZeroAndIrrationalFrequenciesReduceExactlyAndCertify) 
     std::uniform_real_distribution<double> u(-1, 1);
     for (int t = 0; t < 100; ++t) {
       double scale = std::pow(10.0, t % 5 - 1);
-      std::vector<Interval> x;
-      for (std::size_t i = 0; i < h.b.size(); ++i) x.emplace_back(u(rng) * scale);
+      std::vector<double> xd;
+      for (std::size_t i = 0; i < h.b.size(); ++i) xd.push_back(u(rng) * scale);
+      std::vector<Interval> x(xd.begin(), xd.end());
       auto D = jet.derivatives(x);
       for (int j = 0; j <= 1; ++j)
         EXPECT_LE(std::max(std::fabs(D[j].lo()), std::fabs(D[j].hi())),
-                  skew_bound(*c.skew, j, c.skew->beta_used).get_d() * (1 + 1e-12));
+                  skew_bound(*c.skew, j, c.skew->beta_used).get_d() * (1 + 1e-12))
+            << "order " << j << " at x = " << pbound::testing::text_of(xd);
     }
   }
 }
@@ -273,8 +276,10 @@ TEST(LtiCertificate, MetricScaleRescalesTheInvariantFormAndStaysSound) {
   std::uniform_real_distribution<double> u(-1, 1);
   for (int t = 0; t < 100; ++t) {
     double scale = std::pow(10.0, t % 6 - 2);
-    auto D = jet.derivatives(std::vector<Interval>{Interval(u(rng) * scale), Interval(u(rng) * scale)});
-    EXPECT_LE(std::max(std::fabs(D[1].lo()), std::fabs(D[1].hi())), skew_bound(*c.skew, 1, c.skew->beta_used).get_d() * (1 + 1e-12));
+    const std::vector<double> xd = {u(rng) * scale, u(rng) * scale};
+    auto D = jet.derivatives(std::vector<Interval>(xd.begin(), xd.end()));
+    EXPECT_LE(std::max(std::fabs(D[1].lo()), std::fabs(D[1].hi())), skew_bound(*c.skew, 1, c.skew->beta_used).get_d() * (1 + 1e-12))
+        << "at x = " << pbound::testing::text_of(xd);
   }
   spec["metric_scale"] = "0";
   EXPECT_THROW(parse_lti_problem(spec), InputError);
