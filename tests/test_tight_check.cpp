@@ -190,6 +190,33 @@ TEST(TightChecker, DyadicArithmeticEnclosesExactResults) {
   }
 }
 
+// Sums of exact dyadics whose exponents differ by 40 to 120 bits (beyond 64, the smaller one
+// only moves the larger's last unit, up or down as its sign asks): each end of the sum is on
+// its side of the exact sum and within one unit of the 62-bit mantissa of it.
+TEST(TightChecker, DyadicSumsOfVeryDifferentMagnitudesRoundEachEndOutward) {
+  std::mt19937_64 rng(31);
+  auto dyadic = [&](long exponent) {
+    const long long m = static_cast<long long>(rng() >> 2) * (rng() % 2 ? 1 : -1);  // up to 62 bits, a sign
+    Rational r{Integer(std::to_string(m))};
+    if (exponent >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(exponent));
+    else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<unsigned long>(-exponent));
+    return r;
+  };
+  for (int t = 0; t < 4000; ++t) {
+    const long e1 = static_cast<long>(rng() % 200) - 100, e2 = e1 - 40 - static_cast<long>(rng() % 81);
+    const Rational a = dyadic(e1), b = dyadic(e2);
+    const check::DInterval A = check::DInterval::from(a), B = check::DInterval::from(b);
+    ASSERT_EQ(A.lo.exact(), a);
+    ASSERT_EQ(B.hi.exact(), b);
+    using Case = std::pair<check::DInterval, Rational>;
+    for (const auto& [r, e] : {Case{A + B, a + b}, Case{B + A, a + b}, Case{A - B, a - b}}) {
+      EXPECT_LE(r.lo.exact(), e) << "a = " << a << ", b = " << b;
+      EXPECT_GE(r.hi.exact(), e) << "a = " << a << ", b = " << b;
+      EXPECT_LE(Rational(r.hi.exact() - r.lo.exact()), abs_q(e) * Rational(1, Integer(1) << 60)) << "a = " << a << ", b = " << b;
+    }
+  }
+}
+
 // The checker's enclosure (mean-value forms at the midpoint over the box and on monotone faces
 // at Baumann's centers, joined with the natural extension) contains F_j in exact rationals at random rational points of
 // random boxes, boxes that straddle the saturations' breakpoints included.
