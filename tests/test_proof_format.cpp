@@ -103,7 +103,8 @@ TEST(ProofFormat, ExactNumbersAreReadOnlyInTheirCanonicalForm) {
     if (num == 0) others.push_back("-0");
     for (const std::string& other : others) EXPECT_THROW(read_exact_number(other), std::invalid_argument) << "'" << other << "' for " << text;
   }
-  for (const char* bad : {"", "-", "/", "1/", "/2", "0/5", "--1", "1//2", "1/2/3", "0x10", "1e3", "6.5", "inf", "nan", "3/1", "-0/7"})
+  for (const char* bad : {"", "-", "/", "1/", "/2", "0/5", "1/0", "-1/0", "0/0", "-0", "--1", "1//2", "1/2/3", "0x10", "1e3", "6.5", "inf",
+                          "nan", "3/1", "-0/7"})
     EXPECT_THROW(read_exact_number(bad), std::invalid_argument) << "'" << bad << "'";
 }
 
