@@ -37,9 +37,22 @@ Rational ipow(const Rational& a, int k) {
   return r;
 }
 
-// max over sampled states of |U^(j)(x)| / M_j(beta) (the bound must keep this <= 1), computed
-// with the independent Taylor series in x in long double; states of every size up to 1e12.
-double worst_ratio(const SkewCertificate& c, double beta, int samples, unsigned seed, double* best_fraction = nullptr) {
+// The largest |U^(j)(x)| / M_j(beta) over sampled states (the bound must keep it <= 1), with the
+// state and order that reach it, and the largest top-order ratio.
+struct WorstRatio {
+  double worst = 0, best_top_order = 0;
+  int order = -1;
+  std::vector<double> state;
+};
+std::ostream& operator<<(std::ostream& os, const WorstRatio& w) {
+  os << "worst ratio " << w.worst << " at order " << w.order << ", x = (";
+  for (std::size_t i = 0; i < w.state.size(); ++i) os << (i ? ", " : "") << w.state[i];
+  return os << ")";
+}
+
+// Ratios computed with the independent Taylor series in x in long double; states of every size
+// up to 1e12.
+WorstRatio worst_ratio(const SkewCertificate& c, double beta, int samples, unsigned seed) {
   using LD = long double;
   const auto& pr = c.problem;
   std::vector<std::vector<LD>> A(pr.n, std::vector<LD>(pr.n));
@@ -52,7 +65,7 @@ double worst_ratio(const SkewCertificate& c, double beta, int samples, unsigned 
   std::mt19937 rng(seed);
   std::normal_distribution<double> dir(0, 1);
   std::uniform_real_distribution<double> logr(-3, 12);
-  double worst = 0, best = 0;
+  WorstRatio w;
   for (int t = 0; t < samples; ++t) {
     std::vector<LD> x(pr.n);
     LD nrm = 0;
@@ -71,12 +84,15 @@ double worst_ratio(const SkewCertificate& c, double beta, int samples, unsigned 
     for (int j = 0; j <= pr.p; ++j) {
       double bound = skew_bound(c, j, beta);
       double ratio = static_cast<double>(std::fabs(d[j])) / bound;
-      worst = std::max(worst, ratio);
-      if (j == pr.p) best = std::max(best, ratio);
+      if (ratio > w.worst) {
+        w.worst = ratio;
+        w.order = j;
+        w.state.assign(x.begin(), x.end());
+      }
+      if (j == pr.p) w.best_top_order = std::max(w.best_top_order, ratio);
     }
   }
-  if (best_fraction) *best_fraction = best;
-  return worst;
+  return w;
 }
 }  // namespace
 
@@ -198,12 +214,12 @@ TEST(SkewCertificate, BoundsHoldAtRandomStatesIncludingHugeOnes) {
   for (const auto& cs : cases) {
     SkewCertificate c = skew_certificate(cs.pr);
     for (double beta : cs.betas) {
-      double best = 0;
-      double worst = worst_ratio(c, beta, 4000, seed++, &best);
-      EXPECT_LE(worst, 1 + 1e-9) << "n = " << cs.pr.n << ", alpha = " << cs.pr.alpha << ", beta = " << beta;
+      WorstRatio w = worst_ratio(c, beta, 4000, seed++);
+      EXPECT_LE(w.worst, 1 + 1e-9) << "n = " << cs.pr.n << ", alpha = " << cs.pr.alpha << ", beta = " << beta
+                                   << ": " << w;
       // Not vacuous: random states reach a fair fraction of the top-order bound (measured:
       // 0.04 .. 0.99 of it; the worst state of a 4-d system is hard to hit by sampling).
-      EXPECT_GT(best, 0.02) << "n = " << cs.pr.n << ", beta = " << beta;
+      EXPECT_GT(w.best_top_order, 0.02) << "n = " << cs.pr.n << ", beta = " << beta;
     }
   }
 }
