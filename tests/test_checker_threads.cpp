@@ -62,3 +62,34 @@ TEST(CheckerThreads, EveryThreadCountGivesTheSameVerdictAndTheSameFirstFailure) 
     for (int threads : {2, 3, 8}) EXPECT_EQ(outcome(check::check_log(c.log, threads)), outcome(one)) << threads << " threads";
   }
 }
+
+// A spec field of the wrong JSON type ("n": 3.0 where the format requires an integer) is
+// refused at the spec fact, also right after an honest log whose spec has the same values
+// (nlohmann's json equality holds between 3 and 3.0), for every thread count.
+TEST(CheckerThreads, AWrongTypeInTheSpecIsRefusedAfterALogWithTheSameValues) {
+  const std::vector<Fact> skew =
+      read_log_file(shared_proof_log("tight_oscillator_5pct", source_path("examples/harmonic_oscillator.json") + " --tight --gap 0.05"));
+  struct Family {
+    const std::vector<Fact>* honest;
+    std::string spec_rule, field;
+  };
+  for (const Family& fam : {Family{&tight_log(), "tight.spec", "n"}, Family{&skew, "tight.skew.spec", "q"}}) {
+    std::vector<Fact> forged = *fam.honest;
+    std::size_t at = forged.size();
+    for (std::size_t i = 0; i < forged.size(); ++i)
+      if (forged[i].rule == fam.spec_rule) at = i;
+    ASSERT_LT(at, forged.size()) << fam.spec_rule;
+    nlohmann::json& v = forged[at].data[fam.field];
+    ASSERT_TRUE(v.is_number_integer()) << fam.spec_rule << " " << fam.field;
+    v = static_cast<double>(v.get<long long>());
+    ASSERT_EQ(forged[at].data, fam.honest->at(at).data) << "nlohmann equality no longer holds between 3 and 3.0";
+    restate(forged[at]);
+    for (int threads : {1, 2}) {
+      ASSERT_TRUE(check::check_log(*fam.honest, threads).ok) << fam.spec_rule;
+      const check::CheckResult r = check::check_log(forged, threads);
+      ASSERT_FALSE(r.ok) << fam.spec_rule << ", " << threads << " threads: " << outcome(r);
+      EXPECT_EQ(r.failure->id, forged[at].id) << outcome(r);
+      EXPECT_NE(r.failure->what.find("not an integer"), std::string::npos) << outcome(r);
+    }
+  }
+}

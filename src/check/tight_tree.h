@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "check/checker.h"
@@ -69,17 +70,20 @@ const TightRules& skew_tight_rules();
 // The family whose spec rule this is, or nullptr.
 const TightRules* tight_rules_for_spec(const std::string& spec_rule);
 
-// parse(data), kept for the next call with equal data: a log has one spec and thousands of
-// leaves that need it parsed (per thread and per T).
+// parse(data), kept for the next call with the same data: a log has one spec and thousands of
+// leaves that need it parsed (per thread and per T). "The same" is the same JSON text, not
+// nlohmann's equality, which holds between 1 and 1.0: a field the parse refuses for its type
+// must be refused whatever was parsed before, by this thread, in this or an earlier log.
 template <class T, class Parse>
 const T& parsed_once(const nlohmann::json& data, Parse parse) {
-  thread_local nlohmann::json last_data;
+  thread_local std::string last_text;
   thread_local T last;
   thread_local bool have = false;
-  if (!have || data != last_data) {
+  std::string text = data.dump();
+  if (!have || text != last_text) {
     have = false;  // a parse that throws leaves nothing cached
     last = parse(data);
-    last_data = data;
+    last_text = std::move(text);
     have = true;
   }
   return last;
