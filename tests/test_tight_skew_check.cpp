@@ -302,6 +302,37 @@ TEST(SkewTightLog, AnotherBetaInTheSpecIsRejectedAtTheFirstFactItBreaks) {
   EXPECT_EQ(id.rfind("tight.skew.leaf", 0), 0u) << id << ": " << what;
 }
 
+// The checker derives U^(0..p) from a spec of a few hundred bytes: it refuses, at the spec,
+// an order above its limit, and a U^(j) whose derivation would form too many term products,
+// before deriving it; at the limit it derives them and fails only where the leaves are missing.
+TEST(SkewTightLog, ASpecAskingForMoreThanTheCheckersLimitsIsRefusedAtTheSpec) {
+  auto spec_only = [](int n, int p) {
+    std::vector<Fact> log{honest_log()[0]};
+    json& d = log[0].data;
+    json A = json::array(), b = json::array();
+    for (int i = 0; i < n; ++i) {
+      json row = json::array();
+      for (int k = 0; k < n; ++k) row.push_back(k == (i ^ 1) ? std::to_string(i % 2 ? -(i / 2 + 1) : i / 2 + 1) : "0");
+      A.push_back(row);
+      b.push_back(i % 2 ? "1" : "0");
+    }
+    d["n"] = n;
+    d["p"] = p;
+    d["A"] = A;  // rotations of frequencies 1..n/2, each driven: skew-symmetric and controllable
+    d["b"] = b;
+    d["R"] = json(std::vector<std::string>(static_cast<std::size_t>(p + 1), "2"));
+    return rejection(log);
+  };
+  auto [id17, what17] = spec_only(2, 17);
+  EXPECT_EQ(id17, "tight.skew.spec");
+  EXPECT_NE(what17.find("above this checker's limit of 16"), std::string::npos) << what17;
+  auto [id16, what16] = spec_only(2, 16);
+  EXPECT_NE(id16, "tight.skew.spec") << what16;  // derived, then the missing domain fails
+  auto [id32, what32] = spec_only(32, 4);
+  EXPECT_EQ(id32, "tight.skew.spec");
+  EXPECT_NE(what32.find("would take more term products"), std::string::npos) << what32;
+}
+
 TEST(SkewTightLog, ALeafFalselyClaimedEmptyIsRejectedAtTheLeaf) {
   std::vector<Fact> log = honest_log();
   Fact& leaf = log[nth_fact_index(log, "tight.skew.leaf", 1, [](const Fact& f) { return !claimed_empty(f); })];

@@ -21,8 +21,10 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-// U^(j) grows quickly with j; a log asking for more terms than this is refused, not run.
-constexpr std::size_t kMaxTerms = 200000;
+// U^(j) grows quickly with j: a log asking for more than this is refused before the checker
+// derives it (the producer writes p <= 12, and stops at 5 000 000 term products).
+constexpr int kMaxOrder = 16;
+constexpr std::size_t kMaxTermProducts = 10000000, kMaxTerms = 200000;
 
 struct SkewTight {
   SkewSpec s;
@@ -46,9 +48,14 @@ SkewTight derive(const json& data) {
   t.beta = *s.beta;
   exponents_of(s, t.m, t.q);
   expect(integer(data, "q") == t.q && integer(data, "m") == t.m, "q or m differs from 2 alpha - 1 = m/q");
+  expect(s.p <= kMaxOrder, "p is above this checker's limit of " + std::to_string(kMaxOrder));
   Field F = derive_field(s);
+  std::size_t field_terms = 0;
+  for (const auto& c : F.f) field_terms += c.size();
   t.U.push_back(F.u);
   for (int j = 1; j <= s.p; ++j) {
+    expect(t.U.back().size() * field_terms <= kMaxTermProducts,
+           "U^(" + std::to_string(j) + ") would take more term products than this checker's limit to derive");
     t.U.push_back(lie_derivative(t.U.back(), F));
     expect(t.U.back().size() <= kMaxTerms, "U^(" + std::to_string(j) + ") has too many terms to check");
   }
