@@ -121,6 +121,18 @@ TEST(Checker, RejectsATamperedChainLogAtTheTamperedFact) {
     d["enclosure"] = json::array({"1", "1"});
     d["extremum_enclosure"] = json::array({"1", "1"});
   }, "b_under", "a b-under above the true minimum");
+  // An enclosure of the extremum that is true (it holds 5/7, and 10/9), with a value on its
+  // wrong side: a false "min >= 1" and a false "max <= 1".
+  expect_rejected_at(good, [](auto& f) {
+    auto& d = fact(f, "b_under").data;
+    d["value"] = d["extremum"] = "1";
+    d["enclosure"] = d["extremum_enclosure"] = json::array({"1/2", "1"});
+  }, "b_under", "a b-under inside a true enclosure of the minimum, above its lower end");
+  expect_rejected_at(good, [](auto& f) {
+    auto& d = fact(f, "b_over").data;
+    d["value"] = d["extremum"] = "1";
+    d["enclosure"] = d["extremum_enclosure"] = json::array({"1", "2"});
+  }, "b_over", "a b-over inside a true enclosure of the maximum, below its upper end");
   for (std::size_t dropped : {std::size_t(3), std::size_t(12), std::size_t(20), std::size_t(30)}) {
     std::string first_citer;
     for (std::size_t k = dropped + 1; k < good.size() && first_citer.empty(); ++k)
