@@ -161,6 +161,42 @@ TEST(Checker, RejectsATamperedChainLogAtTheTamperedFact) {
   expect_rejected_at(good, [](auto& f) { fact(f, "Delta").rule = "chain.guess"; }, "Delta", "an unknown rule");
 }
 
+// Theorem 2's hypothesis (A, b) controllable, decided at full rank n exactly: the oscillator's
+// log with A = 0 (skew-symmetric, Kalman rank 1 = n - 1) is refused at its controllability fact.
+TEST(Checker, AKalmanRankOfNMinusOneIsRefusedAtTheControllabilityFact) {
+  SkewProblem pr = parse_skew_problem(load_example("harmonic_oscillator"));
+  pr.beta.reset();
+  const std::vector<Fact> good = skew_log(pr);
+  ASSERT_TRUE(check::check_log(good).ok) << describe(check::check_log(good));
+  std::vector<Fact> forged = good;
+  forged[0].data["A"] = json::array({json::array({"0", "0"}), json::array({"0", "0"})});
+  fact(forged, "controllability").data["rank"] = 1;  // the true rank: only rank < n is wrong
+  pbound::testing::restate(forged);
+  const check::CheckResult r = check::check_log(forged);
+  ASSERT_FALSE(r.ok);
+  EXPECT_EQ(r.failure->id, "controllability") << describe(r);
+  EXPECT_NE(r.failure->what.find("rank 1 < n"), std::string::npos) << describe(r);
+}
+
+// An LTI reduction's critical factor must have every root on the imaginary axis: the stable
+// mode s + 2 moved from the stable factor into it (chi still their product, the stable factor
+// the constant 1, Hurwitz) is refused at the reduction, for that reason.
+TEST(Checker, ACriticalFactorWithARootOffTheImaginaryAxisIsRefusedAtTheReduction) {
+  const std::vector<Fact> good = lti_proof_log(lti_certificate(parse_lti_problem(load_example("lti_oscillator_stable_mode")))).facts();
+  ASSERT_TRUE(check::check_log(good).ok) << describe(check::check_log(good));
+  std::vector<Fact> forged = good;
+  json& d = fact(forged, "lti_reduction").data;
+  ASSERT_EQ(d["critical"], json::array({"9", "0", "1"}));
+  ASSERT_EQ(d["stable"], json::array({"2", "1"}));
+  d["critical"] = json::array({"18", "9", "2", "1"});  // (s^2 + 9) (s + 2)
+  d["stable"] = json::array({"1"});
+  pbound::testing::restate(forged);
+  const check::CheckResult r = check::check_log(forged);
+  ASSERT_FALSE(r.ok);
+  EXPECT_EQ(r.failure->id, "lti_reduction") << describe(r);
+  EXPECT_NE(r.failure->what.find("off the imaginary axis"), std::string::npos) << describe(r);
+}
+
 TEST(Checker, RejectsATamperedSkewLogAtTheTamperedFact) {
   SkewProblem pr = parse_skew_problem(load_example("skew_two_frequencies"));
   pr.beta.reset();
