@@ -472,6 +472,29 @@ TEST(ForgedLtiLogs, ALogWithoutTheFeedbackIsRejectedAtTheEnd) {
   expect_rejected(log, "(end of log)", "lti.feedback");
 }
 
+// The link is what ties the certified system to the reduction (the skew system's A is F, the
+// chain's length r). A fact that only bears its id, of another rule (a copy of a chain fact
+// citing the spec alone, which the feedback rule reads as a link), is refused at the end.
+TEST(ForgedLtiLogs, AnLtiLinkIdOnAFactOfAnotherRuleIsRejectedAtTheEnd) {
+  for (const char* example : {"lti_double_integrator_rotated", "lti_oscillator_rotated"}) {
+    const std::vector<Fact> genuine = lti_proof_log(lti_certificate(parse_lti_problem(load_example(example)))).facts();
+    std::vector<Fact> log;
+    bool copied = false;
+    for (const Fact& f : genuine) {
+      if (f.rule == "lti.link") continue;
+      log.push_back(f);
+      if (!copied && f.rule.rfind("lti.", 0) != 0 && f.cites == std::vector<std::string>{"spec"}) {
+        Fact impostor = f;
+        impostor.id = "lti_link";
+        log.push_back(impostor);
+        copied = true;
+      }
+    }
+    ASSERT_TRUE(copied) << example << ": no fact cites the spec alone";
+    expect_rejected(log, "(end of log)", "does not link the certificate");
+  }
+}
+
 TEST(ForgedRecursionLogs, ASecondVerdictForAnOrderIsRejectedAtTheEnd) {
   std::vector<Fact> log = chain_proof_log(paper_at_6_5()).facts();
   Fact extra = fact(log, "verdict[1]");
