@@ -473,9 +473,10 @@ TEST(ForgedLtiLogs, ALogWithoutTheFeedbackIsRejectedAtTheEnd) {
 }
 
 // The link is what ties the certified system to the reduction (the skew system's A is F, the
-// chain's length r). A fact that only bears its id, of another rule (a copy of a chain fact
-// citing the spec alone, which the feedback rule reads as a link), is refused at the end.
-TEST(ForgedLtiLogs, AnLtiLinkIdOnAFactOfAnotherRuleIsRejectedAtTheEnd) {
+// chain's length r). A fact that only bears its id, of another rule (a copy of a fact citing
+// the spec alone, as a link does), is refused where the feedback cites it, and the log without
+// a feedback at its end.
+TEST(ForgedLtiLogs, AnLtiLinkIdOnAFactOfAnotherRuleIsRejectedWhereItIsCited) {
   for (const char* example : {"lti_double_integrator_rotated", "lti_oscillator_rotated"}) {
     const std::vector<Fact> genuine = lti_proof_log(lti_certificate(parse_lti_problem(load_example(example)))).facts();
     std::vector<Fact> log;
@@ -491,6 +492,8 @@ TEST(ForgedLtiLogs, AnLtiLinkIdOnAFactOfAnotherRuleIsRejectedAtTheEnd) {
       }
     }
     ASSERT_TRUE(copied) << example << ": no fact cites the spec alone";
+    expect_rejected(log, "lti_feedback", "cites lti_link as a lti.link fact, but its rule is");
+    log.erase(std::remove_if(log.begin(), log.end(), [](const Fact& f) { return f.rule == "lti.feedback"; }), log.end());
     expect_rejected(log, "(end of log)", "does not link the certificate");
   }
 }

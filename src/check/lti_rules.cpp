@@ -84,7 +84,7 @@ LtiSystem read_system(const Fact& f) {
 void spec_rule(const Fact& f, const Earlier&) { read_system(f); }
 
 void reduction_rule(const Fact& f, const Earlier& E) {
-  LtiSystem sys = read_system(E.cited(f, "lti_spec"));
+  LtiSystem sys = read_system(E.cited(f, "lti_spec", "lti.spec"));
   const std::size_t n = sys.b.size();
   const json& d = f.data;
   QPoly chi = poly(d, "chi"), critical = poly(d, "critical"), stable = poly(d, "stable");
@@ -144,7 +144,7 @@ const Fact& linked_spec(const Fact& link, const Earlier& E) {
 }
 
 void link_rule(const Fact& f, const Earlier& E) {
-  const Fact& red = E.cited(f, "lti_reduction");
+  const Fact& red = E.cited(f, "lti_reduction", "lti.reduction");
   const Fact& spec = linked_spec(f, E);
   const json& d = red.data;
   const std::size_t r = rationals(d, "g").size();
@@ -173,8 +173,8 @@ void link_rule(const Fact& f, const Earlier& E) {
 // Case 2, form = M' D g with the certified beta and alpha (the denominator's M and D are the
 // reduction's).
 void feedback_rule(const Fact& f, const Earlier& E) {
-  const Fact& red = E.cited(f, "lti_reduction");
-  const Fact& spec = linked_spec(E.cited(f, "lti_link"), E);
+  const Fact& red = E.cited(f, "lti_reduction", "lti.reduction");
+  const Fact& spec = linked_spec(E.cited(f, "lti_link", "lti.link"), E);
   const json& d = red.data;
   const std::size_t r = rationals(d, "g").size(), n = rationals(E.get("lti_spec").data, "b").size();
   const RationalMatrix M = matrix(d, "M", r, n);
