@@ -467,6 +467,49 @@ TEST(CheckerSturm, SignDecisionsAgreeWithTheSignsAtRootsEndsAndMidpointsOfKnownF
   EXPECT_GT(several, 100);
 }
 
+// The range bound of a polynomial on [a, b], 0 <= a <= b: it holds Q at a, b and random
+// rationals between (exact evaluation), is exact (the values at the ends) when every
+// coefficient has one sign, and is the point Q(a) when a = b.
+TEST(CheckerSturm, TheRangeOnANonnegativeIntervalHoldsQEverywhereAndIsExactForOneSignedCoefficients) {
+  using pbound::testing::q;
+  std::mt19937 rng(29);
+  auto small = [&] { return q(static_cast<long>(rng() % 41) - 20, 1 + static_cast<long>(rng() % 7)); };
+  int one_signed = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int kind = static_cast<int>(rng() % 3);  // mixed signs, all >= 0, all <= 0
+    std::vector<Rational> c(1 + rng() % 7);
+    for (auto& ck : c) {
+      ck = small();
+      if (kind == 1) ck = abs_q(ck);
+      if (kind == 2) ck = -abs_q(ck);
+    }
+    const QPoly Q(c);
+    Rational a = abs_q(small()) / 4, b = abs_q(small()) / 4;
+    if (b < a) std::swap(a, b);
+    if (trial % 10 == 0) b = a;
+    const auto [lo, hi] = check::range_on_nonnegative(Q, a, b);
+    std::string what = "Q(t) =";
+    for (std::size_t k = 0; k < c.size(); ++k) what += " + (" + exact_string(c[k]) + ") t^" + std::to_string(k);
+    what += " on [" + exact_string(a) + ", " + exact_string(b) + "]: [" + exact_string(lo) + ", " + exact_string(hi) + "]";
+    std::vector<Rational> pts = {a, b};
+    for (int k = 0; k < 8; ++k) pts.push_back(a + (b - a) * q(static_cast<long>(rng() % 1001), 1000));
+    for (const Rational& t : pts) {
+      EXPECT_LE(lo, Q(t)) << what << ", t = " << t;
+      EXPECT_GE(hi, Q(t)) << what << ", t = " << t;
+    }
+    if (a == b) {
+      EXPECT_EQ(lo, Q(a)) << what;
+      EXPECT_EQ(hi, Q(a)) << what;
+    }
+    if (kind != 0) {
+      ++one_signed;
+      EXPECT_EQ(lo, kind == 1 ? Q(a) : Q(b)) << what;
+      EXPECT_EQ(hi, kind == 1 ? Q(b) : Q(a)) << what;
+    }
+  }
+  EXPECT_GT(one_signed, 1500);
+}
+
 // Theorem 1's hypotheses, each at its boundary: the value itself is refused for a strict
 // inequality (accepted for lambda >= 1) and the rational just inside is accepted, with the
 // other parameters valid. Tuples (sigma_max, L, S, alpha) = (1, 1, 2, 1): L_{mu_i} = mu_i^max.

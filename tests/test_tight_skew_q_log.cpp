@@ -78,6 +78,33 @@ TEST(SkewTightQLog, ALowerBoundAboveTheTrueValueIsRejectedAtTheWitness) {
   }
 }
 
+// The same lower bound, a thousandth above |U^(j)|, with a tau interval that still holds the
+// root but reaches far from it on either side, at the witness's state and at its opposite
+// (U^(j) is odd: the same |value|, the other sign): the range of Q over the interval is wider
+// there, and the checker must still find the band (-lower, lower) around the true value. At
+// -x, with the log's own lower, the claim is true and is accepted.
+TEST(SkewTightQLog, ALowerBoundAboveTheTrueValueIsRejectedWhateverTheTauIntervalHoldingTheRoot) {
+  for (int order : {0, 1}) {
+    for (int sign : {1, -1}) {
+      std::vector<Fact> honest = q2_log();
+      Fact& h = witness_of(honest, order);
+      for (auto& xi : h.data["x"]) xi = exact_string(Rational(sign * parse_rational(xi)));
+      EXPECT_EQ(first_failure(honest), "") << "order " << order << ", sign " << sign;
+      const Rational a = parse_rational(h.data["tau"][0]), b = parse_rational(h.data["tau"][1]);
+      for (int k = 1; k <= 12; ++k) {
+        const Rational far = Rational(1, 1 << k);
+        for (const auto& [lo, hi] : {std::pair<Rational, Rational>{a * (1 - far), b}, {a, b + (1 - b) * far}, {a * (1 - far), b + (1 - b) * far}}) {
+          std::vector<Fact> log = honest;
+          Fact& w = witness_of(log, order);
+          w.data["lower"] = exact_string(Rational(parse_rational(w.data["lower"]) * Rational(1001, 1000)));
+          w.data["tau"] = {exact_string(lo), exact_string(hi)};
+          EXPECT_EQ(first_failure(log), w.id) << "order " << order << ", sign " << sign << ", tau in [" << lo << ", " << hi << "]";
+        }
+      }
+    }
+  }
+}
+
 TEST(SkewTightQLog, ATauIntervalMissingTheRootIsRejectedAtTheWitness) {
   std::vector<Fact> log = q2_log();
   Fact& w = witness_of(log, 0);

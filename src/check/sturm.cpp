@@ -184,5 +184,16 @@ int compare_thresholds(const QPoly& Pj, const Rational& Rj, const QPoly& Pb, con
   }
 }
 
+std::pair<Rational, Rational> range_on_nonnegative(const QPoly& Q, const Rational& a, const Rational& b) {
+  Rational lo = 0, hi = 0, pa = 1, pb = 1;
+  for (const auto& c : Q.coefficients()) {
+    if (c > 0) lo += c * pa, hi += c * pb;
+    else lo += c * pb, hi += c * pa;
+    pa *= a;
+    pb *= b;
+  }
+  return {lo, hi};
+}
+
 }  // namespace pbound::check
 

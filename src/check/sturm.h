@@ -3,6 +3,7 @@
 // square-free decomposition and bisection. It does not use CGAL or exact/real_roots.h, so a
 // fault there cannot make a proof log pass. Endpoints are rationals or +-infinity (nullopt).
 #include <optional>
+#include <utility>
 
 #include "exact/poly.h"
 
@@ -18,6 +19,11 @@ bool nonnegative_on(const QPoly& Q, const Rational& a, const Bound& b);
 
 // Q(r) > 0 for every r in (a, b]. Precondition: a < b.
 bool positive_on_half_open(const QPoly& Q, const Rational& a, const Rational& b);
+
+// An interval [lo, hi] holding Q(t) for every t in [a, b], exactly: Q's positive and negative
+// terms are each monotone on t >= 0, so lo = Q+(a) + Q-(b) and hi = Q+(b) + Q-(a).
+// Precondition: 0 <= a <= b.
+std::pair<Rational, Rational> range_on_nonnegative(const QPoly& Q, const Rational& a, const Rational& b);
 
 // An algebraic number given as the unique root of `poly` in [lo, hi] (lo == hi: rational).
 struct Algebraic {

@@ -14,6 +14,7 @@
 #include "check/hemisphere_enclosure.h"
 #include "check/read_exact.h"
 #include "check/skew_field.h"
+#include "check/sturm.h"
 #include "check/tight_tree.h"
 
 namespace pbound::check {
@@ -159,19 +160,6 @@ QPoly along_ray(const MPoly& U, const Rational& beta, const std::vector<Rational
   return QPoly(coefs);
 }
 
-// The exact range of Q over [a, b], 0 <= a <= b, outward: Q's positive and negative terms are
-// each monotone on t >= 0, so [Q+(a) + Q-(b), Q+(b) + Q-(a)] holds Q([a, b]).
-std::pair<Rational, Rational> range_on(const QPoly& Q, const Rational& a, const Rational& b) {
-  Rational lo = 0, hi = 0, pa = 1, pb = 1;
-  for (const auto& c : Q.coefficients()) {
-    if (c > 0) lo += c * pa, hi += c * pb;
-    else lo += c * pb, hi += c * pa;
-    pa *= a;
-    pb *= b;
-  }
-  return {lo, hi};
-}
-
 // Bisections of the tau interval before a witness's lower bound counts as unproven.
 constexpr int kMaxWitnessBisections = 512;
 
@@ -195,7 +183,7 @@ void check_algebraic_witness(const Fact& f, const SkewTight& t, int j) {
   if (lower == 0) return;
   const QPoly Q = along_ray(t.U[static_cast<std::size_t>(j)], t.beta, x, t.q);
   for (int step = 0;; ++step) {
-    auto [lo, hi] = range_on(Q, a, b);
+    auto [lo, hi] = range_on_nonnegative(Q, a, b);
     if (lo >= lower || hi <= -lower) return;
     expect(step < kMaxWitnessBisections, "|U^(j)| at the witness is not shown >= lower: U^(j) there lies in [" +
                                              exact_string(lo) + ", " + exact_string(hi) + "]");
