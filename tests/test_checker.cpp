@@ -197,6 +197,30 @@ TEST(Checker, ACriticalFactorWithARootOffTheImaginaryAxisIsRefusedAtTheReduction
   EXPECT_NE(r.failure->what.find("off the imaginary axis"), std::string::npos) << describe(r);
 }
 
+// The skew counterpart: R_1 = M_1(t), R_2 = M_2(t) and a large R_0 put orders 1 and 2's
+// thresholds both at beta = t; beta_max names the first, and the second claimed is rejected.
+TEST(Checker, SkewOrdersWithEqualThresholdsBindAtTheFirstAndTheSecondIsRejected) {
+  SkewProblem pr = parse_skew_problem(load_example("skew_two_frequencies"));
+  pr.beta.reset();
+  ASSERT_EQ(pr.p, 2);
+  const Rational t(1, 4);
+  const SkewCertificate c = skew_certificate(pr);
+  pr.R = {Rational(1000), c.M[0](t), c.M[1](t)};
+  const std::vector<Fact> honest = skew_log(pr);
+  ASSERT_TRUE(check::check_log(honest).ok) << describe(check::check_log(honest));
+  std::vector<Fact> probe = honest;
+  const json& bm = fact(probe, "beta_max").data;
+  ASSERT_EQ(bm["binding_order"], 1);
+  ASSERT_LE(parse_rational(bm["lower"]), t);
+  expect_rejected_at(honest, [](auto& f) {
+    json& d = fact(f, "beta_max").data;
+    const json& second = fact(f, "beta_root[2]").data;
+    d["binding_order"] = 2;
+    d["polynomial"] = second["polynomial"];
+    d["isolating_interval"] = second["isolating_interval"];
+  }, "beta_max", "the second of two tied orders claimed to bind");
+}
+
 TEST(Checker, RejectsATamperedSkewLogAtTheTamperedFact) {
   SkewProblem pr = parse_skew_problem(load_example("skew_two_frequencies"));
   pr.beta.reset();
