@@ -221,6 +221,21 @@ TEST(Checker, SkewOrdersWithEqualThresholdsBindAtTheFirstAndTheSecondIsRejected)
   }, "beta_max", "the second of two tied orders claimed to bind");
 }
 
+// A verdict at a beta where M_1(beta) = R_1 exactly holds (the bound is <= R_1): the log says
+// so and passes, and the flipped verdict is rejected at its fact.
+TEST(Checker, ASkewVerdictWithTheBoundExactlyAtRHoldsAndItsFlipIsRejected) {
+  SkewProblem pr = parse_skew_problem(load_example("harmonic_oscillator"));
+  pr.beta = Rational(2, 5);
+  const SkewCertificate c = skew_certificate(pr);
+  pr.R[1] = c.M[0](*pr.beta);
+  const std::vector<Fact> honest = skew_log(pr);
+  ASSERT_TRUE(check::check_log(honest).ok) << describe(check::check_log(honest));
+  std::vector<Fact> probe = honest;
+  ASSERT_EQ(parse_rational(fact(probe, "verdict[1]").data["value"]), pr.R[1]);
+  ASSERT_TRUE(fact(probe, "verdict[1]").data["holds"].get<bool>());
+  expect_rejected_at(honest, [](auto& f) { fact(f, "verdict[1]").data["holds"] = false; }, "verdict[1]", "a tie called a failure");
+}
+
 TEST(Checker, RejectsATamperedSkewLogAtTheTamperedFact) {
   SkewProblem pr = parse_skew_problem(load_example("skew_two_frequencies"));
   pr.beta.reset();
