@@ -47,16 +47,28 @@ std::string describe(const check::CheckResult& r) {
 }
 
 // Applies `tamper` to a copy of the log and expects the checker to reject it at fact `at`.
+// The tampered log, restated, fails at fact `at` (and, when `why` is given, for a reason whose
+// message holds it); `what` names the tampering.
 void expect_rejected_at(std::vector<Fact> facts, const std::function<void(std::vector<Fact>&)>& tamper, const std::string& at,
-                        const std::string& what) {
+                        const std::string& what, const std::string& why = "") {
   tamper(facts);
   pbound::testing::restate(facts);
   check::CheckResult r = check::check_log(facts);
   ASSERT_FALSE(r.ok) << what << ": the tampered log was accepted";
   EXPECT_EQ(r.failure->id, at) << what << ": " << describe(r);
+  EXPECT_NE(r.failure->what.find(why), std::string::npos) << what << ": " << describe(r);
 }
 
 std::string plus_one(const std::string& q) { return exact_string(parse_rational(q) + 1); }
+
+// The log of a shipped skew example at its largest certified beta, which the checker accepts.
+std::vector<Fact> honest_skew_log(const std::string& example) {
+  SkewProblem pr = parse_skew_problem(load_example(example));
+  pr.beta.reset();
+  std::vector<Fact> log = skew_log(pr);
+  EXPECT_TRUE(check::check_log(log).ok) << example << ": " << describe(check::check_log(log));
+  return log;
+}
 
 // Every shipped spec but the paper's two failing feedbacks (which have no certificate) has a
 // chain, skew or lti certificate whose log the checker accepts whole.
@@ -164,18 +176,10 @@ TEST(Checker, RejectsATamperedChainLogAtTheTamperedFact) {
 // Theorem 2's hypothesis (A, b) controllable, decided at full rank n exactly: the oscillator's
 // log with A = 0 (skew-symmetric, Kalman rank 1 = n - 1) is refused at its controllability fact.
 TEST(Checker, AKalmanRankOfNMinusOneIsRefusedAtTheControllabilityFact) {
-  SkewProblem pr = parse_skew_problem(load_example("harmonic_oscillator"));
-  pr.beta.reset();
-  const std::vector<Fact> good = skew_log(pr);
-  ASSERT_TRUE(check::check_log(good).ok) << describe(check::check_log(good));
-  std::vector<Fact> forged = good;
-  forged[0].data["A"] = json::array({json::array({"0", "0"}), json::array({"0", "0"})});
-  fact(forged, "controllability").data["rank"] = 1;  // the true rank: only rank < n is wrong
-  pbound::testing::restate(forged);
-  const check::CheckResult r = check::check_log(forged);
-  ASSERT_FALSE(r.ok);
-  EXPECT_EQ(r.failure->id, "controllability") << describe(r);
-  EXPECT_NE(r.failure->what.find("rank 1 < n"), std::string::npos) << describe(r);
+  expect_rejected_at(honest_skew_log("harmonic_oscillator"), [](auto& f) {
+    f[0].data["A"] = json::array({json::array({"0", "0"}), json::array({"0", "0"})});
+    fact(f, "controllability").data["rank"] = 1;  // the true rank: only rank < n is wrong
+  }, "controllability", "A = 0 with b = e_2", "rank 1 < n");
 }
 
 // An LTI reduction's critical factor must have every root on the imaginary axis: the stable
@@ -184,17 +188,14 @@ TEST(Checker, AKalmanRankOfNMinusOneIsRefusedAtTheControllabilityFact) {
 TEST(Checker, ACriticalFactorWithARootOffTheImaginaryAxisIsRefusedAtTheReduction) {
   const std::vector<Fact> good = lti_proof_log(lti_certificate(parse_lti_problem(load_example("lti_oscillator_stable_mode")))).facts();
   ASSERT_TRUE(check::check_log(good).ok) << describe(check::check_log(good));
-  std::vector<Fact> forged = good;
-  json& d = fact(forged, "lti_reduction").data;
-  ASSERT_EQ(d["critical"], json::array({"9", "0", "1"}));
-  ASSERT_EQ(d["stable"], json::array({"2", "1"}));
-  d["critical"] = json::array({"18", "9", "2", "1"});  // (s^2 + 9) (s + 2)
-  d["stable"] = json::array({"1"});
-  pbound::testing::restate(forged);
-  const check::CheckResult r = check::check_log(forged);
-  ASSERT_FALSE(r.ok);
-  EXPECT_EQ(r.failure->id, "lti_reduction") << describe(r);
-  EXPECT_NE(r.failure->what.find("off the imaginary axis"), std::string::npos) << describe(r);
+  std::vector<Fact> probe = good;
+  ASSERT_EQ(fact(probe, "lti_reduction").data["critical"], json::array({"9", "0", "1"}));
+  ASSERT_EQ(fact(probe, "lti_reduction").data["stable"], json::array({"2", "1"}));
+  expect_rejected_at(good, [](auto& f) {
+    json& d = fact(f, "lti_reduction").data;
+    d["critical"] = json::array({"18", "9", "2", "1"});  // (s^2 + 9) (s + 2)
+    d["stable"] = json::array({"1"});
+  }, "lti_reduction", "the stable mode moved into the critical factor", "off the imaginary axis");
 }
 
 // The skew counterpart: R_1 = M_1(t), R_2 = M_2(t) and a large R_0 put orders 1 and 2's
@@ -237,10 +238,7 @@ TEST(Checker, ASkewVerdictWithTheBoundExactlyAtRHoldsAndItsFlipIsRejected) {
 }
 
 TEST(Checker, RejectsATamperedSkewLogAtTheTamperedFact) {
-  SkewProblem pr = parse_skew_problem(load_example("skew_two_frequencies"));
-  pr.beta.reset();
-  const std::vector<Fact> good = skew_log(pr);
-  ASSERT_TRUE(check::check_log(good).ok) << describe(check::check_log(good));
+  const std::vector<Fact> good = honest_skew_log("skew_two_frequencies");
   expect_rejected_at(good, [](auto& f) {
     auto& c = fact(f, "M[2]").data["beta_coefficients"];
     c[1] = exact_string(parse_rational(c[1]) / 2);
