@@ -550,6 +550,37 @@ TEST(CheckerSturm, TheRangeOnANonnegativeIntervalHoldsQEverywhereAndIsExactForOn
 // Theorem 1's hypotheses, each at its boundary: the value itself is refused for a strict
 // inequality (accepted for lambda >= 1) and the rational just inside is accepted, with the
 // other parameters valid. Tuples (sigma_max, L, S, alpha) = (1, 1, 2, 1): L_{mu_i} = mu_i^max.
+// The recursion's own check of mu_1^max < L_{mu_2}/2 (chain.mu_params), at the boundary: the
+// spec and the mu1 fact restated with mu_1^max = L_{mu_2}/2 (L_mu1 and S_mu1 rescaled with it)
+// are refused at mu1 for that reason; just inside, mu1 passes and the log fails further on.
+TEST(Checker, TheRecursionRefusesMuOneAtHalfOfLMuTwoAndPassesItJustInside) {
+  const std::vector<Fact> good = chain_log(paper_triple_integrator());
+  std::vector<Fact> probe = good;
+  const Rational L2 = parse_rational(fact(probe, "mu2").data["L"].get<std::string>());
+  const json& m1 = fact(probe, "mu1").data;
+  const Rational mu = parse_rational(m1["mu_max"].get<std::string>()), L = parse_rational(m1["L"].get<std::string>()),
+                 S = parse_rational(m1["S"].get<std::string>());
+  ASSERT_LT(mu, L2 / 2);
+  auto with_mu1 = [&](const Rational& m) {
+    return [=](std::vector<Fact>& f) {
+      f[0].data["mu_max"][0] = exact_string(m);
+      json& d = fact(f, "mu1").data;
+      d["mu_max"] = exact_string(m);
+      d["L"] = exact_string(Rational(L * m / mu));
+      d["S"] = exact_string(Rational(S * m / mu));
+    };
+  };
+  expect_rejected_at(good, with_mu1(L2 / 2), "mu1", "mu_1^max = L_mu2 / 2", "mu_i^max must be < L_{mu_{i+1}}/2");
+  std::vector<Fact> inside = good;
+  with_mu1(L2 / 2 - Rational(1, Integer("1000000000000")))(inside);
+  pbound::testing::restate(inside);
+  const check::CheckResult r = check::check_log(inside);
+  ASSERT_FALSE(r.ok);  // the facts built on the old mu_1 no longer hold
+  EXPECT_NE(r.failure->id, "mu1") << describe(r);
+  EXPECT_GT(r.failure->index, 1 + static_cast<std::size_t>(std::find_if(inside.begin(), inside.end(), [](const Fact& x) { return x.id == "mu1"; }) - inside.begin()))
+      << describe(r);
+}
+
 TEST(CheckerGains, EachHypothesisOfTheoremOneHoldsExactlyUpToItsBoundary) {
   using pbound::testing::q;
   check::SaturationTuple t;

@@ -385,6 +385,26 @@ TEST(ForgedTightLogs, AnIntegerBeyondTheFormatsRangeIsRejectedNotWrapped) {
   expect_rejected(log, "tight.bound[1]", "out of range");
 }
 
+// The clamp puts every state's saturation arguments in [-S, S]: a domain that leaves out a sliver
+// of it at either end of any coordinate bounds too few states and is refused at the domain.
+TEST(ForgedTightLogs, ADomainMissingASliverOfMinusSToSIsRejectedAtTheDomain) {
+  const std::vector<Fact> genuine = genuine_chain_log();
+  std::vector<Fact> probe = genuine;
+  const json S = fact(probe, "tight.domain").data["S"];
+  for (std::size_t i = 0; i < S.size(); ++i)
+    for (const char* side : {"domain_lo", "domain_hi"}) {
+      std::vector<Fact> log = genuine;
+      json& d = fact(log, "tight.domain").data;
+      const Rational s = parse_rational(S[i].get<std::string>()), sliver = s / 1000;
+      const bool upper = std::string(side) == "domain_hi";
+      ASSERT_EQ(parse_rational(d[side][i].get<std::string>()), upper ? s : Rational(-s)) << side << " " << i;
+      const std::string end = exact_string(upper ? Rational(s - sliver) : Rational(sliver - s));
+      d[side][i] = end;
+      d[upper ? "hi" : "lo"][i] = end;
+      expect_rejected(log, "tight.domain", "does not contain [-S, S]");
+    }
+}
+
 // A leaf over a box that misses the hemisphere (every coordinate in [9/10, 1], so
 // |w|^2 + tau^2 > 1) bounds nothing, but its enclosure must still be an interval.
 TEST(ForgedTightSkewLogs, AnEmptyLeafWithAnInvertedEnclosureIsRejected) {
