@@ -405,6 +405,29 @@ TEST(ForgedTightLogs, ADomainMissingASliverOfMinusSToSIsRejectedAtTheDomain) {
     }
 }
 
+// A witness's point must be on the hemisphere with tau in [0, 1]: (w, -tau) is on the sphere
+// |w|^2 + tau^2 = 1, with x = w / (-tau) and its value there given exactly, and is refused at
+// the witness, for its tau.
+TEST(ForgedTightSkewLogs, AWitnessWithANegativeTauIsRejectedAtTheWitness) {
+  std::vector<Fact> log = genuine_skew_log();
+  SkewProblem pr = paper_harmonic_oscillator();
+  pr.beta = Rational(7, 20);
+  const SkewCertificate c = skew_certificate(pr);
+  Fact& w = log[nth_fact_index(log, "tight.skew.witness")];
+  ASSERT_FALSE(w.data["point"].is_null());
+  std::vector<Rational> v;
+  for (const auto& e : w.data["point"]) v.push_back(parse_rational(e.get<std::string>()));
+  ASSERT_GT(v.back(), 0);
+  v.back() = -v.back();
+  json point = json::array(), x = json::array();
+  for (const Rational& e : v) point.push_back(exact_string(e));
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) x.push_back(exact_string(Rational(v[i] / v.back())));
+  w.data["point"] = point;
+  w.data["x"] = x;
+  w.data["value"] = exact_string(c.U[static_cast<std::size_t>(w.data["order"].get<int>())](v, *pr.beta));
+  expect_rejected(log, w.id, "tau is not in [0, 1]");
+}
+
 // A leaf over a box that misses the hemisphere (every coordinate in [9/10, 1], so
 // |w|^2 + tau^2 > 1) bounds nothing, but its enclosure must still be an interval.
 TEST(ForgedTightSkewLogs, AnEmptyLeafWithAnInvertedEnclosureIsRejected) {
