@@ -9,6 +9,7 @@
 
 #include "numeric/jets.h"
 #include "catalog/examples.h"
+#include "check/checker.h"
 #include "proof/emit/chain_facts.h"
 #include "input/spec.h"
 #include "test_support.h"
@@ -255,6 +256,10 @@ TEST(ChainCertificate, PaperVariantComparesEveryOrderWithMinROfTheDerivatives) {
   bool exceeded = false;
   for (int j = 1; j <= 2; ++j) exceeded = exceeded || variant.bounds.P[j - 1](1 / below) > q(5);
   EXPECT_TRUE(exceeded) << "lambda = " << lambda;
+  // The checker re-derives the variant's bound (5, not R_0 = 1/2) and accepts the log.
+  const check::CheckResult r = check::check_log(chain_proof_log(variant).facts());
+  EXPECT_TRUE(r.ok) << (r.ok ? "" : r.failure->id + ": " + r.failure->what);
+  EXPECT_TRUE(r.claims.value("against_min_R", false));
 }
 
 TEST(ChainCertificate, ProofLogCitesOnlyEarlierFactsAndCoversEveryPolynomial) {
