@@ -563,6 +563,13 @@ def lambda_used(ctx):
 
 
 def end_of_log(ctx):
+    # Theorem 1's hypotheses, whether or not a bound cites them (with p = 0 no bound cites mu_i).
+    n = ctx.spec["n"]
+    for rule, name, last in (("chain.saturation", "sigma", n), ("chain.mu_params", "mu", n - 1)):
+        for i in range(1, last + 1):
+            f = ctx.facts.get(f"{name}{i}")
+            if f is None or f.rule != rule or f.data["level"] != i:
+                fail(f"a chain log holds a {rule} fact {name}{i} of level {i}")
     if len(ctx.by_rule("chain.lambda_min")) != 1:
         fail("a chain log holds exactly one chain.lambda_min")
     if not ctx.by_rule("chain.amplitude"):

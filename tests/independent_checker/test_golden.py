@@ -34,7 +34,8 @@ EXAMPLES = [
 ]
 
 
-# Variants of the example specs that reach the corners of the recursion rules: n = 1, p = 0,
+# Variants of the example specs that reach the corners of the recursion rules: n = 1, p = 0 (also
+# with n = 2),
 # lambda_min = 1, against_min_R, no lambda or beta in the spec, alpha with q = 1 (m > 0) and q > 1.
 def _variants():
     chain = ("triple_integrator.json", {})
@@ -43,6 +44,8 @@ def _variants():
         ("chain_against_min_R", chain, {"against_min_R": True, "R": ["2", "5", "18"]}),
         ("chain_lambda_min_one", chain, {"R": ["2", "100000", "1000000"], "lambda": None}),
         ("chain_p0", chain, {"p": 0, "R": ["2"]}),
+        ("chain_n2_p0", chain, {"system": {"type": "integrator_chain", "n": 2}, "mu_max": ["2/5"],
+                                "p": 0, "R": ["2"], "simulation": None}),
         ("chain_n1", chain, {"system": {"type": "integrator_chain", "n": 1}, "mu_max": []}),
         ("chain_no_lambda", chain, {"R": ["2", "20", "5"], "lambda": None}),
         ("skew_alpha_1", osc, {"alpha": "1", "beta": None}),
@@ -133,17 +136,31 @@ def _write(path, lines):
         f.write("\n".join(lines))
 
 
+DROP = "drop"
+
+
 def _mutate(src, dst, fact_id, change):
     """Apply change(data) to the fact fact_id; the statement is re-rendered by the caller's
-    change when it names the field (so that only the named defect remains)."""
+    change when it names the field (so that only the named defect remains). When change
+    returns DROP, the fact is dropped with every fact that rests on it (cites it, or a dropped
+    one), so that only the end of the log can notice."""
     lines = _fact_lines(src)
     for i, line in enumerate(lines):
         if not line.strip() or i == 0:
             continue
         fact = json.loads(line)
         if fact["id"] == fact_id:
-            change(fact)
-            lines[i] = json.dumps(fact, separators=(",", ":"))
+            if change(fact) == DROP:
+                dropped, kept = {fact_id}, lines[:1]
+                for other in lines[1:]:
+                    f = json.loads(other) if other.strip() else None
+                    if f is not None and (f["id"] in dropped or dropped & set(f["cites"])):
+                        dropped.add(f["id"])
+                    else:
+                        kept.append(other)
+                lines = kept
+            else:
+                lines[i] = json.dumps(fact, separators=(",", ":"))
             _write(dst, lines)
             return True
     return False
@@ -220,6 +237,9 @@ def mutations(tmp, logs, mismatches):
         ("chain_no_lambda.jsonl", "lambda_min", "lambda_min's upper", field("upper")),
         ("skew_alpha_5_6.jsonl", "beta_max", "beta_max's lower", field("lower")),
         ("chain_n1.jsonl", "verdict[2]", "a verdict of a chain of length 1", flip),
+        # With n = 2 and p = 0 no bound rests on mu_1: only the end of the log requires Theorem 1's
+        # hypothesis.
+        ("chain_n2_p0.jsonl", "mu1", "the mu1 fact and what rests on it", lambda f: DROP),
     ]
     by_name = {os.path.basename(p): p for p in logs}
     count = 0
