@@ -40,7 +40,11 @@ ChainSpec read_spec(const Fact& spec) {
 }
 
 // The spec is re-read for each fact: it is small, and rule checkers stay free of state.
-ChainSpec spec_of(const Earlier& E) { return read_spec(E.get("spec")); }
+ChainSpec spec_of(const Earlier& E) {
+  const Fact& spec = E.get("spec");
+  expect(spec.rule == "chain.spec", "the fact spec is not a chain.spec");
+  return read_spec(spec);
+}
 
 std::string lvl(const std::string& name, int i) { return name + std::to_string(i); }
 

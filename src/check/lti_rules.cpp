@@ -176,7 +176,7 @@ void feedback_rule(const Fact& f, const Earlier& E) {
   const Fact& red = E.cited(f, "lti_reduction", "lti.reduction");
   const Fact& spec = linked_spec(E.cited(f, "lti_link", "lti.link"), E);
   const json& d = red.data;
-  const std::size_t r = rationals(d, "g").size(), n = rationals(E.get("lti_spec").data, "b").size();
+  const std::size_t r = rationals(d, "g").size(), n = rationals(E.cited(red, "lti_spec", "lti.spec").data, "b").size();
   const RationalMatrix M = matrix(d, "M", r, n);
   const std::string kind = field(d, "case").get<std::string>();
   expect(field(f.data, "case") == kind, "the case differs from the reduction's");

@@ -13,7 +13,11 @@ namespace pbound::check {
 namespace {
 using nlohmann::json;
 
-SkewSpec spec_of(const Earlier& E) { return read_skew_spec(E.get("spec").data); }
+SkewSpec spec_of(const Earlier& E) {
+  const Fact& spec = E.get("spec");
+  expect(spec.rule == "skew.spec", "the fact spec is not a skew.spec");
+  return read_skew_spec(spec.data);
+}
 
 void expect_same(const MPoly& claimed, const MPoly& derived, const std::string& what) {
   if (claimed == derived) return;
