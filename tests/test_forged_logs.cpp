@@ -583,7 +583,8 @@ TEST(ForgedRecursionLogs, ALogWithoutItsTheoremsHypothesesIsRejectedEvenWhenNoBo
   ASSERT_TRUE(check::check_log(chain_log).ok) << describe(check::check_log(chain_log));
   expect_rejected(without(chain_log, {"sigma1"}), "(end of log)", "sigma1");
   expect_rejected(without(chain_log, {"mu1"}), "(end of log)", "mu1");
-  // n = 2, p = 0: mu_1 = mu_{n-1} is the last constraint, and nothing else cites it.
+  // n = 2, p = 0: mu_1 = mu_{n-1} is the last constraint, and no bound rests on it (what cites
+  // it, b_mu1, is dropped with it).
   const std::vector<Fact> short_log = chain_proof_log(chain_certificate(parse_chain_problem(json::parse(
       R"({"system": {"type": "integrator_chain", "n": 2}, "p": 0, "R": ["1"],
           "saturation": {"type": "hermite", "p": 1, "sigma_max": "2", "L": "1", "S": "2", "alpha": "1"}})")))).facts();
