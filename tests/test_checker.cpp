@@ -198,8 +198,9 @@ TEST(Checker, ACriticalFactorWithARootOffTheImaginaryAxisIsRefusedAtTheReduction
   }, "lti_reduction", "the stable mode moved into the critical factor", "off the imaginary axis");
 }
 
-// The skew counterpart: R_1 = M_1(t), R_2 = M_2(t) and a large R_0 put orders 1 and 2's
-// thresholds both at beta = t; beta_max names the first, and the second claimed is rejected.
+// Two skew orders with one threshold: R_1 = M_1(t), R_2 = M_2(t) and a large R_0 put orders 1
+// and 2's thresholds both at beta = t; beta_max names the first, and the second claimed is
+// rejected.
 TEST(Checker, SkewOrdersWithEqualThresholdsBindAtTheFirstAndTheSecondIsRejected) {
   SkewProblem pr = parse_skew_problem(load_example("skew_two_frequencies"));
   pr.beta.reset();
